@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.25)
+project(voxsurf VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(VOXSURF_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(VOXSURF_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(VOXSURF_SANITIZE "Build with ASan + UBSan" OFF)
+
+find_package(TBB REQUIRED)
+find_package(OpenEXR REQUIRED)
+find_package(Imath REQUIRED)
+find_package(OpenMesh REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(PNG REQUIRED)
+
+# Warnings as an INTERFACE target so every module and test shares them.
+add_library(voxsurf_warnings INTERFACE)
+target_compile_options(voxsurf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
+if(VOXSURF_SANITIZE)
+  target_compile_options(voxsurf_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(voxsurf_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+include(cmake/VoxsurfModule.cmake)
+
+# Modules in data-flow order. Each is src/<name>/ (one static library) with its tests in
+# tests/<name>/ (one GoogleTest executable), so a module builds and tests on its own.
+voxsurf_module(base      DEPS Imath::Imath)
+voxsurf_module(lattice   DEPS voxsurf::base)
+voxsurf_module(field     DEPS voxsurf::lattice)
+voxsurf_module(surface   DEPS voxsurf::lattice)
+voxsurf_module(shading   DEPS voxsurf::base)
+voxsurf_module(render    DEPS voxsurf::field voxsurf::surface voxsurf::shading TBB::tbb)
+voxsurf_module(volumeio  DEPS voxsurf::field)
+voxsurf_module(meshio    DEPS voxsurf::surface OpenMeshCore)
+voxsurf_module(imageio   DEPS voxsurf::base OpenEXR::OpenEXR PNG::PNG)
+voxsurf_module(scene     DEPS voxsurf::render voxsurf::volumeio voxsurf::meshio voxsurf::imageio yaml-cpp)
+
+add_executable(voxsurf src/cli/main.cpp)
+target_link_libraries(voxsurf PRIVATE voxsurf::scene voxsurf_warnings)
+
+add_subdirectory(examples)
+
+if(VOXSURF_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  voxsurf_module_tests(base)
+  voxsurf_module_tests(lattice)
+  voxsurf_module_tests(field)
+  voxsurf_module_tests(surface)
+  voxsurf_module_tests(shading)
+  voxsurf_module_tests(render)
+  voxsurf_module_tests(volumeio)
+  voxsurf_module_tests(meshio)
+  voxsurf_module_tests(imageio)
+  voxsurf_module_tests(scene)
+  add_subdirectory(tests/cli)
+endif()
+
+if(VOXSURF_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

@@ -1,0 +1,30 @@
+# voxsurf_module(NAME DEPS ...): static library voxsurf_NAME (alias voxsurf::NAME) from
+# src/NAME/*.cpp; headers are included as "NAME/Header.h" relative to src/.
+function(voxsurf_module name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  if(sources)
+    add_library(voxsurf_${name} STATIC ${sources})
+    target_include_directories(voxsurf_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(voxsurf_${name} PUBLIC ${ARG_DEPS} PRIVATE voxsurf_warnings)
+  else()
+    add_library(voxsurf_${name} INTERFACE)
+    target_include_directories(voxsurf_${name} INTERFACE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(voxsurf_${name} INTERFACE ${ARG_DEPS})
+  endif()
+  add_library(voxsurf::${name} ALIAS voxsurf_${name})
+endfunction()
+
+# voxsurf_module_tests(NAME): GoogleTest executable voxsurf_NAME_tests from tests/NAME/*.cpp.
+function(voxsurf_module_tests name)
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${name}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(voxsurf_${name}_tests ${sources})
+  target_include_directories(voxsurf_${name}_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(voxsurf_${name}_tests PRIVATE voxsurf::${name} voxsurf_warnings GTest::gtest_main)
+  target_compile_definitions(voxsurf_${name}_tests PRIVATE
+    VOXSURF_TEST_TMPDIR="${CMAKE_BINARY_DIR}/test-tmp")
+  gtest_discover_tests(voxsurf_${name}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+endfunction()

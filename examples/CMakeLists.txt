@@ -1,0 +1,1 @@
+# Example programs and data generators; see examples/README.md.

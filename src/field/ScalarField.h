@@ -1,0 +1,56 @@
+#pragma once
+// Scalar values on the nodes of a Lattice, with node gradients, sampled trilinearly on the real
+// (non-uniform) corner coordinates.
+//
+// Non-finite policy: NaN and +-Inf node values are stored as NaN ("no data"). A sample whose
+// interpolation touches a NaN corner returns NaN and the integrator treats it as fully
+// transparent; node gradients skip NaN neighbours (one-sided, or zero if both are missing), so
+// finite neighbours keep finite gradients.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "base/Vec3.h"
+#include "lattice/Lattice.h"
+
+namespace voxsurf {
+
+struct FieldSample {
+  float value = 0;   ///< NaN when the cell touches a no-data node
+  Vec3f gradient{};  ///< d value / d world, trilinear blend of node gradients
+};
+
+class ScalarField {
+ public:
+  ScalarField() = default;
+  /// `values` has lattice.totalNodes() entries, x fastest. Throws InputError on a count mismatch.
+  ScalarField(Lattice lattice, std::vector<float> values, std::string name = "scalars");
+
+  const Lattice& lattice() const { return m_lattice; }
+  const std::string& name() const { return m_name; }
+  float value(int i, int j, int k) const { return m_values[m_lattice.nodeId(i, j, k)]; }
+  const Vec3f& nodeGradient(int i, int j, int k) const { return m_gradients[m_lattice.nodeId(i, j, k)]; }
+  const std::vector<float>& values() const { return m_values; }
+  std::size_t nonFiniteCount() const { return m_nonFinite; }
+  float minValue() const { return m_min; }  ///< over finite nodes
+  float maxValue() const { return m_max; }
+
+  /// Trilinear value and gradient at world point p inside cell c (p is clamped to the cell).
+  FieldSample sample(const CellIndex& c, const Vec3& p) const;
+  /// Value only (cheaper); NaN on no-data.
+  float sampleValue(const CellIndex& c, const Vec3& p) const;
+  /// Locates the cell holding p (clamping to the lattice box); false when p is outside it.
+  bool locate(const Vec3& p, CellIndex& c) const;
+
+ private:
+  void computeGradients();
+
+  Lattice m_lattice;
+  std::vector<float> m_values;
+  std::vector<Vec3f> m_gradients;
+  std::string m_name;
+  std::size_t m_nonFinite = 0;
+  float m_min = 0, m_max = 0;
+};
+
+}  // namespace voxsurf

@@ -1,0 +1,47 @@
+#pragma once
+// A non-uniform rectilinear lattice: per-axis strictly increasing node coordinates (world
+// units). Cell (i,j,k) is the box [x_i, x_{i+1}] x [y_j, y_{j+1}] x [z_k, z_{k+1}].
+// A uniform grid is the special case with constant spacing.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "base/Vec3.h"
+
+namespace voxsurf {
+
+using CellIndex = std::array<int, 3>;
+
+class Lattice {
+ public:
+  Lattice() = default;
+  /// Throws InputError unless every axis has >= 2 finite, strictly increasing coordinates.
+  Lattice(std::vector<double> x, std::vector<double> y, std::vector<double> z);
+
+  int nodeCount(int axis) const { return int(m_coords[axis].size()); }
+  int cellCount(int axis) const { return int(m_coords[axis].size()) - 1; }
+  std::size_t totalNodes() const;
+  std::size_t totalCells() const;
+  const std::vector<double>& coords(int axis) const { return m_coords[axis]; }
+  double coord(int axis, int i) const { return m_coords[axis][std::size_t(i)]; }
+  Box3 bounds() const;
+
+  /// Cell along `axis` whose half-open interval [c_i, c_{i+1}) holds `c`; the upper face of
+  /// the last cell belongs to the last cell. -1 below the lattice, cellCount(axis) above it.
+  /// Binary search: O(log n).
+  int locate(int axis, double c) const;
+
+  /// Linear ids, x fastest: node (i,j,k) -> i + nx*(j + ny*k); cells likewise with cell counts.
+  std::size_t nodeId(int i, int j, int k) const {
+    return std::size_t(i) + std::size_t(nodeCount(0)) * (std::size_t(j) + std::size_t(nodeCount(1)) * std::size_t(k));
+  }
+  std::size_t cellId(const CellIndex& c) const {
+    return std::size_t(c[0]) + std::size_t(cellCount(0)) * (std::size_t(c[1]) + std::size_t(cellCount(1)) * std::size_t(c[2]));
+  }
+
+ private:
+  std::array<std::vector<double>, 3> m_coords;
+};
+
+}  // namespace voxsurf
