@@ -16,3 +16,30 @@ struct CameraDesc {
 };
 
 }  // namespace voxsurf
+
+namespace voxsurf {
+
+/// A CameraDesc resolved for an image size: the primary ray of each pixel.
+class Camera {
+ public:
+  /// Throws InputError if position == lookAt, up is parallel to the view direction, a value is
+  /// not finite, or the fov / ortho height is out of range.
+  Camera(const CameraDesc& desc, int width, int height);
+
+  /// Primary ray through image point (px, py) in pixels, (0,0) the top-left corner of the image
+  /// (pixel centres at +0.5). dir is unit length, so ray t is a world distance.
+  void ray(double px, double py, Vec3& origin, Vec3& dir) const;
+  double nearClip() const { return m_desc.nearClip; }
+  const CameraDesc& desc() const { return m_desc; }
+  const Vec3& forward() const { return m_forward; }
+  const Vec3& right() const { return m_right; }
+  const Vec3& up() const { return m_up; }
+
+ private:
+  CameraDesc m_desc;
+  int m_width, m_height;
+  Vec3 m_forward, m_right, m_up;
+  double m_halfHeight = 1, m_halfWidth = 1;  ///< image-plane half extents at distance 1 (or world, ortho)
+};
+
+}  // namespace voxsurf

@@ -1,9 +1,8 @@
 #pragma once
 #include "base/Color.h"
+#include "surface/IndexBuilder.h"
 
 namespace voxsurf {
-
-enum class IndexBuilder { Exact, MinMax, None };
 
 struct RenderSettings {
   int width = 640;

@@ -1,0 +1,128 @@
+#include "field/ScalarField.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "base/Error.h"
+
+namespace voxsurf {
+
+ScalarField::ScalarField(Lattice lattice, std::vector<float> values, std::string name)
+    : m_lattice(std::move(lattice)), m_values(std::move(values)), m_name(std::move(name)) {
+  if (m_values.size() != m_lattice.totalNodes()) {
+    std::ostringstream os;
+    os << "field '" << m_name << "' has " << m_values.size() << " values but its lattice has "
+       << m_lattice.nodeCount(0) << " x " << m_lattice.nodeCount(1) << " x " << m_lattice.nodeCount(2) << " = "
+       << m_lattice.totalNodes() << " nodes";
+    throw InputError(os.str());
+  }
+  bool any = false;
+  for (float& v : m_values) {
+    if (!std::isfinite(v)) {
+      v = std::numeric_limits<float>::quiet_NaN();
+      ++m_nonFinite;
+      continue;
+    }
+    if (!any) { m_min = m_max = v; any = true; }
+    m_min = std::min(m_min, v);
+    m_max = std::max(m_max, v);
+  }
+  computeGradients();
+}
+
+// Non-uniform central differences: for nodes x_{i-1} < x_i < x_{i+1} with spacings h0, h1 the
+// second-order estimate is  f' = (h0^2 f_{i+1} - h1^2 f_{i-1} + (h1^2 - h0^2) f_i) / (h0 h1 (h0 + h1)),
+// exact for quadratics. One-sided first-order differences at the border and next to NaN nodes.
+void ScalarField::computeGradients() {
+  const int n[3] = {m_lattice.nodeCount(0), m_lattice.nodeCount(1), m_lattice.nodeCount(2)};
+  m_gradients.assign(m_values.size(), Vec3f{});
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        const int idx[3] = {i, j, k};
+        Vec3f g;
+        const float f = value(i, j, k);
+        for (int a = 0; a < 3; ++a) {
+          auto at = [&](int d) {
+            int q[3] = {i, j, k};
+            q[a] += d;
+            return value(q[0], q[1], q[2]);
+          };
+          const int ia = idx[a];
+          const bool hasLo = ia > 0 && !std::isnan(at(-1));
+          const bool hasHi = ia < n[a] - 1 && !std::isnan(at(+1));
+          double d = 0;
+          if (std::isnan(f)) {
+            d = 0;
+          } else if (hasLo && hasHi) {
+            const double h0 = m_lattice.coord(a, ia) - m_lattice.coord(a, ia - 1);
+            const double h1 = m_lattice.coord(a, ia + 1) - m_lattice.coord(a, ia);
+            d = (h0 * h0 * at(+1) - h1 * h1 * at(-1) + (h1 * h1 - h0 * h0) * double(f)) / (h0 * h1 * (h0 + h1));
+          } else if (hasHi) {
+            d = (at(+1) - double(f)) / (m_lattice.coord(a, ia + 1) - m_lattice.coord(a, ia));
+          } else if (hasLo) {
+            d = (double(f) - at(-1)) / (m_lattice.coord(a, ia) - m_lattice.coord(a, ia - 1));
+          }
+          g[std::size_t(a)] = float(d);
+        }
+        m_gradients[m_lattice.nodeId(i, j, k)] = g;
+      }
+}
+
+namespace {
+struct Weights {
+  double w[3];  // fractional position along each axis in [0,1]
+};
+inline Weights cellWeights(const Lattice& L, const CellIndex& c, const Vec3& p) {
+  Weights W;
+  for (int a = 0; a < 3; ++a) {
+    const double lo = L.coord(a, c[a]), hi = L.coord(a, c[a] + 1);
+    const double u = (p[std::size_t(a)] - lo) / (hi - lo);
+    W.w[a] = std::clamp(u, 0.0, 1.0);
+  }
+  return W;
+}
+}  // namespace
+
+float ScalarField::sampleValue(const CellIndex& c, const Vec3& p) const {
+  const Weights W = cellWeights(m_lattice, c, p);
+  const double u = W.w[0], v = W.w[1], w = W.w[2];
+  const int i = c[0], j = c[1], k = c[2];
+  const double c00 = value(i, j, k) * (1 - u) + value(i + 1, j, k) * u;
+  const double c10 = value(i, j + 1, k) * (1 - u) + value(i + 1, j + 1, k) * u;
+  const double c01 = value(i, j, k + 1) * (1 - u) + value(i + 1, j, k + 1) * u;
+  const double c11 = value(i, j + 1, k + 1) * (1 - u) + value(i + 1, j + 1, k + 1) * u;
+  return float((c00 * (1 - v) + c10 * v) * (1 - w) + (c01 * (1 - v) + c11 * v) * w);
+}
+
+FieldSample ScalarField::sample(const CellIndex& c, const Vec3& p) const {
+  const Weights W = cellWeights(m_lattice, c, p);
+  const double u = W.w[0], v = W.w[1], w = W.w[2];
+  FieldSample s;
+  double val = 0;
+  Vec3 grad;
+  for (int dk = 0; dk < 2; ++dk)
+    for (int dj = 0; dj < 2; ++dj)
+      for (int di = 0; di < 2; ++di) {
+        const double wt = (di ? u : 1 - u) * (dj ? v : 1 - v) * (dk ? w : 1 - w);
+        const std::size_t id = m_lattice.nodeId(c[0] + di, c[1] + dj, c[2] + dk);
+        val += wt * m_values[id];
+        grad += Vec3(m_gradients[id]) * wt;
+      }
+  s.value = float(val);
+  s.gradient = Vec3f(grad);
+  return s;
+}
+
+bool ScalarField::locate(const Vec3& p, CellIndex& c) const {
+  for (int a = 0; a < 3; ++a) {
+    const int i = m_lattice.locate(a, p[std::size_t(a)]);
+    if (i < 0 || i >= m_lattice.cellCount(a)) return false;
+    c[std::size_t(a)] = i;
+  }
+  return true;
+}
+
+}  // namespace voxsurf

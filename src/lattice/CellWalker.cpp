@@ -1,0 +1,101 @@
+#include "lattice/CellWalker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace voxsurf {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+CellWalker::CellWalker(const Lattice& lattice, const Vec3& origin, const Vec3& dir, double tMin, double tMax)
+    : m_lattice(&lattice), m_origin(origin), m_dir(dir) {
+  if (lattice.totalCells() == 0 || !isFinite(origin) || !isFinite(dir) || std::isnan(tMin) ||
+      std::isnan(tMax) || !(tMin <= tMax) || dir == Vec3{})
+    return;
+
+  // Slab clip against the lattice box.
+  double tEnter = tMin, tExit = tMax;
+  for (int a = 0; a < 3; ++a) {
+    const std::size_t s = std::size_t(a);
+    const int last = lattice.nodeCount(a) - 1;
+    if (dir[s] == 0.0) {
+      // Parallel to this slab: inside it (half-open, last node included) or a miss.
+      if (!(origin[s] >= lattice.coord(a, 0) && origin[s] <= lattice.coord(a, last))) return;
+      continue;
+    }
+    double ta = planeT(a, 0), tb = planeT(a, last);
+    if (ta > tb) std::swap(ta, tb);
+    tEnter = std::max(tEnter, ta);
+    tExit = std::min(tExit, tb);
+  }
+  if (!(tEnter < tExit)) return;
+  m_tEnter = tEnter;
+  m_tExit = tExit;
+  m_tCur = tEnter;
+
+  // Start cell, per axis, in the t domain: the cell whose next exit plane lies after tEnter.
+  for (int a = 0; a < 3; ++a) {
+    const std::size_t s = std::size_t(a);
+    const int cells = lattice.cellCount(a);
+    if (dir[s] == 0.0) {
+      m_step[a] = 0;
+      m_cell[s] = std::clamp(lattice.locate(a, origin[s]), 0, cells - 1);
+      m_tNext[a] = kInf;
+      continue;
+    }
+    if (dir[s] > 0) {
+      // Largest i with planeT(i) <= tEnter (planeT increasing in i).
+      int lo = 0, hi = cells - 1;
+      while (lo < hi) {
+        const int mid = (lo + hi + 1) / 2;
+        if (planeT(a, mid) <= tEnter) lo = mid; else hi = mid - 1;
+      }
+      m_cell[s] = lo;
+      m_step[a] = 1;
+      m_tNext[a] = planeT(a, lo + 1);
+    } else {
+      // planeT decreasing in i; smallest i with planeT(i) <= tEnter, the cell below it.
+      int lo = 1, hi = cells;
+      while (lo < hi) {
+        const int mid = (lo + hi) / 2;
+        if (planeT(a, mid) <= tEnter) hi = mid; else lo = mid + 1;
+      }
+      m_cell[s] = lo - 1;
+      m_step[a] = -1;
+      m_tNext[a] = planeT(a, lo - 1);
+    }
+  }
+  m_done = false;
+}
+
+bool CellWalker::next(CellSpan& span) {
+  while (!m_done) {
+    const double t1 = std::min({m_tNext[0], m_tNext[1], m_tNext[2], m_tExit});
+    span.cell = m_cell;
+    span.t0 = m_tCur;
+    span.t1 = t1;
+    const bool emit = t1 > m_tCur;
+    if (t1 >= m_tExit) {
+      m_done = true;
+    } else {
+      for (int a = 0; a < 3; ++a) {
+        if (m_tNext[a] != t1) continue;
+        const std::size_t s = std::size_t(a);
+        m_cell[s] += m_step[a];
+        if (m_cell[s] < 0 || m_cell[s] >= m_lattice->cellCount(a)) {
+          m_done = true;
+          break;
+        }
+        m_tNext[a] = planeT(a, m_step[a] > 0 ? m_cell[s] + 1 : m_cell[s]);
+      }
+      m_tCur = std::max(m_tCur, t1);
+    }
+    if (emit) return true;
+  }
+  return false;
+}
+
+}  // namespace voxsurf

@@ -1,0 +1,54 @@
+#pragma once
+// 3-D DDA through a non-uniform rectilinear lattice (paper 4.2 and 4.6).
+//
+// Contract:
+//  - The ray is o + d t; t is in the units of d (world distance when d is unit length).
+//  - Cells are reported in order, each with its [t0, t1] inside [tMin, tMax]; only cells with
+//    t1 > t0 are reported (no zero-length visits). Consecutive spans are contiguous.
+//  - Every grid-plane t is computed from the node coordinate, the origin and the direction,
+//    t = (c - o) / d, in double; never accumulated. The start cell is chosen in that same t
+//    domain, so the start cell and the next-plane times always agree.
+//  - Ties (the ray crosses two or three planes at one t, e.g. through an edge or vertex) step
+//    every tied axis at once.
+//  - A zero (+0 or -0) direction component never steps; the ray lies in a slab of that axis
+//    and the half-open convention [c_i, c_{i+1}) picks the cell (the last node belongs to the
+//    last cell).
+//  - NaN/Inf in o or d, or tMin > tMax, yield no cells. The walk ends after at most
+//    (nx + ny + nz) steps.
+#include "lattice/Lattice.h"
+
+namespace voxsurf {
+
+struct CellSpan {
+  CellIndex cell{};
+  double t0 = 0, t1 = 0;
+};
+
+class CellWalker {
+ public:
+  CellWalker(const Lattice& lattice, const Vec3& origin, const Vec3& dir, double tMin, double tMax);
+
+  /// Next cell along the ray; false once the ray has left the lattice or passed tMax.
+  bool next(CellSpan& span);
+
+  /// t at which the ray enters / leaves the lattice box (clipped to [tMin, tMax]);
+  /// entry > exit when the ray misses.
+  double entryT() const { return m_tEnter; }
+  double exitT() const { return m_tExit; }
+
+ private:
+  double planeT(int axis, int node) const {
+    return (m_lattice->coord(axis, node) - m_origin[std::size_t(axis)]) / m_dir[std::size_t(axis)];
+  }
+
+  const Lattice* m_lattice;
+  Vec3 m_origin, m_dir;
+  double m_tEnter = 1, m_tExit = 0;
+  double m_tCur = 0;
+  CellIndex m_cell{};
+  int m_step[3] = {0, 0, 0};
+  double m_tNext[3] = {0, 0, 0};
+  bool m_done = true;
+};
+
+}  // namespace voxsurf

@@ -1,0 +1,46 @@
+#include "render/Camera.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "base/Error.h"
+
+namespace voxsurf {
+
+Camera::Camera(const CameraDesc& desc, int width, int height) : m_desc(desc), m_width(width), m_height(height) {
+  if (width < 1 || height < 1) throw InputError("image width and height must be >= 1");
+  if (!isFinite(desc.position) || !isFinite(desc.lookAt) || !isFinite(desc.up))
+    throw InputError("camera position, look_at and up must be finite");
+  const Vec3 f = desc.lookAt - desc.position;
+  if (dot(f, f) == 0.0) throw InputError("camera look_at must differ from camera position");
+  m_forward = normalize(f);
+  const Vec3 r = cross(m_forward, desc.up);
+  if (length(r) <= 1e-9 * length(desc.up) || dot(desc.up, desc.up) == 0.0)
+    throw InputError("camera up must not be zero or parallel to the view direction (look_at - position)");
+  m_right = normalize(r);
+  m_up = cross(m_right, m_forward);
+  const double aspect = double(width) / double(height);
+  if (desc.projection == CameraDesc::Projection::Perspective) {
+    if (!(desc.fovYDegrees > 0 && desc.fovYDegrees < 180)) throw InputError("camera fov_y must be in (0, 180) degrees");
+    m_halfHeight = std::tan(desc.fovYDegrees * std::numbers::pi / 360.0);
+  } else {
+    if (!(desc.orthoHeight > 0)) throw InputError("camera ortho_height must be > 0");
+    m_halfHeight = desc.orthoHeight * 0.5;
+  }
+  m_halfWidth = m_halfHeight * aspect;
+  if (!(desc.nearClip >= 0) || !std::isfinite(desc.nearClip)) throw InputError("camera near must be >= 0");
+}
+
+void Camera::ray(double px, double py, Vec3& origin, Vec3& dir) const {
+  const double sx = (2.0 * px / double(m_width) - 1.0) * m_halfWidth;
+  const double sy = (1.0 - 2.0 * py / double(m_height)) * m_halfHeight;
+  if (m_desc.projection == CameraDesc::Projection::Perspective) {
+    origin = m_desc.position;
+    dir = normalize(m_forward + m_right * sx + m_up * sy);
+  } else {
+    origin = m_desc.position + m_right * sx + m_up * sy;
+    dir = m_forward;
+  }
+}
+
+}  // namespace voxsurf

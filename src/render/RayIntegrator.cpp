@@ -1,0 +1,238 @@
+#include "render/RayIntegrator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "lattice/CellWalker.h"
+#include "surface/RayTriangle.h"
+
+namespace voxsurf {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Slab entry t of the ray into `b` (may be negative), or +inf if the line misses the box.
+double boxEntry(const Box3& b, const Vec3& o, const Vec3& d) {
+  double t0 = -kInf, t1 = kInf;
+  for (std::size_t a = 0; a < 3; ++a) {
+    if (d[a] == 0.0) {
+      if (o[a] < b.lo[a] || o[a] > b.hi[a]) return kInf;
+      continue;
+    }
+    double ta = (b.lo[a] - o[a]) / d[a], tb = (b.hi[a] - o[a]) / d[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return t0 <= t1 ? t0 : kInf;
+}
+}  // namespace
+
+double defaultStep(const Lattice& lattice) {
+  double best = kInf;
+  for (int a = 0; a < 3; ++a) {
+    std::vector<double> w;
+    for (int i = 0; i < lattice.cellCount(a); ++i) w.push_back(lattice.coord(a, i + 1) - lattice.coord(a, i));
+    std::nth_element(w.begin(), w.begin() + std::ptrdiff_t(w.size() / 2), w.end());
+    best = std::min(best, w[w.size() / 2]);
+  }
+  return 0.5 * best;
+}
+
+struct RayIntegrator::RayState {
+  Vec3 origin, dir;
+  Vec3f viewDir;  // towards the eye
+  double tStart = 0;
+  double transmittance = 1;
+  double r = 0, g = 0, b = 0;
+  float depth = std::numeric_limits<float>::infinity();
+  int solidsInside = 0;  // objects with insideDepth > 0
+  bool done = false;
+  RayScratch* scratch = nullptr;
+
+  void composite(const Rgb& c, double alpha, double t) {
+    const double w = transmittance * alpha;
+    r += w * c.r;
+    g += w * c.g;
+    b += w * c.b;
+    transmittance *= (1.0 - alpha);
+    if (transmittance <= 0.5 && std::isinf(depth)) depth = float(t);
+  }
+};
+
+RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& settings)
+    : m_scene(scene), m_settings(settings), m_shader(scene.lighting) {
+  if (scene.volume) {
+    m_step = settings.step > 0 ? settings.step : defaultStep(scene.volume->lattice());
+    m_volumeVisible = scene.transferFunction.anyOpacity();
+  }
+  for (const auto& o : scene.surfaces->objects()) m_anySolid = m_anySolid || o.solid;
+  m_solidBounds = scene.surfaces->solidBounds();
+  if (!m_solidBounds.empty()) {
+    const Vec3 e = m_solidBounds.hi - m_solidBounds.lo;
+    const double margin = 1e-6 * std::max({e.x, e.y, e.z}) + 1e-9 * scene.surfaces->coordinateScale() + 1e-300;
+    m_solidBounds.lo -= Vec3{margin, margin, margin};
+    m_solidBounds.hi += Vec3{margin, margin, margin};
+  }
+}
+
+void RayIntegrator::integrateVolume(RayState& s, double a, double b, const CellIndex& vc) const {
+  a = std::max(a, s.tStart);
+  if (!(b > a) || s.done) return;
+  if (s.solidsInside > 0 && !m_settings.showVolumeInside) return;
+  const ScalarField& field = *m_scene.volume;
+  const TransferFunction& tf = m_scene.transferFunction;
+  const bool needGradient = tf.hasIsoContours() || m_scene.volumeShading.enabled;
+  const double step = m_step;
+  // Pieces between consecutive global lattice points k*step (relative to tStart).
+  double k = std::floor((a - s.tStart) / step);
+  double p0 = a;
+  while (p0 < b) {
+    double p1 = s.tStart + (k + 1) * step;
+    if (p1 <= p0) {  // rounding at a lattice point
+      k += 1;
+      continue;
+    }
+    p1 = std::min(p1, b);
+    const double len = p1 - p0;
+    const double mid = 0.5 * (p0 + p1);
+    const Vec3 p = s.origin + s.dir * mid;
+    ++s.scratch->samples;
+    TfSample ts;
+    Vec3f grad;
+    if (needGradient) {
+      const FieldSample fs = field.sample(vc, p);
+      grad = fs.gradient;
+      ts = tf.evaluate(fs.value, length(grad));
+    } else {
+      ts = tf.lookup(field.sampleValue(vc, p));
+    }
+    if (ts.sigma > 0) {
+      const double alpha = std::isinf(ts.sigma) ? 1.0 : -std::expm1(-ts.sigma * len);
+      const Rgb c = m_shader.shadeVolume(ts.color, grad, s.viewDir, mid, m_scene.volumeShading);
+      s.composite(c, alpha, mid);
+      if (s.transmittance <= 1.0 - double(m_settings.terminationOpacity) || s.transmittance <= 0.0) {
+        s.done = true;
+        return;
+      }
+    }
+    p0 = p1;
+    k += 1;
+  }
+}
+
+void RayIntegrator::shadeHit(RayState& s, const SurfaceHit& h) const {
+  const SurfaceTriangle& tri = m_scene.surfaces->triangles()[h.triangle];
+  const SurfaceObject& obj = m_scene.surfaces->objects()[h.object];
+  const float b0 = 1.0f - h.b1 - h.b2;
+  Vec3f n = normalize(tri.normals[0] * b0 + tri.normals[1] * h.b1 + tri.normals[2] * h.b2);
+  if (dot(n, n) == 0.0f) n = Vec3f(normalize(cross(tri.v1 - tri.v0, tri.v2 - tri.v0)));
+  Rgb color = tri.color;
+  if (obj.material.colorMapped && m_scene.volume) {
+    const Vec3 p = s.origin + s.dir * h.t;
+    CellIndex vc;
+    if (m_scene.volume->locate(p, vc)) {
+      const float v = m_scene.volume->sampleValue(vc, p);
+      if (!std::isnan(v)) color = m_scene.transferFunction.lookup(v).color;
+    }
+  }
+  const Rgb c = m_shader.shadeSurface(color, n, s.viewDir, h.t, obj.material);
+  const float alpha = Shader::surfaceAlpha(obj.material, n, s.viewDir);
+  s.composite(c, alpha, h.t);
+  if (alpha >= 1.0f || s.transmittance <= 1.0 - double(m_settings.terminationOpacity)) s.done = true;
+}
+
+RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStart, RayScratch& scratch) const {
+  RayResult result;
+  result.depth = std::numeric_limits<float>::infinity();
+  if (!isFinite(origin) || !isFinite(dir) || dot(dir, dir) == 0.0 || !(tStart >= 0)) return result;
+
+  const SurfaceSet& surfaces = *m_scene.surfaces;
+  const auto& tris = surfaces.triangles();
+  const auto& objects = surfaces.objects();
+  scratch.prepare(tris.size(), objects.size());
+  scratch.history.clear();
+  std::fill(scratch.insideDepth.begin(), scratch.insideDepth.end(), 0);
+  if (++scratch.stamp == 0) {  // wrapped: reset the mailbox
+    std::fill(scratch.mailbox.begin(), scratch.mailbox.end(), 0);
+    scratch.stamp = 1;
+  }
+
+  RayState s;
+  s.origin = origin;
+  s.dir = dir;
+  s.viewDir = Vec3f(-dir);
+  s.tStart = tStart;
+  s.scratch = &scratch;
+
+  // Backward extension: start outside every solid so the inside state is known.
+  double tBegin = tStart;
+  if (m_anySolid) {
+    const double entry = boxEntry(m_solidBounds, origin, dir);
+    if (entry < tStart) tBegin = entry;
+  }
+  const RayTriangleSetup setup(origin, dir);
+  const double dupScale = 1e-12 * surfaces.coordinateScale();
+  const IndexGrid& grid = m_scene.accel->grid;
+  const SurfaceIndex& index = m_scene.accel->index;
+  const bool sampleVolume = m_volumeVisible && m_scene.volume;
+
+  auto applyHit = [&](const SurfaceHit& h) {
+    const SurfaceObject& obj = objects[h.object];
+    if (obj.solid) {
+      int& d = scratch.insideDepth[h.object];
+      const bool entering = h.front != obj.inverted;
+      if (entering) {
+        if (d++ == 0) ++s.solidsInside;
+      } else if (d > 0) {
+        if (--d == 0) --s.solidsInside;
+      }
+    }
+    if (h.t >= tStart) shadeHit(s, h);
+  };
+
+  CellWalker walker(grid.lattice, origin, dir, tBegin, kInf);
+  CellSpan span;
+  while (!s.done && walker.next(span)) {
+    for (const std::uint32_t ti : index.trianglesIn(grid.lattice.cellId(span.cell))) {
+      if (scratch.mailbox[ti] == scratch.stamp) continue;
+      scratch.mailbox[ti] = scratch.stamp;
+      ++scratch.triangleTests;
+      const SurfaceTriangle& tri = tris[ti];
+      TriangleHit th;
+      if (!intersectWatertight(setup, tri.v0, tri.v1, tri.v2, tBegin, kInf, th)) continue;
+      SurfaceHit h{th.t, ti, tri.object, tri.primitive, th.front, float(th.b1), float(th.b2)};
+      scratch.history.insert(h, 1e-7 * std::max(1.0, std::abs(th.t)) + dupScale);
+    }
+    CellIndex vc{};
+    const bool volumeCell = sampleVolume && grid.toVolumeCell(span.cell, vc);
+    double cursor = span.t0;
+    while (!s.done) {
+      const SurfaceHit* h = scratch.history.peek(span.t1);
+      if (!h) break;
+      const SurfaceHit hit = *h;
+      scratch.history.pop();
+      if (volumeCell) integrateVolume(s, cursor, hit.t, vc);
+      if (s.done) break;
+      applyHit(hit);
+      cursor = std::max(cursor, hit.t);
+    }
+    if (volumeCell && !s.done) integrateVolume(s, cursor, span.t1, vc);
+  }
+  // Hits past the last cell (rounding at the exit face).
+  while (!s.done) {
+    const SurfaceHit* h = scratch.history.peek(kInf);
+    if (!h) break;
+    const SurfaceHit hit = *h;
+    scratch.history.pop();
+    applyHit(hit);
+  }
+
+  const double a = 1.0 - s.transmittance;
+  result.color = Rgba{float(s.r), float(s.g), float(s.b), float(std::clamp(a, 0.0, 1.0))};
+  result.depth = s.depth;
+  return result;
+}
+
+}  // namespace voxsurf

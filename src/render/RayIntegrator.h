@@ -1,0 +1,76 @@
+#pragma once
+// One ray through the unified voxel/polygon scene (paper figure 2): walk the cells, test each
+// cell's polygons once per ray into the hit history, integrate the volume between hits outside
+// solids, shade and composite hits front to back, stop on exit, opacity ~1 or an opaque hit.
+//
+// Sampling: the sampled part of the ray is cut at the global step lattice t = tStart + k*step
+// (never restarted per cell), at cell faces and at surface hits; each piece of length L is
+// integrated with the midpoint rule: alpha = 1 - exp(-sigma(mid) L). Partial pieces before a
+// hit or the grid exit are integrated, not dropped (2nd-order convergence in the step).
+//
+// Inside state: one depth counter per solid object. Rays whose start lies inside the solids'
+// bounding box are extended backwards to outside it; crossings on that unseen prefix only
+// update the counters, so a camera inside a solid (or on its surface) starts inside it,
+// consistently with the ray's own crossings.
+#include <cstdint>
+#include <vector>
+
+#include "base/Color.h"
+#include "render/RenderScene.h"
+#include "render/RenderSettings.h"
+#include "shading/Shader.h"
+#include "surface/HitHistory.h"
+
+namespace voxsurf {
+
+/// Per-thread scratch, reused for every ray of a tile; owned by the Renderer's thread-local
+/// storage. Sized for one SurfaceSet.
+struct RayScratch {
+  HitHistory history;
+  std::vector<std::uint32_t> mailbox;  ///< per triangle: stamp of the last ray that tested it
+  std::uint32_t stamp = 0;
+  std::vector<int> insideDepth;        ///< per object
+  std::uint64_t samples = 0;           ///< volume samples taken (statistics)
+  std::uint64_t triangleTests = 0;
+
+  void prepare(std::size_t triangles, std::size_t objects) {
+    if (mailbox.size() != triangles) {
+      mailbox.assign(triangles, 0);
+      stamp = 0;
+    }
+    if (insideDepth.size() != objects) insideDepth.assign(objects, 0);
+  }
+};
+
+struct RayResult {
+  Rgba color;  ///< premultiplied
+  float depth = 0;  ///< world distance where accumulated alpha first reached 0.5, else +inf
+};
+
+class RayIntegrator {
+ public:
+  RayIntegrator(const RenderScene& scene, const RenderSettings& settings);
+
+  /// dir must be unit length; the visible part of the ray starts at tStart >= 0.
+  RayResult trace(const Vec3& origin, const Vec3& dir, double tStart, RayScratch& scratch) const;
+
+  double step() const { return m_step; }
+
+ private:
+  struct RayState;
+  void integrateVolume(RayState& s, double a, double b, const CellIndex& volumeCell) const;
+  void shadeHit(RayState& s, const SurfaceHit& h) const;
+
+  const RenderScene& m_scene;
+  RenderSettings m_settings;
+  Shader m_shader;
+  double m_step = 0;
+  bool m_volumeVisible = false;
+  Box3 m_solidBounds;
+  bool m_anySolid = false;
+};
+
+/// The default step for `step == 0`: half the smallest per-axis median cell width.
+double defaultStep(const Lattice& lattice);
+
+}  // namespace voxsurf

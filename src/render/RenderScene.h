@@ -1,0 +1,40 @@
+#pragma once
+// Everything a frame needs that does not depend on the camera: the volume, the transfer
+// function, the surfaces and their prebuilt voxel-polygon index. Built once and shared by every
+// frame / view that uses the same volume lattice and surfaces.
+#include <memory>
+
+#include "field/ScalarField.h"
+#include "shading/Lighting.h"
+#include "shading/Material.h"
+#include "shading/TransferFunction.h"
+#include "surface/IndexGrid.h"
+#include "surface/SurfaceIndex.h"
+#include "surface/SurfaceSet.h"
+
+namespace voxsurf {
+
+/// The walk lattice plus the index over it. Depends only on the volume's lattice and the
+/// surfaces, so it can be reused across time steps that share a lattice.
+struct SurfaceAccel {
+  IndexGrid grid;
+  SurfaceIndex index;
+
+  static SurfaceAccel build(const Lattice* volumeLattice, const SurfaceSet& surfaces, IndexBuilder builder) {
+    SurfaceAccel a;
+    a.grid = makeIndexGrid(volumeLattice, surfaces.bounds(), surfaces.size());
+    a.index = SurfaceIndex::build(surfaces, a.grid, builder);
+    return a;
+  }
+};
+
+struct RenderScene {
+  const ScalarField* volume = nullptr;  ///< may be null (meshes only)
+  TransferFunction transferFunction;
+  VolumeShading volumeShading;
+  const SurfaceSet* surfaces = nullptr; ///< never null (may be empty)
+  const SurfaceAccel* accel = nullptr;  ///< built for `volume`'s lattice and `surfaces`
+  Lighting lighting;
+};
+
+}  // namespace voxsurf

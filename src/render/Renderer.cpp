@@ -1,0 +1,68 @@
+#include "render/Renderer.h"
+
+#include <atomic>
+#include <chrono>
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "base/Error.h"
+#include "render/RayIntegrator.h"
+
+namespace voxsurf {
+
+Image renderImage(const RenderScene& scene, const CameraDesc& cameraDesc, const RenderSettings& settings,
+                  RenderStats* stats, const ProgressFn& progress) {
+  if (!scene.surfaces || !scene.accel) throw RenderError("renderImage: scene has no surface set or index");
+  if (settings.tileSize < 1) throw InputError("render tile_size must be >= 1");
+  const auto start = std::chrono::steady_clock::now();
+  const Camera camera(cameraDesc, settings.width, settings.height);
+  const RayIntegrator integrator(scene, settings);
+  Image image(settings.width, settings.height);
+
+  const int tile = settings.tileSize;
+  const int tilesX = (settings.width + tile - 1) / tile;
+  const int tilesY = (settings.height + tile - 1) / tile;
+  const int tiles = tilesX * tilesY;
+  tbb::enumerable_thread_specific<RayScratch> scratches;
+  std::atomic<int> done{0};
+
+  auto body = [&](const tbb::blocked_range<int>& r) {
+    RayScratch& scratch = scratches.local();
+    for (int t = r.begin(); t != r.end(); ++t) {
+      const int x0 = (t % tilesX) * tile, y0 = (t / tilesX) * tile;
+      const int x1 = std::min(x0 + tile, settings.width), y1 = std::min(y0 + tile, settings.height);
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+          Vec3 o, d;
+          camera.ray(x + 0.5, y + 0.5, o, d);
+          const RayResult rr = integrator.trace(o, d, camera.nearClip(), scratch);
+          image.at(x, y) = rr.color;
+          image.depthAt(x, y) = rr.depth;
+        }
+      const int n = ++done;
+      if (progress) progress(double(n) / double(tiles));
+    }
+  };
+  const int threads = settings.threads > 0 ? settings.threads : tbb::this_task_arena::max_concurrency();
+  tbb::task_arena arena(threads);
+  arena.execute([&] { tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), body, tbb::simple_partitioner()); });
+
+  if (stats) {
+    stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats->rays = std::uint64_t(settings.width) * std::uint64_t(settings.height);
+    stats->samples = 0;
+    stats->triangleTests = 0;
+    for (const auto& s : scratches) {
+      stats->samples += s.samples;
+      stats->triangleTests += s.triangleTests;
+    }
+    stats->step = integrator.step();
+  }
+  return image;
+}
+
+}  // namespace voxsurf

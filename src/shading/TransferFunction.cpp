@@ -1,0 +1,117 @@
+#include "shading/TransferFunction.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "base/Error.h"
+
+namespace voxsurf {
+
+double TransferFunction::sigmaFromOpacity(double opacity, double unitLength) {
+  const double a = std::clamp(std::isnan(opacity) ? 0.0 : opacity, 0.0, 1.0);
+  if (a >= 1.0) return std::numeric_limits<double>::infinity();
+  return -std::log1p(-a) / unitLength;
+}
+
+TransferFunction::TransferFunction(const TransferFunctionDesc& desc)
+    : m_iso(desc.isoContours), m_unitLength(desc.unitLength) {
+  if (!(desc.unitLength > 0) || !std::isfinite(desc.unitLength))
+    throw InputError("transfer function unit_length must be a finite number > 0");
+  if (desc.tableSize < 2) throw InputError("transfer function table_size must be >= 2");
+  for (std::size_t i = 1; i < desc.points.size(); ++i)
+    if (!(desc.points[i].value > desc.points[i - 1].value)) {
+      std::ostringstream os;
+      os << "transfer function points must have strictly increasing values; point " << i << " ("
+         << desc.points[i].value << ") follows " << desc.points[i - 1].value;
+      throw InputError(os.str());
+    }
+  for (const auto& iso : m_iso)
+    if (!(iso.thickness > 0)) throw InputError("iso contour thickness must be > 0");
+  const auto& P = desc.points;
+  if (P.empty()) {
+    m_color = {Rgb{}, Rgb{}};
+    m_sigma = {0, 0};
+  } else {
+    m_v0 = P.front().value;
+    m_v1 = P.size() > 1 ? P.back().value : P.front().value;
+    const int n = P.size() > 1 ? desc.tableSize : 2;
+    m_color.resize(std::size_t(n));
+    m_sigma.resize(std::size_t(n));
+    std::size_t seg = 0;
+    for (int i = 0; i < n; ++i) {
+      const double v = P.size() > 1 ? m_v0 + (m_v1 - m_v0) * double(i) / double(n - 1) : m_v0;
+      while (seg + 2 < P.size() && v > P[seg + 1].value) ++seg;
+      const auto& a = P[seg];
+      const auto& b = P.size() > 1 ? P[seg + 1] : P[seg];
+      const double u = (P.size() > 1) ? std::clamp((v - a.value) / (b.value - a.value), 0.0, 1.0) : 0.0;
+      m_color[std::size_t(i)] = a.color * float(1 - u) + b.color * float(u);
+      const double op = double(a.opacity) * (1 - u) + double(b.opacity) * u;
+      m_sigma[std::size_t(i)] = sigmaFromOpacity(op, desc.unitLength);
+    }
+    m_scale = m_v1 > m_v0 ? double(n - 1) / (m_v1 - m_v0) : 0.0;
+  }
+  for (double s : m_sigma) m_anyOpacity = m_anyOpacity || s > 0;
+  for (const auto& iso : m_iso) m_anyOpacity = m_anyOpacity || iso.opacity > 0;
+}
+
+TfSample TransferFunction::lookup(float value) const {
+  if (std::isnan(value)) return {};
+  const double x = std::clamp((double(value) - m_v0) * m_scale, 0.0, double(m_sigma.size() - 1));
+  const std::size_t i = std::min(std::size_t(x), m_sigma.size() - 2);
+  const double u = x - double(i);
+  TfSample s;
+  s.color = m_color[i] * float(1 - u) + m_color[i + 1] * float(u);
+  const double s0 = m_sigma[i], s1 = m_sigma[i + 1];
+  // Keep +inf exact at an opacity-1 entry instead of inf*0 = NaN.
+  if (std::isinf(s0) || std::isinf(s1))
+    s.sigma = (u == 0 ? s0 : (u == 1 ? s1 : std::numeric_limits<double>::infinity()));
+  else
+    s.sigma = s0 * (1 - u) + s1 * u;
+  return s;
+}
+
+TfSample TransferFunction::evaluate(float value, float gradientMagnitude) const {
+  const TfSample table = lookup(value);
+  if (m_iso.empty() || std::isnan(value)) return table;
+  // Mix contributions: finite ones by sigma weight; if any is infinite (alpha 1), the result
+  // is opaque with the mean colour of the infinite contributors.
+  double sigma = 0;
+  Rgb weighted, opaque;
+  int opaqueCount = 0;
+  auto add = [&](double si, const Rgb& c) {
+    if (std::isinf(si)) {
+      opaque += c;
+      ++opaqueCount;
+    } else if (si > 0) {
+      sigma += si;
+      weighted += c * float(si);
+    }
+  };
+  add(table.sigma, table.color);
+  for (const auto& iso : m_iso) {
+    // Levoy 1988: alpha = alpha_v (1 - |f_v - f| / (r |grad f|)) within the shell, alpha_v
+    // where the gradient vanishes and f = f_v, 0 elsewhere.
+    const double diff = std::abs(iso.value - double(value));
+    double a = 0;
+    if (gradientMagnitude > 0) {
+      const double w = iso.thickness * double(gradientMagnitude);
+      if (diff <= w) a = double(iso.opacity) * (1.0 - diff / w);
+    } else if (diff == 0) {
+      a = iso.opacity;
+    }
+    if (a > 0) add(sigmaFromOpacity(a, m_unitLength), iso.color);
+  }
+  TfSample s;
+  if (opaqueCount > 0) {
+    s.sigma = std::numeric_limits<double>::infinity();
+    s.color = opaque * (1.0f / float(opaqueCount));
+  } else {
+    s.sigma = sigma;
+    s.color = sigma > 0 ? weighted * float(1.0 / sigma) : table.color;
+  }
+  return s;
+}
+
+}  // namespace voxsurf

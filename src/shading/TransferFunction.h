@@ -1,0 +1,53 @@
+#pragma once
+// Runtime transfer function: value -> colour and extinction.
+//
+// Opacity in the scene is "opacity reached over unitLength world units", a; it is stored as an
+// extinction coefficient sigma = -ln(1 - a) / unitLength, so a segment of length L has
+// alpha = 1 - exp(-sigma L) = 1 - (1 - a)^(L / unitLength): images converge as the step
+// shrinks. a = 1 gives sigma = +inf (alpha exactly 1 on any positive length; callers never
+// evaluate zero-length segments). Opacities are clamped to [0, 1].
+//
+// The table is sampled from the piecewise-linear control points at `tableSize` entries over
+// [first value, last value]; between entries colour and sigma are interpolated linearly;
+// values outside the range clamp to the end entries; NaN maps to nothing (sigma 0).
+// Levoy iso-contours add sigma_iso = -ln(1 - alpha_levoy) / unitLength at each sample and the
+// colour is the sigma-weighted mix.
+#include <vector>
+
+#include "base/Color.h"
+#include "base/Vec3.h"
+#include "shading/TransferFunctionDesc.h"
+
+namespace voxsurf {
+
+struct TfSample {
+  Rgb color;
+  double sigma = 0;  ///< extinction per world unit; may be +inf
+};
+
+class TransferFunction {
+ public:
+  TransferFunction() = default;
+  /// Throws InputError on unsorted points, a non-positive unit length or a bad table size.
+  explicit TransferFunction(const TransferFunctionDesc& desc);
+
+  /// Table look-up only (colour and sigma from the value).
+  TfSample lookup(float value) const;
+  /// Table plus iso-contours (needs the gradient magnitude at the sample).
+  TfSample evaluate(float value, float gradientMagnitude) const;
+  bool hasIsoContours() const { return !m_iso.empty(); }
+  /// True if some value can have sigma > 0 (else volume sampling can be skipped entirely).
+  bool anyOpacity() const { return m_anyOpacity; }
+
+  static double sigmaFromOpacity(double opacity, double unitLength);
+
+ private:
+  std::vector<Rgb> m_color;
+  std::vector<double> m_sigma;
+  double m_v0 = 0, m_v1 = 1, m_scale = 0;
+  std::vector<IsoContour> m_iso;
+  double m_unitLength = 1;
+  bool m_anyOpacity = false;
+};
+
+}  // namespace voxsurf

@@ -1,0 +1,48 @@
+#pragma once
+// The voxel-polygon index of paper 4.1: for each cell of an IndexGrid, the triangles that may
+// lie in it. Compressed storage costs nothing per empty cell: a sorted array of occupied cell
+// ids, an offset per occupied cell and the concatenated triangle ids (CSR over occupied cells).
+//
+// Builders (both conservative, so both give identical images):
+//  - MinMax: the paper's test, a triangle's bounding box against the non-uniform coordinates
+//    (binary search per axis); every cell in the box range gets the triangle.
+//  - Exact: the cells of that range that the triangle really overlaps (separating axes), with
+//    cell boxes grown by a tiny relative margin so a triangle on a cell face is in both cells.
+//  - None: no index; every cell lists every triangle (the brute-force reference).
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "surface/IndexBuilder.h"
+#include "surface/IndexGrid.h"
+#include "surface/SurfaceSet.h"
+
+namespace voxsurf {
+
+struct SurfaceIndexStats {
+  std::size_t occupiedCells = 0;
+  std::size_t entries = 0;  ///< sum of list sizes
+  std::size_t maxListSize = 0;
+  std::size_t bytes = 0;    ///< memory of the index arrays
+  double buildSeconds = 0;
+};
+
+class SurfaceIndex {
+ public:
+  static SurfaceIndex build(const SurfaceSet& surfaces, const IndexGrid& grid, IndexBuilder builder);
+
+  /// Triangles that may lie in `cellId` (IndexGrid lattice id); empty when none.
+  std::span<const std::uint32_t> trianglesIn(std::size_t cellId) const;
+  const SurfaceIndexStats& stats() const { return m_stats; }
+  IndexBuilder builder() const { return m_builder; }
+
+ private:
+  IndexBuilder m_builder = IndexBuilder::Exact;
+  std::vector<std::uint64_t> m_cells;     ///< occupied cell ids, sorted
+  std::vector<std::uint32_t> m_offsets;   ///< m_cells.size() + 1
+  std::vector<std::uint32_t> m_triangles; ///< concatenated lists
+  SurfaceIndexStats m_stats;
+};
+
+}  // namespace voxsurf
