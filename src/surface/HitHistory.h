@@ -1,6 +1,7 @@
 #pragma once
 // The per-ray intersection history of paper 4.3: every ray/polygon result stored once, sorted by
-// (t, object, primitive) so coplanar and touching surfaces have a deterministic order.
+// t, with hits closer than the tolerance (coplanar or touching surfaces) ordered by
+// (object, primitive), so their order is deterministic.
 //
 // Duplicate merging: a ray through an edge or vertex shared by triangles of one mesh is
 // reported by each of them (the watertight test never misses, but may hit twice). A new hit is
@@ -33,6 +34,17 @@ inline bool hitBefore(const SurfaceHit& a, const SurfaceHit& b) {
   return a.primitive < b.primitive;
 }
 
+/// Hit order with coplanar hits (|dt| <= tolerance) ordered by (object, primitive) rather than
+/// by t, whose last bits depend on which triangle computed it: coplanar surfaces (a face lying
+/// on a sheet, duplicate polygons) then composite in the same order on every ray and at every
+/// scene offset, instead of z-fighting.
+inline bool hitBefore(const SurfaceHit& a, const SurfaceHit& b, double tolerance) {
+  if (std::abs(a.t - b.t) > tolerance) return a.t < b.t;
+  if (a.object != b.object) return a.object < b.object;
+  if (a.primitive != b.primitive) return a.primitive < b.primitive;
+  return a.t < b.t;
+}
+
 class HitHistory {
  public:
   void clear() { m_hits.clear(); m_next = 0; }
@@ -49,8 +61,9 @@ class HitHistory {
       m_hits.erase(m_hits.begin() + std::ptrdiff_t(i));
       break;
     }
-    const auto it = std::upper_bound(m_hits.begin() + std::ptrdiff_t(m_next), m_hits.end(), h, hitBefore);
-    m_hits.insert(it, h);
+    std::size_t pos = m_next;
+    while (pos < m_hits.size() && !hitBefore(h, m_hits[pos], tolerance)) ++pos;
+    m_hits.insert(m_hits.begin() + std::ptrdiff_t(pos), h);
     return true;
   }
 

@@ -242,3 +242,30 @@ TEST(ClosedFormRender, DegenerateRaysReturnBackground) {
 
 }  // namespace
 }  // namespace voxsurf::test
+
+namespace voxsurf::test {
+namespace {
+
+// Regression: an opaque face lying on a translucent sheet z-fought (order decided by the last
+// bits of t). Coplanar hits now composite in (object, primitive) order on every ray.
+TEST(ClosedFormRender, CoplanarSurfacesCompositeInObjectOrder) {
+  SceneFixture f;
+  Material sheet = flatMaterial({0.0f, 1.0f, 0.0f}, true, 0.5f);
+  f.surfaces.addObject(sheetX(1.0, -1, 3, -1, 3), sheet, false, "sheet");
+  f.surfaces.addObject(boxMesh({1.0, 0.0, 0.0}, {2.0, 2.0, 2.0}), flatMaterial({1.0f, 0.0f, 0.0f}), true, "box");
+  f.finish();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.01, 1.99);
+  for (int i = 0; i < 5000; ++i) {
+    const Vec3 target{1.0, u(rng), u(rng)};
+    const Vec3 o{-3.0, 1.0 + 0.3 * u(rng), 1.0 - 0.2 * u(rng)};
+    const RayResult r = f.trace(o, target - o);
+    // Sheet first (object 0): 0.5 green, then the opaque red face behind it.
+    ASSERT_NEAR(r.color.g, 0.5, 1e-6) << i;
+    ASSERT_NEAR(r.color.r, 0.5, 1e-6) << i;
+    ASSERT_EQ(r.color.a, 1.0f);
+  }
+}
+
+}  // namespace
+}  // namespace voxsurf::test

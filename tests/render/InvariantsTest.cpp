@@ -1,0 +1,129 @@
+// Invariants that need no closed form: the same image with and without the index, with either
+// index builder, with any thread count and tile size, and for a scene shifted far from the origin.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "TestScene.h"
+
+namespace voxsurf::test {
+namespace {
+
+// A lit scene with a smooth field, a solid sphere, a solid box crossing the grid boundary, a
+// translucent sheet and a colour-mapped box outside the grid.
+SceneFixture mixedScene(const Vec3& shift, IndexBuilder builder) {
+  SceneFixture f;
+  auto sh = [&](std::vector<double> c, int axis) {
+    for (double& v : c) v += shift[std::size_t(axis)];
+    return c;
+  };
+  f.setField(Lattice(sh(stretched(0, 4, 23, 8.0), 0), sh(stretched(0, 3, 17, 0.2), 1), sh(stretched(0, 2, 13, 3.0), 2)),
+             [&](const Vec3& q) {
+               const Vec3 p = q - shift;
+               return std::exp(-dot(p - Vec3{2, 1.5, 1}, p - Vec3{2, 1.5, 1}) / 1.5);
+             });
+  TransferFunctionDesc d;
+  d.points = {{0.0, {0, 0, 1}, 0.0f}, {0.5, {0, 1, 0}, 0.4f}, {1.0, {1, 0, 0}, 0.9f}};
+  d.isoContours = {{0.7, {1, 1, 0}, 0.8f, 0.05}};
+  f.scene.transferFunction = TransferFunction(d);
+  f.scene.volumeShading.enabled = true;
+  f.scene.lighting.lights = {{normalize(Vec3{1, 2, 3}), {1, 1, 1}}};
+  f.scene.lighting.headlight = true;
+  f.scene.lighting.headlightIntensity = {0.3f, 0.3f, 0.3f};
+  f.scene.lighting.depthCueK2 = 0.05;
+  auto moved = [&](TriangleMesh m) {
+    for (auto& p : m.positions) p += shift;
+    return m;
+  };
+  Material glass = flatMaterial({0.8f, 0.9f, 1.0f}, true);
+  glass.diffuse = 0.6f;
+  glass.specular = 0.4f;
+  glass.kt0 = 0.7f;
+  glass.kt1 = 0.2f;
+  Material opaque;
+  opaque.color = {0.9f, 0.6f, 0.3f};
+  Material mapped = opaque;
+  mapped.colorMapped = true;
+  f.surfaces.addObject(moved(sphereMesh({2.5, 1.2, 1.0}, 0.45, 12, 18)), opaque, true, "sphere");
+  f.surfaces.addObject(moved(boxMesh({3.5, 2.0, 0.5}, {4.5, 2.5, 1.0})), glass, true, "box");
+  f.surfaces.addObject(moved(sheetX(1.0, 0.2, 2.8, 0.1, 1.9)), glass, false, "sheet");
+  f.surfaces.addObject(moved(boxMesh({1.0, 1.0, 0.0}, {3.0, 2.0, 0.2})), mapped, true, "table");
+  f.settings.width = 48;
+  f.settings.height = 32;
+  f.settings.terminationOpacity = 0.999f;
+  f.finish(builder);
+  return f;
+}
+
+CameraDesc cameraFor(const Vec3& shift) {
+  CameraDesc c;
+  c.position = Vec3{-2.5, -3.0, 3.0} + shift;
+  c.lookAt = Vec3{2.0, 1.5, 0.8} + shift;
+  c.up = {0, 0, 1};
+  c.fovYDegrees = 45;
+  return c;
+}
+
+bool bitIdentical(const Image& a, const Image& b) {
+  return a.width == b.width && a.height == b.height &&
+         std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(Rgba)) == 0 &&
+         std::memcmp(a.depth.data(), b.depth.data(), a.depth.size() * sizeof(float)) == 0;
+}
+
+// Fraction of pixels where something (volume or surface) is visible.
+double coverage(const Image& img) {
+  double n = 0;
+  for (const auto& p : img.pixels) n += p.a > 0.05f;
+  return n / double(img.pixels.size());
+}
+
+TEST(Invariants, IndexBuildersAndBruteForceGiveIdenticalImages) {
+  const SceneFixture exact = mixedScene({}, IndexBuilder::Exact);
+  const SceneFixture minmax = mixedScene({}, IndexBuilder::MinMax);
+  const SceneFixture none = mixedScene({}, IndexBuilder::None);
+  const Image a = renderImage(exact.scene, cameraFor({}), exact.settings);
+  const Image b = renderImage(minmax.scene, cameraFor({}), minmax.settings);
+  const Image c = renderImage(none.scene, cameraFor({}), none.settings);
+  EXPECT_GT(coverage(a), 0.2);  // the scene is really in view
+  EXPECT_TRUE(bitIdentical(a, b));
+  EXPECT_TRUE(bitIdentical(a, c));
+  EXPECT_LE(exact.accel.index.stats().entries, minmax.accel.index.stats().entries);
+}
+
+TEST(Invariants, ThreadCountAndTileSizeDoNotChangeABit) {
+  SceneFixture f = mixedScene({}, IndexBuilder::Exact);
+  f.settings.threads = 1;
+  f.settings.tileSize = 16;
+  const Image ref = renderImage(f.scene, cameraFor({}), f.settings);
+  for (int threads : {2, 4})
+    for (int tile : {1, 7, 16, 64}) {
+      f.settings.threads = threads;
+      f.settings.tileSize = tile;
+      EXPECT_TRUE(bitIdentical(ref, renderImage(f.scene, cameraFor({}), f.settings)))
+          << threads << " threads, tile " << tile;
+    }
+}
+
+TEST(Invariants, FarFromOriginGivesTheSameImage) {
+  const SceneFixture base = mixedScene({}, IndexBuilder::Exact);
+  const Image ref = renderImage(base.scene, cameraFor({}), base.settings);
+  for (double s : {1e3, 1e5, 1e7}) {
+    const Vec3 shift{s, -0.7 * s, 0.3 * s};
+    const SceneFixture f = mixedScene(shift, IndexBuilder::Exact);
+    const Image img = renderImage(f.scene, cameraFor(shift), f.settings);
+    double maxDiff = 0;
+    int bad = 0;
+    for (std::size_t i = 0; i < img.pixels.size(); ++i) {
+      const Rgba& p = img.pixels[i];
+      const Rgba& q = ref.pixels[i];
+      const double d = std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b), std::abs(p.a - q.a)});
+      maxDiff = std::max(maxDiff, d);
+      bad += d > 1e-3;
+    }
+    std::printf("shift %.0e: max |diff| %.2e, pixels > 1e-3: %d of %zu\n", s, maxDiff, bad, img.pixels.size());
+    EXPECT_EQ(bad, 0) << "shift " << s;
+  }
+}
+
+}  // namespace
+}  // namespace voxsurf::test
