@@ -1,0 +1,23 @@
+#pragma once
+// Scene files: parse (YAML -> description), validate (cross-key rules, referenced files),
+// build (load the volume and meshes into a Scene). Every key is documented in
+// docs/scene-reference.md; knownSceneKeys() (SceneSchema.h) lists them for the test that keeps
+// the page in sync.
+#include <filesystem>
+#include <string>
+
+#include "scene/Scene.h"
+#include "scene/SceneSchema.h"
+
+namespace voxsurf {
+
+/// Reads, validates and builds the scene in `yamlFile`. Relative paths in it are relative to
+/// its directory. Throws InputError "file:line:col: what is wrong and how to fix it".
+Scene loadScene(const std::filesystem::path& yamlFile);
+
+/// As loadScene for text in memory: relative paths resolve against `baseDirForRelativePaths`,
+/// messages start with `displayName`, whose stem names the default output.
+Scene parseScene(const std::string& yamlText, const std::filesystem::path& baseDirForRelativePaths,
+                 const std::string& displayName);
+
+}  // namespace voxsurf

@@ -1,0 +1,312 @@
+#include "scene/SceneParser.h"
+
+#include "base/Error.h"
+
+namespace voxsurf::detail::scene {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Parser {
+  const ParseContext& ctx;
+  fs::path baseDir;
+
+  fs::path resolve(const std::string& text) const {
+    const fs::path p(text);
+    return p.is_absolute() ? p.lexically_normal() : (baseDir / p).lexically_normal();
+  }
+
+  Located<fs::path> filePath(const YamlValue& v) const {
+    const std::string text = readString(ctx, v);
+    if (text.empty()) ctx.fail(v.loc, v.path + " must be a file path, got an empty value");
+    return {resolve(text), v.loc};
+  }
+
+  VolumeDesc volume(const YamlValue& v) const {
+    MapReader r(ctx, v, schema::volume);
+    VolumeDesc d;
+    d.file = filePath(r.require("file"));
+    d.arrayName = r.get<std::string>("array", "");
+    r.finish();
+    return d;
+  }
+
+  void transferFunction(const YamlValue& v, SceneDesc& d) const {
+    MapReader r(ctx, v, schema::transferFunction);
+    TransferFunctionDesc& tf = d.transferFunction;
+    tf.unitLength = r.get<double>("unit_length", tf.unitLength, Range::above(0));
+    tf.tableSize = r.get<int>("table_size", tf.tableSize, Range::closed(2, 65536));
+    if (auto points = r.find("points")) {
+      for (const YamlValue& item : readList(ctx, *points)) {
+        MapReader p(ctx, item, schema::tfPoint);
+        TfControlPoint point;
+        const YamlValue value = p.require("value");
+        point.value = readNumber(ctx, value);
+        point.color = p.getColor("color", point.color);
+        point.opacity = p.get<float>("opacity", point.opacity, Range::closed(0, 1));
+        p.finish();
+        tf.points.push_back(point);
+        d.tfPointValueLocs.push_back(value.loc);
+      }
+    }
+    if (auto contours = r.find("iso_contours")) {
+      for (const YamlValue& item : readList(ctx, *contours)) {
+        MapReader c(ctx, item, schema::isoContour);
+        IsoContour iso;
+        iso.value = readNumber(ctx, c.require("value"));
+        iso.color = c.getColor("color", iso.color);
+        iso.opacity = c.get<float>("opacity", iso.opacity, Range::closed(0, 1));
+        iso.thickness = c.get<double>("thickness", iso.thickness, Range::above(0));
+        c.finish();
+        tf.isoContours.push_back(iso);
+      }
+    }
+    r.finish();
+  }
+
+  VolumeShading volumeShading(const YamlValue& v) const {
+    MapReader r(ctx, v, schema::volumeShading);
+    VolumeShading s;
+    s.enabled = r.get<bool>("enabled", s.enabled);
+    s.emission = r.get<float>("emission", s.emission, Range::atLeast(0));
+    s.diffuse = r.get<float>("diffuse", s.diffuse, Range::atLeast(0));
+    s.specular = r.get<float>("specular", s.specular, Range::atLeast(0));
+    s.shininess = r.get<float>("shininess", s.shininess, Range::atLeast(0));
+    r.finish();
+    return s;
+  }
+
+  Material material(const YamlValue& v) const {
+    MapReader r(ctx, v, schema::material);
+    Material m;
+    m.color = r.getColor("color", m.color);
+    m.ambient = r.get<float>("ambient", m.ambient, Range::atLeast(0));
+    m.diffuse = r.get<float>("diffuse", m.diffuse, Range::atLeast(0));
+    m.specular = r.get<float>("specular", m.specular, Range::atLeast(0));
+    m.shininess = r.get<float>("shininess", m.shininess, Range::atLeast(0));
+    m.translucent = r.get<bool>("translucent", m.translucent);
+    m.kt0 = r.get<float>("kt0", m.kt0, Range::closed(0, 1));
+    m.kt1 = r.get<float>("kt1", m.kt1, Range::closed(0, 1));
+    m.ktPower = r.get<float>("kt_power", m.ktPower, Range::above(0));
+    m.colorMapped = r.get<bool>("color_mapped", m.colorMapped);
+    r.finish();
+    return m;
+  }
+
+  Transform transform(const YamlValue& v) const {
+    MapReader r(ctx, v, schema::transform);
+    Transform t;
+    if (auto scale = r.find("scale")) {
+      t.scale = readScalarOrVec3(ctx, *scale);
+      if (t.scale.x == 0 || t.scale.y == 0 || t.scale.z == 0) {
+        ctx.fail(scale->loc, scale->path + " must not be zero on any axis (it would flatten the mesh)");
+      }
+    }
+    t.rotateDegrees = r.getVec3("rotate_degrees", t.rotateDegrees);
+    t.translate = r.getVec3("translate", t.translate);
+    r.finish();
+    return t;
+  }
+
+  MeshDesc mesh(const YamlValue& v) const {
+    MapReader r(ctx, v, schema::mesh);
+    MeshDesc m;
+    m.path = v.path;
+    m.file = filePath(r.require("file"));
+    m.name = r.get<std::string>("name", "");
+    if (m.name.empty()) m.name = m.file.value.stem().string();
+    if (auto mat = r.find("material")) {
+      if (mat->node.IsScalar()) {
+        m.materialName = Located<std::string>{mat->node.Scalar(), mat->loc};
+      } else if (mat->node.IsMap()) {
+        m.material = material(*mat);
+      } else {
+        ctx.fail(mat->loc, mat->path +
+                               " must be the name of an entry in 'materials' or a map of "
+                               "material keys, got " +
+                               describeNode(mat->node));
+      }
+    }
+    m.sheet = r.getEnum("solid", false, {{"auto", false}, {"sheet", true}});
+    m.creaseAngleDegrees = r.get<double>("crease_angle", m.creaseAngleDegrees, Range::closed(0, 180));
+    if (auto t = r.find("transform")) m.transform = transform(*t);
+    r.finish();
+    return m;
+  }
+
+  static DirectionalLight defaultLight() {
+    return DirectionalLight{-normalize(Vec3{-1, -1, -2}), Rgb{1, 1, 1}};
+  }
+
+  DirectionalLight light(const YamlValue& v) const {
+    MapReader r(ctx, v, schema::light);
+    DirectionalLight l;
+    const YamlValue direction = r.require("direction");
+    const Vec3 d = readVec3(ctx, direction);
+    if (length(d) == 0) {
+      ctx.fail(direction.loc, direction.path +
+                                  " must not be the zero vector (it is the direction "
+                                  "the light travels, e.g. [0, 0, -1] shines down)");
+    }
+    l.toLight = -normalize(d);
+    l.intensity = r.getColor("intensity", l.intensity);
+    r.finish();
+    return l;
+  }
+
+  Lighting lighting(const std::optional<YamlValue>& v) const {
+    Lighting lit;
+    if (!v) {
+      lit.lights = {defaultLight()};
+      return lit;
+    }
+    MapReader r(ctx, *v, schema::lighting);
+    if (auto lights = r.find("lights")) {
+      for (const YamlValue& item : readList(ctx, *lights)) lit.lights.push_back(light(item));
+    } else {
+      lit.lights = {defaultLight()};
+    }
+    if (auto head = r.find("headlight")) {
+      if (head->node.IsMap()) {
+        MapReader h(ctx, *head, schema::headlight);
+        lit.headlight = true;
+        lit.headlightIntensity = h.getColor("intensity", lit.headlightIntensity);
+        h.finish();
+      } else {
+        bool on = false;
+        if (!head->node.IsScalar() || !YAML::convert<bool>::decode(head->node, on)) {
+          ctx.fail(head->loc, head->path + " must be true, false or a map {intensity: ...}, got " +
+                                  describeNode(head->node));
+        }
+        lit.headlight = on;
+      }
+    }
+    if (auto cue = r.find("depth_cue")) {
+      MapReader c(ctx, *cue, schema::depthCue);
+      lit.depthCueK1 = c.get<double>("k1", lit.depthCueK1, Range::atLeast(0));
+      lit.depthCueK2 = c.get<double>("k2", lit.depthCueK2, Range::atLeast(0));
+      c.finish();
+      if (!(lit.depthCueK1 + lit.depthCueK2 > 0)) {
+        ctx.fail(cue->loc, cue->path + ": k1 + k2 must be > 0 (depth cueing divides by k1 + k2 t)");
+      }
+    }
+    r.finish();
+    return lit;
+  }
+
+  CameraSpec camera(const YamlValue& v) const {
+    MapReader r(ctx, v, schema::camera);
+    CameraSpec spec;
+    CameraDesc& c = spec.desc;
+    spec.loc = r.loc();
+    c.projection = r.getEnum("projection", c.projection,
+                             {{"perspective", CameraDesc::Projection::Perspective},
+                              {"orthographic", CameraDesc::Projection::Orthographic}});
+    c.position = readVec3(ctx, r.require("position"));
+    const YamlValue lookAt = r.require("look_at");
+    c.lookAt = readVec3(ctx, lookAt);
+    spec.lookAtLoc = lookAt.loc;
+    spec.upLoc = r.loc();
+    if (auto up = r.find("up")) {
+      c.up = readVec3(ctx, *up);
+      spec.upLoc = up->loc;
+      spec.upGiven = true;
+    }
+    c.fovYDegrees = r.get<double>("fov_y", c.fovYDegrees, Range::open(0, 180));
+    c.orthoHeight = r.get<double>("ortho_height", c.orthoHeight, Range::above(0));
+    c.nearClip = r.get<double>("near", c.nearClip, Range::atLeast(0));
+    r.finish();
+    return spec;
+  }
+
+  void image(const YamlValue& v, RenderSettings& s) const {
+    MapReader r(ctx, v, schema::image);
+    s.width = r.get<int>("width", s.width, Range::closed(1, 16384));
+    s.height = r.get<int>("height", s.height, Range::closed(1, 16384));
+    s.background = r.getColor("background", s.background);
+    r.finish();
+  }
+
+  void render(const YamlValue& v, RenderSettings& s) const {
+    MapReader r(ctx, v, schema::render);
+    s.step = r.get<double>("step", s.step, Range::atLeast(0));
+    s.showVolumeInside = r.get<bool>("show_volume_inside", s.showVolumeInside);
+    s.terminationOpacity = r.get<float>("termination_opacity", s.terminationOpacity, Range::openClosed(0, 1));
+    s.tileSize = r.get<int>("tile_size", s.tileSize, Range::closed(1, 1024));
+    s.indexBuilder = r.getEnum(
+        "index", s.indexBuilder,
+        {{"exact", IndexBuilder::Exact}, {"minmax", IndexBuilder::MinMax}, {"none", IndexBuilder::None}});
+    s.threads = r.get<int>("threads", s.threads, Range::atLeast(0));
+    r.finish();
+  }
+
+  OutputSettings output(const std::optional<YamlValue>& v, const std::string& stem) const {
+    OutputSettings o;
+    o.exr = (baseDir / "out" / (stem + ".exr")).lexically_normal();
+    if (!v) return o;
+    MapReader r(ctx, *v, schema::output);
+    if (auto exr = r.find("exr")) o.exr = filePath(*exr).value;
+    o.exrOptions.pixelType = r.getEnum("pixel_type", o.exrOptions.pixelType,
+                                       {{"half", ExrPixelType::Half}, {"float", ExrPixelType::Float}});
+    if (auto compression = r.find("compression")) {
+      try {
+        o.exrOptions.compression = parseCompression(readString(ctx, *compression));
+      } catch (const InputError& e) {
+        ctx.fail(compression->loc, compression->path + ": " + e.what());
+      }
+    }
+    o.exrOptions.writeDepth = r.get<bool>("depth", o.exrOptions.writeDepth);
+    const std::string png = r.get<std::string>("png", "");
+    if (!png.empty()) o.png = resolve(png);
+    r.finish();
+    return o;
+  }
+};
+
+YAML::Node loadYaml(const ParseContext& ctx, const std::string& text) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    ctx.fail(toSourceLoc(e.mark), "YAML syntax error: " + e.msg);
+  }
+}
+
+}  // namespace
+
+SceneDesc parseSceneDesc(const std::string& yamlText, const fs::path& baseDir,
+                         const std::string& displayName) {
+  const ParseContext ctx(displayName);
+  const YAML::Node root = loadYaml(ctx, yamlText);
+  if (root.IsNull()) {
+    ctx.fail({},
+             "the scene file is empty: nothing to render; add a 'volume' or 'meshes' section "
+             "and a 'camera'");
+  }
+  const Parser p{ctx, baseDir};
+  const SourceLoc rootLoc = toSourceLoc(root.Mark());
+  MapReader r(ctx, YamlValue{root, "", rootLoc, rootLoc}, schema::root);
+
+  SceneDesc d;
+  d.displayName = displayName;
+  d.sourceFile = (baseDir / fs::path(displayName).filename()).lexically_normal();
+  if (auto v = r.find("volume")) d.volume = p.volume(*v);
+  if (auto v = r.find("transfer_function")) p.transferFunction(*v, d);
+  if (auto v = r.find("volume_shading")) d.volumeShading = p.volumeShading(*v);
+  if (auto v = r.find("materials")) {
+    for (const auto& [name, value] : readNamedEntries(ctx, *v)) {
+      d.materials.push_back(NamedMaterial{name, p.material(value), value.keyLoc});
+    }
+  }
+  if (auto v = r.find("meshes")) {
+    for (const YamlValue& item : readList(ctx, *v)) d.meshes.push_back(p.mesh(item));
+  }
+  d.lighting = p.lighting(r.find("lighting"));
+  d.camera = p.camera(r.require("camera"));
+  if (auto v = r.find("image")) p.image(*v, d.settings);
+  if (auto v = r.find("render")) p.render(*v, d.settings);
+  d.output = p.output(r.find("output"), fs::path(displayName).stem().string());
+  r.finish();
+  return d;
+}
+
+}  // namespace voxsurf::detail::scene

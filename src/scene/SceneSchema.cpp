@@ -1,0 +1,82 @@
+#include "scene/SceneSchema.h"
+
+#include <algorithm>
+
+namespace voxsurf {
+namespace detail::scene {
+
+bool KeyTable::contains(std::string_view key) const {
+  return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
+namespace schema {
+namespace {
+using K = const std::string_view;
+K kRoot[] = {"volume",         "transfer_function",
+             "volume_shading", "materials",
+             "meshes",         "lighting",
+             "camera",         "image",
+             "render",         "output"};
+K kVolume[] = {"file", "array"};
+K kTransferFunction[] = {"unit_length", "table_size", "points", "iso_contours"};
+K kTfPoint[] = {"value", "color", "opacity"};
+K kIsoContour[] = {"value", "color", "opacity", "thickness"};
+K kVolumeShading[] = {"enabled", "emission", "diffuse", "specular", "shininess"};
+K kMaterial[] = {"color",       "ambient", "diffuse", "specular", "shininess",
+                 "translucent", "kt0",     "kt1",     "kt_power", "color_mapped"};
+K kMesh[] = {"file", "name", "material", "solid", "crease_angle", "transform"};
+K kTransform[] = {"scale", "rotate_degrees", "translate"};
+K kLighting[] = {"lights", "headlight", "depth_cue"};
+K kLight[] = {"direction", "intensity"};
+K kHeadlight[] = {"intensity"};
+K kDepthCue[] = {"k1", "k2"};
+K kCamera[] = {"projection", "position", "look_at", "up", "fov_y", "ortho_height", "near"};
+K kImage[] = {"width", "height", "background"};
+K kRender[] = {"step", "show_volume_inside", "termination_opacity", "tile_size", "index", "threads"};
+K kOutput[] = {"exr", "pixel_type", "compression", "depth", "png"};
+}  // namespace
+
+const KeyTable root{"", kRoot};
+const KeyTable volume{"volume", kVolume};
+const KeyTable transferFunction{"transfer_function", kTransferFunction};
+const KeyTable tfPoint{"transfer_function.points[]", kTfPoint};
+const KeyTable isoContour{"transfer_function.iso_contours[]", kIsoContour};
+const KeyTable volumeShading{"volume_shading", kVolumeShading};
+const KeyTable material{"materials.<name>", kMaterial};
+const KeyTable mesh{"meshes[]", kMesh};
+const KeyTable transform{"meshes[].transform", kTransform};
+const KeyTable lighting{"lighting", kLighting};
+const KeyTable light{"lighting.lights[]", kLight};
+const KeyTable headlight{"lighting.headlight", kHeadlight};
+const KeyTable depthCue{"lighting.depth_cue", kDepthCue};
+const KeyTable camera{"camera", kCamera};
+const KeyTable image{"image", kImage};
+const KeyTable render{"render", kRender};
+const KeyTable output{"output", kOutput};
+
+std::span<const KeyTable* const> allTables() {
+  static const KeyTable* const tables[] = {&root,     &volume,     &transferFunction,
+                                           &tfPoint,  &isoContour, &volumeShading,
+                                           &material, &mesh,       &transform,
+                                           &lighting, &light,      &headlight,
+                                           &depthCue, &camera,     &image,
+                                           &render,   &output};
+  return tables;
+}
+}  // namespace schema
+
+}  // namespace detail::scene
+
+std::vector<std::string> knownSceneKeys() {
+  std::vector<std::string> keys;
+  for (const detail::scene::KeyTable* table : detail::scene::schema::allTables()) {
+    for (std::string_view key : table->keys) {
+      keys.push_back(table->path.empty() ? std::string(key)
+                                         : std::string(table->path) + "." + std::string(key));
+    }
+  }
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
+}  // namespace voxsurf

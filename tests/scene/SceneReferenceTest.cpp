@@ -1,0 +1,91 @@
+// docs/scene-reference.md documents exactly the keys the loader accepts, and its full example
+// is a valid scene.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "scene/SceneLoader.h"
+#include "scene/SceneTestFiles.h"
+
+namespace voxsurf {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path referencePage() {
+#ifdef VOXSURF_SOURCE_DIR
+  return fs::path(VOXSURF_SOURCE_DIR) / "docs" / "scene-reference.md";
+#else
+  return fs::path(__FILE__).parent_path() / ".." / ".." / "docs" / "scene-reference.md";
+#endif
+}
+
+std::vector<std::string> referenceLines() {
+  std::ifstream in(referencePage());
+  EXPECT_TRUE(in.good()) << "cannot open " << referencePage();
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+/// First-column keys of every Markdown table whose header's first cell is "key".
+std::set<std::string> documentedKeys(const std::vector<std::string>& lines) {
+  static const std::regex header(R"(^\|\s*key\s*\|)");
+  static const std::regex row(R"(^\|\s*`([^`]+)`\s*\|)");
+  std::set<std::string> keys;
+  bool inKeyTable = false;
+  for (const std::string& line : lines) {
+    if (line.empty() || line[0] != '|') {
+      inKeyTable = false;
+      continue;
+    }
+    std::smatch m;
+    if (std::regex_search(line, header)) {
+      inKeyTable = true;
+    } else if (inKeyTable && std::regex_search(line, m, row)) {
+      EXPECT_TRUE(keys.insert(m[1]).second) << "documented twice: " << m[1];
+    }
+  }
+  return keys;
+}
+
+std::string firstYamlBlock(const std::vector<std::string>& lines) {
+  std::string text;
+  bool inBlock = false;
+  for (const std::string& line : lines) {
+    if (!inBlock && line == "```yaml") {
+      inBlock = true;
+    } else if (inBlock && line == "```") {
+      return text;
+    } else if (inBlock) {
+      text += line + "\n";
+    }
+  }
+  return text;
+}
+
+TEST(SceneReference, DocumentsExactlyTheKeysTheLoaderAccepts) {
+  const std::set<std::string> documented = documentedKeys(referenceLines());
+  const std::vector<std::string> knownList = knownSceneKeys();
+  const std::set<std::string> known(knownList.begin(), knownList.end());
+  for (const std::string& k : known) EXPECT_TRUE(documented.count(k)) << "not documented: " << k;
+  for (const std::string& k : documented) EXPECT_TRUE(known.count(k)) << "documented but not accepted: " << k;
+}
+
+TEST(SceneReference, FullExampleIsAValidScene) {
+  const std::string example = firstYamlBlock(referenceLines());
+  ASSERT_FALSE(example.empty()) << "no ```yaml block in " << referencePage();
+  const fs::path dir = test::sceneTestDir("reference");
+  test::writeTinyVtk(dir / "booth.vtk", "dust");
+  test::writeTetraObj(dir / "table.obj");
+  const Scene s = parseScene(example, dir, "booth.yaml");
+  EXPECT_TRUE(s.volume.has_value());
+  EXPECT_EQ(s.objects.size(), 2u);
+  EXPECT_EQ(s.output.exr, dir / "out/booth.exr");
+}
+
+}  // namespace
+}  // namespace voxsurf
