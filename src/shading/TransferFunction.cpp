@@ -9,8 +9,14 @@
 
 namespace voxsurf {
 
+namespace {
+// Scene opacities are clamped to [0, 1] (NaN -> 0) before they are interpolated, so an
+// out-of-range control point or alpha_v cannot widen the opaque region or poison a neighbour.
+double clampOpacity(double opacity) { return std::clamp(std::isnan(opacity) ? 0.0 : opacity, 0.0, 1.0); }
+}  // namespace
+
 double TransferFunction::sigmaFromOpacity(double opacity, double unitLength) {
-  const double a = std::clamp(std::isnan(opacity) ? 0.0 : opacity, 0.0, 1.0);
+  const double a = clampOpacity(opacity);
   if (a >= 1.0) return std::numeric_limits<double>::infinity();
   return -std::log1p(-a) / unitLength;
 }
@@ -47,7 +53,7 @@ TransferFunction::TransferFunction(const TransferFunctionDesc& desc)
       const auto& b = P.size() > 1 ? P[seg + 1] : P[seg];
       const double u = (P.size() > 1) ? std::clamp((v - a.value) / (b.value - a.value), 0.0, 1.0) : 0.0;
       m_color[std::size_t(i)] = a.color * float(1 - u) + b.color * float(u);
-      const double op = double(a.opacity) * (1 - u) + double(b.opacity) * u;
+      const double op = clampOpacity(a.opacity) * (1 - u) + clampOpacity(b.opacity) * u;
       m_sigma[std::size_t(i)] = sigmaFromOpacity(op, desc.unitLength);
     }
     m_scale = m_v1 > m_v0 ? double(n - 1) / (m_v1 - m_v0) : 0.0;
@@ -58,7 +64,9 @@ TransferFunction::TransferFunction(const TransferFunctionDesc& desc)
 
 TfSample TransferFunction::lookup(float value) const {
   if (std::isnan(value)) return {};
-  const double x = std::clamp((double(value) - m_v0) * m_scale, 0.0, double(m_sigma.size() - 1));
+  // m_scale == 0 (no or one control point): constant table; avoids +-inf * 0 = NaN.
+  const double x =
+      m_scale > 0 ? std::clamp((double(value) - m_v0) * m_scale, 0.0, double(m_sigma.size() - 1)) : 0.0;
   const std::size_t i = std::min(std::size_t(x), m_sigma.size() - 2);
   const double u = x - double(i);
   TfSample s;
@@ -97,9 +105,9 @@ TfSample TransferFunction::evaluate(float value, float gradientMagnitude) const 
     double a = 0;
     if (gradientMagnitude > 0) {
       const double w = iso.thickness * double(gradientMagnitude);
-      if (diff <= w) a = double(iso.opacity) * (1.0 - diff / w);
+      if (diff <= w) a = clampOpacity(iso.opacity) * (1.0 - diff / w);
     } else if (diff == 0) {
-      a = iso.opacity;
+      a = clampOpacity(iso.opacity);
     }
     if (a > 0) add(sigmaFromOpacity(a, m_unitLength), iso.color);
   }

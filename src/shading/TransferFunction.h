@@ -42,8 +42,9 @@ class TransferFunction {
   static double sigmaFromOpacity(double opacity, double unitLength);
 
  private:
-  std::vector<Rgb> m_color;
-  std::vector<double> m_sigma;
+  // Default-constructed: two transparent entries, so lookup() is valid and returns nothing.
+  std::vector<Rgb> m_color{Rgb{}, Rgb{}};
+  std::vector<double> m_sigma{0.0, 0.0};
   double m_v0 = 0, m_v1 = 1, m_scale = 0;
   std::vector<IsoContour> m_iso;
   double m_unitLength = 1;
