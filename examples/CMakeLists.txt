@@ -1,1 +1,56 @@
-# Example programs and data generators; see examples/README.md.
+# Example programs and data generators. booth/: the paper's clean-booth example (section 5,
+# figures 6-8); see booth/README.md.
+
+# Geometry, grid and dust-plume builders, shared by the generator and its test.
+add_library(voxsurf_booth STATIC
+  booth/BoothGeometry.cpp
+  booth/BoothGrid.cpp
+  booth/DustPlume.cpp)
+target_include_directories(voxsurf_booth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(voxsurf_booth PUBLIC voxsurf::field voxsurf::surface PRIVATE voxsurf_warnings)
+
+add_executable(voxsurf_generate_booth booth/GenerateBooth.cpp)
+target_link_libraries(voxsurf_generate_booth PRIVATE
+  voxsurf_booth voxsurf::volumeio voxsurf::surface voxsurf::meshio voxsurf_warnings)
+set_target_properties(voxsurf_generate_booth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The data is generated, never committed: build/examples/booth/ gets booth.vtk, the four OBJ
+# meshes and the three scenes next to them (the scenes use paths relative to themselves).
+set(booth_dir ${CMAKE_BINARY_DIR}/examples/booth)
+set(booth_generated
+  ${booth_dir}/booth.vtk
+  ${booth_dir}/table.obj
+  ${booth_dir}/balancer.obj
+  ${booth_dir}/ceiling_grid.obj
+  ${booth_dir}/lights.obj)
+add_custom_command(
+  OUTPUT ${booth_generated}
+  COMMAND voxsurf_generate_booth ${booth_dir}
+  DEPENDS voxsurf_generate_booth
+  COMMENT "Generating the clean-booth example data in ${booth_dir}"
+  VERBATIM)
+set(booth_scenes)
+foreach(scene fig6 fig7 fig8)
+  add_custom_command(
+    OUTPUT ${booth_dir}/${scene}.yaml
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${booth_dir}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/booth/${scene}.yaml ${booth_dir}/${scene}.yaml
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/booth/${scene}.yaml
+    VERBATIM)
+  list(APPEND booth_scenes ${booth_dir}/${scene}.yaml)
+endforeach()
+add_custom_target(booth_data ALL DEPENDS ${booth_generated} ${booth_scenes})
+
+if(VOXSURF_BUILD_TESTS)
+  # The top level finds GTest after this directory is added, so find it here too.
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB booth_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/booth/tests/*.cpp)
+  add_executable(voxsurf_examples_tests ${booth_test_sources})
+  target_link_libraries(voxsurf_examples_tests PRIVATE
+    voxsurf_booth voxsurf::volumeio voxsurf::meshio voxsurf_warnings GTest::gtest_main)
+  target_compile_definitions(voxsurf_examples_tests PRIVATE
+    VOXSURF_TEST_TMPDIR="${CMAKE_BINARY_DIR}/test-tmp")
+  gtest_discover_tests(voxsurf_examples_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS examples)
+endif()

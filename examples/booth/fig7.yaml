@@ -1,0 +1,48 @@
+# Paper figure 7: the same iso-concentration surfaces with every polygon translucent
+# (alpha = 1 - Kt, Kt = kt0 - (kt0 - kt1) (1 - N.V)^kt_power, paper eq. 5), so the plume shows
+# through the table, the balancer and the lights.
+# Data: `voxsurf_generate_booth DIR` (the build does it into build/examples/booth/, next to
+# this file's copy). See README.md.
+volume: {file: booth.vtk}
+
+transfer_function:
+  unit_length: 0.04             # iso shells are ~4 cm thick, so opacity is given per 4 cm
+  points:                       # the volume itself is clear; only the contours show
+    - {value: 0.0, color: [0.2, 0.4, 1.0], opacity: 0.0}
+    - {value: 1.0, color: [1.0, 0.2, 0.1], opacity: 0.0}
+  iso_contours:
+    - {value: 0.2, color: [0.25, 0.5, 1.0], opacity: 0.45, thickness: 0.02}
+    - {value: 0.4, color: [0.35, 0.95, 0.3], opacity: 0.7, thickness: 0.02}
+    - {value: 0.7, color: [1.0, 0.3, 0.1], opacity: 0.95, thickness: 0.02}
+
+volume_shading: {enabled: true, emission: 0.35, diffuse: 0.65, specular: 0.25, shininess: 20}
+
+materials:
+  steel: {color: [0.72, 0.72, 0.76], ambient: 0.25, diffuse: 0.65, specular: 0.35, shininess: 30,
+          translucent: true, kt0: 0.85, kt1: 0.3, kt_power: 2}
+  paint: {color: [0.9, 0.45, 0.12], ambient: 0.25, diffuse: 0.7, specular: 0.3, shininess: 20,
+          translucent: true, kt0: 0.75, kt1: 0.25, kt_power: 2}
+  aluminium: {color: [0.82, 0.82, 0.85], ambient: 0.3, diffuse: 0.6, specular: 0.2, shininess: 10,
+              translucent: true, kt0: 0.8, kt1: 0.3, kt_power: 2}
+  lamp: {color: [1.0, 1.0, 0.92], ambient: 0.9, diffuse: 0.3, specular: 0.1, shininess: 5,
+         translucent: true, kt0: 0.6, kt1: 0.2, kt_power: 2}
+
+meshes:
+  - {file: table.obj, name: table, material: steel, solid: auto}
+  - {file: balancer.obj, name: balancer, material: paint, solid: auto}
+  - {file: ceiling_grid.obj, name: ceiling_grid, material: aluminium, solid: sheet}
+  - {file: lights.obj, name: lights, material: lamp, solid: auto}
+
+lighting:
+  lights:
+    - {direction: [0.4, 0.7, -1.0], intensity: 0.9}    # from the front, above the camera
+    - {direction: [-0.6, 0.2, -1.0], intensity: 0.35}  # fill from the right
+  headlight: false
+  depth_cue: {k1: 1.0, k2: 0.08}
+
+# From the booth's front-left upper corner, outside it, looking at the table.
+camera: {projection: perspective, position: [-0.2, -1.6, 2.15], look_at: [1.5, 1.2, 1.25], up: [0, 0, 1], fov_y: 50}
+
+image: {width: 1280, height: 720, background: [0, 0, 0]}
+render: {step: 0.01, index: exact}   # iso shells are 4 cm thick: sample finer than the default
+output: {exr: out/fig7.exr, pixel_type: half, compression: zip, depth: true, png: out/fig7.png}
