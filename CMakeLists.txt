@@ -42,8 +42,11 @@ voxsurf_module(meshio    DEPS voxsurf::surface OpenMeshCore)
 voxsurf_module(imageio   DEPS voxsurf::base OpenEXR::OpenEXR PNG::PNG)
 voxsurf_module(scene     DEPS voxsurf::render voxsurf::volumeio voxsurf::meshio voxsurf::imageio yaml-cpp)
 
-add_executable(voxsurf src/cli/main.cpp)
+file(GLOB voxsurf_cli_sources CONFIGURE_DEPENDS src/cli/*.cpp)
+add_executable(voxsurf ${voxsurf_cli_sources})
+target_include_directories(voxsurf PRIVATE src)
 target_link_libraries(voxsurf PRIVATE voxsurf::scene voxsurf_warnings)
+set_target_properties(voxsurf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 add_subdirectory(examples)
 

@@ -152,7 +152,7 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
   const auto& tris = surfaces.triangles();
   const auto& objects = surfaces.objects();
   scratch.prepare(tris.size(), objects.size());
-  scratch.history.clear();
+  scratch.history.clear(1e-7, 1e-12 * m_scene.surfaces->coordinateScale());
   std::fill(scratch.insideDepth.begin(), scratch.insideDepth.end(), 0);
   if (++scratch.stamp == 0) {  // wrapped: reset the mailbox
     std::fill(scratch.mailbox.begin(), scratch.mailbox.end(), 0);
@@ -173,14 +173,13 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
     if (entry < tStart) tBegin = entry;
   }
   const RayTriangleSetup setup(origin, dir);
-  const double dupScale = 1e-12 * surfaces.coordinateScale();
   const IndexGrid& grid = m_scene.accel->grid;
   const SurfaceIndex& index = m_scene.accel->index;
   const bool sampleVolume = m_volumeVisible && m_scene.volume;
 
   auto applyHit = [&](const SurfaceHit& h) {
     const SurfaceObject& obj = objects[h.object];
-    if (obj.solid) {
+    if (obj.solid && h.changesState) {
       int& d = scratch.insideDepth[h.object];
       const bool entering = h.front != obj.inverted;
       if (entering) {
@@ -202,32 +201,32 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
       const SurfaceTriangle& tri = tris[ti];
       TriangleHit th;
       if (!intersectWatertight(setup, tri.v0, tri.v1, tri.v2, tBegin, kInf, th)) continue;
-      SurfaceHit h{th.t, ti, tri.object, tri.primitive, th.front, float(th.b1), float(th.b2)};
-      scratch.history.insert(h, 1e-7 * std::max(1.0, std::abs(th.t)) + dupScale);
+      SurfaceHit h;
+      h.t = th.t;
+      h.triangle = ti;
+      h.object = tri.object;
+      h.primitive = tri.primitive;
+      h.front = th.front;
+      h.b1 = float(th.b1);
+      h.b2 = float(th.b2);
+      scratch.history.insert(h);
     }
     CellIndex vc{};
-    const bool volumeCell = sampleVolume && grid.toVolumeCell(span.cell, vc);
+    const bool volumeCell = sampleVolume && grid.toVolumeCell(span.cell, vc) &&
+                            m_scene.activeCells.active(vc, m_scene.volume->lattice());
     double cursor = span.t0;
-    while (!s.done) {
-      const SurfaceHit* h = scratch.history.peek(span.t1);
-      if (!h) break;
-      const SurfaceHit hit = *h;
-      scratch.history.pop();
-      if (volumeCell) integrateVolume(s, cursor, hit.t, vc);
-      if (s.done) break;
-      applyHit(hit);
-      cursor = std::max(cursor, hit.t);
+    while (!s.done && scratch.history.takeCluster(span.t1, false, scratch.events)) {
+      if (volumeCell) integrateVolume(s, cursor, scratch.events.front().t, vc);
+      for (const SurfaceHit& e : scratch.events)
+        if (!s.done) applyHit(e);
+      cursor = std::max(cursor, scratch.events.front().t);
     }
     if (volumeCell && !s.done) integrateVolume(s, cursor, span.t1, vc);
   }
-  // Hits past the last cell (rounding at the exit face).
-  while (!s.done) {
-    const SurfaceHit* h = scratch.history.peek(kInf);
-    if (!h) break;
-    const SurfaceHit hit = *h;
-    scratch.history.pop();
-    applyHit(hit);
-  }
+  // Clusters left when the walk ends (hits on or just past the lattice's exit face).
+  while (!s.done && scratch.history.takeCluster(kInf, true, scratch.events))
+    for (const SurfaceHit& e : scratch.events)
+      if (!s.done) applyHit(e);
 
   const double a = 1.0 - s.transmittance;
   result.color = Rgba{float(s.r), float(s.g), float(s.b), float(std::clamp(a, 0.0, 1.0))};

@@ -27,6 +27,7 @@ namespace voxsurf {
 /// storage. Sized for one SurfaceSet.
 struct RayScratch {
   HitHistory history;
+  std::vector<SurfaceHit> events;      ///< the current cluster's resolved events
   std::vector<std::uint32_t> mailbox;  ///< per triangle: stamp of the last ray that tested it
   std::uint32_t stamp = 0;
   std::vector<int> insideDepth;        ///< per object

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "field/ScalarField.h"
+#include "render/ActiveCells.h"
 #include "shading/Lighting.h"
 #include "shading/Material.h"
 #include "shading/TransferFunction.h"
@@ -35,6 +36,9 @@ struct RenderScene {
   const SurfaceSet* surfaces = nullptr; ///< never null (may be empty)
   const SurfaceAccel* accel = nullptr;  ///< built for `volume`'s lattice and `surfaces`
   Lighting lighting;
+  /// Empty-space skipping for `volume` under `transferFunction`; empty = sample every cell.
+  /// Rebuild it whenever either changes (see ActiveCells.h).
+  ActiveCells activeCells;
 };
 
 }  // namespace voxsurf

@@ -13,6 +13,7 @@ struct RenderSettings {
   float terminationOpacity = 0.999f;  ///< early ray termination threshold
   int tileSize = 16;
   IndexBuilder indexBuilder = IndexBuilder::Exact;  ///< None: every polygon tested in every cell
+  bool skipEmpty = true;          ///< exact empty-space skipping (ActiveCells); false samples every cell
   int threads = 0;                ///< 0 = all hardware threads
 };
 

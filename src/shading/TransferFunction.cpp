@@ -59,6 +59,8 @@ TransferFunction::TransferFunction(const TransferFunctionDesc& desc)
     m_scale = m_v1 > m_v0 ? double(n - 1) / (m_v1 - m_v0) : 0.0;
   }
   for (double s : m_sigma) m_anyOpacity = m_anyOpacity || s > 0;
+  m_positivePrefix.assign(m_sigma.size() + 1, 0);
+  for (std::size_t i = 0; i < m_sigma.size(); ++i) m_positivePrefix[i + 1] = m_positivePrefix[i] + (m_sigma[i] > 0);
   for (const auto& iso : m_iso) m_anyOpacity = m_anyOpacity || iso.opacity > 0;
 }
 
@@ -78,6 +80,25 @@ TfSample TransferFunction::lookup(float value) const {
   else
     s.sigma = s0 * (1 - u) + s1 * u;
   return s;
+}
+
+bool TransferFunction::mayBeVisible(float lo, float hi, float maxGradient) const {
+  if (std::isnan(lo) || std::isnan(hi)) return false;
+  // Table: entries that lookup() can blend for values in [lo, hi].
+  const double last = double(m_sigma.size() - 1);
+  const double x0 = m_scale > 0 ? std::clamp((double(lo) - m_v0) * m_scale, 0.0, last) : 0.0;
+  const double x1 = m_scale > 0 ? std::clamp((double(hi) - m_v0) * m_scale, 0.0, last) : 0.0;
+  const std::size_t i0 = std::size_t(std::floor(x0));
+  const std::size_t i1 = std::min(std::size_t(std::ceil(x1)), m_sigma.size() - 1);
+  if (m_positivePrefix[i1 + 1] - m_positivePrefix[i0] > 0) return true;
+  // Iso-contour shells of half-width r |grad f| <= r maxGradient (with a rounding margin).
+  for (const auto& iso : m_iso) {
+    if (!(iso.opacity > 0)) continue;
+    const double dist = iso.value < lo ? double(lo) - iso.value : (iso.value > hi ? iso.value - double(hi) : 0.0);
+    const double reach = iso.thickness * double(maxGradient) * (1 + 1e-5) + 1e-12 * std::abs(iso.value);
+    if (dist <= reach) return true;
+  }
+  return false;
 }
 
 TfSample TransferFunction::evaluate(float value, float gradientMagnitude) const {

@@ -41,6 +41,10 @@ class TransferFunction {
 
   static double sigmaFromOpacity(double opacity, double unitLength);
 
+  /// Conservative: false only if every value in [lo, hi] with a gradient magnitude at most
+  /// `maxGradient` has sigma == 0 (used for exact empty-space skipping).
+  bool mayBeVisible(float lo, float hi, float maxGradient) const;
+
  private:
   // Default-constructed: two transparent entries, so lookup() is valid and returns nothing.
   std::vector<Rgb> m_color{Rgb{}, Rgb{}};
@@ -49,6 +53,7 @@ class TransferFunction {
   std::vector<IsoContour> m_iso;
   double m_unitLength = 1;
   bool m_anyOpacity = false;
+  std::vector<int> m_positivePrefix{0, 0, 0};  ///< m_positivePrefix[i] = #entries < i with sigma > 0
 };
 
 }  // namespace voxsurf

@@ -1,14 +1,19 @@
 #pragma once
-// The per-ray intersection history of paper 4.3: every ray/polygon result stored once, sorted by
-// t, with hits closer than the tolerance (coplanar or touching surfaces) ordered by
-// (object, primitive), so their order is deterministic.
+// The per-ray intersection history of paper 4.3: every ray/polygon result stored once, sorted
+// by the total order (t, object, primitive, facing), so its content never depends on the order
+// triangles were tested in.
 //
-// Duplicate merging: a ray through an edge or vertex shared by triangles of one mesh is
-// reported by each of them (the watertight test never misses, but may hit twice). A new hit is
-// dropped when a stored hit of the SAME object with the SAME facing lies within `tolerance`
-// in t: along a ray the crossings of one closed mesh alternate front/back, so two same-facing
-// crossings that close together are one crossing. Opposite-facing pairs (a ray grazing a
-// silhouette edge) are kept: they enter and leave at the same t and leave the state unchanged.
+// Hits are consumed in CLUSTERS: maximal chains of consecutive hits whose t differ by at most
+// the tolerance (1e-7 max(1,|t|) + an absolute term for far-from-origin scenes). A cluster is
+// one place on the ray where surfaces meet: a shared edge or vertex reported by several
+// triangles of one mesh (the watertight test never misses but may hit twice), coplanar or
+// duplicate polygons, touching solids. A cluster resolves to one event per object, in object
+// order:
+//  - one facing present: one crossing (the first hit of that facing represents it);
+//  - both facings present (a ray grazing a silhouette edge or lying in a face): a
+//    consistent enter/exit pair, shaded once and leaving the inside state unchanged.
+// A cluster is handed out only when no untested triangle can still join it: its last hit plus
+// the tolerance lies before the current cell's exit, or the walk is over.
 //
 // Ownership: one HitHistory per thread, reused for every ray (clear()); it never shrinks, so
 // the hot path allocates nothing once warm.
@@ -25,60 +30,72 @@ struct SurfaceHit {
   std::uint32_t object = 0;
   std::uint32_t primitive = 0;
   bool front = false;
-  float b1 = 0, b2 = 0;  ///< barycentric weights of v1, v2 (v0: 1 - b1 - b2)
+  bool changesState = true;  ///< false for the shaded half of an enter/exit pair (set by takeCluster)
+  float b1 = 0, b2 = 0;      ///< barycentric weights of v1, v2 (v0: 1 - b1 - b2)
 };
 
+/// The total order the history is stored in.
 inline bool hitBefore(const SurfaceHit& a, const SurfaceHit& b) {
   if (a.t != b.t) return a.t < b.t;
   if (a.object != b.object) return a.object < b.object;
-  return a.primitive < b.primitive;
-}
-
-/// Hit order with coplanar hits (|dt| <= tolerance) ordered by (object, primitive) rather than
-/// by t, whose last bits depend on which triangle computed it: coplanar surfaces (a face lying
-/// on a sheet, duplicate polygons) then composite in the same order on every ray and at every
-/// scene offset, instead of z-fighting.
-inline bool hitBefore(const SurfaceHit& a, const SurfaceHit& b, double tolerance) {
-  if (std::abs(a.t - b.t) > tolerance) return a.t < b.t;
-  if (a.object != b.object) return a.object < b.object;
   if (a.primitive != b.primitive) return a.primitive < b.primitive;
-  return a.t < b.t;
+  return a.front < b.front;
 }
 
 class HitHistory {
  public:
-  void clear() { m_hits.clear(); m_next = 0; }
+  /// Resets for a new ray; `absoluteTolerance` covers coordinate rounding far from the origin.
+  void clear(double relativeTolerance = 1e-7, double absoluteTolerance = 0) {
+    m_hits.clear();
+    m_next = 0;
+    m_rel = relativeTolerance;
+    m_abs = absoluteTolerance;
+  }
+  double tolerance(double t) const { return m_rel * std::max(1.0, std::abs(t)) + m_abs; }
 
-  /// Inserts in sorted position unless it duplicates a stored crossing; returns false if merged.
-  bool insert(const SurfaceHit& h, double tolerance) {
-    // Scan the few stored hits (histories are short: a handful per ray). A duplicate of a
-    // consumed hit is dropped; among unconsumed duplicates the first in (t, object, primitive)
-    // order is kept, so the result does not depend on the order triangles were tested in.
-    for (std::size_t i = 0; i < m_hits.size(); ++i) {
-      const SurfaceHit& o = m_hits[i];
-      if (o.object != h.object || o.front != h.front || !(std::abs(o.t - h.t) <= tolerance)) continue;
-      if (i < m_next || !hitBefore(h, o)) return false;
-      m_hits.erase(m_hits.begin() + std::ptrdiff_t(i));
-      break;
+  void insert(const SurfaceHit& h) {
+    const auto it = std::upper_bound(m_hits.begin() + std::ptrdiff_t(m_next), m_hits.end(), h, hitBefore);
+    m_hits.insert(it, h);
+  }
+
+  /// Resolves the next cluster into `events` (see above) if it is complete before `tLimit`
+  /// (or `final`); false when there is none to hand out yet.
+  bool takeCluster(double tLimit, bool final, std::vector<SurfaceHit>& events) {
+    events.clear();
+    if (m_next >= m_hits.size() || !(m_hits[m_next].t <= tLimit || final)) return false;
+    std::size_t end = m_next + 1;
+    while (end < m_hits.size() && m_hits[end].t - m_hits[end - 1].t <= tolerance(m_hits[end - 1].t)) ++end;
+    const double last = m_hits[end - 1].t;
+    if (!final && !(last + tolerance(last) <= tLimit)) return false;
+    // Per object (ascending), the first hit of each facing.
+    m_cluster.assign(m_hits.begin() + std::ptrdiff_t(m_next), m_hits.begin() + std::ptrdiff_t(end));
+    std::stable_sort(m_cluster.begin(), m_cluster.end(),
+                     [](const SurfaceHit& a, const SurfaceHit& b) { return a.object < b.object; });
+    for (std::size_t i = 0; i < m_cluster.size();) {
+      std::size_t j = i;
+      const SurfaceHit* first[2] = {nullptr, nullptr};
+      for (; j < m_cluster.size() && m_cluster[j].object == m_cluster[i].object; ++j) {
+        const SurfaceHit*& f = first[m_cluster[j].front ? 1 : 0];
+        if (!f) f = &m_cluster[j];
+      }
+      SurfaceHit e = (first[0] && first[1]) ? (hitBefore(*first[0], *first[1]) ? *first[0] : *first[1])
+                                            : *(first[0] ? first[0] : first[1]);
+      e.changesState = !(first[0] && first[1]);
+      events.push_back(e);
+      i = j;
     }
-    std::size_t pos = m_next;
-    while (pos < m_hits.size() && !hitBefore(h, m_hits[pos], tolerance)) ++pos;
-    m_hits.insert(m_hits.begin() + std::ptrdiff_t(pos), h);
+    m_next = end;
     return true;
   }
 
-  /// The next unconsumed hit with t <= tLimit, or nullptr.
-  const SurfaceHit* peek(double tLimit) const {
-    if (m_next < m_hits.size() && m_hits[m_next].t <= tLimit) return &m_hits[m_next];
-    return nullptr;
-  }
-  void pop() { ++m_next; }
   std::size_t pending() const { return m_hits.size() - m_next; }
   std::size_t totalStored() const { return m_hits.size(); }
 
  private:
   std::vector<SurfaceHit> m_hits;
+  std::vector<SurfaceHit> m_cluster;
   std::size_t m_next = 0;
+  double m_rel = 1e-7, m_abs = 0;
 };
 
 }  // namespace voxsurf
