@@ -1,0 +1,254 @@
+#include "meshio/MeshLoader.h"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <numbers>
+#include <span>
+#include <utility>
+
+#include "base/Error.h"
+#include "meshio/PolygonMeshReader.h"
+#include "meshio/Triangulate.h"
+
+namespace voxsurf {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string quoted(const fs::path& file) { return "mesh file '" + file.string() + "'"; }
+
+float srgbToLinear(float encoded) {
+  const double c = encoded;
+  return float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+}
+
+/// Triangles of all polygons, as corner indices into soup.cornerVertex.
+struct Triangulation {
+  std::vector<Vec3> polygonNormal;  ///< unit Newell normal; zero for a dropped polygon
+  std::vector<double> polygonArea;  ///< 0 for a dropped polygon
+  std::vector<std::uint32_t> trianglePolygon;
+  std::vector<std::array<std::uint32_t, 3>> triangleCorners;
+};
+
+Triangulation triangulateAll(const detail::PolygonSoup& soup, MeshLoadInfo& info) {
+  Triangulation out;
+  const std::size_t polygons = soup.polygonCount();
+  out.polygonNormal.resize(polygons);
+  out.polygonArea.resize(polygons, 0.0);
+  std::vector<Vec3> points;
+  for (std::size_t p = 0; p < polygons; ++p) {
+    const std::uint32_t first = soup.polygonStart[p], end = soup.polygonStart[p + 1];
+    points.clear();
+    for (std::uint32_t c = first; c < end; ++c) points.push_back(soup.positions[soup.cornerVertex[c]]);
+    const PolygonTriangles t = triangulatePolygon(points);
+    switch (t.defect) {
+      case PolygonDefect::None:
+        break;
+      case PolygonDefect::NonFinite:
+        ++info.nonFinitePolygons;
+        continue;
+      case PolygonDefect::TooFewVertices:
+      case PolygonDefect::ZeroArea:
+        ++info.zeroAreaPolygons;
+        continue;
+    }
+    info.degenerateTriangles += t.degenerateTriangles;
+    out.polygonNormal[p] = normalize(t.normal);
+    out.polygonArea[p] = 0.5 * length(t.normal);
+    for (const auto& tri : t.triangles) {
+      out.trianglePolygon.push_back(std::uint32_t(p));
+      out.triangleCorners.push_back({first + tri[0], first + tri[1], first + tri[2]});
+    }
+  }
+  return out;
+}
+
+double signedVolume(const detail::PolygonSoup& soup, const Triangulation& t) {
+  const Vec3 origin = soup.positions[soup.cornerVertex[t.triangleCorners[0][0]]];
+  double sixTimes = 0;
+  for (const auto& c : t.triangleCorners) {
+    const Vec3 a = soup.positions[soup.cornerVertex[c[0]]] - origin;
+    const Vec3 b = soup.positions[soup.cornerVertex[c[1]]] - origin;
+    const Vec3 d = soup.positions[soup.cornerVertex[c[2]]] - origin;
+    sixTimes += dot(a, cross(b, d));
+  }
+  return sixTimes / 6.0;
+}
+
+void reverseWinding(Triangulation& t) {
+  for (auto& c : t.triangleCorners) std::swap(c[1], c[2]);
+  for (Vec3& n : t.polygonNormal) n = -n;
+}
+
+/// Unit normal per corner of every kept polygon (indexed like soup.cornerVertex): the
+/// file's where usable, else the area-weighted average of the faces around the vertex within
+/// the crease angle of the corner's own face, else that face's normal.
+std::vector<Vec3f> cornerNormals(const detail::PolygonSoup& soup, const Triangulation& t,
+                                 const MeshLoadOptions& options, std::vector<char>& fromFile) {
+  // Kept polygons around each vertex, compressed rows.
+  const std::size_t polygons = soup.polygonCount();
+  std::vector<std::uint32_t> rowStart(soup.positions.size() + 1, 0);
+  for (std::size_t p = 0; p < polygons; ++p) {
+    if (t.polygonArea[p] <= 0) continue;
+    for (std::uint32_t c = soup.polygonStart[p]; c < soup.polygonStart[p + 1]; ++c)
+      ++rowStart[soup.cornerVertex[c] + 1];
+  }
+  for (std::size_t v = 0; v < soup.positions.size(); ++v) rowStart[v + 1] += rowStart[v];
+  std::vector<std::uint32_t> around(rowStart.back());
+  std::vector<std::uint32_t> fill(rowStart.begin(), rowStart.end() - 1);
+  for (std::size_t p = 0; p < polygons; ++p) {
+    if (t.polygonArea[p] <= 0) continue;
+    for (std::uint32_t c = soup.polygonStart[p]; c < soup.polygonStart[p + 1]; ++c)
+      around[fill[soup.cornerVertex[c]]++] = std::uint32_t(p);
+  }
+
+  // A hair of slack so exactly coplanar neighbours count despite rounding (crease 0 = flat).
+  const double cosCrease = std::cos(options.creaseAngleDegrees * std::numbers::pi / 180.0) - 1e-9;
+  const bool useFile = options.useFileNormals && !soup.cornerNormals.empty();
+  std::vector<Vec3f> normals(soup.cornerVertex.size());
+  fromFile.assign(soup.cornerVertex.size(), 0);
+  for (std::size_t p = 0; p < polygons; ++p) {
+    if (t.polygonArea[p] <= 0) continue;
+    const Vec3& own = t.polygonNormal[p];
+    for (std::uint32_t c = soup.polygonStart[p]; c < soup.polygonStart[p + 1]; ++c) {
+      if (useFile) {
+        const Vec3 n = normalize(soup.cornerNormals[c]);
+        if (isFinite(n) && dot(n, n) > 0.5) {
+          normals[c] = Vec3f(n);
+          fromFile[c] = 1;
+          continue;
+        }
+      }
+      const std::uint32_t v = soup.cornerVertex[c];
+      Vec3 sum{};
+      for (std::uint32_t k = rowStart[v]; k < rowStart[v + 1]; ++k) {
+        const std::uint32_t g = around[k];
+        if (dot(t.polygonNormal[g], own) >= cosCrease) sum += t.polygonNormal[g] * t.polygonArea[g];
+      }
+      const Vec3 n = normalize(sum);
+      normals[c] = Vec3f(isFinite(n) && dot(n, n) > 0.5 ? n : own);
+    }
+  }
+  return normals;
+}
+
+void addWarnings(const fs::path& file, const detail::PolygonSoup& soup, MeshLoadInfo& info) {
+  auto warn = [&](std::size_t count, const std::string& what) {
+    if (count > 0) info.warnings.push_back(quoted(file) + ": " + std::to_string(count) + " " + what);
+  };
+  warn(info.rejectedFaces,
+       "face(s) refused by OpenMesh (invalid or repeated vertex index); mesh treated as open");
+  warn(info.nonManifoldFaces,
+       "face(s) are non-manifold or wound against their neighbours (OpenMesh 'complex edge/vertex'); kept "
+       "detached, "
+       "mesh treated as open");
+  warn(info.nonFinitePolygons, "polygon(s) with NaN or infinite coordinates dropped; mesh treated as open");
+  warn(info.readerSkippedFaces, "face record(s) with fewer than 3 distinct vertices skipped by the reader");
+  warn(info.zeroAreaPolygons, "zero-area polygon(s) (collinear or coincident corners) dropped");
+  warn(info.degenerateTriangles, "zero-area triangle(s) from triangulating polygons dropped");
+  warn(soup.uncoloredPolygons, "face(s) without a colour in a file that colours other faces; shown white");
+  if (info.flippedInsideOut) {
+    info.warnings.push_back(
+        quoted(file) + ": closed mesh is wound inside-out (negative signed volume); every triangle reversed");
+  }
+}
+
+}  // namespace
+
+MeshLoadResult loadMeshWithInfo(const fs::path& file, const MeshLoadOptions& options) {
+  if (!(options.creaseAngleDegrees >= 0.0 && options.creaseAngleDegrees <= 180.0)) {
+    throw InputError(quoted(file) + ": crease angle " + std::to_string(options.creaseAngleDegrees) +
+                     " degrees is outside [0, 180]");
+  }
+  const detail::PolygonSoup soup = detail::readPolygonMesh(file);
+  MeshLoadResult result;
+  MeshLoadInfo& info = result.info;
+  info.format = soup.format;
+  info.faceRecords = soup.faceRecords;
+  info.polygons = soup.polygonCount();
+  info.readerSkippedFaces = soup.readerSkippedFaces;
+  info.rejectedFaces = soup.rejectedFaces;
+  info.nonManifoldFaces = soup.nonManifoldFaces;
+  info.boundaryEdges = soup.boundaryEdges;
+  if (info.polygons == 0) {
+    throw InputError(quoted(file) + ": contains no faces" +
+                     (info.faceRecords > 0 ? " OpenMesh could build (" + std::to_string(info.faceRecords) +
+                                                 " face record(s) all refused)"
+                                           : ""));
+  }
+
+  Triangulation t = triangulateAll(soup, info);
+  if (t.triangleCorners.empty()) {
+    throw InputError(quoted(file) + ": no usable triangles: all " + std::to_string(info.polygons) +
+                     " polygon(s) have zero area or non-finite coordinates");
+  }
+  // Closed: OpenMesh sees no boundary edge and nothing that could hide a hole was lost.
+  // Zero-area drops cannot open a surface; a refused, detached or non-finite face can.
+  TriangleMesh& mesh = result.mesh;
+  mesh.name = file.string();
+  mesh.closed = soup.boundaryEdges == 0 && info.rejectedFaces == 0 && info.nonManifoldFaces == 0 &&
+                info.nonFinitePolygons == 0;
+  if (mesh.closed && options.orientClosedOutward && signedVolume(soup, t) < 0) {
+    reverseWinding(t);
+    info.flippedInsideOut = true;
+  }
+  std::vector<char> fromFile;
+  const std::vector<Vec3f> normals = cornerNormals(soup, t, options, fromFile);
+
+  // Keep only used vertices, in file order.
+  std::vector<char> used(soup.positions.size(), 0);
+  for (const auto& c : t.triangleCorners) {
+    for (const std::uint32_t k : c) used[soup.cornerVertex[k]] = 1;
+  }
+  std::vector<std::uint32_t> remap(soup.positions.size(), 0);  // file vertex -> mesh vertex
+  for (std::size_t v = 0; v < used.size(); ++v) {
+    if (!used[v]) continue;
+    remap[v] = std::uint32_t(mesh.positions.size());
+    mesh.positions.push_back(soup.positions[v]);
+  }
+  const bool colored = !soup.polygonColorsSrgb.empty();
+  info.fileColors = colored;
+  mesh.triangles.reserve(t.triangleCorners.size());
+  mesh.cornerNormals.reserve(t.triangleCorners.size());
+  for (std::size_t i = 0; i < t.triangleCorners.size(); ++i) {
+    const auto& c = t.triangleCorners[i];
+    mesh.triangles.push_back(
+        {remap[soup.cornerVertex[c[0]]], remap[soup.cornerVertex[c[1]]], remap[soup.cornerVertex[c[2]]]});
+    mesh.cornerNormals.push_back({normals[c[0]], normals[c[1]], normals[c[2]]});
+    info.fileNormalCorners +=
+        std::size_t(fromFile[c[0]]) + std::size_t(fromFile[c[1]]) + std::size_t(fromFile[c[2]]);
+    if (colored) {
+      const Rgb& s = soup.polygonColorsSrgb[t.trianglePolygon[i]];
+      mesh.faceColors.push_back({srgbToLinear(s.r), srgbToLinear(s.g), srgbToLinear(s.b)});
+    }
+  }
+  addWarnings(file, soup, info);
+  return result;
+}
+
+TriangleMesh loadMesh(const fs::path& file, const MeshLoadOptions& options) {
+  return std::move(loadMeshWithInfo(file, options).mesh);
+}
+
+void saveMeshObj(const fs::path& file, const TriangleMesh& mesh) {
+  std::ofstream out(file);
+  if (!out) throw RenderError("cannot open '" + file.string() + "' for writing the OBJ mesh");
+  out << "# voxsurf mesh" << (mesh.name.empty() ? "" : ": " + mesh.name) << "\n" << std::setprecision(17);
+  for (const Vec3& p : mesh.positions) out << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    for (const std::uint32_t v : tri) {
+      if (v >= mesh.positions.size()) {
+        throw RenderError("cannot write '" + file.string() + "': triangle " + std::to_string(t) +
+                          " uses vertex " + std::to_string(v) + " of " +
+                          std::to_string(mesh.positions.size()));
+      }
+    }
+    out << "f " << tri[0] + 1 << ' ' << tri[1] + 1 << ' ' << tri[2] + 1 << '\n';
+  }
+  out.flush();
+  if (!out) throw RenderError("failed writing OBJ mesh '" + file.string() + "' (disk full or I/O error?)");
+}
+
+}  // namespace voxsurf
