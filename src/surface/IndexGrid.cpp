@@ -59,14 +59,16 @@ IndexGrid makeIndexGrid(const Lattice* volume, const Box3& geometry, std::size_t
     const auto& vc = volume->coords(a);
     const double avgCell = (vb.hi[s] - vb.lo[s]) / double(volume->cellCount(a));
     std::vector<double> c;
-    if (gb.lo[s] < vb.lo[s]) {
+    // Pad only where the geometry really leaves the volume's box; geometry exactly on the box
+    // is listed in the boundary cells already.
+    if (!geometry.empty() && geometry.lo[s] < vb.lo[s]) {
       const int n = std::clamp(int(std::round((vb.lo[s] - gb.lo[s]) / avgCell)), 1, 16);
       c = uniform(gb.lo[s], vb.lo[s], n);
       c.pop_back();
     }
     g.volumeOffset[s] = int(c.size());
     c.insert(c.end(), vc.begin(), vc.end());
-    if (gb.hi[s] > vb.hi[s]) {
+    if (!geometry.empty() && geometry.hi[s] > vb.hi[s]) {
       const int n = std::clamp(int(std::round((gb.hi[s] - vb.hi[s]) / avgCell)), 1, 16);
       auto up = uniform(vb.hi[s], gb.hi[s], n);
       c.insert(c.end(), up.begin() + 1, up.end());

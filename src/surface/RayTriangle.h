@@ -3,6 +3,9 @@
 // A ray through a shared edge or vertex hits at least one of the triangles sharing it (never
 // none); duplicates are merged by HitHistory. The per-ray permutation and shear are hoisted
 // into RayTriangleSetup.
+// Contract: callers pass non-degenerate triangles. A zero-area triangle can still be hit
+// after the shear's rounding (det ~ 1e-16, facing arbitrary), so SurfaceSet drops collinear
+// and sliver triangles before they reach this test.
 #include <cmath>
 #include <utility>
 

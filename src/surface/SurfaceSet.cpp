@@ -19,8 +19,13 @@ std::uint32_t SurfaceSet::addObject(const TriangleMesh& mesh, const Material& ma
     st.v0 = mesh.positions[tri[0]];
     st.v1 = mesh.positions[tri[1]];
     st.v2 = mesh.positions[tri[2]];
-    const Vec3 n = cross(st.v1 - st.v0, st.v2 - st.v0);
-    if (!isFinite(st.v0) || !isFinite(st.v1) || !isFinite(st.v2) || !isFinite(n) || dot(n, n) == 0.0) {
+    const Vec3 e1 = st.v1 - st.v0, e2 = st.v2 - st.v0;
+    const Vec3 n = cross(e1, e2);
+    // Degenerate: non-finite, zero area, or a sliver whose corner sine |e1 x e2| / (|e1| |e2|)
+    // is below 1e-10 (the watertight test can hit such triangles with a rounding-decided
+    // facing, see RayTriangle.h).
+    if (!isFinite(st.v0) || !isFinite(st.v1) || !isFinite(st.v2) || !isFinite(n) ||
+        !(length(n) > 1e-10 * length(e1) * length(e2))) {
       ++m_skipped;
       continue;
     }

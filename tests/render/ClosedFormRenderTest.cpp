@@ -269,3 +269,36 @@ TEST(ClosedFormRender, CoplanarSurfacesCompositeInObjectOrder) {
 
 }  // namespace
 }  // namespace voxsurf::test
+
+namespace voxsurf::test {
+namespace {
+
+// Geometry exactly on the volume's boundary faces gets no padding cells; it must still be hit
+// at exactly the right place from both sides.
+TEST(ClosedFormRender, GeometryOnTheVolumeBoundaryRendersFromBothSides) {
+  SceneFixture f = constantVolume();
+  const Rgb red{1, 0, 0}, green{0, 1, 0};
+  f.surfaces.addObject(boxMesh({-1.0, 1.0, 0.5}, {0.0, 2.0, 1.5}), flatMaterial(red), true, "outside, touching x=0");
+  f.surfaces.addObject(sheetX(4.0, 0.0, 3.0, 0.0, 2.0), flatMaterial(green, true, 0.5f), false, "on x=4");
+  f.finish();
+  const int padBelow = f.accel.grid.volumeOffset[0];
+  EXPECT_GE(padBelow, 1) << "the box pokes out below x=0";
+  EXPECT_EQ(f.accel.grid.lattice.cellCount(0), f.field->lattice().cellCount(0) + padBelow) << "nothing above x=4";
+  // From +x: the sheet (alpha 0.5) on the far face, the whole volume, then the red face at x=0.
+  const RayResult r = f.trace({6, 1.5, 1.0}, {-1, 0, 0});
+  const double T = std::exp(-sigma() * 4.0);
+  EXPECT_NEAR(r.color.g, 0.5 + 0.5 * 0.6 * (1 - T), 2e-6);
+  EXPECT_NEAR(r.color.r, 0.5 * (0.2 * (1 - T) + T * 1.0), 2e-6);
+  EXPECT_NEAR(r.color.a, 1.0, 1e-7);
+  EXPECT_NEAR(r.depth, 2.0, 1e-6);  // alpha reaches 0.5 at the sheet
+  // From -x: the red box first.
+  const RayResult l = f.trace({-3, 1.5, 1.0}, {1, 0, 0});
+  EXPECT_FLOAT_EQ(l.color.r, 1.0f);
+  EXPECT_NEAR(l.depth, 2.0, 1e-6);
+  // Along the boundary face x = 4 inside the sheet's plane: no hit, volume along y.
+  const RayResult g = f.trace({4.0, -1.0, 1.0}, {0, 1, 0});
+  EXPECT_NEAR(g.color.a, 1 - std::exp(-sigma() * 3.0), 2e-6);
+}
+
+}  // namespace
+}  // namespace voxsurf::test

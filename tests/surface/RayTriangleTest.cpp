@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "surface/HitHistory.h"
+#include "surface/SurfaceSet.h"
 #include "surface/TestMeshes.h"
 
 namespace voxsurf {
@@ -230,20 +231,23 @@ TEST(RayTriangle, DegenerateTrianglesNeverHitNorProduceNaN) {
 }
 
 // Collinear triangle, ray with non-dyadic components: the shear rounds the projected vertices
-// off their common line, det becomes ~1e-16 instead of 0, and the zero-area triangle is HIT with
-// a facing decided by rounding.
-TEST(RayTriangle, CollinearTriangleIsNotHitByGeneralRays) {
-  // BUG: smallest case: triangle (0,0,1) (1,1,1) (2,2,1), o = (0.3, -0.2, -1),
-  //   d = (0.7, 1.2, 2) (aimed at the middle vertex): expected no hit (HARD_CASES row 9),
-  //   actual hit at t = 1. RayTriangle.h only promises "det == 0 -> no hit". In the renderer
-  //   SurfaceSet drops triangles whose cross product is exactly zero, so exactly collinear input
-  //   never reaches this test; near-collinear slivers (cross ~ 1e-17, e.g. from non-dyadic
-  //   collinear coordinates) are kept and can be hit with an arbitrary facing. A fix (reject
-  //   when the 3-D edge cross product is zero, or a relative det threshold) changes the hot
-  //   path and the watertight guarantee: not a local change, reported instead.
-  GTEST_SKIP() << "BUG: zero-area (collinear) triangle hit by a general ray (det != 0 after the shear)";
+// off their common line, det becomes ~1e-16 instead of 0, and the raw test HITS the zero-area
+// triangle with a facing decided by rounding. The contract (RayTriangle.h) is therefore that
+// callers filter degenerate triangles: SurfaceSet drops every triangle whose corner angle
+// sine is below 1e-10 (collinear or near-collinear slivers), so none reaches the test.
+TEST(RayTriangle, CollinearAndSliverTrianglesNeverReachTheRayTest) {
   TriangleHit h;
-  EXPECT_FALSE(hitOf({0.3, -0.2, -1}, {0.7, 1.2, 2}, {0, 0, 1}, {1, 1, 1}, {2, 2, 1}, h, -kInf, kInf)) << h.t;
+  ASSERT_TRUE(hitOf({0.3, -0.2, -1}, {0.7, 1.2, 2}, {0, 0, 1}, {1, 1, 1}, {2, 2, 1}, h, -kInf, kInf))
+      << "the raw test's known limitation this contract exists for";
+  TriangleMesh m;
+  m.positions = {{0, 0, 1}, {1, 1, 1}, {2, 2, 1}, {0.1, 0.7, 1}, {1.3, 1.9, 1 + 1e-13}, {2.5, 3.1, 1}, {0, 0, 0},
+                 {1, 0, 0}, {0, 1, 0}};
+  m.triangles = {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}};  // exactly collinear, 1e-13 sliver, a real triangle
+  setFlatNormals(m);
+  SurfaceSet set;
+  set.addObject(m, Material{}, false, "slivers");
+  EXPECT_EQ(set.size(), 1u);
+  EXPECT_EQ(set.skippedDegenerate(), 2u);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -280,24 +284,25 @@ enum class Aim { Vertex, Edge, Diagonal };
 void castAll(const TriangleMesh& m, const Vec3& o, const Vec3& d, bool originInside, Aim aim, double coordScale,
              WatertightStats& st, HitHistory& hist) {
   const RayTriangleSetup setup(o, d);
-  hist.clear();
-  long raw = 0, kept = 0;
+  hist.clear(1e-7, 1e-12 * coordScale);  // the integrator's rule (src/render/RayIntegrator.cpp)
+  long raw = 0;
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
     const auto& tri = m.triangles[t];
     TriangleHit th;
     if (!intersectWatertight(setup, m.positions[tri[0]], m.positions[tri[1]], m.positions[tri[2]], 0.0, kInf, th))
       continue;
     ++raw;
-    const SurfaceHit h{th.t, std::uint32_t(t), 0u, std::uint32_t(t), th.front, float(th.b1), float(th.b2)};
-    // The integrator's rule (src/render/RayIntegrator.cpp).
-    const double tol = 1e-7 * std::max(1.0, std::abs(th.t)) + 1e-12 * coordScale;
-    kept += hist.insert(h, tol);
+    SurfaceHit h;
+    h.t = th.t;
+    h.triangle = h.primitive = std::uint32_t(t);
+    h.front = th.front;
+    hist.insert(h);
   }
-  std::vector<SurfaceHit> crossings;
-  while (const SurfaceHit* h = hist.peek(kInf)) {
-    crossings.push_back(*h);
-    hist.pop();
-  }
+  // State-changing events only: an enter/exit pair at one place (grazing) is not a crossing.
+  std::vector<SurfaceHit> crossings, events;
+  while (hist.takeCluster(kInf, true, events))
+    for (const auto& e : events)
+      if (e.changesState) crossings.push_back(e);
   ++st.rays;
   st.rawHits += raw;
   const long removed = raw - long(crossings.size());

@@ -352,8 +352,7 @@ TEST(IndexGrid, GeometryOutsideTheVolumeGetsPaddingCellsAndMapsBack) {
     // The volume's own coordinates appear unchanged, as one run starting at the offset.
     ASSERT_GE(L.nodeCount(a), off + vol.nodeCount(a));
     for (int i = 0; i < vol.nodeCount(a); ++i) EXPECT_EQ(L.coord(a, off + i), vol.coord(a, i)) << "axis " << a;
-    // The index lattice covers the geometry strictly where it pokes out (faces on the bounds
-    // become interior), and the volume otherwise.
+    // The index lattice covers the geometry (strictly where it pokes out) and the volume.
     EXPECT_LE(L.coords(a).front(), std::min(geom.lo[s], vol.coords(a).front()));
     EXPECT_GE(L.coords(a).back(), std::max(geom.hi[s], vol.coords(a).back()));
     const int padLo = off, padHi = L.cellCount(a) - off - vol.cellCount(a);
@@ -364,7 +363,7 @@ TEST(IndexGrid, GeometryOutsideTheVolumeGetsPaddingCellsAndMapsBack) {
   EXPECT_GE(g.volumeOffset[0], 1);
   EXPECT_EQ(g.volumeOffset[1], 0);
   EXPECT_EQ(g.lattice.cellCount(1), vol.cellCount(1));
-  EXPECT_GE(g.volumeOffset[2], 1) << "geometry on the volume's lower z face is padded (strictly inside)";
+  EXPECT_EQ(g.volumeOffset[2], 0) << "geometry exactly on the volume's lower z face needs no padding cell";
   EXPECT_LT(L.coords(0).front(), -2.5);
   EXPECT_GT(L.coords(2).back(), 3.7);
   EXPECT_GT(L.cellCount(0), vol.cellCount(0) + 1);
