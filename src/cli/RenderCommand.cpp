@@ -51,6 +51,9 @@ void runRender(const RenderArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
   Scene scene = loadScene(args.scene);
   applyOverrides(args, scene);
+  if (!args.quiet)
+    for (const SceneObject& o : scene.objects)
+      for (const std::string& w : o.warnings) std::fprintf(stderr, "voxsurf: warning: %s\n", w.c_str());
   const double loadSeconds = seconds(t0);
 
   const auto t1 = std::chrono::steady_clock::now();

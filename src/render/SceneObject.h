@@ -1,5 +1,6 @@
 #pragma once
 #include <string>
+#include <vector>
 
 #include "shading/Material.h"
 #include "surface/TriangleMesh.h"
@@ -13,6 +14,7 @@ struct SceneObject {
   TriangleMesh mesh;
   Material material;
   bool solid = false;
+  std::vector<std::string> warnings;  ///< loader notes (faces dropped, mesh reoriented, ...)
 };
 
 }  // namespace voxsurf

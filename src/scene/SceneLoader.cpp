@@ -30,7 +30,9 @@ SceneObject loadObject(const ParseContext& ctx, const MeshDesc& m) {
   try {
     MeshLoadOptions options;
     options.creaseAngleDegrees = m.creaseAngleDegrees;
-    object.mesh = loadMesh(m.file.value, options);
+    MeshLoadResult loaded = loadMeshWithInfo(m.file.value, options);
+    object.mesh = std::move(loaded.mesh);
+    for (const std::string& w : loaded.info.warnings) object.warnings.push_back(m.file.value.string() + ": " + w);
   } catch (const InputError& e) {
     ctx.fail(m.file.loc, m.path + ".file: " + e.what());
   }

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Installs everything voxsurf needs to build, test and benchmark on Debian 12 (run as root).
+set -euo pipefail
+export DEBIAN_FRONTEND=noninteractive
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+$SUDO apt-get update
+$SUDO apt-get install -y --no-install-recommends \
+  g++ cmake ninja-build pkg-config \
+  libopenvdb-dev libboost1.74-dev libopenmesh-dev libopenexr-dev libimath-dev libtbb-dev \
+  libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libpng-dev zlib1g-dev
