@@ -1,6 +1,7 @@
 #include "cli/CommandLine.h"
 
 #include <charconv>
+#include <cmath>
 
 namespace voxsurf::cli {
 
@@ -67,8 +68,10 @@ Command parseCommandLine(const std::vector<std::string>& args) {
       r.threads = number<int>(a, value());
       if (*r.threads < 0) throw UsageError("--threads must be >= 0");
     } else if (a == "--step") {
-      r.step = number<double>(a, value());
-      if (!(*r.step >= 0)) throw UsageError("--step must be >= 0");
+      const std::string& text = value();
+      r.step = number<double>(a, text);
+      if (!(std::isfinite(*r.step) && *r.step >= 0))
+        throw UsageError("--step must be a finite number >= 0, got '" + text + "'");
     } else if (a == "--index") {
       r.index = value();
       if (*r.index != "exact" && *r.index != "minmax" && *r.index != "none")

@@ -3,11 +3,17 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <mutex>
+#include <string>
+#include <system_error>
 #include <vector>
 
+#include "base/Error.h"
 #include "imageio/ExrWriter.h"
 #include "imageio/PngWriter.h"
 #include "render/Renderer.h"
@@ -44,6 +50,25 @@ void applyOverrides(const RenderArgs& args, Scene& scene) {
   if (scene.output.exr.extension() != ".exr")
     throw UsageError("output path '" + scene.output.exr.string() + "' must end in .exr");
 }
+
+/// Throws RenderError before anything is rendered when `target` obviously cannot be written: it
+/// is a directory, or the nearest existing ancestor of its directory is not a writable
+/// directory. The EXR and PNG are renamed into place one after the other, so without this check
+/// a PNG failing after the EXR was written would leave a failed run's EXR behind.
+void checkWritable(const std::filesystem::path& target) {
+  namespace fs = std::filesystem;
+  const auto fail = [&](const std::string& cause) {
+    throw RenderError("cannot write '" + target.string() + "': " + cause);
+  };
+  std::error_code ec;
+  if (fs::is_directory(target, ec)) fail("it is a directory");
+  fs::path dir = target.parent_path();
+  while (!dir.empty() && !fs::exists(dir, ec) && dir.parent_path() != dir) dir = dir.parent_path();
+  if (dir.empty()) dir = ".";
+  if (!fs::is_directory(dir, ec)) fail("'" + dir.string() + "' is not a directory");
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    fail("directory '" + dir.string() + "' is not writable (" + std::strerror(errno) + ")");
+}
 }  // namespace
 
 void runRender(const RenderArgs& args) {
@@ -51,6 +76,10 @@ void runRender(const RenderArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
   Scene scene = loadScene(args.scene);
   applyOverrides(args, scene);
+  if (!args.noWrite) {
+    checkWritable(scene.output.exr);
+    if (scene.output.png) checkWritable(*scene.output.png);
+  }
   if (!args.quiet)
     for (const SceneObject& o : scene.objects)
       for (const std::string& w : o.warnings) std::fprintf(stderr, "voxsurf: warning: %s\n", w.c_str());
@@ -85,8 +114,9 @@ void runRender(const RenderArgs& args) {
   const double median = times[times.size() / 2];
 
   if (!args.noWrite) {
-    writeExr(scene.output.exr, image, scene.output.exrOptions);
+    // The EXR last: once it exists under its final name, the preview was written too.
     if (scene.output.png) writePngPreview(*scene.output.png, image, scene.settings.background);
+    writeExr(scene.output.exr, image, scene.output.exrOptions);
   }
   if (args.quiet) return;
   const auto& is = prepared->accel.index.stats();

@@ -1,0 +1,70 @@
+#pragma once
+// Runs the real voxsurf binary (VOXSURF_BINARY) in a working directory and captures its exit
+// code, stdout and stderr; lists what a run left on disk. Used by the CLI end-to-end tests.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace voxsurf::test {
+
+struct CliRun {
+  int exitCode = -1;  ///< the process's exit status; 128 + signal number when a signal killed it
+  std::string out;    ///< everything written to stdout
+  std::string err;    ///< everything written to stderr
+};
+
+inline std::string readBytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+inline void writeText(const std::filesystem::path& file, const std::string& text) {
+  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << text;
+  ASSERT_TRUE(out.good()) << file;
+}
+
+/// `s` as one single-quoted POSIX shell word.
+inline std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+/// Runs `voxsurf args...` with `cwd` as working directory and stdin from /dev/null. Its stdout
+/// and stderr are captured in files beside `cwd` (not inside it), so listings of `cwd` show
+/// only what the command itself wrote.
+inline CliRun runVoxsurf(const std::filesystem::path& cwd, const std::vector<std::string>& args) {
+  const std::filesystem::path outFile = cwd.parent_path() / (cwd.filename().string() + ".stdout");
+  const std::filesystem::path errFile = cwd.parent_path() / (cwd.filename().string() + ".stderr");
+  std::string command = "cd " + shellQuote(cwd.string()) + " && exec " + shellQuote(VOXSURF_BINARY);
+  for (const std::string& a : args) command += " " + shellQuote(a);
+  command += " </dev/null >" + shellQuote(outFile.string()) + " 2>" + shellQuote(errFile.string());
+  const int status = std::system(command.c_str());
+  CliRun run;
+  if (status != -1 && WIFEXITED(status)) run.exitCode = WEXITSTATUS(status);
+  if (status != -1 && WIFSIGNALED(status)) run.exitCode = 128 + WTERMSIG(status);
+  run.out = readBytes(outFile);
+  run.err = readBytes(errFile);
+  return run;
+}
+
+/// Every file and directory under `dir`, relative and '/'-separated; directories end in '/'.
+inline std::set<std::string> listTree(const std::filesystem::path& dir) {
+  std::set<std::string> entries;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    const std::string rel = std::filesystem::relative(e.path(), dir).generic_string();
+    entries.insert(e.is_directory() ? rel + "/" : rel);
+  }
+  return entries;
+}
+
+}  // namespace voxsurf::test
