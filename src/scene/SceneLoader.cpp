@@ -73,6 +73,9 @@ Scene parseScene(const std::string& yamlText, const std::filesystem::path& baseD
 }
 
 Scene loadScene(const std::filesystem::path& yamlFile) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(yamlFile, ec))
+    throw InputError("'" + yamlFile.string() + "' is a directory, not a scene file");
   std::ifstream in(yamlFile, std::ios::binary);
   if (!in) throw InputError("cannot open scene file '" + yamlFile.string() + "'");
   std::ostringstream text;

@@ -245,7 +245,12 @@ struct Parser {
     o.exr = (baseDir / "out" / (stem + ".exr")).lexically_normal();
     if (!v) return o;
     MapReader r(ctx, *v, schema::output);
-    if (auto exr = r.find("exr")) o.exr = filePath(*exr).value;
+    if (auto exr = r.find("exr")) {
+      const auto loc = filePath(*exr);
+      if (loc.value.extension() != ".exr")
+        ctx.fail(loc.loc, "output.exr must be a path ending in .exr, got '" + loc.value.string() + "'");
+      o.exr = loc.value;
+    }
     o.exrOptions.pixelType = r.getEnum("pixel_type", o.exrOptions.pixelType,
                                        {{"half", ExrPixelType::Half}, {"float", ExrPixelType::Float}});
     if (auto compression = r.find("compression")) {

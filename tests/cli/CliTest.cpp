@@ -377,7 +377,9 @@ TEST_F(Cli, SceneOutputMustEndInExr) {
   writeText(m_dir / "scene.yaml", replaced(kGoodScene, "exr: out/scene.exr", "exr: out/scene.png"));
   const CliRun r = run({"render", "scene.yaml"});
   EXPECT_EQ(r.exitCode, 2) << runSummary(r);
-  EXPECT_NE(r.err.find("'out/scene.png' must end in .exr"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("scene.yaml:14:15: output.exr must be a path ending in .exr, got 'out/scene.png'"),
+            std::string::npos)
+      << r.err;
   EXPECT_EQ(listTree(m_dir), inputs());
 }
 

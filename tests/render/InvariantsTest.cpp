@@ -127,3 +127,38 @@ TEST(Invariants, FarFromOriginGivesTheSameImage) {
 
 }  // namespace
 }  // namespace voxsurf::test
+
+namespace voxsurf::test {
+namespace {
+
+// Empty-space skipping is exact: the same bits with and without it, and it really skips.
+TEST(Invariants, EmptySpaceSkippingIsBitIdentical) {
+  for (int variant = 0; variant < 2; ++variant) {
+    SceneFixture f = mixedScene({}, IndexBuilder::Exact);
+    if (variant == 1) {
+      // Iso-contour only: the table is transparent, so most cells are inactive.
+      TransferFunctionDesc d;
+      d.points = {{0.0, {0, 0, 1}, 0.0f}, {1.0, {1, 0, 0}, 0.0f}};
+      d.isoContours = {{0.6, {1, 1, 0}, 0.9f, 0.08}, {0.3, {0, 1, 1}, 0.5f, 0.05}};
+      d.unitLength = 0.1;
+      f.scene.transferFunction = TransferFunction(d);
+    }
+    const Image full = renderImage(f.scene, cameraFor({}), f.settings);
+    f.scene.activeCells = ActiveCells(*f.field, f.scene.transferFunction);
+    RenderStats skipped, all;
+    const Image skip = renderImage(f.scene, cameraFor({}), f.settings, &skipped);
+    f.scene.activeCells = ActiveCells();
+    renderImage(f.scene, cameraFor({}), f.settings, &all);
+    ActiveCells cells(*f.field, f.scene.transferFunction);
+    std::printf("variant %d: %zu of %zu cells active, samples %llu -> %llu\n", variant, cells.activeCount(),
+                cells.cellCount(), (unsigned long long)all.samples, (unsigned long long)skipped.samples);
+    EXPECT_TRUE(bitIdentical(full, skip)) << "variant " << variant;
+    if (variant == 1) {
+      EXPECT_LT(cells.activeCount(), cells.cellCount() / 2);
+      EXPECT_LT(skipped.samples, all.samples / 2);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace voxsurf::test
