@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "field/CellRaySampler.h"
 #include "lattice/CellWalker.h"
 #include "surface/RayTriangle.h"
 
@@ -81,9 +82,9 @@ void RayIntegrator::integrateVolume(RayState& s, double a, double b, const CellI
   a = std::max(a, s.tStart);
   if (!(b > a) || s.done) return;
   if (s.solidsInside > 0 && !m_settings.showVolumeInside) return;
-  const ScalarField& field = *m_scene.volume;
   const TransferFunction& tf = m_scene.transferFunction;
   const bool needGradient = tf.hasIsoContours() || m_scene.volumeShading.enabled;
+  const CellRaySampler field(*m_scene.volume, vc, s.origin, s.dir, a, needGradient);
   const double step = m_step;
   // Pieces between consecutive global lattice points k*step (relative to tStart).
   double k = std::floor((a - s.tStart) / step);
@@ -97,16 +98,15 @@ void RayIntegrator::integrateVolume(RayState& s, double a, double b, const CellI
     p1 = std::min(p1, b);
     const double len = p1 - p0;
     const double mid = 0.5 * (p0 + p1);
-    const Vec3 p = s.origin + s.dir * mid;
     ++s.scratch->samples;
     TfSample ts;
     Vec3f grad;
+    const float value = field.value(mid);
     if (needGradient) {
-      const FieldSample fs = field.sample(vc, p);
-      grad = fs.gradient;
-      ts = tf.evaluate(fs.value, length(grad));
+      grad = field.gradient(mid);
+      ts = tf.evaluate(value, length(grad));
     } else {
-      ts = tf.lookup(field.sampleValue(vc, p));
+      ts = tf.lookup(value);
     }
     if (ts.sigma > 0) {
       const double alpha = std::isinf(ts.sigma) ? 1.0 : -std::expm1(-ts.sigma * len);
