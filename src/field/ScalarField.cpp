@@ -35,39 +35,52 @@ ScalarField::ScalarField(Lattice lattice, std::vector<float> values, std::string
 // Non-uniform central differences: for nodes x_{i-1} < x_i < x_{i+1} with spacings h0, h1 the
 // second-order estimate is  f' = (h0^2 f_{i+1} - h1^2 f_{i-1} + (h1^2 - h0^2) f_i) / (h0 h1 (h0 + h1)),
 // exact for quadratics. One-sided first-order differences at the border and next to NaN nodes.
+// Weights are precomputed per axis and index; the loop walks memory with fixed strides.
 void ScalarField::computeGradients() {
   const int n[3] = {m_lattice.nodeCount(0), m_lattice.nodeCount(1), m_lattice.nodeCount(2)};
+  // Central: h0^2, h1^2 and the denominator (one division, as in the formula above, so exact
+  // cases stay exact); one-sided: 1/h.
+  struct Weights3 { double h0sq, h1sq, den, invLo, invHi; };
+  std::vector<Weights3> w[3];
+  for (int a = 0; a < 3; ++a) {
+    w[a].resize(std::size_t(n[a]));
+    for (int i = 0; i < n[a]; ++i) {
+      Weights3& c = w[a][std::size_t(i)];
+      const double h0 = i > 0 ? m_lattice.coord(a, i) - m_lattice.coord(a, i - 1) : 0;
+      const double h1 = i + 1 < n[a] ? m_lattice.coord(a, i + 1) - m_lattice.coord(a, i) : 0;
+      c.invLo = h0 > 0 ? 1.0 / h0 : 0;
+      c.invHi = h1 > 0 ? 1.0 / h1 : 0;
+      c.h0sq = h0 * h0;
+      c.h1sq = h1 * h1;
+      c.den = h0 * h1 * (h0 + h1);
+    }
+  }
+  const std::ptrdiff_t stride[3] = {1, std::ptrdiff_t(n[0]), std::ptrdiff_t(n[0]) * std::ptrdiff_t(n[1])};
   m_gradients.assign(m_values.size(), Vec3f{});
+  const float* v = m_values.data();
+  std::size_t id = 0;
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) {
+      for (int i = 0; i < n[0]; ++i, ++id) {
+        const double f = v[id];
+        if (std::isnan(f)) continue;
         const int idx[3] = {i, j, k};
         Vec3f g;
-        const float f = value(i, j, k);
         for (int a = 0; a < 3; ++a) {
-          auto at = [&](int d) {
-            int q[3] = {i, j, k};
-            q[a] += d;
-            return value(q[0], q[1], q[2]);
-          };
-          const int ia = idx[a];
-          const bool hasLo = ia > 0 && !std::isnan(at(-1));
-          const bool hasHi = ia < n[a] - 1 && !std::isnan(at(+1));
+          const Weights3& c = w[a][std::size_t(idx[a])];
+          const bool hasLo = idx[a] > 0 && !std::isnan(v[std::ptrdiff_t(id) - stride[a]]);
+          const bool hasHi = idx[a] + 1 < n[a] && !std::isnan(v[std::ptrdiff_t(id) + stride[a]]);
           double d = 0;
-          if (std::isnan(f)) {
-            d = 0;
-          } else if (hasLo && hasHi) {
-            const double h0 = m_lattice.coord(a, ia) - m_lattice.coord(a, ia - 1);
-            const double h1 = m_lattice.coord(a, ia + 1) - m_lattice.coord(a, ia);
-            d = (h0 * h0 * at(+1) - h1 * h1 * at(-1) + (h1 * h1 - h0 * h0) * double(f)) / (h0 * h1 * (h0 + h1));
-          } else if (hasHi) {
-            d = (at(+1) - double(f)) / (m_lattice.coord(a, ia + 1) - m_lattice.coord(a, ia));
-          } else if (hasLo) {
-            d = (double(f) - at(-1)) / (m_lattice.coord(a, ia) - m_lattice.coord(a, ia - 1));
-          }
+          if (hasLo && hasHi)
+            d = (c.h0sq * v[std::ptrdiff_t(id) + stride[a]] - c.h1sq * v[std::ptrdiff_t(id) - stride[a]] +
+                 (c.h1sq - c.h0sq) * f) / c.den;
+          else if (hasHi)
+            d = (v[std::ptrdiff_t(id) + stride[a]] - f) * c.invHi;
+          else if (hasLo)
+            d = (f - v[std::ptrdiff_t(id) - stride[a]]) * c.invLo;
           g[std::size_t(a)] = float(d);
         }
-        m_gradients[m_lattice.nodeId(i, j, k)] = g;
+        m_gradients[id] = g;
       }
 }
 
