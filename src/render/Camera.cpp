@@ -29,11 +29,12 @@ Camera::Camera(const CameraDesc& desc, int width, int height) : m_desc(desc), m_
   }
   m_halfWidth = m_halfHeight * aspect;
   if (!(desc.nearClip >= 0) || !std::isfinite(desc.nearClip)) throw InputError("camera near must be >= 0");
+  if (!std::isfinite(desc.shiftX) || !std::isfinite(desc.shiftY)) throw InputError("camera shift must be finite");
 }
 
 void Camera::ray(double px, double py, Vec3& origin, Vec3& dir) const {
-  const double sx = (2.0 * px / double(m_width) - 1.0) * m_halfWidth;
-  const double sy = (1.0 - 2.0 * py / double(m_height)) * m_halfHeight;
+  const double sx = (2.0 * px / double(m_width) - 1.0) * m_halfWidth + m_desc.shiftX * m_halfHeight;
+  const double sy = (1.0 - 2.0 * py / double(m_height)) * m_halfHeight + m_desc.shiftY * m_halfHeight;
   if (m_desc.projection == CameraDesc::Projection::Perspective) {
     origin = m_desc.position;
     dir = normalize(m_forward + m_right * sx + m_up * sy);

@@ -13,6 +13,10 @@ struct CameraDesc {
   double fovYDegrees = 40.0;  ///< perspective: full vertical field of view
   double orthoHeight = 10.0;  ///< orthographic: world height of the image
   double nearClip = 0.0;      ///< rays start this world distance from the eye (along the ray)
+  /// Off-axis (asymmetric) frustum: the image window is shifted by (shiftX, shiftY) in units of
+  /// the image-plane half height at unit distance (perspective) or of half the ortho height.
+  /// Parallel stereo rigs shift each eye's window instead of toeing the cameras in.
+  double shiftX = 0.0, shiftY = 0.0;
 };
 
 }  // namespace voxsurf
