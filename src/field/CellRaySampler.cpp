@@ -27,10 +27,9 @@ void cubic(const double c[2][2][2], const double p[3], const double q[3], double
 }
 }  // namespace
 
-CellRaySampler::CellRaySampler(const ScalarField& field, const CellIndex& c, const Vec3& origin, const Vec3& dir,
-                               double t0, bool withGradient)
+CellRaySampler::CellRaySampler(const Lattice& L, const CellIndex& c, const CellData& data, const Vec3& origin,
+                               const Vec3& dir, double t0, bool withGradient)
     : m_t0(t0) {
-  const Lattice& L = field.lattice();
   double p[3], q[3];
   const Vec3 entry = origin + dir * t0;
   for (int a = 0; a < 3; ++a) {
@@ -43,13 +42,13 @@ CellRaySampler::CellRaySampler(const ScalarField& field, const CellIndex& c, con
   double corner[2][2][2];
   for (int dk = 0; dk < 2; ++dk)
     for (int dj = 0; dj < 2; ++dj)
-      for (int di = 0; di < 2; ++di) corner[dk][dj][di] = field.value(c[0] + di, c[1] + dj, c[2] + dk);
+      for (int di = 0; di < 2; ++di) corner[dk][dj][di] = data.value[di + 2 * dj + 4 * dk];
   cubic(corner, p, q, m_v);
   if (!withGradient) return;
   for (std::size_t a = 0; a < 3; ++a) {
     for (int dk = 0; dk < 2; ++dk)
       for (int dj = 0; dj < 2; ++dj)
-        for (int di = 0; di < 2; ++di) corner[dk][dj][di] = field.nodeGradient(c[0] + di, c[1] + dj, c[2] + dk)[a];
+        for (int di = 0; di < 2; ++di) corner[dk][dj][di] = data.gradient[di + 2 * dj + 4 * dk][a];
     cubic(corner, p, q, m_g[a]);
   }
 }

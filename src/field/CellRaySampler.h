@@ -14,9 +14,14 @@ namespace voxsurf {
 
 class CellRaySampler {
  public:
-  /// `withGradient` = false skips the 12 gradient coefficients.
+  /// From a cell's corner data; origin/dir in the lattice's space. `withGradient` = false
+  /// skips the 12 gradient coefficients.
+  CellRaySampler(const Lattice& lattice, const CellIndex& c, const CellData& data, const Vec3& origin,
+                 const Vec3& dir, double t0, bool withGradient);
+  /// Convenience for a rectilinear field (tests).
   CellRaySampler(const ScalarField& field, const CellIndex& c, const Vec3& origin, const Vec3& dir, double t0,
-                 bool withGradient);
+                 bool withGradient)
+      : CellRaySampler(field.lattice(), c, load(field, c), origin, dir, t0, withGradient) {}
 
   float value(double t) const {
     const double s = t - m_t0;
@@ -33,6 +38,11 @@ class CellRaySampler {
   }
 
  private:
+  static CellData load(const ScalarField& f, const CellIndex& c) {
+    CellData d;
+    f.loadCell(c, d, nullptr);
+    return d;
+  }
   double m_t0;
   double m_v[4];
   double m_g[3][4] = {};

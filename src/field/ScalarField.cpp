@@ -129,6 +129,23 @@ FieldSample ScalarField::sample(const CellIndex& c, const Vec3& p) const {
   return s;
 }
 
+bool ScalarField::loadCell(const CellIndex& c, CellData& out, VolumeAccessor*) const {
+  bool finite = true;
+  for (int n = 0; n < 8; ++n) {
+    const std::size_t id = m_lattice.nodeId(c[0] + (n & 1), c[1] + ((n >> 1) & 1), c[2] + ((n >> 2) & 1));
+    out.value[n] = m_values[id];
+    out.gradient[n] = m_gradients[id];
+    finite = finite && !std::isnan(out.value[n]);
+  }
+  return finite;  // a no-data corner makes the whole cell transparent (the NaN policy)
+}
+
+float ScalarField::valueAt(const Vec3& p, VolumeAccessor*) const {
+  CellIndex c;
+  if (!locate(p, c)) return std::numeric_limits<float>::quiet_NaN();
+  return sampleValue(c, p);
+}
+
 bool ScalarField::locate(const Vec3& p, CellIndex& c) const {
   for (int a = 0; a < 3; ++a) {
     const int i = m_lattice.locate(a, p[std::size_t(a)]);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "base/Vec3.h"
+#include "field/Volume.h"
 #include "lattice/Lattice.h"
 
 namespace voxsurf {
@@ -20,14 +21,18 @@ struct FieldSample {
   Vec3f gradient{};  ///< d value / d world, trilinear blend of node gradients
 };
 
-class ScalarField {
+class ScalarField : public Volume {
  public:
   ScalarField() = default;
   /// `values` has lattice.totalNodes() entries, x fastest. Throws InputError on a count mismatch.
   ScalarField(Lattice lattice, std::vector<float> values, std::string name = "scalars");
 
-  const Lattice& lattice() const { return m_lattice; }
-  const std::string& name() const { return m_name; }
+  const Lattice& lattice() const override { return m_lattice; }
+  const std::string& name() const override { return m_name; }
+  const Affine3& worldToVolume() const override { return m_identity; }
+  std::unique_ptr<VolumeAccessor> makeAccessor() const override { return nullptr; }
+  bool loadCell(const CellIndex& c, CellData& out, VolumeAccessor*) const override;
+  float valueAt(const Vec3& p, VolumeAccessor*) const override;
   float value(int i, int j, int k) const { return m_values[m_lattice.nodeId(i, j, k)]; }
   const Vec3f& nodeGradient(int i, int j, int k) const { return m_gradients[m_lattice.nodeId(i, j, k)]; }
   const std::vector<float>& values() const { return m_values; }
@@ -46,6 +51,7 @@ class ScalarField {
   void computeGradients();
 
   Lattice m_lattice;
+  Affine3 m_identity;
   std::vector<float> m_values;
   std::vector<Vec3f> m_gradients;
   std::string m_name;

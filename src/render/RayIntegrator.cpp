@@ -30,19 +30,24 @@ double boxEntry(const Box3& b, const Vec3& o, const Vec3& d) {
 }
 }  // namespace
 
-double defaultStep(const Lattice& lattice) {
+double defaultStep(const Volume& volume) {
+  const Lattice& lattice = volume.lattice();
+  const Affine3 toWorld = volume.worldToVolume().inverse();
   double best = kInf;
   for (int a = 0; a < 3; ++a) {
+    Vec3 axis;
+    axis[std::size_t(a)] = 1.0;
+    const double worldPerUnit = length(toWorld.linear(axis));
     std::vector<double> w;
     for (int i = 0; i < lattice.cellCount(a); ++i) w.push_back(lattice.coord(a, i + 1) - lattice.coord(a, i));
     std::nth_element(w.begin(), w.begin() + std::ptrdiff_t(w.size() / 2), w.end());
-    best = std::min(best, w[w.size() / 2]);
+    best = std::min(best, w[w.size() / 2] * worldPerUnit);
   }
   return 0.5 * best;
 }
 
 struct RayIntegrator::RayState {
-  Vec3 origin, dir;
+  Vec3 origin, dir;  // in the volume's space (walk, triangle tests, sampling); t is shared with world
   Vec3f viewDir;  // towards the eye
   double tStart = 0;
   double transmittance = 1;
@@ -65,7 +70,7 @@ struct RayIntegrator::RayState {
 RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& settings)
     : m_scene(scene), m_settings(settings), m_shader(scene.lighting) {
   if (scene.volume) {
-    m_step = settings.step > 0 ? settings.step : defaultStep(scene.volume->lattice());
+    m_step = settings.step > 0 ? settings.step : defaultStep(*scene.volume);
     m_volumeVisible = scene.transferFunction.anyOpacity();
   }
   for (const auto& o : scene.surfaces->objects()) m_anySolid = m_anySolid || o.solid;
@@ -84,7 +89,19 @@ void RayIntegrator::integrateVolume(RayState& s, double a, double b, const CellI
   if (s.solidsInside > 0 && !m_settings.showVolumeInside) return;
   const TransferFunction& tf = m_scene.transferFunction;
   const bool needGradient = tf.hasIsoContours() || m_scene.volumeShading.enabled;
-  const CellRaySampler field(*m_scene.volume, vc, s.origin, s.dir, a, needGradient);
+  CellData cell;
+  if (!m_scene.volume->loadCell(vc, cell, s.scratch->accessor.get())) return;  // no data here
+  if (m_settings.skipEmpty && !m_scene.activeCells.cellCount()) {
+    // Exact skip from the corners (the cell-level test ActiveCells precomputes for dense grids).
+    float lo = cell.value[0], hi = cell.value[0], gmax = 0;
+    for (int n = 0; n < 8; ++n) {
+      lo = std::min(lo, cell.value[n]);
+      hi = std::max(hi, cell.value[n]);
+      gmax = std::max(gmax, length(cell.gradient[n]));
+    }
+    if (!tf.mayBeVisible(lo, hi, gmax)) return;
+  }
+  const CellRaySampler field(m_scene.volume->lattice(), vc, cell, s.origin, s.dir, a, needGradient);
   const double step = m_step;
   // Pieces between consecutive global lattice points k*step (relative to tStart).
   double k = std::floor((a - s.tStart) / step);
@@ -127,15 +144,11 @@ void RayIntegrator::shadeHit(RayState& s, const SurfaceHit& h) const {
   const SurfaceObject& obj = m_scene.surfaces->objects()[h.object];
   const float b0 = 1.0f - h.b1 - h.b2;
   Vec3f n = normalize(tri.normals[0] * b0 + tri.normals[1] * h.b1 + tri.normals[2] * h.b2);
-  if (dot(n, n) == 0.0f) n = Vec3f(normalize(cross(tri.v1 - tri.v0, tri.v2 - tri.v0)));
+  if (dot(n, n) == 0.0f) n = tri.normals[0];
   Rgb color = tri.color;
   if (obj.material.colorMapped && m_scene.volume) {
-    const Vec3 p = s.origin + s.dir * h.t;
-    CellIndex vc;
-    if (m_scene.volume->locate(p, vc)) {
-      const float v = m_scene.volume->sampleValue(vc, p);
-      if (!std::isnan(v)) color = m_scene.transferFunction.lookup(v).color;
-    }
+    const float v = m_scene.volume->valueAt(s.origin + s.dir * h.t, s.scratch->accessor.get());
+    if (!std::isnan(v)) color = m_scene.transferFunction.lookup(v).color;
   }
   const Rgb c = m_shader.shadeSurface(color, n, s.viewDir, h.t, obj.material);
   const float alpha = Shader::surfaceAlpha(obj.material, n, s.viewDir);
@@ -151,7 +164,7 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
   const SurfaceSet& surfaces = *m_scene.surfaces;
   const auto& tris = surfaces.triangles();
   const auto& objects = surfaces.objects();
-  scratch.prepare(tris.size(), objects.size());
+  scratch.prepare(tris.size(), objects.size(), m_scene.volume);
   scratch.history.clear(1e-7, 1e-12 * m_scene.surfaces->coordinateScale());
   std::fill(scratch.insideDepth.begin(), scratch.insideDepth.end(), 0);
   if (++scratch.stamp == 0) {  // wrapped: reset the mailbox
@@ -160,8 +173,13 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
   }
 
   RayState s;
-  s.origin = origin;
-  s.dir = dir;
+  if (m_scene.volume && !m_scene.volume->worldToVolume().isIdentity()) {
+    s.origin = m_scene.volume->worldToVolume().apply(origin);
+    s.dir = m_scene.volume->worldToVolume().linear(dir);
+  } else {
+    s.origin = origin;
+    s.dir = dir;
+  }
   s.viewDir = Vec3f(-dir);
   s.tStart = tStart;
   s.scratch = &scratch;
@@ -169,10 +187,10 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
   // Backward extension: start outside every solid so the inside state is known.
   double tBegin = tStart;
   if (m_anySolid) {
-    const double entry = boxEntry(m_solidBounds, origin, dir);
+    const double entry = boxEntry(m_solidBounds, s.origin, s.dir);
     if (entry < tStart) tBegin = entry;
   }
-  const RayTriangleSetup setup(origin, dir);
+  const RayTriangleSetup setup(s.origin, s.dir);
   const IndexGrid& grid = m_scene.accel->grid;
   const SurfaceIndex& index = m_scene.accel->index;
   const bool sampleVolume = m_volumeVisible && m_scene.volume;
@@ -191,7 +209,7 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
     if (h.t >= tStart) shadeHit(s, h);
   };
 
-  CellWalker walker(grid.lattice, origin, dir, tBegin, kInf);
+  CellWalker walker(grid.lattice, s.origin, s.dir, tBegin, kInf);
   CellSpan span;
   while (!s.done && walker.next(span)) {
     for (const std::uint32_t ti : index.trianglesIn(grid.lattice.cellId(span.cell))) {
@@ -213,7 +231,7 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
     }
     CellIndex vc{};
     const bool volumeCell = sampleVolume && grid.toVolumeCell(span.cell, vc) &&
-                            m_scene.activeCells.active(vc, m_scene.volume->lattice());
+                            (!m_settings.skipEmpty || m_scene.activeCells.active(vc, m_scene.volume->lattice()));
     double cursor = span.t0;
     while (!s.done && scratch.history.takeCluster(span.t1, false, scratch.events)) {
       if (volumeCell) integrateVolume(s, cursor, scratch.events.front().t, vc);

@@ -13,6 +13,7 @@
 // update the counters, so a camera inside a solid (or on its surface) starts inside it,
 // consistently with the ray's own crossings.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "base/Color.h"
@@ -31,10 +32,16 @@ struct RayScratch {
   std::vector<std::uint32_t> mailbox;  ///< per triangle: stamp of the last ray that tested it
   std::uint32_t stamp = 0;
   std::vector<int> insideDepth;        ///< per object
+  std::unique_ptr<VolumeAccessor> accessor;  ///< for `accessorOwner`
+  const Volume* accessorOwner = nullptr;
   std::uint64_t samples = 0;           ///< volume samples taken (statistics)
   std::uint64_t triangleTests = 0;
 
-  void prepare(std::size_t triangles, std::size_t objects) {
+  void prepare(std::size_t triangles, std::size_t objects, const Volume* volume) {
+    if (volume != accessorOwner) {
+      accessor = volume ? volume->makeAccessor() : nullptr;
+      accessorOwner = volume;
+    }
     if (mailbox.size() != triangles) {
       mailbox.assign(triangles, 0);
       stamp = 0;
@@ -71,7 +78,7 @@ class RayIntegrator {
   bool m_anySolid = false;
 };
 
-/// The default step for `step == 0`: half the smallest per-axis median cell width.
-double defaultStep(const Lattice& lattice);
+/// The default step for `step == 0`: half the smallest per-axis median cell width, in world units.
+double defaultStep(const Volume& volume);
 
 }  // namespace voxsurf

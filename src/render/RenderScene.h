@@ -15,8 +15,9 @@
 
 namespace voxsurf {
 
-/// The walk lattice plus the index over it. Depends only on the volume's lattice and the
-/// surfaces, so it can be reused across time steps that share a lattice.
+/// The walk lattice plus the index over it, in the volume's space (surfaces are added to the
+/// SurfaceSet with the volume's worldToVolume map). Depends only on the volume's lattice and
+/// map and the surfaces, so it can be reused across time steps that share them.
 struct SurfaceAccel {
   IndexGrid grid;
   SurfaceIndex index;
@@ -30,7 +31,7 @@ struct SurfaceAccel {
 };
 
 struct RenderScene {
-  const ScalarField* volume = nullptr;  ///< may be null (meshes only)
+  const Volume* volume = nullptr;       ///< may be null (meshes only)
   TransferFunction transferFunction;
   VolumeShading volumeShading;
   const SurfaceSet* surfaces = nullptr; ///< never null (may be empty)

@@ -13,7 +13,10 @@ struct RenderSettings {
   float terminationOpacity = 0.999f;  ///< early ray termination threshold
   int tileSize = 16;
   IndexBuilder indexBuilder = IndexBuilder::Exact;  ///< None: every polygon tested in every cell
-  bool skipEmpty = true;          ///< exact empty-space skipping (ActiveCells); false samples every cell
+  /// Exact empty-space skipping: cells whose corner values and gradients cannot reach any
+  /// opacity are not sampled (RenderScene::activeCells when built, else tested per visit);
+  /// false samples every cell (the reference for the bit-identity test).
+  bool skipEmpty = true;
   int threads = 0;                ///< 0 = all hardware threads
 };
 

@@ -4,7 +4,8 @@ namespace voxsurf {
 
 std::unique_ptr<PreparedScene> prepareScene(const Scene& scene) {
   auto p = std::make_unique<PreparedScene>();
-  for (const SceneObject& o : scene.objects) p->surfaces.addObject(o.mesh, o.material, o.solid, o.name);
+  const Affine3 toVolume = scene.volume ? scene.volume->worldToVolume() : Affine3::identity();
+  for (const SceneObject& o : scene.objects) p->surfaces.addObject(o.mesh, o.material, o.solid, o.name, toVolume);
   const Lattice* lattice = scene.volume ? &scene.volume->lattice() : nullptr;
   p->accel = SurfaceAccel::build(lattice, p->surfaces, scene.settings.indexBuilder);
   RenderScene& rs = p->renderScene;
@@ -14,7 +15,7 @@ std::unique_ptr<PreparedScene> prepareScene(const Scene& scene) {
   rs.surfaces = &p->surfaces;
   rs.accel = &p->accel;
   rs.lighting = scene.lighting;
-  if (rs.volume && scene.settings.skipEmpty) rs.activeCells = ActiveCells(*rs.volume, rs.transferFunction);
+  if (rs.volume && scene.settings.skipEmpty) rs.activeCells = ActiveCells(*scene.volume, rs.transferFunction);
   return p;
 }
 

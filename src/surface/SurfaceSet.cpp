@@ -6,7 +6,8 @@
 namespace voxsurf {
 
 std::uint32_t SurfaceSet::addObject(const TriangleMesh& mesh, const Material& material, bool solid,
-                                    const std::string& name) {
+                                    const std::string& name, const Affine3& toSpace) {
+  const bool identity = toSpace.isIdentity();
   const auto id = std::uint32_t(m_objects.size());
   SurfaceObject obj;
   obj.name = name;
@@ -16,9 +17,9 @@ std::uint32_t SurfaceSet::addObject(const TriangleMesh& mesh, const Material& ma
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const auto& tri = mesh.triangles[t];
     SurfaceTriangle st;
-    st.v0 = mesh.positions[tri[0]];
-    st.v1 = mesh.positions[tri[1]];
-    st.v2 = mesh.positions[tri[2]];
+    st.v0 = identity ? mesh.positions[tri[0]] : toSpace.apply(mesh.positions[tri[0]]);
+    st.v1 = identity ? mesh.positions[tri[1]] : toSpace.apply(mesh.positions[tri[1]]);
+    st.v2 = identity ? mesh.positions[tri[2]] : toSpace.apply(mesh.positions[tri[2]]);
     const Vec3 e1 = st.v1 - st.v0, e2 = st.v2 - st.v0;
     const Vec3 n = cross(e1, e2);
     // Degenerate: non-finite, zero area, or a sliver whose corner sine |e1 x e2| / (|e1| |e2|)
@@ -29,7 +30,8 @@ std::uint32_t SurfaceSet::addObject(const TriangleMesh& mesh, const Material& ma
       ++m_skipped;
       continue;
     }
-    const Vec3f flat(normalize(n));
+    const Vec3f flat(normalize(identity ? n : cross(mesh.positions[tri[1]] - mesh.positions[tri[0]],
+                                                    mesh.positions[tri[2]] - mesh.positions[tri[0]])));
     if (t < mesh.cornerNormals.size()) {
       st.normals = mesh.cornerNormals[t];
       for (auto& cn : st.normals)

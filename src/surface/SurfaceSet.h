@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "base/Affine.h"
 #include "base/Color.h"
 #include "base/Vec3.h"
 #include "shading/Material.h"
@@ -22,8 +23,8 @@ struct SurfaceObject {
 };
 
 struct SurfaceTriangle {
-  Vec3 v0, v1, v2;
-  std::array<Vec3f, 3> normals;  ///< unit corner normals
+  Vec3 v0, v1, v2;               ///< in the set's space (see addObject)
+  std::array<Vec3f, 3> normals;  ///< unit corner normals, world space
   std::uint32_t object = 0;
   std::uint32_t primitive = 0;  ///< index within its object, for deterministic tie order
   Rgb color;                    ///< face colour (material colour unless the file had one)
@@ -32,7 +33,10 @@ struct SurfaceTriangle {
 class SurfaceSet {
  public:
   /// Adds a mesh; degenerate triangles (zero area, non-finite vertices) are skipped and counted.
-  std::uint32_t addObject(const TriangleMesh& mesh, const Material& material, bool solid, const std::string& name);
+  /// Vertices are stored in the space `toSpace` maps world points to (the volume's space, where
+  /// rays are walked and tested); shading normals stay in world space.
+  std::uint32_t addObject(const TriangleMesh& mesh, const Material& material, bool solid, const std::string& name,
+                          const Affine3& toSpace = Affine3::identity());
 
   const std::vector<SurfaceTriangle>& triangles() const { return m_triangles; }
   const std::vector<SurfaceObject>& objects() const { return m_objects; }

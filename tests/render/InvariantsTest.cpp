@@ -143,15 +143,20 @@ TEST(Invariants, EmptySpaceSkippingIsBitIdentical) {
       d.unitLength = 0.1;
       f.scene.transferFunction = TransferFunction(d);
     }
-    const Image full = renderImage(f.scene, cameraFor({}), f.settings);
-    f.scene.activeCells = ActiveCells(*f.field, f.scene.transferFunction);
-    RenderStats skipped, all;
+    RenderStats all, skipped, perVisit;
+    f.settings.skipEmpty = false;  // the reference: every cell sampled
+    const Image full = renderImage(f.scene, cameraFor({}), f.settings, &all);
+    f.settings.skipEmpty = true;
+    f.scene.activeCells = ActiveCells(*f.field, f.scene.transferFunction);  // precomputed per cell
     const Image skip = renderImage(f.scene, cameraFor({}), f.settings, &skipped);
-    f.scene.activeCells = ActiveCells();
-    renderImage(f.scene, cameraFor({}), f.settings, &all);
+    f.scene.activeCells = ActiveCells();  // tested from the corners at each visit
+    const Image visit = renderImage(f.scene, cameraFor({}), f.settings, &perVisit);
     ActiveCells cells(*f.field, f.scene.transferFunction);
-    std::printf("variant %d: %zu of %zu cells active, samples %llu -> %llu\n", variant, cells.activeCount(),
-                cells.cellCount(), (unsigned long long)all.samples, (unsigned long long)skipped.samples);
+    std::printf("variant %d: %zu of %zu cells active, samples %llu -> %llu (precomputed) / %llu (per visit)\n",
+                variant, cells.activeCount(), cells.cellCount(), (unsigned long long)all.samples,
+                (unsigned long long)skipped.samples, (unsigned long long)perVisit.samples);
+    EXPECT_TRUE(bitIdentical(full, visit)) << "variant " << variant;
+    EXPECT_EQ(skipped.samples, perVisit.samples);
     EXPECT_TRUE(bitIdentical(full, skip)) << "variant " << variant;
     if (variant == 1) {
       EXPECT_LT(cells.activeCount(), cells.cellCount() / 2);
