@@ -7,5 +7,5 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 $SUDO apt-get update
 $SUDO apt-get install -y --no-install-recommends \
   g++ cmake ninja-build pkg-config \
-  libopenvdb-dev libboost1.74-dev libopenmesh-dev libopenexr-dev libimath-dev libtbb-dev \
+  libopenvdb-dev libboost1.74-dev libboost-iostreams1.74-dev libopenmesh-dev libopenexr-dev libimath-dev libtbb-dev \
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libpng-dev zlib1g-dev

@@ -33,6 +33,9 @@ class ScalarField : public Volume {
   std::unique_ptr<VolumeAccessor> makeAccessor() const override { return nullptr; }
   bool loadCell(const CellIndex& c, CellData& out, VolumeAccessor*) const override;
   float valueAt(const Vec3& p, VolumeAccessor*) const override;
+  std::size_t memoryBytes() const override {
+    return m_values.size() * sizeof(float) + m_gradients.size() * sizeof(Vec3f);
+  }
   float value(int i, int j, int k) const { return m_values[m_lattice.nodeId(i, j, k)]; }
   const Vec3f& nodeGradient(int i, int j, int k) const { return m_gradients[m_lattice.nodeId(i, j, k)]; }
   const std::vector<float>& values() const { return m_values; }

@@ -39,6 +39,8 @@ class Volume {
   /// Trilinear value at a volume-space point (NaN outside the data).
   virtual float valueAt(const Vec3& volumePoint, VolumeAccessor* accessor) const = 0;
   virtual const std::string& name() const = 0;
+  /// Resident memory of the volume's data, bytes (for plans and the pipeline's resident limit).
+  virtual std::size_t memoryBytes() const { return 0; }
 };
 
 }  // namespace voxsurf

@@ -1,0 +1,48 @@
+#pragma once
+// The animation frame pipeline as a oneTBB flow graph:
+//
+//   frames --> [limiter: resident frames] --> load steps --> build/reuse index --> render views --> write
+//                  ^                                                                                |
+//                  +----------------------------- frame done -----------------------------------------+
+//
+// Loads run ahead of rendering and writes behind it, up to `residentFrames` frames in flight;
+// each in-flight frame holds its 1-2 volume steps, and a step is kept only while an in-flight
+// frame or the next frame to load needs it, so at most `residentFrames` steps are resident with
+// hold/nearest mapping (`residentFrames` + 1 with linear). The index is rebuilt only when the
+// volume's lattice/transform or the frame's surfaces change: a static scene builds it once.
+// Each stage is serial; rendering is parallel inside (tiles), so every frame is bit-identical
+// to rendering it alone.
+#include <atomic>
+#include <functional>
+#include <vector>
+
+#include "pipeline/FrameSource.h"
+
+namespace voxsurf {
+
+struct FrameGraphOptions {
+  int residentFrames = 2;            ///< >= 1
+  const std::atomic<bool>* cancel = nullptr;  ///< set (e.g. by SIGINT): no new frames start
+  /// Called after each frame is written (from the write stage): frame, seconds it took to render.
+  std::function<void(const FrameJob&, double renderSeconds)> onFrameWritten;
+};
+
+struct FrameGraphStats {
+  int framesWritten = 0;
+  int stepLoads = 0;
+  int indexBuilds = 0;
+  int peakResidentSteps = 0;
+  std::size_t peakResidentBytes = 0;
+  double seconds = 0;
+  bool cancelled = false;
+};
+
+/// Runs `jobs` in order. Errors in any stage stop the graph and are rethrown after it drains
+/// (frames already written stay written).
+FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& source, const FrameGraphOptions& options);
+
+/// The same frames one after another with no overlap (the reference for the graph's
+/// throughput and for bit-identity tests).
+FrameGraphStats runFramesSequentially(const std::vector<FrameJob>& jobs, FrameSource& source);
+
+}  // namespace voxsurf

@@ -1,0 +1,56 @@
+#include "pipeline/InterpolatedVolume.h"
+
+#include <cstring>
+
+#include "base/Error.h"
+
+namespace voxsurf {
+
+namespace {
+struct PairAccessor : VolumeAccessor {
+  std::unique_ptr<VolumeAccessor> a, b;
+};
+}  // namespace
+
+bool InterpolatedVolume::sameLattice(const Volume& a, const Volume& b) {
+  for (int axis = 0; axis < 3; ++axis)
+    if (a.lattice().coords(axis) != b.lattice().coords(axis)) return false;
+  return std::memcmp(&a.worldToVolume(), &b.worldToVolume(), sizeof(Affine3)) == 0;
+}
+
+InterpolatedVolume::InterpolatedVolume(std::shared_ptr<const Volume> a, std::shared_ptr<const Volume> b,
+                                       double weightB)
+    : m_a(std::move(a)), m_b(std::move(b)), m_w(weightB) {
+  if (!sameLattice(*m_a, *m_b))
+    throw InputError("volume.interpolation: linear needs time steps on the same lattice and transform; these two "
+                     "steps differ (use 'hold' or 'nearest')");
+}
+
+std::unique_ptr<VolumeAccessor> InterpolatedVolume::makeAccessor() const {
+  auto p = std::make_unique<PairAccessor>();
+  p->a = m_a->makeAccessor();
+  p->b = m_b->makeAccessor();
+  return p;
+}
+
+bool InterpolatedVolume::loadCell(const CellIndex& c, CellData& out, VolumeAccessor* accessor) const {
+  auto* pa = static_cast<PairAccessor*>(accessor);
+  CellData b;
+  const bool okA = m_a->loadCell(c, out, pa ? pa->a.get() : nullptr);
+  const bool okB = m_b->loadCell(c, b, pa ? pa->b.get() : nullptr);
+  if (!okA || !okB) return false;
+  const float w = float(m_w), u = 1.0f - w;
+  for (int n = 0; n < 8; ++n) {
+    out.value[n] = u * out.value[n] + w * b.value[n];
+    out.gradient[n] = out.gradient[n] * u + b.gradient[n] * w;
+  }
+  return true;
+}
+
+float InterpolatedVolume::valueAt(const Vec3& p, VolumeAccessor* accessor) const {
+  auto* pa = static_cast<PairAccessor*>(accessor);
+  const float a = m_a->valueAt(p, pa ? pa->a.get() : nullptr), b = m_b->valueAt(p, pa ? pa->b.get() : nullptr);
+  return float((1.0 - m_w) * a + m_w * b);
+}
+
+}  // namespace voxsurf
