@@ -1,0 +1,82 @@
+#include "pipeline/FrameWriter.h"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "base/Error.h"
+#include "imageio/PngWriter.h"
+#include "render/Camera.h"
+
+namespace voxsurf {
+
+Imath::M44f worldToCameraMatrix(const CameraDesc& desc) {
+  const Camera cam(desc, 1, 1);
+  const Vec3 axes[3] = {cam.right(), cam.up(), cam.forward()};
+  Imath::M44f m;  // identity
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 3; ++i) m[i][j] = float(axes[j][std::size_t(i)]);
+    m[3][j] = float(-dot(desc.position, axes[j]));
+    m[j][3] = 0;
+  }
+  m[3][3] = 1;
+  return m;
+}
+
+Imath::M44f worldToNdcMatrix(const CameraDesc& desc, int width, int height) {
+  const double aspect = double(width) / double(height);
+  Imath::M44f p;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) p[i][j] = 0;
+  if (desc.projection == CameraDesc::Projection::Perspective) {
+    const double hh = std::tan(desc.fovYDegrees * std::numbers::pi / 360.0), hw = hh * aspect;
+    p[0][0] = float(0.5 / hw);
+    p[2][0] = float(0.5 - 0.5 * desc.shiftX * hh / hw);
+    p[1][1] = float(-0.5 / hh);
+    p[2][1] = float(0.5 + 0.5 * desc.shiftY);
+    p[2][2] = 1;
+    p[2][3] = 1;  // w = z_camera
+  } else {
+    const double hh = desc.orthoHeight * 0.5, hw = hh * aspect;
+    p[0][0] = float(0.5 / hw);
+    p[3][0] = float(0.5 - 0.5 * desc.shiftX * hh / hw);
+    p[1][1] = float(-0.5 / hh);
+    p[3][1] = float(0.5 + 0.5 * desc.shiftY);
+    p[2][2] = 1;
+    p[3][3] = 1;
+  }
+  return worldToCameraMatrix(desc) * p;
+}
+
+std::string stepsAttribute(const StepSample& steps) {
+  std::ostringstream os;
+  for (std::size_t i = 0; i < steps.steps.size(); ++i)
+    os << (i ? "," : "") << steps.steps[i].first << ":" << steps.steps[i].second;
+  return os.str();
+}
+
+void writeFrameOutputs(const FrameJob& job, const std::vector<Image>& views, const FrameOutputOptions& options) {
+  if (views.size() != job.views.size() || views.empty())
+    throw RenderError("frame " + std::to_string(job.frame) + ": view count mismatch");
+  auto frameFor = [&](std::size_t first, std::size_t count) {
+    ExrFrame f;
+    for (std::size_t v = first; v < first + count; ++v) f.views.push_back({job.views[v].name, &views[v]});
+    const CameraDesc& cam = job.views[first].camera;
+    f.worldToCamera = worldToCameraMatrix(cam);
+    f.worldToNDC = worldToNdcMatrix(cam, views[first].width, views[first].height);
+    f.framesPerSecond = FrameRate::fromDouble(options.fps);
+    f.attributes["voxsurf:frame"] = job.frame;
+    f.attributes["voxsurf:time"] = job.time;
+    f.attributes["voxsurf:timeSteps"] = stepsAttribute(job.steps);
+    return f;
+  };
+  // Preview first: if it fails, no EXR under a final name claims the frame is complete.
+  if (!job.png.empty()) writePngPreview(job.png, views[0], options.previewBackground);
+  if (!job.output.empty()) {
+    writeExr(job.output, frameFor(0, views.size()), options.exr);
+  } else {
+    for (std::size_t v = 0; v < views.size(); ++v) writeExr(job.views[v].output, frameFor(v, 1), options.exr);
+  }
+}
+
+}  // namespace voxsurf
