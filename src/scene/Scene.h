@@ -9,6 +9,7 @@
 #include "render/Camera.h"
 #include "render/RenderSettings.h"
 #include "render/SceneObject.h"
+#include "scene/AnimationDesc.h"
 #include "shading/Lighting.h"
 #include "shading/Material.h"
 #include "shading/TransferFunctionDesc.h"
@@ -22,15 +23,21 @@ struct OutputSettings {
 };
 
 struct Scene {
-  std::filesystem::path sourceFile;   ///< the scene file (baseDir/displayName for parseScene)
-  std::optional<ScalarField> volume;  ///< absent for a meshes-only scene
+  std::filesystem::path sourceFile;  ///< the scene file (baseDir/displayName for parseScene)
+  /// Absent for a meshes-only scene, and when the volume is a sequence, a .pvd or a .vtr /
+  /// .vdb file: then animation.volume describes it and the pipeline loads it.
+  std::optional<ScalarField> volume;
   TransferFunctionDesc transferFunction;
   VolumeShading volumeShading;
-  std::vector<SceneObject> objects;
+  std::vector<SceneObject> objects;  ///< the `file` meshes; `sequence` meshes are in animation.meshes
   Lighting lighting;
+  /// The static camera. Without camera.position / look_at (a path or orbit scene) it is the
+  /// first path key, or the orbit at start_degrees, so a single-frame render shows a pose of the
+  /// animation; projection, ortho height and near clip always come from here.
   CameraDesc camera;
   RenderSettings settings;
-  OutputSettings output;
+  OutputSettings output;    ///< exr / png may hold frame and view placeholders, not expanded
+  AnimationDesc animation;  ///< parsed and validated only; the pipeline expands it
 };
 
 }  // namespace voxsurf

@@ -18,9 +18,18 @@ struct Located {
   SourceLoc loc;
 };
 
+/// `volume`: one of file | sequence | pvd. series.path is the given path resolved against the
+/// scene directory; pathLoc is its value's location.
 struct VolumeDesc {
-  Located<std::filesystem::path> file;  ///< resolved against the scene directory
-  std::string arrayName;                ///< empty: the first SCALARS array
+  AnimatedVolumeDesc series;
+  SourceLoc pathLoc;
+  std::string key;  ///< "volume.file", "volume.sequence" or "volume.pvd", for messages
+
+  /// A single legacy VTK file: the one kind loadScene() loads itself.
+  bool loadedByScene() const {
+    return series.source == AnimatedVolumeDesc::Source::File &&
+           series.format == AnimatedVolumeDesc::Format::LegacyVtk;
+  }
 };
 
 struct NamedMaterial {
@@ -30,8 +39,10 @@ struct NamedMaterial {
 };
 
 struct MeshDesc {
-  std::string path;                     ///< "meshes[1]", for messages
-  Located<std::filesystem::path> file;  ///< resolved against the scene directory
+  std::string path;  ///< "meshes[1]", for messages
+  Located<std::filesystem::path>
+      file;               ///< `file`, or the `sequence` pattern; resolved against the scene directory
+  bool sequence = false;  ///< `file` is a per-frame pattern, not loaded by the scene
   std::string name;
   /// A name from SceneDesc::materials, replaced by that material in validation.
   std::optional<Located<std::string>> materialName;
@@ -39,12 +50,26 @@ struct MeshDesc {
   bool sheet = false;  ///< `solid: sheet`: never a solid, even when closed
   double creaseAngleDegrees = 30.0;
   Transform transform;
+  std::vector<MeshKeyframe> keyframes;
+  std::vector<SourceLoc> keyframeFrameLocs;  ///< parallel to keyframes
+};
+
+/// Locations of one camera.path key, for the validator's messages.
+struct PathKeyLocs {
+  SourceLoc timing;  ///< of its frame or time value
+  SourceLoc lookAt;
+  SourceLoc up;  ///< the key map's when `up` was not given
+  bool upGiven = false;
 };
 
 struct CameraSpec {
   CameraDesc desc;
   SourceLoc loc, lookAtLoc, upLoc;  ///< upLoc is the camera map's when `up` was not given
   bool upGiven = false;
+  bool staticGiven = true;  ///< position and look_at were given (else path or orbit is)
+  std::optional<CameraPathDesc> path;
+  std::vector<PathKeyLocs> pathKeyLocs;  ///< parallel to path->keys
+  std::optional<CameraOrbitDesc> orbit;
 };
 
 struct SceneDesc {
@@ -60,6 +85,13 @@ struct SceneDesc {
   CameraSpec camera;
   RenderSettings settings;
   OutputSettings output;
+  /// output.exr / output.png as written (placeholders are checked in this text, not in the
+  /// resolved path, whose directory may hold any characters); empty when not given.
+  Located<std::string> outputExrText, outputPngText;
+  /// The `animation` and `stereo` sections. The build step moves in the volume, mesh and
+  /// camera parts (from `volume`, `meshes` and `camera`).
+  AnimationDesc animation;
+  SourceLoc stereoLayoutLoc;  ///< of stereo.layout's value; the stereo map's when not given
 };
 
 }  // namespace voxsurf::detail::scene

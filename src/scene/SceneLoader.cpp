@@ -1,11 +1,14 @@
 #include "scene/SceneLoader.h"
 
+#include <cmath>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "base/Error.h"
 #include "meshio/MeshLoader.h"
 #include "meshio/Transform.h"
+#include "scene/AnimationParser.h"
 #include "scene/SceneParser.h"
 #include "scene/SceneValidator.h"
 #include "volumeio/VtkRectilinear.h"
@@ -17,9 +20,9 @@ using namespace detail::scene;
 
 ScalarField loadVolume(const ParseContext& ctx, const VolumeDesc& v) {
   try {
-    return readVtkRectilinear(v.file.value, v.arrayName);
+    return readVtkRectilinear(v.series.path, v.series.arrayName);
   } catch (const InputError& e) {
-    ctx.fail(v.file.loc, std::string("volume.file: ") + e.what());
+    ctx.fail(v.pathLoc, v.key + ": " + e.what());
   }
 }
 
@@ -32,7 +35,8 @@ SceneObject loadObject(const ParseContext& ctx, const MeshDesc& m) {
     options.creaseAngleDegrees = m.creaseAngleDegrees;
     MeshLoadResult loaded = loadMeshWithInfo(m.file.value, options);
     object.mesh = std::move(loaded.mesh);
-    for (const std::string& w : loaded.info.warnings) object.warnings.push_back(m.file.value.string() + ": " + w);
+    for (const std::string& w : loaded.info.warnings)
+      object.warnings.push_back(m.file.value.string() + ": " + w);
   } catch (const InputError& e) {
     ctx.fail(m.file.loc, m.path + ".file: " + e.what());
   }
@@ -48,16 +52,71 @@ SceneObject loadObject(const ParseContext& ctx, const MeshDesc& m) {
   return object;
 }
 
+/// The camera a single-frame render uses: the static one, else the first pose of the path or
+/// orbit (no interpolation: the pipeline owns that).
+CameraDesc singleFrameCamera(const CameraSpec& spec) {
+  CameraDesc c = spec.desc;
+  if (spec.staticGiven) return c;
+  if (spec.path) {
+    const CameraPathKeyDesc& first = spec.path->keys.front();
+    c.position = first.position;
+    c.lookAt = first.lookAt;
+    c.up = first.up;
+    c.fovYDegrees = first.fovYDegrees;
+  } else if (spec.orbit) {
+    const CameraOrbitDesc& o = *spec.orbit;
+    const double a = o.startDegrees * std::numbers::pi / 180;
+    c.position = {o.center.x + o.radius * std::cos(a), o.center.y + o.radius * std::sin(a), o.height};
+    c.lookAt = {o.center.x, o.center.y, o.targetHeight};
+    c.up = {0, 0, 1};
+  }
+  return c;
+}
+
+MeshAnimationDesc meshAnimation(const ParseContext& ctx, const MeshDesc& m, std::size_t listIndex,
+                                std::optional<std::size_t> objectIndex) {
+  MeshAnimationDesc a;
+  a.listIndex = listIndex;
+  a.objectIndex = objectIndex;
+  a.name = m.name;
+  if (m.sequence) {
+    a.sequence = m.file.value;
+    a.sequenceLoc = locate(ctx, m.file.loc);
+  }
+  a.material = m.material;
+  a.sheet = m.sheet;
+  a.creaseAngleDegrees = m.creaseAngleDegrees;
+  a.transform = m.transform;
+  a.keyframes = m.keyframes;
+  return a;
+}
+
 Scene buildScene(SceneDesc&& d) {
   const ParseContext ctx(d.displayName);
   Scene s;
   s.sourceFile = d.sourceFile;
-  if (d.volume) s.volume = loadVolume(ctx, *d.volume);
-  for (const MeshDesc& m : d.meshes) s.objects.push_back(loadObject(ctx, m));
+  s.animation = std::move(d.animation);
+  if (d.volume && d.volume->loadedByScene()) {
+    s.volume = loadVolume(ctx, *d.volume);
+  } else if (d.volume) {
+    s.animation.volume = d.volume->series;
+  }
+  for (std::size_t i = 0; i < d.meshes.size(); ++i) {
+    const MeshDesc& m = d.meshes[i];
+    std::optional<std::size_t> objectIndex;
+    if (!m.sequence) {
+      objectIndex = s.objects.size();
+      s.objects.push_back(loadObject(ctx, m));
+    }
+    if (m.sequence || !m.keyframes.empty())
+      s.animation.meshes.push_back(meshAnimation(ctx, m, i, objectIndex));
+  }
   s.transferFunction = std::move(d.transferFunction);
   s.volumeShading = d.volumeShading;
   s.lighting = std::move(d.lighting);
-  s.camera = d.camera.desc;
+  s.camera = singleFrameCamera(d.camera);
+  s.animation.cameraPath = std::move(d.camera.path);
+  s.animation.cameraOrbit = std::move(d.camera.orbit);
   s.settings = d.settings;
   s.output = std::move(d.output);
   return s;

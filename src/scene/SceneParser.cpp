@@ -1,6 +1,7 @@
 #include "scene/SceneParser.h"
 
 #include "base/Error.h"
+#include "scene/AnimationParser.h"
 
 namespace voxsurf::detail::scene {
 namespace {
@@ -11,25 +12,9 @@ struct Parser {
   const ParseContext& ctx;
   fs::path baseDir;
 
-  fs::path resolve(const std::string& text) const {
-    const fs::path p(text);
-    return p.is_absolute() ? p.lexically_normal() : (baseDir / p).lexically_normal();
-  }
+  fs::path resolve(const std::string& text) const { return resolveScenePath(baseDir, text); }
 
-  Located<fs::path> filePath(const YamlValue& v) const {
-    const std::string text = readString(ctx, v);
-    if (text.empty()) ctx.fail(v.loc, v.path + " must be a file path, got an empty value");
-    return {resolve(text), v.loc};
-  }
-
-  VolumeDesc volume(const YamlValue& v) const {
-    MapReader r(ctx, v, schema::volume);
-    VolumeDesc d;
-    d.file = filePath(r.require("file"));
-    d.arrayName = r.get<std::string>("array", "");
-    r.finish();
-    return d;
-  }
+  Located<fs::path> filePath(const YamlValue& v) const { return readFilePath(ctx, v, baseDir); }
 
   void transferFunction(const YamlValue& v, SceneDesc& d) const {
     MapReader r(ctx, v, schema::transferFunction);
@@ -95,15 +80,7 @@ struct Parser {
 
   Transform transform(const YamlValue& v) const {
     MapReader r(ctx, v, schema::transform);
-    Transform t;
-    if (auto scale = r.find("scale")) {
-      t.scale = readScalarOrVec3(ctx, *scale);
-      if (t.scale.x == 0 || t.scale.y == 0 || t.scale.z == 0) {
-        ctx.fail(scale->loc, scale->path + " must not be zero on any axis (it would flatten the mesh)");
-      }
-    }
-    t.rotateDegrees = r.getVec3("rotate_degrees", t.rotateDegrees);
-    t.translate = r.getVec3("translate", t.translate);
+    const Transform t = readPlacement(r);
     r.finish();
     return t;
   }
@@ -112,7 +89,9 @@ struct Parser {
     MapReader r(ctx, v, schema::mesh);
     MeshDesc m;
     m.path = v.path;
-    m.file = filePath(r.require("file"));
+    const auto [index, file] = *r.findOneOf({"file", "sequence"}, MapReader::OneOf::ExactlyOrFirst);
+    m.sequence = index == 1;
+    m.file = m.sequence ? readSequencePattern(ctx, file, baseDir, "mesh.####.obj") : filePath(file);
     m.name = r.get<std::string>("name", "");
     if (m.name.empty()) m.name = m.file.value.stem().string();
     if (auto mat = r.find("material")) {
@@ -130,6 +109,7 @@ struct Parser {
     m.sheet = r.getEnum("solid", false, {{"auto", false}, {"sheet", true}});
     m.creaseAngleDegrees = r.get<double>("crease_angle", m.creaseAngleDegrees, Range::closed(0, 180));
     if (auto t = r.find("transform")) m.transform = transform(*t);
+    if (auto k = r.find("keyframes")) parseMeshKeyframes(ctx, *k, m);
     r.finish();
     return m;
   }
@@ -202,10 +182,15 @@ struct Parser {
     c.projection = r.getEnum("projection", c.projection,
                              {{"perspective", CameraDesc::Projection::Perspective},
                               {"orthographic", CameraDesc::Projection::Orthographic}});
-    c.position = readVec3(ctx, r.require("position"));
-    const YamlValue lookAt = r.require("look_at");
-    c.lookAt = readVec3(ctx, lookAt);
-    spec.lookAtLoc = lookAt.loc;
+    // With a path or an orbit the static position / look-at are optional, but go together.
+    const auto animated = r.findOneOf({"path", "orbit"}, MapReader::OneOf::AtMost);
+    spec.staticGiven = !animated || r.find("position") || r.find("look_at");
+    if (spec.staticGiven) {
+      c.position = readVec3(ctx, r.require("position"));
+      const YamlValue lookAt = r.require("look_at");
+      c.lookAt = readVec3(ctx, lookAt);
+      spec.lookAtLoc = lookAt.loc;
+    }
     spec.upLoc = r.loc();
     if (auto up = r.find("up")) {
       c.up = readVec3(ctx, *up);
@@ -215,6 +200,9 @@ struct Parser {
     c.fovYDegrees = r.get<double>("fov_y", c.fovYDegrees, Range::open(0, 180));
     c.orthoHeight = r.get<double>("ortho_height", c.orthoHeight, Range::above(0));
     c.nearClip = r.get<double>("near", c.nearClip, Range::atLeast(0));
+    if (animated && animated->first == 0)
+      spec.path = parseCameraPath(ctx, animated->second, c, spec.pathKeyLocs);
+    if (animated && animated->first == 1) spec.orbit = parseCameraOrbit(ctx, animated->second);
     r.finish();
     return spec;
   }
@@ -240,7 +228,7 @@ struct Parser {
     r.finish();
   }
 
-  OutputSettings output(const std::optional<YamlValue>& v, const std::string& stem) const {
+  OutputSettings output(const std::optional<YamlValue>& v, const std::string& stem, SceneDesc& d) const {
     OutputSettings o;
     o.exr = (baseDir / "out" / (stem + ".exr")).lexically_normal();
     if (!v) return o;
@@ -250,6 +238,7 @@ struct Parser {
       if (loc.value.extension() != ".exr")
         ctx.fail(loc.loc, "output.exr must be a path ending in .exr, got '" + loc.value.string() + "'");
       o.exr = loc.value;
+      d.outputExrText = {readString(ctx, *exr), exr->loc};
     }
     o.exrOptions.pixelType = r.getEnum("pixel_type", o.exrOptions.pixelType,
                                        {{"half", ExrPixelType::Half}, {"float", ExrPixelType::Float}});
@@ -261,8 +250,13 @@ struct Parser {
       }
     }
     o.exrOptions.writeDepth = r.get<bool>("depth", o.exrOptions.writeDepth);
-    const std::string png = r.get<std::string>("png", "");
-    if (!png.empty()) o.png = resolve(png);
+    if (auto png = r.find("png")) {
+      const std::string text = readString(ctx, *png);
+      if (!text.empty()) {
+        o.png = resolve(text);
+        d.outputPngText = {text, png->loc};
+      }
+    }
     r.finish();
     return o;
   }
@@ -294,7 +288,8 @@ SceneDesc parseSceneDesc(const std::string& yamlText, const fs::path& baseDir,
   SceneDesc d;
   d.displayName = displayName;
   d.sourceFile = (baseDir / fs::path(displayName).filename()).lexically_normal();
-  if (auto v = r.find("volume")) d.volume = p.volume(*v);
+  if (auto v = r.find("animation")) parseAnimation(ctx, *v, d.animation);
+  if (auto v = r.find("volume")) d.volume = parseVolume(ctx, *v, baseDir);
   if (auto v = r.find("transfer_function")) p.transferFunction(*v, d);
   if (auto v = r.find("volume_shading")) d.volumeShading = p.volumeShading(*v);
   if (auto v = r.find("materials")) {
@@ -307,9 +302,10 @@ SceneDesc parseSceneDesc(const std::string& yamlText, const fs::path& baseDir,
   }
   d.lighting = p.lighting(r.find("lighting"));
   d.camera = p.camera(r.require("camera"));
+  if (auto v = r.find("stereo")) d.animation.stereo = parseStereo(ctx, *v, d.stereoLayoutLoc);
   if (auto v = r.find("image")) p.image(*v, d.settings);
   if (auto v = r.find("render")) p.render(*v, d.settings);
-  d.output = p.output(r.find("output"), fs::path(displayName).stem().string());
+  d.output = p.output(r.find("output"), fs::path(displayName).stem().string(), d);
   r.finish();
   return d;
 }

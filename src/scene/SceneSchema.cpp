@@ -12,31 +12,39 @@ bool KeyTable::contains(std::string_view key) const {
 namespace schema {
 namespace {
 using K = const std::string_view;
-K kRoot[] = {"volume",         "transfer_function",
-             "volume_shading", "materials",
-             "meshes",         "lighting",
-             "camera",         "image",
-             "render",         "output"};
-K kVolume[] = {"file", "array"};
+K kRoot[] = {"animation",      "volume",    "transfer_function",
+             "volume_shading", "materials", "meshes",
+             "lighting",       "camera",    "stereo",
+             "image",          "render",    "output"};
+K kAnimation[] = {"fps", "frames", "time_offset", "resident_steps"};
+K kVolume[] = {"file",          "sequence",      "pvd",         "grid", "array", "first_step_time",
+               "step_interval", "interpolation", "sequence_end"};
 K kTransferFunction[] = {"unit_length", "table_size", "points", "iso_contours"};
 K kTfPoint[] = {"value", "color", "opacity"};
 K kIsoContour[] = {"value", "color", "opacity", "thickness"};
 K kVolumeShading[] = {"enabled", "emission", "diffuse", "specular", "shininess"};
 K kMaterial[] = {"color",       "ambient", "diffuse", "specular", "shininess",
                  "translucent", "kt0",     "kt1",     "kt_power", "color_mapped"};
-K kMesh[] = {"file", "name", "material", "solid", "crease_angle", "transform"};
+K kMesh[] = {"file", "sequence", "name", "material", "solid", "crease_angle", "transform", "keyframes"};
 K kTransform[] = {"scale", "rotate_degrees", "translate"};
+K kMeshKeyframe[] = {"frame", "scale", "rotate_degrees", "translate"};
 K kLighting[] = {"lights", "headlight", "depth_cue"};
 K kLight[] = {"direction", "intensity"};
 K kHeadlight[] = {"intensity"};
 K kDepthCue[] = {"k1", "k2"};
-K kCamera[] = {"projection", "position", "look_at", "up", "fov_y", "ortho_height", "near"};
+K kCamera[] = {"projection", "position", "look_at", "up", "fov_y", "ortho_height", "near", "path", "orbit"};
+K kCameraPath[] = {"constant_speed", "keys"};
+K kCameraPathKey[] = {"frame", "time", "position", "look_at", "up", "fov_y"};
+K kCameraOrbit[] = {"center", "radius", "height", "target_height", "start_degrees", "degrees_per_second",
+                    "turns"};
+K kStereo[] = {"interaxial", "convergence", "layout"};
 K kImage[] = {"width", "height", "background"};
 K kRender[] = {"step", "show_volume_inside", "termination_opacity", "tile_size", "index", "threads"};
 K kOutput[] = {"exr", "pixel_type", "compression", "depth", "png"};
 }  // namespace
 
 const KeyTable root{"", kRoot};
+const KeyTable animation{"animation", kAnimation};
 const KeyTable volume{"volume", kVolume};
 const KeyTable transferFunction{"transfer_function", kTransferFunction};
 const KeyTable tfPoint{"transfer_function.points[]", kTfPoint};
@@ -45,22 +53,26 @@ const KeyTable volumeShading{"volume_shading", kVolumeShading};
 const KeyTable material{"materials.<name>", kMaterial};
 const KeyTable mesh{"meshes[]", kMesh};
 const KeyTable transform{"meshes[].transform", kTransform};
+const KeyTable meshKeyframe{"meshes[].keyframes[]", kMeshKeyframe};
 const KeyTable lighting{"lighting", kLighting};
 const KeyTable light{"lighting.lights[]", kLight};
 const KeyTable headlight{"lighting.headlight", kHeadlight};
 const KeyTable depthCue{"lighting.depth_cue", kDepthCue};
 const KeyTable camera{"camera", kCamera};
+const KeyTable cameraPath{"camera.path", kCameraPath};
+const KeyTable cameraPathKey{"camera.path.keys[]", kCameraPathKey};
+const KeyTable cameraOrbit{"camera.orbit", kCameraOrbit};
+const KeyTable stereo{"stereo", kStereo};
 const KeyTable image{"image", kImage};
 const KeyTable render{"render", kRender};
 const KeyTable output{"output", kOutput};
 
 std::span<const KeyTable* const> allTables() {
-  static const KeyTable* const tables[] = {&root,     &volume,     &transferFunction,
-                                           &tfPoint,  &isoContour, &volumeShading,
-                                           &material, &mesh,       &transform,
-                                           &lighting, &light,      &headlight,
-                                           &depthCue, &camera,     &image,
-                                           &render,   &output};
+  static const KeyTable* const tables[] = {
+      &root,          &animation, &volume,   &transferFunction, &tfPoint,      &isoContour,
+      &volumeShading, &material,  &mesh,     &transform,        &meshKeyframe, &lighting,
+      &light,         &headlight, &depthCue, &camera,           &cameraPath,   &cameraPathKey,
+      &cameraOrbit,   &stereo,    &image,    &render,           &output};
   return tables;
 }
 }  // namespace schema

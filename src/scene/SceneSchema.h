@@ -22,6 +22,7 @@ struct KeyTable {
 
 namespace schema {
 extern const KeyTable root;
+extern const KeyTable animation;
 extern const KeyTable volume;
 extern const KeyTable transferFunction;
 extern const KeyTable tfPoint;
@@ -30,11 +31,16 @@ extern const KeyTable volumeShading;
 extern const KeyTable material;  ///< named materials and inline `meshes[].material` maps
 extern const KeyTable mesh;
 extern const KeyTable transform;
+extern const KeyTable meshKeyframe;
 extern const KeyTable lighting;
 extern const KeyTable light;
 extern const KeyTable headlight;
 extern const KeyTable depthCue;
 extern const KeyTable camera;
+extern const KeyTable cameraPath;
+extern const KeyTable cameraPathKey;
+extern const KeyTable cameraOrbit;
+extern const KeyTable stereo;
 extern const KeyTable image;
 extern const KeyTable render;
 extern const KeyTable output;

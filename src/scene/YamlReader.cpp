@@ -337,6 +337,35 @@ YamlValue MapReader::require(std::string_view key) {
   m_ctx.fail(m_value.loc, "missing required key '" + std::string(key) + "' in '" + m_value.path + "'");
 }
 
+std::optional<std::pair<std::size_t, YamlValue>> MapReader::findOneOf(
+    std::initializer_list<std::string_view> keys, OneOf rule) {
+  std::vector<std::string> names;
+  for (std::string_view k : keys) {
+    checkInTable(k);
+    names.emplace_back(k);
+  }
+  std::optional<std::pair<std::size_t, YamlValue>> chosen;
+  for (Entry& e : m_entries) {
+    const auto it = std::find(names.begin(), names.end(), e.key);
+    if (it == names.end()) continue;
+    e.used = true;
+    if (chosen) {
+      m_ctx.fail(e.value.keyLoc, e.value.path + " cannot be combined with " + chosen->second.path +
+                                     "; give " + (rule == OneOf::AtMost ? "at most" : "exactly") +
+                                     " one of " + joinNames(names));
+    }
+    chosen.emplace(std::size_t(it - names.begin()), e.value);
+  }
+  if (chosen || rule == OneOf::AtMost) return chosen;
+  if (rule == OneOf::ExactlyOrFirst) return std::pair<std::size_t, YamlValue>{0, require(names.front())};
+  failOnUnknownKeys();
+  std::string alternatives;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    alternatives += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + ("'" + names[i] + "'");
+  }
+  m_ctx.fail(m_value.loc, "missing required key " + alternatives + " in '" + m_value.path + "'");
+}
+
 Vec3 MapReader::getVec3(std::string_view key, Vec3 fallback, Range range) {
   const std::optional<YamlValue> v = find(key);
   return v ? readVec3(m_ctx, *v, range) : fallback;

@@ -122,6 +122,19 @@ class MapReader {
   /// As find(), but a missing key is an InputError at the map's location.
   YamlValue require(std::string_view key);
 
+  /// How many of a set of alternative keys a map must hold.
+  enum class OneOf {
+    AtMost,          ///< none or one
+    Exactly,         ///< none: "missing required key 'frame' or 'time' in 'camera.path.keys[0]'"
+    ExactlyOrFirst,  ///< none: reported as the first key missing, "missing required key 'file' in 'volume'"
+  };
+  /// Alternatives: the index in `keys` of the one given, with its value (every given one is
+  /// marked used); nullopt when none is given (AtMost only). Two given is an InputError at the
+  /// later one, "volume.sequence cannot be combined with volume.file; give exactly one of file,
+  /// sequence, pvd". A missing required key is reported as require() does.
+  std::optional<std::pair<std::size_t, YamlValue>> findOneOf(std::initializer_list<std::string_view> keys,
+                                                             OneOf rule);
+
   /// get<double|float|int|bool|std::string>(key, fallback, range): the value or the fallback
   /// when absent. `range` applies to numbers only.
   template <typename T>

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 
+#include "scene/AnimationTestScenes.h"
 #include "scene/SceneLoader.h"
 #include "scene/SceneTestFiles.h"
 
@@ -99,8 +100,11 @@ void collectKeys(const YAML::Node& node, const std::string& prefix, std::set<std
 }
 
 TEST(SceneLoader, FullSceneUsesEveryKnownKey) {
+  // Alternatives (volume.file | sequence | pvd, camera.path | orbit, ...) cannot share one scene:
+  // the animation test scenes cover the others.
   std::set<std::string> used;
   collectKeys(YAML::Load(kFullScene), "", used);
+  for (const char* scene : test::kAnimationScenes) collectKeys(YAML::Load(scene), "", used);
   const std::vector<std::string> known = knownSceneKeys();
   EXPECT_EQ(used, std::set<std::string>(known.begin(), known.end()));
 }

@@ -52,19 +52,26 @@ std::set<std::string> documentedKeys(const std::vector<std::string>& lines) {
   return keys;
 }
 
-std::string firstYamlBlock(const std::vector<std::string>& lines) {
-  std::string text;
+/// The ```yaml blocks of the page, in order.
+std::vector<std::string> yamlBlocks(const std::vector<std::string>& lines) {
+  std::vector<std::string> blocks;
   bool inBlock = false;
   for (const std::string& line : lines) {
     if (!inBlock && line == "```yaml") {
       inBlock = true;
+      blocks.emplace_back();
     } else if (inBlock && line == "```") {
-      return text;
+      inBlock = false;
     } else if (inBlock) {
-      text += line + "\n";
+      blocks.back() += line + "\n";
     }
   }
-  return text;
+  return blocks;
+}
+
+std::string firstYamlBlock(const std::vector<std::string>& lines) {
+  const std::vector<std::string> blocks = yamlBlocks(lines);
+  return blocks.empty() ? std::string() : blocks.front();
 }
 
 TEST(SceneReference, DocumentsExactlyTheKeysTheLoaderAccepts) {
@@ -85,6 +92,23 @@ TEST(SceneReference, FullExampleIsAValidScene) {
   EXPECT_TRUE(s.volume.has_value());
   EXPECT_EQ(s.objects.size(), 2u);
   EXPECT_EQ(s.output.exr, dir / "out/booth.exr");
+}
+
+TEST(SceneReference, AnimationExampleIsAValidScene) {
+  const std::vector<std::string> blocks = yamlBlocks(referenceLines());
+  ASSERT_GE(blocks.size(), 2u) << "no animation example (second ```yaml block) in " << referencePage();
+  const fs::path dir = test::sceneTestDir("reference-animation");
+  test::writeTetraObj(dir / "table.obj");  // the sequences are not read by the loader
+  const Scene s = parseScene(blocks[1], dir, "plume.yaml");
+  EXPECT_FALSE(s.volume.has_value());
+  ASSERT_TRUE(s.animation.volume.has_value());
+  EXPECT_EQ(s.animation.volume->source, AnimatedVolumeDesc::Source::Sequence);
+  EXPECT_EQ(s.objects.size(), 1u);
+  EXPECT_EQ(s.animation.meshes.size(), 2u);
+  ASSERT_TRUE(s.animation.cameraPath.has_value());
+  EXPECT_EQ(s.animation.cameraPath->keys.size(), 3u);
+  ASSERT_TRUE(s.animation.stereo.has_value());
+  EXPECT_EQ(s.animation.stereo->layout, StereoDesc::Layout::Separate);
 }
 
 }  // namespace
