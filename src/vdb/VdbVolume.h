@@ -1,0 +1,82 @@
+#pragma once
+// A sparse OpenVDB float grid as a ray-castable Volume, sampled in the grid's index space.
+//
+// Lattice: one node per voxel centre (integer index coordinates) over the active-voxel bounding
+// box, so cell (i,j,k) spans the voxels (i0+i+di, j0+j+dj, k0+k+dk), di,dj,dk in {0,1}. An axis
+// one voxel thick is extended by one node (a cell needs two). The lattice stores only its three
+// coordinate arrays; nothing is densified, and resident memory is the grid's own (proportional
+// to its active voxels) plus those arrays.
+//
+// Map: worldToVolume() is the inverse of the grid's index->world affine map, so rotated,
+// sheared, non-uniformly scaled and mirrored transforms are honoured. Non-linear (frustum)
+// maps are rejected.
+//
+// Inactive space is never sampled: loadCell() returns false unless all 8 corner voxels are
+// active with finite values (non-finite values are "no data", ScalarField's policy). Node
+// gradients are central differences in index space over the 6 neighbours, one-sided where a
+// neighbour is inactive or non-finite, 0 on an axis where both are; world gradient = A^T g,
+// with A the linear part of worldToVolume().
+//
+// An empty grid (no active voxels) gives an empty volume: a one-cell lattice at the index
+// origin whose cell has no data, so it renders nothing (loadVdbVolume rejects empty grids
+// unless asked not to, see VdbIo.h).
+//
+// The grid is shared, not copied; it must not be modified while the volume exists (the
+// per-thread accessors cache its nodes).
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <openvdb/openvdb.h>
+
+#include "field/Volume.h"
+
+namespace voxsurf {
+
+struct VdbVolumeStats {
+  std::uint64_t activeVoxels = 0;
+  std::size_t gridBytes = 0;     ///< openvdb Grid::memUsage(): tree, transform and metadata
+  std::size_t latticeBytes = 0;  ///< the lattice's three coordinate arrays
+  std::size_t bytes() const { return gridBytes + latticeBytes; }
+};
+
+class VdbVolume : public Volume {
+ public:
+  /// `source` names where the grid came from (a file path) for error messages. Throws
+  /// InputError for a null grid, a non-linear or singular transform.
+  explicit VdbVolume(openvdb::FloatGrid::ConstPtr grid, const std::string& source = "");
+
+  const Lattice& lattice() const override { return m_lattice; }
+  const Affine3& worldToVolume() const override { return m_worldToIndex; }
+  /// A per-thread accessor (wraps a FloatGrid::ConstAccessor). Pass it to loadCell/valueAt;
+  /// nullptr works too but builds a temporary accessor per call (slow).
+  std::unique_ptr<VolumeAccessor> makeAccessor() const override;
+  bool loadCell(const CellIndex& c, CellData& out, VolumeAccessor* accessor) const override;
+  /// Trilinear in the 8 voxels around the index-space point; NaN unless all are active and finite.
+  float valueAt(const Vec3& indexPoint, VolumeAccessor* accessor) const override;
+  const std::string& name() const override { return m_name; }
+
+  bool empty() const { return m_stats.activeVoxels == 0; }
+  /// Index coordinate of lattice node 0 on each axis (the active bbox's minimum).
+  const openvdb::Coord& origin() const { return m_origin; }
+  const VdbVolumeStats& stats() const { return m_stats; }
+  const openvdb::FloatGrid& grid() const { return *m_grid; }
+  /// Index -> world (the grid transform's affine map).
+  const Affine3& volumeToWorld() const { return m_indexToWorld; }
+
+ private:
+  template <typename Acc>
+  bool loadCellWith(const CellIndex& c, CellData& out, Acc& acc) const;
+  template <typename Acc>
+  float valueAtWith(const Vec3& p, Acc& acc) const;
+
+  openvdb::FloatGrid::ConstPtr m_grid;
+  Lattice m_lattice;
+  Affine3 m_worldToIndex, m_indexToWorld;
+  openvdb::Coord m_origin;
+  std::string m_name;
+  VdbVolumeStats m_stats;
+};
+
+}  // namespace voxsurf

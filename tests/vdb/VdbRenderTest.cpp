@@ -1,0 +1,348 @@
+// VdbVolumes rendered through the core ray caster against closed forms: Beer-Lambert through
+// boxes of active voxels (axis-aligned and rotated/sheared/mirrored transforms), equality with
+// the rectilinear path on a dense grid, inactive space never sampled, sparse memory and meshes
+// inside a transformed grid.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include "VdbFixtures.h"
+#include "field/ScalarField.h"
+#include "lattice/CellWalker.h"
+
+namespace voxsurf::test {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Opacity 0 at value 0 rising linearly to 0.6 per unit length at 1: sigma(v) = v sigma(0.6).
+void blueRamp(SceneFixture& f) { f.setTransfer(0.0, 1.0, {0, 0, 1}, {0, 0, 1}, 0.0f, 0.6f); }
+double rampSigma(double v) { return v * TransferFunction::sigmaFromOpacity(0.6, 1.0); }
+
+/// Counts loadCell calls on a wrapped volume (atomically: renders are multi-threaded).
+class CountingVolume : public Volume {
+ public:
+  explicit CountingVolume(const Volume& v) : m_v(v) {}
+  const Lattice& lattice() const override { return m_v.lattice(); }
+  const Affine3& worldToVolume() const override { return m_v.worldToVolume(); }
+  std::unique_ptr<VolumeAccessor> makeAccessor() const override { return m_v.makeAccessor(); }
+  bool loadCell(const CellIndex& c, CellData& out, VolumeAccessor* a) const override {
+    ++calls;
+    const bool ok = m_v.loadCell(c, out, a);
+    if (ok) ++withData;
+    return ok;
+  }
+  float valueAt(const Vec3& p, VolumeAccessor* a) const override { return m_v.valueAt(p, a); }
+  const std::string& name() const override { return m_v.name(); }
+  void reset() { calls = withData = 0; }
+
+  mutable std::atomic<std::uint64_t> calls{0}, withData{0};
+
+ private:
+  const Volume& m_v;
+};
+
+// Random rays from a shell around `centre` aimed near it (world).
+struct RayGen {
+  std::mt19937 rng{11};
+  std::uniform_real_distribution<double> u{-1, 1};
+  void next(const Vec3& centre, double reach, double aim, Vec3& o, Vec3& d) {
+    o = centre + Vec3{reach * u(rng), reach * u(rng), reach * u(rng)};
+    d = normalize(centre + Vec3{aim * u(rng), aim * u(rng), aim * u(rng)} - o);
+  }
+};
+
+TEST(VdbRender, AxisAlignedBoxOfActiveVoxelsIsBeerLambertThroughTheBoxOfVoxelCentres) {
+  const Coord a(10, 5, 12), b(30, 25, 40);
+  const double h = 0.1;
+  const Vec3 t{0.3, -1.2, 2.0};
+  VdbScene s(boxGrid(a, b, 0.5f, axisAlignedTransform(h, toVdb(t))));
+  blueRamp(s.f);
+  s.finish();
+  const Vec3 lo = t + Vec3{a.x() * h, a.y() * h, a.z() * h}, hi = t + Vec3{b.x() * h, b.y() * h, b.z() * h};
+  const Vec3 centre = (lo + hi) * 0.5;
+  const RayIntegrator integ(s.f.scene, s.f.settings);
+  RayScratch scratch;
+  RayGen gen;
+  int through = 0;
+  for (int i = 0; i < 2000; ++i) {
+    Vec3 o, d;
+    gen.next(centre, 5.0, 2.0, o, d);
+    const double L = chord(lo, hi, o, d);
+    through += L > 0;
+    ASSERT_NEAR(integ.trace(o, d, 0, scratch).color.a, 1 - std::exp(-rampSigma(0.5) * L), 3e-6) << i;
+  }
+  EXPECT_GT(through, 1000);
+}
+
+TEST(VdbRender, RotatedShearedMirroredBoxIsBeerLambertThroughTheOrientedBox) {
+  const Coord a(-4, 3, 10), b(30, 45, 33);
+  const Transform::Ptr xf = rotatedScaledTransform();
+  VdbScene s(boxGrid(a, b, 0.75f, xf));
+  blueRamp(s.f);
+  s.finish();
+  const Vec3 lo{double(a.x()), double(a.y()), double(a.z())}, hi{double(b.x()), double(b.y()), double(b.z())};
+  const Vec3 centre = toVec3(xf->indexToWorld(toVdb((lo + hi) * 0.5)));
+  const RayIntegrator integ(s.f.scene, s.f.settings);
+  RayScratch scratch;
+  RayGen gen;
+  int through = 0;
+  for (int i = 0; i < 2000; ++i) {
+    Vec3 o, d, oi, di;
+    gen.next(centre, 8.0, 2.0, o, d);
+    rayToIndex(*xf, o, d, oi, di);  // clip in index space; t is the same world distance
+    const double L = chord(lo, hi, oi, di);
+    through += L > 0;
+    ASSERT_NEAR(integ.trace(o, d, 0, scratch).color.a, 1 - std::exp(-rampSigma(0.75) * L), 3e-6) << i;
+  }
+  EXPECT_GT(through, 1000);
+}
+
+// A ball of active voxels (radius 40 around (128,128,128)) in a 256^3 index box spanned by two
+// marker voxels at its corners. Only cells whose 8 corners lie in the ball have data.
+struct BallScene {
+  static constexpr double kR = 40, kC = 128, kH = 0.1;
+  static bool inBall(int i, int j, int k) {
+    const double x = i - kC, y = j - kC, z = k - kC;
+    return x * x + y * y + z * z <= kR * kR;
+  }
+  static FloatGrid::Ptr grid() {
+    FloatGrid::Ptr g = FloatGrid::create(0.0f);
+    g->setTransform(axisAlignedTransform(kH, {-5, 1, 0.5}));
+    FloatGrid::Accessor acc = g->getAccessor();
+    for (int k = 88; k <= 168; ++k)
+      for (int j = 88; j <= 168; ++j)
+        for (int i = 88; i <= 168; ++i)
+          if (inBall(i, j, k)) acc.setValueOn(Coord(i, j, k), 0.5f);
+    acc.setValueOn(Coord(0, 0, 0), 0.5f);
+    acc.setValueOn(Coord(255, 255, 255), 0.5f);
+    return g;
+  }
+  // Walk reference in index space: chord length over cells with data, and cell counts.
+  struct Reference {
+    double length = 0;
+    std::uint64_t visited = 0, withData = 0;
+  };
+  static Reference reference(const Lattice& index, const Vec3& oi, const Vec3& di) {
+    Reference r;
+    CellWalker w(index, oi, di, 0, kInf);
+    CellSpan s;
+    while (w.next(s)) {
+      ++r.visited;
+      bool all = true;
+      for (int n = 0; n < 8; ++n)
+        all = all && inBall(s.cell[0] + (n & 1), s.cell[1] + ((n >> 1) & 1), s.cell[2] + ((n >> 2) & 1));
+      if (!all) continue;
+      ++r.withData;
+      r.length += s.t1 - s.t0;
+    }
+    return r;
+  }
+};
+
+TEST(VdbRender, SparseBallSamplesOnlyCellsWithAllCornersActive) {
+  const VdbVolume vdb(BallScene::grid());
+  ASSERT_EQ(vdb.lattice().nodeCount(0), 256);
+  CountingVolume counting(vdb);
+  SceneFixture f;
+  blueRamp(f);
+  f.scene.volume = &counting;
+  f.scene.surfaces = &f.surfaces;
+  f.accel = SurfaceAccel::build(&vdb.lattice(), f.surfaces, IndexBuilder::Exact);
+  f.scene.accel = &f.accel;
+  std::vector<double> axis(256);
+  for (int i = 0; i < 256; ++i) axis[std::size_t(i)] = i;
+  const Lattice index(axis, axis, axis);
+  const Transform& xf = vdb.grid().transform();
+  const RayIntegrator integ(f.scene, f.settings);
+  RayScratch scratch;
+  RayGen gen;
+  int through = 0, missed = 0;
+  for (int i = 0; i < 300; ++i) {
+    Vec3 o, d, oi, di;
+    // Half aimed at the ball, half anywhere in the 256^3 box (mostly inactive space).
+    const Vec3 ball = toVec3(xf.indexToWorld(Vec3d(128, 128, 128)));
+    gen.next(ball, 30.0, i % 2 ? 3.0 : 12.0, o, d);
+    rayToIndex(xf, o, d, oi, di);
+    const BallScene::Reference ref = BallScene::reference(index, oi, di);
+    counting.reset();
+    scratch.samples = 0;
+    const RayResult r = integ.trace(o, d, 0, scratch);
+    ASSERT_NEAR(r.color.a, 1 - std::exp(-rampSigma(0.5) * ref.length), 3e-6) << i;
+    EXPECT_EQ(counting.withData.load(), ref.withData) << i;
+    EXPECT_EQ(counting.calls.load(), ref.visited) << i << ": every cell on the ray is visited (no hierarchical skip)";
+    if (ref.withData == 0) {
+      ++missed;
+      EXPECT_EQ(r.color.a, 0.0f) << i;
+      EXPECT_EQ(scratch.samples, 0u) << i << ": inactive space must never be sampled";
+    } else {
+      ++through;
+      EXPECT_GT(scratch.samples, 0u);
+    }
+  }
+  EXPECT_GT(through, 100);
+  EXPECT_GT(missed, 30);
+}
+
+TEST(VdbRender, ImageOfInactiveSpaceTakesNoSamples) {
+  const VdbVolume vdb(BallScene::grid());
+  SceneFixture f;
+  blueRamp(f);
+  f.scene.volume = &vdb;
+  f.scene.surfaces = &f.surfaces;
+  f.accel = SurfaceAccel::build(&vdb.lattice(), f.surfaces, IndexBuilder::Exact);
+  f.scene.accel = &f.accel;
+  f.settings.width = 24;
+  f.settings.height = 16;
+  const Transform& xf = vdb.grid().transform();
+  CameraDesc cam;
+  cam.projection = CameraDesc::Projection::Orthographic;
+  cam.orthoHeight = 2.0;  // 2 world units = 20 voxels wide: a window onto the (20,20,*) corner
+  cam.lookAt = toVec3(xf.indexToWorld(Vec3d(20, 20, 128)));
+  cam.position = cam.lookAt + Vec3{0, 0, 40};
+  cam.up = {0, 1, 0};
+  RenderStats stats;
+  Image img = renderImage(f.scene, cam, f.settings, &stats);
+  EXPECT_EQ(stats.samples, 0u);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) ASSERT_EQ(img.at(x, y).a, 0.0f);
+  // The same camera over the ball does sample.
+  cam.lookAt = toVec3(xf.indexToWorld(Vec3d(128, 128, 128)));
+  cam.position = cam.lookAt + Vec3{0, 0, 40};
+  img = renderImage(f.scene, cam, f.settings, &stats);
+  EXPECT_GT(stats.samples, 0u);
+  EXPECT_GT(img.at(12, 8).a, 0.9f);
+}
+
+TEST(VdbRender, DenseGridRendersLikeTheRectilinearField) {
+  const Coord lo(-3, 5, 2), hi(6, 12, 13);
+  const double h = 0.1;
+  const Vec3 t{0.4, -0.2, 1.0};
+  const auto f = [](const Coord& c) {
+    return float(0.5 + 0.3 * std::sin(0.7 * c.x()) * std::cos(0.5 * c.y()) + 0.02 * c.z());
+  };
+  const FloatGrid::Ptr grid = gridFrom(CoordBBox(lo, hi), f, axisAlignedTransform(h, toVdb(t)));
+  const VdbVolume vdb(grid);
+  std::vector<double> axes[3];
+  std::vector<float> values;
+  for (int a = 0; a < 3; ++a)
+    for (int i = lo[a]; i <= hi[a]; ++i) axes[a].push_back(t[std::size_t(a)] + h * i);
+  for (int k = lo.z(); k <= hi.z(); ++k)
+    for (int j = lo.y(); j <= hi.y(); ++j)
+      for (int i = lo.x(); i <= hi.x(); ++i) values.push_back(f(Coord(i, j, k)));
+  const ScalarField field(Lattice(axes[0], axes[1], axes[2]), values);
+
+  TransferFunctionDesc tf;
+  tf.points = {{0.2, {1, 0.5, 0}, 0.1f}, {0.8, {0.2, 0.4, 1}, 0.9f}};
+  tf.isoContours = {{0.55, {1, 1, 1}, 0.8f, 0.05}};
+  tf.tableSize = 64;
+  const auto render = [&](const Volume& v) {
+    SceneFixture s;
+    s.scene.transferFunction = TransferFunction(tf);
+    s.scene.volumeShading.enabled = true;
+    s.scene.lighting.lights = {{normalize(Vec3{1, 1, 2}), {1, 1, 1}}};
+    s.scene.volume = &v;
+    s.scene.surfaces = &s.surfaces;
+    s.accel = SurfaceAccel::build(&v.lattice(), s.surfaces, IndexBuilder::Exact);
+    s.scene.accel = &s.accel;
+    s.settings.width = 40;
+    s.settings.height = 32;
+    s.settings.step = 0.013;
+    CameraDesc cam;
+    cam.position = {2.5, -2.5, 2.6};
+    cam.lookAt = {0.55, 0.65, 1.75};
+    cam.fovYDegrees = 35;
+    return renderImage(s.scene, cam, s.settings);
+  };
+  const Image a = render(vdb), b = render(field);
+  double maxDiff = 0, maxAlpha = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const Rgba p = a.at(x, y), q = b.at(x, y);
+      maxDiff = std::max({maxDiff, double(std::abs(p.r - q.r)), double(std::abs(p.g - q.g)),
+                          double(std::abs(p.b - q.b)), double(std::abs(p.a - q.a))});
+      maxAlpha = std::max(maxAlpha, double(q.a));
+    }
+  EXPECT_LT(maxDiff, 1e-6);
+  EXPECT_GT(maxAlpha, 0.5) << "the image must show the volume";
+}
+
+TEST(VdbRender, SmallActiveRegionInAHugeIndexBoxStaysSmall) {
+  // 32^3 active voxels at index 1e5 and one stray voxel at -1e5: the lattice spans 200032
+  // nodes per axis (8e15 cells), none of it densified.
+  const double h = 0.1;
+  FloatGrid::Ptr g = boxGrid(Coord(100000), Coord(100031), 0.5f, axisAlignedTransform(h, {}));
+  g->tree().setValueOn(Coord(-100000), 0.5f);
+  VdbScene s(g);
+  const VdbVolumeStats& st = s.volume->stats();
+  const double denseBytes = std::pow(200032.0, 3) * sizeof(float);
+  std::cout << "[ sparse   ] active " << st.activeVoxels << " voxels, grid " << st.gridBytes << " B, lattice "
+            << st.latticeBytes << " B; dense would be " << denseBytes << " B\n";
+  EXPECT_EQ(st.activeVoxels, 32u * 32u * 32u + 1u);
+  EXPECT_EQ(s.volume->lattice().nodeCount(0), 200032);
+  EXPECT_LT(double(st.gridBytes), 2e6);
+  EXPECT_EQ(st.latticeBytes, 3u * 200032u * sizeof(double));
+
+  // An opaque red cube inside the active region; the volume is blue.
+  const double c0 = 1e4;  // world x of index 1e5
+  const Vec3 cubeLo{c0 + 1.05, c0 + 1.05, c0 + 1.05}, cubeHi{c0 + 2.05, c0 + 2.05, c0 + 2.05};
+  s.addMesh(boxMesh(cubeLo, cubeHi), flatMaterial({1, 0, 0}), true, "cube");
+  blueRamp(s.f);
+  s.finish();
+  const SurfaceIndexStats& is = s.f.accel.index.stats();
+  std::cout << "[ sparse   ] surface index: " << is.occupiedCells << " occupied cells, " << is.bytes << " B\n";
+  EXPECT_LT(is.bytes, std::size_t(64 * 1024));
+  EXPECT_LE(is.occupiedCells, std::size_t(6 * 12 * 12));
+
+  // A ray along +x through the cube's centre: blue volume from x = c0 to the cube, then red.
+  const double T = std::exp(-rampSigma(0.5) * 1.05);
+  const RayResult r = s.f.trace({c0 - 1, c0 + 1.55, c0 + 1.55}, {1, 0, 0});
+  EXPECT_NEAR(r.color.b, 1 - T, 1e-6);
+  EXPECT_NEAR(r.color.r, T, 1e-6);
+  EXPECT_NEAR(r.color.a, 1.0, 1e-7);
+  // The stray voxel never forms a cell with data: a ray through it sees nothing.
+  const RayResult stray = s.f.trace({-c0 - 1, -c0, -c0}, {1, 0, 0});
+  EXPECT_EQ(stray.color.a, 0.0f);
+}
+
+TEST(VdbRender, TransparentSolidCubeInsideARotatedGridHidesTheVolumeInsideIt) {
+  const Coord a(10, 10, 10), b(50, 50, 50);
+  const Transform::Ptr xf = rotatedScaledTransform();
+  VdbScene s(boxGrid(a, b, 0.5f, xf));
+  blueRamp(s.f);
+  const Vec3 centre = toVec3(xf->indexToWorld(Vec3d(30, 30, 30)));
+  const Vec3 hw{0.3, 0.3, 0.3};
+  s.addMesh(boxMesh(centre - hw, centre + hw), flatMaterial({1, 0, 0}, true, 1.0f), true, "cube");
+  s.finish();
+  const RayIntegrator integ(s.f.scene, s.f.settings);
+  RayScratch scratch;
+  RayGen gen;
+  const Vec3 lo{10, 10, 10}, hi{50, 50, 50};
+  int throughCube = 0;
+  for (int i = 0; i < 2000; ++i) {
+    Vec3 o, d, oi, di;
+    gen.next(centre, 6.0, 0.4, o, d);
+    rayToIndex(*xf, o, d, oi, di);
+    const double Lbox = chord(lo, hi, oi, di), Lcube = chord(centre - hw, centre + hw, o, d);
+    throughCube += Lcube > 0;
+    ASSERT_NEAR(integ.trace(o, d, 0, scratch).color.a, 1 - std::exp(-rampSigma(0.5) * (Lbox - Lcube)), 3e-6) << i;
+  }
+  EXPECT_GT(throughCube, 1000);
+}
+
+TEST(VdbRender, EmptyVolumeRendersNothing) {
+  VdbScene s(FloatGrid::create(0.0f));
+  blueRamp(s.f);
+  s.finish();
+  RayScratch scratch;
+  const RayIntegrator integ(s.f.scene, s.f.settings);
+  const RayResult r = integ.trace({0.5, 0.5, -3}, {0, 0, 1}, 0, scratch);
+  EXPECT_EQ(r.color.a, 0.0f);
+  EXPECT_EQ(scratch.samples, 0u);
+}
+
+}  // namespace
+}  // namespace voxsurf::test

@@ -1,0 +1,210 @@
+// VdbVolume as a Volume: the index-space lattice, the world -> index map, corner data,
+// gradients and trilinear values, the inactive-space and non-finite policies.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "VdbFixtures.h"
+#include "base/Error.h"
+
+namespace voxsurf::test {
+namespace {
+
+TEST(VdbVolume, LatticeHasOneNodePerVoxelCentreOverTheActiveBoundingBox) {
+  FloatGrid::Ptr g = FloatGrid::create(0.0f);
+  g->tree().setValueOn(Coord(2, -3, 5), 1.0f);
+  g->tree().setValueOn(Coord(6, 1, 5), 2.0f);
+  g->tree().setValueOff(Coord(40, 40, 40), 9.0f);  // inactive: not part of the box
+  const VdbVolume v(g);
+  const Lattice& L = v.lattice();
+  ASSERT_EQ(L.nodeCount(0), 5);
+  ASSERT_EQ(L.nodeCount(1), 5);
+  ASSERT_EQ(L.nodeCount(2), 2) << "a one-voxel-thick axis is extended by one node";
+  EXPECT_EQ(L.coord(0, 0), 2.0);
+  EXPECT_EQ(L.coord(0, 4), 6.0);
+  EXPECT_EQ(L.coord(1, 0), -3.0);
+  EXPECT_EQ(L.coord(2, 0), 5.0);
+  EXPECT_EQ(L.coord(2, 1), 6.0);
+  EXPECT_EQ(v.origin(), Coord(2, -3, 5));
+  EXPECT_EQ(v.stats().activeVoxels, 2u);
+  EXPECT_EQ(v.stats().gridBytes, std::size_t(g->memUsage()));
+  EXPECT_EQ(v.stats().latticeBytes, (5 + 5 + 2) * sizeof(double));
+  EXPECT_EQ(v.name(), "");  // unnamed grids keep their (empty) name
+}
+
+TEST(VdbVolume, WorldToVolumeInvertsTheGridTransformIncludingRotationShearAndMirror) {
+  const Transform::Ptr xf = rotatedScaledTransform();
+  const VdbVolume v(boxGrid(Coord(0, 0, 0), Coord(3, 3, 3), 1.0f, xf));
+  ASSERT_LT(v.worldToVolume().determinant(), 0) << "the fixture mirrors";
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-20, 20);
+  for (int i = 0; i < 100; ++i) {
+    const Vec3 p{u(rng), u(rng), u(rng)};
+    const Vec3 expectIndex = toVec3(xf->worldToIndex(toVdb(p)));
+    const Vec3 gotIndex = v.worldToVolume().apply(p);
+    const Vec3 expectWorld = toVec3(xf->indexToWorld(toVdb(p)));
+    const Vec3 gotWorld = v.volumeToWorld().apply(p);
+    for (std::size_t a = 0; a < 3; ++a) {
+      EXPECT_NEAR(gotIndex[a], expectIndex[a], 1e-11 * (1 + std::abs(expectIndex[a])));
+      EXPECT_NEAR(gotWorld[a], expectWorld[a], 1e-12 * (1 + std::abs(expectWorld[a])));
+    }
+  }
+}
+
+TEST(VdbVolume, FrustumTransformIsRejected) {
+  const Transform::Ptr xf =
+      Transform::createFrustumTransform(openvdb::BBoxd(Vec3d(0, 0, 0), Vec3d(10, 10, 10)), 0.5, 2.0, 0.1);
+  FloatGrid::Ptr g = boxGrid(Coord(0, 0, 0), Coord(2, 2, 2), 1.0f, xf);
+  g->setName("smoke");
+  try {
+    const VdbVolume v(g, "'f.vdb'");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("grid 'smoke' in 'f.vdb' has a non-linear transform"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(VdbVolume, CornerValuesAreTheStoredVoxelsAndAnyInactiveCornerMeansNoData) {
+  const auto f = [](const Coord& c) { return float(100 * c.x() + 10 * c.y() + c.z()); };
+  FloatGrid::Ptr g = gridFrom(CoordBBox(Coord(1, 2, 3), Coord(4, 5, 6)), f, axisAlignedTransform(0.5, {1, 2, 3}));
+  g->tree().setValueOff(Coord(3, 4, 5));
+  const VdbVolume v(g);
+  const auto acc = v.makeAccessor();
+  int withData = 0;
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) {
+        CellData d;
+        const bool ok = v.loadCell({i, j, k}, d, acc.get());
+        // Cells touching voxel (3,4,5) = node (2,2,2): cells (1..2)^3.
+        const bool touches = i >= 1 && j >= 1 && k >= 1;
+        EXPECT_EQ(ok, !touches) << i << j << k;
+        if (!ok) continue;
+        ++withData;
+        for (int n = 0; n < 8; ++n)
+          EXPECT_EQ(d.value[n], f(Coord(1 + i + (n & 1), 2 + j + ((n >> 1) & 1), 3 + k + ((n >> 2) & 1))));
+        CellData d2;
+        ASSERT_TRUE(v.loadCell({i, j, k}, d2, nullptr)) << "no accessor: same answer";
+        for (int n = 0; n < 8; ++n) {
+          EXPECT_EQ(d2.value[n], d.value[n]);
+          EXPECT_EQ(d2.gradient[n], d.gradient[n]);
+        }
+      }
+  EXPECT_EQ(withData, 27 - 8);
+}
+
+TEST(VdbVolume, NonFiniteActiveValuesAreNoData) {
+  FloatGrid::Ptr g = boxGrid(Coord(0, 0, 0), Coord(3, 3, 3), 2.0f, axisAlignedTransform(1.0, {0, 0, 0}));
+  g->tree().setValueOn(Coord(0, 0, 0), std::numeric_limits<float>::infinity());
+  g->tree().setValueOn(Coord(3, 3, 3), std::numeric_limits<float>::quiet_NaN());
+  const VdbVolume v(g);
+  const auto acc = v.makeAccessor();
+  CellData d;
+  EXPECT_FALSE(v.loadCell({0, 0, 0}, d, acc.get()));
+  EXPECT_FALSE(v.loadCell({2, 2, 2}, d, acc.get()));
+  ASSERT_TRUE(v.loadCell({1, 1, 1}, d, acc.get()));
+  // Node (1,0,0)'s -x neighbour is the Inf voxel: one-sided forward difference, finite.
+  ASSERT_TRUE(v.loadCell({1, 0, 0}, d, acc.get()));
+  for (const Vec3f& gr : d.gradient) EXPECT_TRUE(isFinite(gr));
+  EXPECT_TRUE(std::isnan(v.valueAt({0.5, 0.5, 0.5}, acc.get())));
+  EXPECT_FLOAT_EQ(v.valueAt({1.5, 1.5, 1.5}, acc.get()), 2.0f);
+}
+
+TEST(VdbVolume, GradientOfALinearFieldIsExactAndMapsToWorldWithTheTransposedMap) {
+  const Transform::Ptr xf = rotatedScaledTransform();
+  const Vec3 gIndex{2.0, -3.0, 0.5};
+  const auto f = [&](const Coord& c) { return float(1 + gIndex.x * c.x() + gIndex.y * c.y() + gIndex.z * c.z()); };
+  const VdbVolume v(gridFrom(CoordBBox(Coord(-2, 0, 1), Coord(3, 4, 5)), f, xf));
+  const Vec3 expectWorld = v.worldToVolume().linearTransposed(gIndex);
+  // Independently: the world gradient of f(worldToIndex(p)) by central differences through
+  // OpenVDB's own inverse map (f is linear, so this is exact up to rounding).
+  const Vec3 p0 = toVec3(xf->indexToWorld(Vec3d(0.3, 2.1, 3.2)));
+  const auto fw = [&](const Vec3& p) { return 1 + dot(gIndex, toVec3(xf->worldToIndex(toVdb(p)))); };
+  const double h = 1e-3;
+  for (std::size_t a = 0; a < 3; ++a) {
+    Vec3 e;
+    e[a] = h;
+    EXPECT_NEAR(expectWorld[a], (fw(p0 + e) - fw(p0 - e)) / (2 * h), 1e-6 * length(expectWorld));
+  }
+  const auto acc = v.makeAccessor();
+  for (int k = 0; k < v.lattice().cellCount(2); ++k)
+    for (int j = 0; j < v.lattice().cellCount(1); ++j)
+      for (int i = 0; i < v.lattice().cellCount(0); ++i) {
+        CellData d;
+        ASSERT_TRUE(v.loadCell({i, j, k}, d, acc.get()));
+        for (const Vec3f& gr : d.gradient)  // interior (central) and border (one-sided) alike
+          for (std::size_t a = 0; a < 3; ++a) EXPECT_NEAR(gr[a], expectWorld[a], 2e-6 * length(expectWorld));
+      }
+}
+
+TEST(VdbVolume, GradientIsCentralInsideAndOneSidedNextToInactiveVoxels) {
+  // f = i^2 on x in [0, 4]: central difference at i is 2i; at the last active voxel (i = 4)
+  // the +x neighbour is inactive, so the backward difference f(4) - f(3) = 7.
+  const VdbVolume v(gridFrom(CoordBBox(Coord(0, 0, 0), Coord(4, 1, 1)),
+                             [](const Coord& c) { return float(c.x() * c.x()); }, axisAlignedTransform(1.0, {})));
+  const auto acc = v.makeAccessor();
+  CellData d;
+  ASSERT_TRUE(v.loadCell({2, 0, 0}, d, acc.get()));
+  EXPECT_EQ(d.gradient[0].x, 4.0f);  // node 2: (9 - 1) / 2
+  EXPECT_EQ(d.gradient[1].x, 6.0f);  // node 3: (16 - 4) / 2
+  ASSERT_TRUE(v.loadCell({3, 0, 0}, d, acc.get()));
+  EXPECT_EQ(d.gradient[1].x, 7.0f);  // node 4: one-sided
+  ASSERT_TRUE(v.loadCell({0, 0, 0}, d, acc.get()));
+  EXPECT_EQ(d.gradient[0].x, 1.0f);  // node 0: forward 1 - 0
+  EXPECT_EQ(d.gradient[0].y, 0.0f);  // constant in y: one-sided differences are 0
+}
+
+TEST(VdbVolume, ValueAtIsTrilinearInIndexSpaceAndNaNOutsideActiveVoxels) {
+  const auto f = [](const Coord& c) { return float(1 + 2 * c.x() - c.y() + 3 * c.z() + 0.5 * c.x() * c.y() * c.z()); };
+  const auto exact = [](const Vec3& p) { return 1 + 2 * p.x - p.y + 3 * p.z + 0.5 * p.x * p.y * p.z; };
+  FloatGrid::Ptr g = gridFrom(CoordBBox(Coord(0, 0, 0), Coord(5, 5, 5)), f, rotatedScaledTransform());
+  g->tree().setValueOff(Coord(5, 5, 5));
+  const VdbVolume v(g);
+  const auto acc = v.makeAccessor();
+  // Trilinear reproduces a trilinear function exactly (per cell: xyz is trilinear).
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 4);
+  for (int i = 0; i < 200; ++i) {
+    const Vec3 p{u(rng), u(rng), u(rng)};
+    EXPECT_NEAR(v.valueAt(p, acc.get()), exact(p), 1e-4) << i;
+  }
+  EXPECT_FLOAT_EQ(v.valueAt({5, 2, 2}, acc.get()), float(exact({5, 2, 2}))) << "upper face of the last cell";
+  EXPECT_TRUE(std::isnan(v.valueAt({4.5, 4.5, 4.5}, acc.get()))) << "touches the inactive voxel";
+  EXPECT_TRUE(std::isnan(v.valueAt({-0.1, 2, 2}, acc.get())));
+  EXPECT_TRUE(std::isnan(v.valueAt({2, 2, 5.01}, acc.get())));
+  EXPECT_TRUE(std::isnan(v.valueAt({NAN, 2, 2}, acc.get())));
+  EXPECT_NEAR(v.valueAt({1.25, 2.5, 3.75}, nullptr), exact({1.25, 2.5, 3.75}), 1e-4);
+}
+
+TEST(VdbVolume, ActiveTilesAreDataLikeVoxels) {
+  FloatGrid::Ptr g = FloatGrid::create(0.0f);
+  g->sparseFill(CoordBBox(Coord(0, 0, 0), Coord(15, 15, 15)), 3.0f, true);  // 8^3 tiles, no leaves
+  ASSERT_EQ(g->tree().leafCount(), 0u);
+  const VdbVolume v(g);
+  EXPECT_EQ(v.stats().activeVoxels, 16u * 16u * 16u);
+  EXPECT_EQ(v.lattice().cellCount(0), 15);
+  const auto acc = v.makeAccessor();
+  CellData d;
+  ASSERT_TRUE(v.loadCell({7, 7, 7}, d, acc.get()));  // straddles 8 tiles
+  for (int n = 0; n < 8; ++n) {
+    EXPECT_EQ(d.value[n], 3.0f);
+    EXPECT_EQ(d.gradient[n], Vec3f{});
+  }
+}
+
+TEST(VdbVolume, EmptyGridIsAnEmptyVolumeWithoutData) {
+  const VdbVolume v(FloatGrid::create(0.0f));
+  EXPECT_TRUE(v.empty());
+  EXPECT_EQ(v.lattice().totalCells(), 1u);
+  CellData d;
+  EXPECT_FALSE(v.loadCell({0, 0, 0}, d, v.makeAccessor().get()));
+  EXPECT_TRUE(std::isnan(v.valueAt({0.5, 0.5, 0.5}, nullptr)));
+}
+
+TEST(VdbVolume, NullGridIsAnInputError) { EXPECT_THROW(VdbVolume(nullptr), InputError); }
+
+}  // namespace
+}  // namespace voxsurf::test
