@@ -49,9 +49,10 @@ voxsurf_module(scene     DEPS voxsurf::render voxsurf::volumeio voxsurf::vdb vox
 file(GLOB voxsurf_cli_sources CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(voxsurf ${voxsurf_cli_sources})
 target_include_directories(voxsurf PRIVATE src)
-target_link_libraries(voxsurf PRIVATE voxsurf::scene voxsurf_warnings)
+target_link_libraries(voxsurf PRIVATE voxsurf::scene voxsurf::pipeline voxsurf_warnings)
 set_target_properties(voxsurf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+add_subdirectory(pipeline)
 add_subdirectory(examples)
 
 if(VOXSURF_BUILD_TESTS)

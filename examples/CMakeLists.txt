@@ -30,7 +30,7 @@ add_custom_command(
   COMMENT "Generating the clean-booth example data in ${booth_dir}"
   VERBATIM)
 set(booth_scenes)
-foreach(scene fig6 fig7 fig8)
+foreach(scene fig6 fig7 fig8 flythrough stereo)
   add_custom_command(
     OUTPUT ${booth_dir}/${scene}.yaml
     COMMAND ${CMAKE_COMMAND} -E make_directory ${booth_dir}

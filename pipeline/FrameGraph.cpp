@@ -157,13 +157,18 @@ FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& so
   Preparer preparer(source, stats);
   std::mutex errorMutex;
   std::exception_ptr error;
-  std::atomic<bool> failed{false};
-  auto fail = [&] {
+  // The first failing frame (lowest index) wins; frames before it still complete, so the
+  // frames written are always a prefix of the plan.
+  std::atomic<std::size_t> failedAt{SIZE_MAX};
+  auto fail = [&](std::size_t index) {
     std::lock_guard lock(errorMutex);
-    if (!error) error = std::current_exception();
-    failed = true;
+    if (index < failedAt) {
+      error = std::current_exception();
+      failedAt = index;
+    }
   };
-  auto stopped = [&] { return failed.load() || (options.cancel && options.cancel->load()); };
+  auto skip = [&](const Msg& m) { return !m || m->index >= failedAt.load(); };
+  auto stopped = [&] { return failedAt.load() != SIZE_MAX || (options.cancel && options.cancel->load()); };
 
   using namespace tbb::flow;
   graph g;
@@ -180,37 +185,37 @@ FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& so
   });
   limiter_node<Msg> limiter(g, std::size_t(std::max(1, options.residentFrames)));
   function_node<Msg, Msg> load(g, serial, [&](Msg m) -> Msg {
-    if (!m || failed) return m;
+    if (skip(m)) return m;
     try {
       m->volume = cache.acquire(m->index);
     } catch (...) {
-      fail();
+      fail(m->index);
     }
     return m;
   });
   function_node<Msg, Msg> prepare(g, serial, [&](Msg m) -> Msg {
-    if (!m || failed) return m;
+    if (skip(m)) return m;
     try {
       m->prepared = preparer.prepare(jobs[m->index], m->volume);
     } catch (...) {
-      fail();
+      fail(m->index);
     }
     return m;
   });
   function_node<Msg, Msg> render(g, serial, [&](Msg m) -> Msg {
-    if (!m || failed) return m;
+    if (skip(m)) return m;
     try {
       m->images = renderViews(jobs[m->index], m, source, m->renderSeconds);
       m->prepared.reset();
     } catch (...) {
-      fail();
+      fail(m->index);
     }
     return m;
   });
   function_node<Msg, continue_msg> write(g, serial, [&](Msg m) -> continue_msg {
     if (!m) return {};
     try {
-      if (!failed && !m->images.empty()) {
+      if (!skip(m) && !m->images.empty()) {
         source.writeFrame(jobs[m->index], m->images);
         ++stats.framesWritten;
         if (options.onFrameWritten) options.onFrameWritten(jobs[m->index], m->renderSeconds);
@@ -218,7 +223,7 @@ FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& so
       m->volume.reset();
       cache.release(m->index);
     } catch (...) {
-      fail();
+      fail(m->index);
     }
     return {};
   });

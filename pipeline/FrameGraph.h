@@ -37,8 +37,8 @@ struct FrameGraphStats {
   bool cancelled = false;
 };
 
-/// Runs `jobs` in order. Errors in any stage stop the graph and are rethrown after it drains
-/// (frames already written stay written).
+/// Runs `jobs` in order. An error in any stage stops the graph: every frame before the failing
+/// one is still written, none after it; the error is rethrown once the graph has drained.
 FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& source, const FrameGraphOptions& options);
 
 /// The same frames one after another with no overlap (the reference for the graph's

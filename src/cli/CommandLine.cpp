@@ -10,6 +10,7 @@ const char* usageText() {
 
 Usage:
   voxsurf render SCENE.yaml [options]
+  voxsurf info SCENE.yaml [--frames SPEC] [--chunk I/N] [--out PATTERN]
   voxsurf --help | --version
 
 render options:
@@ -23,8 +24,22 @@ render options:
   --no-write           render only, write no files (benchmarking)
   --quiet              no progress or summary on stderr
 
+animation options (render and info):
+  --frames SPEC        frames to render: 1-240x2, 1,5,10-20, 7 (overrides animation.frames)
+  --chunk I/N          render only the I-th of N contiguous chunks of the frames (render farms);
+                       I = slurm takes I from SLURM_ARRAY_TASK_ID (submit with --array=1-N)
+  --resume             skip frames whose output files already exist (outputs are written under a
+                       temporary name and renamed, so an existing file is a complete frame)
+  --resident N         volume time steps kept loaded at once (overrides animation.resident_steps)
+  --sequential         render frames one after another without overlapping loads and writes
+  --out PATTERN        output pattern: #### or %04d for the frame, %V / %v for the view (stereo)
+
+info prints the plan: which files, grids, time steps and index builds the frames need, and a
+memory estimate; it loads no volume data.
+
 The scene file format is documented in docs/scene-reference.md.
-Exit codes: 0 success, 2 bad scene, arguments or input data, 1 render or I/O failure.
+Exit codes: 0 success, 2 bad scene, arguments or input data, 1 render or I/O failure,
+130 interrupted (SIGINT; frames already written are complete).
 )";
 }
 
@@ -48,8 +63,9 @@ Command parseCommandLine(const std::vector<std::string>& args) {
     cmd.kind = Command::Kind::Version;
     return cmd;
   }
-  if (first != "render") throw UsageError("unknown command '" + first + "'; the command is 'render' (see --help)");
-  cmd.kind = Command::Kind::Render;
+  if (first != "render" && first != "info")
+    throw UsageError("unknown command '" + first + "'; the commands are 'render' and 'info' (see --help)");
+  cmd.kind = first == "info" ? Command::Kind::Info : Command::Kind::Render;
   RenderArgs& r = cmd.render;
   for (std::size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -87,6 +103,17 @@ Command parseCommandLine(const std::vector<std::string>& args) {
     } else if (a == "--repeat") {
       r.repeat = number<int>(a, value());
       if (r.repeat < 1) throw UsageError("--repeat must be >= 1");
+    } else if (a == "--frames") {
+      r.frames = value();
+    } else if (a == "--chunk") {
+      r.chunk = value();
+    } else if (a == "--resident") {
+      r.resident = number<int>(a, value());
+      if (*r.resident < 1) throw UsageError("--resident must be >= 1");
+    } else if (a == "--resume") {
+      r.resume = true;
+    } else if (a == "--sequential") {
+      r.sequential = true;
     } else if (a == "--no-write") {
       r.noWrite = true;
     } else if (a == "--quiet" || a == "-q") {
@@ -99,7 +126,8 @@ Command parseCommandLine(const std::vector<std::string>& args) {
       throw UsageError("unexpected argument '" + a + "': only one scene file is rendered per call");
     }
   }
-  if (r.scene.empty()) throw UsageError("render needs a scene file: voxsurf render SCENE.yaml");
+  if (r.scene.empty())
+    throw UsageError(first + " needs a scene file: voxsurf " + first + " SCENE.yaml");
   return cmd;
 }
 

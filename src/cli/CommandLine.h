@@ -13,6 +13,12 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// SIGINT stopped an animation; frames written so far are complete (exit code 130).
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 struct RenderArgs {
   std::filesystem::path scene;
   std::optional<std::filesystem::path> out;  ///< overrides output.exr
@@ -21,13 +27,18 @@ struct RenderArgs {
   std::optional<double> step;                ///< overrides render.step
   std::optional<std::string> index;          ///< overrides render.index
   std::optional<int> width, height;          ///< override image size
+  std::optional<std::string> frames;         ///< --frames spec (animation)
+  std::optional<std::string> chunk;          ///< --chunk I/N (I may be 'slurm': SLURM_ARRAY_TASK_ID)
+  bool resume = false;                       ///< skip frames whose outputs exist
+  std::optional<int> resident;               ///< overrides animation.resident_steps
+  bool sequential = false;                   ///< no overlap between frames (reference for the graph)
   bool quiet = false;
   bool noWrite = false;  ///< render only (benchmarks)
   int repeat = 1;        ///< render this many times, report the median time
 };
 
 struct Command {
-  enum class Kind { Help, Version, Render } kind = Kind::Help;
+  enum class Kind { Help, Version, Render, Info } kind = Kind::Help;
   RenderArgs render;
 };
 

@@ -1,5 +1,7 @@
 #include "cli/RenderCommand.h"
 
+#include "cli/AnimationCommand.h"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -76,6 +78,14 @@ void runRender(const RenderArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
   Scene scene = loadScene(args.scene);
   applyOverrides(args, scene);
+  AnimationPlan plan = makePlan(scene, planOptions(args));
+  if (plan.animated) {
+    if (!args.quiet)
+      for (const SceneObject& o : scene.objects)
+        for (const std::string& w : o.warnings) std::fprintf(stderr, "voxsurf: warning: %s\n", w.c_str());
+    runAnimation(args, scene, std::move(plan));
+    return;
+  }
   if (!args.noWrite) {
     checkWritable(scene.output.exr);
     if (scene.output.png) checkWritable(*scene.output.png);

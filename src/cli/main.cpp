@@ -6,6 +6,7 @@
 
 #include "base/Error.h"
 #include "cli/CommandLine.h"
+#include "cli/AnimationCommand.h"
 #include "cli/RenderCommand.h"
 
 int main(int argc, char** argv) {
@@ -17,10 +18,14 @@ int main(int argc, char** argv) {
       case cli::Command::Kind::Help: std::fputs(cli::usageText(), stdout); return 0;
       case cli::Command::Kind::Version: std::puts("voxsurf 0.1.0"); return 0;
       case cli::Command::Kind::Render: cli::runRender(cmd.render); return 0;
+      case cli::Command::Kind::Info: cli::runInfo(cmd.render); return 0;
     }
   } catch (const cli::UsageError& e) {
     std::fprintf(stderr, "voxsurf: %s\n", e.what());
     return 2;
+  } catch (const cli::Interrupted& e) {
+    std::fprintf(stderr, "voxsurf: %s\n", e.what());
+    return 130;
   } catch (const InputError& e) {
     std::fprintf(stderr, "voxsurf: %s\n", e.what());
     return 2;

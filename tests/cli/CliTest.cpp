@@ -156,7 +156,7 @@ TEST_F(Cli, HelpPrintsUsageOnStdout) {
     EXPECT_NE(r.out.find("Usage:\n  voxsurf render SCENE.yaml [options]\n"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("--threads N"), std::string::npos);
     EXPECT_NE(
-        r.out.find("Exit codes: 0 success, 2 bad scene, arguments or input data, 1 render or I/O failure."),
+        r.out.find("Exit codes: 0 success, 2 bad scene, arguments or input data, 1 render or I/O failure,\n130 interrupted"),
         std::string::npos);
     EXPECT_EQ(r.err, "");
   }
@@ -180,7 +180,7 @@ TEST_F(Cli, NoArgumentsIsAUsageErrorWithAHint) {
 TEST_F(Cli, UnknownCommandIsAUsageErrorWithAHint) {
   const CliRun r = run({"draw", "scene.yaml"});
   EXPECT_EQ(r.exitCode, 2) << runSummary(r);
-  EXPECT_EQ(r.err, "voxsurf: unknown command 'draw'; the command is 'render' (see --help)\n");
+  EXPECT_EQ(r.err, "voxsurf: unknown command 'draw'; the commands are 'render' and 'info' (see --help)\n");
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(listTree(m_dir), inputs());
 }

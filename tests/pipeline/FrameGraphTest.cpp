@@ -201,7 +201,8 @@ TEST(FrameGraph, ALoadErrorStopsTheGraphAndIsRethrown) {
   src.failStep = 2;
   EXPECT_THROW(runFrameGraph(jobs({1, 2, 3, 4, 5, 6, 7, 8}, 2), src, {}), InputError);
   EXPECT_EQ(src.written.count(1), 1u);
-  EXPECT_EQ(src.written.count(4), 1u);
+  EXPECT_EQ(src.written.count(4), 1u) << "every frame before the failing one is written";
+  EXPECT_EQ(src.written.size(), 4u);
   EXPECT_EQ(src.written.count(5), 0u) << "frame 5 needs step 2";
 }
 

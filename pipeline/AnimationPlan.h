@@ -1,0 +1,48 @@
+#pragma once
+// "Model only what a scene needs": from a scene and the requested frames, exactly which volume
+// time steps, mesh files and index builds the frames need, and what that costs in memory.
+// `voxsurf info` prints it; the frame graph executes it and loads nothing else.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pipeline/FrameJob.h"
+#include "pipeline/FrameRange.h"
+#include "pipeline/TimeMapping.h"
+#include "scene/Scene.h"
+
+namespace voxsurf {
+
+struct StepFile {
+  std::filesystem::path file;
+  double time = 0;  ///< scene time, seconds
+  int number = 0;   ///< number in the file name (sequences) or position in the collection
+};
+
+struct PlanOptions {
+  std::optional<std::string> frames;      ///< --frames, overrides animation.frames
+  std::optional<ChunkSpec> chunk;         ///< --chunk I/N
+  std::optional<std::filesystem::path> outputPattern;  ///< --out
+};
+
+struct AnimationPlan {
+  std::vector<FrameJob> jobs;
+  std::vector<StepFile> steps;      ///< every step of the volume sequence (index = step)
+  std::vector<int> neededSteps;     ///< distinct steps the jobs use, ascending
+  std::vector<std::filesystem::path> meshFiles;  ///< mesh sequence files the jobs use
+  int meshStates = 0;               ///< distinct surface states (index builds if the lattice is fixed)
+  std::size_t bytesPerStep = 0;     ///< estimate (from file sizes)
+  int residentSteps = 2;
+  double fps = 24;
+  bool stereo = false;
+  bool animated = false;            ///< false: a single still frame (`voxsurf render` as before)
+};
+
+/// Throws InputError (bad frame spec, empty sequence, missing .pvd entries, bad output pattern).
+AnimationPlan makePlan(const Scene& scene, const PlanOptions& options);
+
+/// Human-readable plan for `voxsurf info`.
+std::string describePlan(const Scene& scene, const AnimationPlan& plan);
+
+}  // namespace voxsurf
