@@ -61,6 +61,7 @@ class VdbVolume : public Volume {
   /// Index coordinate of lattice node 0 on each axis (the active bbox's minimum).
   const openvdb::Coord& origin() const { return m_origin; }
   const VdbVolumeStats& stats() const { return m_stats; }
+  std::size_t memoryBytes() const override { return m_stats.bytes(); }
   const openvdb::FloatGrid& grid() const { return *m_grid; }
   /// Index -> world (the grid transform's affine map).
   const Affine3& volumeToWorld() const { return m_indexToWorld; }
