@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "base/Error.h"
+#include "volumeio/VtkTypes.h"
 
 namespace voxsurf::detail {
 namespace {
@@ -38,18 +39,6 @@ const char* parseReal(const char* first, const char* last, T& v) {
     return nullptr;
   }
   return ptr;
-}
-
-template <class U>
-U byteSwap(U u) {
-  if constexpr (sizeof(U) == 1)
-    return u;
-  else if constexpr (sizeof(U) == 2)
-    return __builtin_bswap16(u);
-  else if constexpr (sizeof(U) == 4)
-    return __builtin_bswap32(u);
-  else
-    return __builtin_bswap64(u);
 }
 
 template <std::size_t N>

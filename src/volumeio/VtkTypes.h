@@ -7,6 +7,20 @@
 
 namespace voxsurf::detail {
 
+/// Reverses the byte order of an unsigned integer of 1, 2, 4 or 8 bytes.
+template <class U>
+U byteSwap(U u) {
+  if constexpr (sizeof(U) == 1)
+    return u;
+  else if constexpr (sizeof(U) == 2)
+    return __builtin_bswap16(u);
+  else if constexpr (sizeof(U) == 4)
+    return __builtin_bswap32(u);
+  else
+    return __builtin_bswap64(u);
+}
+
+
 enum class VtkType {
   Bit,
   Char,

@@ -82,18 +82,6 @@ using UIntOf = std::conditional_t<
     N == 1, std::uint8_t,
     std::conditional_t<N == 2, std::uint16_t, std::conditional_t<N == 4, std::uint32_t, std::uint64_t>>>;
 
-template <class U>
-U byteSwap(U u) {
-  if constexpr (sizeof(U) == 1)
-    return u;
-  else if constexpr (sizeof(U) == 2)
-    return __builtin_bswap16(u);
-  else if constexpr (sizeof(U) == 4)
-    return __builtin_bswap32(u);
-  else
-    return __builtin_bswap64(u);
-}
-
 template <class Src, class Dst>
 void convertWords(const char* src, std::size_t n, bool swap, Dst* out) {
   if constexpr (std::is_same_v<Src, Dst>) {
