@@ -131,6 +131,7 @@ AnimationPlan makePlan(const Scene& scene, const PlanOptions& options) {
     }
   }
   if (options.chunk) frames = chunk(frames, options.chunk->index, options.chunk->count);
+  if (frames.empty()) return plan;  // an empty chunk: nothing to do
 
   // Volume steps and their mapping to frames.
   std::optional<TimeMapping> mapping;

@@ -240,12 +240,17 @@ FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& so
   return stats;
 }
 
-FrameGraphStats runFramesSequentially(const std::vector<FrameJob>& jobs, FrameSource& source) {
+FrameGraphStats runFramesSequentially(const std::vector<FrameJob>& jobs, FrameSource& source,
+                                      const FrameGraphOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   FrameGraphStats stats;
   StepCache cache(jobs, source, stats);
   Preparer preparer(source, stats);
   for (std::size_t i = 0; i < jobs.size(); ++i) {
+    if (options.cancel && options.cancel->load()) {
+      stats.cancelled = true;
+      break;
+    }
     auto m = std::make_shared<InFlight>();
     m->index = i;
     m->volume = cache.acquire(i);
@@ -253,6 +258,7 @@ FrameGraphStats runFramesSequentially(const std::vector<FrameJob>& jobs, FrameSo
     m->images = renderViews(jobs[i], m, source, m->renderSeconds);
     source.writeFrame(jobs[i], m->images);
     ++stats.framesWritten;
+    if (options.onFrameWritten) options.onFrameWritten(jobs[i], m->renderSeconds);
     m->volume.reset();
     cache.release(i);
   }

@@ -42,7 +42,9 @@ struct FrameGraphStats {
 FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& source, const FrameGraphOptions& options);
 
 /// The same frames one after another with no overlap (the reference for the graph's
-/// throughput and for bit-identity tests).
-FrameGraphStats runFramesSequentially(const std::vector<FrameJob>& jobs, FrameSource& source);
+/// throughput and for bit-identity tests). Honours options.cancel and options.onFrameWritten;
+/// residentFrames is irrelevant (one frame at a time).
+FrameGraphStats runFramesSequentially(const std::vector<FrameJob>& jobs, FrameSource& source,
+                                      const FrameGraphOptions& options = {});
 
 }  // namespace voxsurf

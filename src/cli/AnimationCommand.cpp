@@ -37,8 +37,14 @@ PlanOptions planOptions(const RenderArgs& args) {
   o.outputPattern = args.out;
   if (args.chunk) {
     std::string spec = *args.chunk;
-    if (spec.rfind("slurm/", 0) == 0)
-      spec = std::to_string(chunkIndexFromEnv("SLURM_ARRAY_TASK_ID")) + spec.substr(5);
+    if (spec.rfind("slurm/", 0) == 0) {
+      const int index = chunkIndexFromEnv("SLURM_ARRAY_TASK_ID");
+      const ChunkSpec count = parseChunk("1" + spec.substr(5), "--chunk");
+      if (index < 1 || index > count.count)
+        throw InputError("--chunk " + spec + ": SLURM_ARRAY_TASK_ID is " + std::to_string(index) +
+                         ", but chunk indices are 1-based: submit with --array=1-" + std::to_string(count.count));
+      spec = std::to_string(index) + spec.substr(5);
+    }
     o.chunk = parseChunk(spec, "--chunk");
   }
   return o;
@@ -91,7 +97,7 @@ void runAnimation(const RenderArgs& args, const Scene& scene, AnimationPlan plan
   };
   FrameGraphStats stats;
   try {
-    stats = args.sequential ? runFramesSequentially(plan.jobs, source) : runFrameGraph(plan.jobs, source, opt);
+    stats = args.sequential ? runFramesSequentially(plan.jobs, source, opt) : runFrameGraph(plan.jobs, source, opt);
   } catch (...) {
     sigaction(SIGINT, &old, nullptr);
     if (tty) std::fprintf(stderr, "\n");

@@ -321,9 +321,6 @@ TEST_F(PipelineCli, SequentialWritesTheSameFilesAsTheGraph) {
 }
 
 TEST_F(PipelineCli, SequentialPrintsProgressLines) {
-  GTEST_SKIP()
-      << "BUG: `voxsurf render scene.yaml --frames 1-4 --sequential` prints no 'voxsurf: frame F (i/N) "
-         "rendered in ...' lines: runFramesSequentially takes no onFrameWritten callback";
   const CliRun r = render({"--frames", "1-4", "--sequential"});
   ASSERT_EQ(r.exitCode, 0) << runSummary(r);
   for (int f = 1; f <= 4; ++f)
@@ -521,10 +518,6 @@ TEST_F(PipelineCli, SigintStopsAfterTheFramesInFlightWithExit130) {
 }
 
 TEST_F(PipelineCli, SigintStopsASequentialRender) {
-  GTEST_SKIP()
-      << "BUG: `voxsurf render scene.yaml --frames 1-24 --sequential` ignores SIGINT until every frame "
-         "is written (runFramesSequentially has no cancel flag), then exits 130 with 'interrupted: 24 of "
-         "24 frames written'";
   const CliRun r = interruptAfterFirstFrame(m_dir, {"--sequential"});
   EXPECT_EQ(r.exitCode, 130) << runSummary(r);
   const std::set<std::string> written = finalExrs(m_dir / "out");
@@ -565,10 +558,6 @@ TEST_F(PipelineCli, SlurmChunkWithoutATaskIdIsAnError) {
 }
 
 TEST_F(PipelineCli, SlurmTaskIdZeroExplainsThatChunksAre1Based) {
-  GTEST_SKIP()
-      << "BUG: SLURM_ARRAY_TASK_ID=0 voxsurf render scene.yaml --chunk slurm/3 prints \"--chunk: '0/3': "
-         "need 1 <= I <= N in I/N\" (parseChunk rejects it before chunk()'s 1-based / --array=1-3 hint, "
-         "and the message names neither the variable nor its value)";
   const ScopedEnv env("SLURM_ARRAY_TASK_ID", "0");
   const CliRun r = render({"--frames", "1-10", "--chunk", "slurm/3"});
   EXPECT_EQ(r.exitCode, 2) << runSummary(r);
@@ -579,8 +568,6 @@ TEST_F(PipelineCli, SlurmTaskIdZeroExplainsThatChunksAre1Based) {
 // FrameRange.h: with more chunks than frames some chunks are empty; such an array task has
 // nothing to do.
 TEST_F(PipelineCli, EmptyChunkWritesNothingAndSucceeds) {
-  GTEST_SKIP() << "BUG: voxsurf render scene.yaml --frames 1-2 --chunk 3/3 (and voxsurf info with the same "
-                  "options) dies with SIGSEGV (exit 139): makePlan reads frames.front() of the empty chunk";
   const CliRun r = render({"--frames", "1-2", "--chunk", "3/3"});
   EXPECT_EQ(r.exitCode, 0) << runSummary(r);
   EXPECT_EQ(listTree(m_dir), inputs());

@@ -463,9 +463,6 @@ TEST(AnimationPlan, ChunksCoverEachFrameExactlyOnce) {
 // FrameRange.h: "With more chunks than frames some chunks are empty." Such a chunk plans no
 // job (an array task with nothing to do), it does not fail.
 TEST(AnimationPlan, EmptyChunkPlansNoFrames) {
-  GTEST_SKIP()
-      << "BUG: makePlan with an empty chunk (--frames 1-2 --chunk 3/3) reads frames.front() of an "
-         "empty vector (AnimationPlan.cpp, firstTime/lastTime): undefined behaviour, voxsurf segfaults";
   const fs::path dir = freshDir();
   writeVtkRectilinear(dir / "grid.vtk", constantField(0.5));
   const Scene scene = sceneFrom(
