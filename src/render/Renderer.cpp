@@ -47,9 +47,15 @@ Image renderImage(const RenderScene& scene, const CameraDesc& cameraDesc, const 
       if (progress) progress(double(n) / double(tiles));
     }
   };
-  const int threads = settings.threads > 0 ? settings.threads : tbb::this_task_arena::max_concurrency();
-  tbb::task_arena arena(threads);
-  arena.execute([&] { tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), body, tbb::simple_partitioner()); });
+  auto run = [&] { tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), body, tbb::simple_partitioner()); };
+  if (settings.threads > 0 && settings.threads != tbb::this_task_arena::max_concurrency()) {
+    tbb::task_arena arena(settings.threads);
+    arena.execute(run);
+  } else {
+    // In the caller's arena: inside the frame graph, threads waiting on the graph help render
+    // (a nested arena would get no free worker on a 2-core machine).
+    run();
+  }
 
   if (stats) {
     stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
