@@ -151,7 +151,13 @@ AnimationPlan makePlan(const Scene& scene, const PlanOptions& options) {
     plan.bytesPerStep = scene.volume->memoryBytes();
   }
 
-  const std::filesystem::path exrPattern = options.outputPattern ? *options.outputPattern : scene.output.exr;
+  std::filesystem::path exrPattern = options.outputPattern ? *options.outputPattern : scene.output.exr;
+  // The default output (out/<scene stem>.exr) gets a frame placeholder for animations.
+  const std::filesystem::path defaultExr =
+      (scene.sourceFile.parent_path() / "out" / (scene.sourceFile.stem().string() + ".exr")).lexically_normal();
+  if (plan.animated && !options.outputPattern && exrPattern.lexically_normal() == defaultExr &&
+      !hasFramePlaceholder(exrPattern.string()))
+    exrPattern.replace_extension(".####.exr");
   if (plan.animated) {
     validateOutputPattern(exrPattern.string(), frames.size(), plan.stereo && a.stereo->layout == StereoDesc::Layout::Separate,
                           options.outputPattern ? "--out" : "output.exr");

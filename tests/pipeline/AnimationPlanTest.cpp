@@ -23,7 +23,9 @@
 #include "render/Renderer.h"
 #include "scene/PreparedScene.h"
 #include "scene/SceneLoader.h"
+#include "volumeio/PvdReader.h"
 #include "volumeio/VtkRectilinear.h"
+#include "volumeio/VtrWriter.h"
 
 namespace voxsurf {
 namespace {
@@ -472,6 +474,52 @@ TEST(AnimationPlan, EmptyChunkPlansNoFrames) {
   const AnimationPlan plan = makePlan(scene, o);
   EXPECT_TRUE(plan.jobs.empty());
   EXPECT_TRUE(plan.neededSteps.empty());
+}
+
+}  // namespace
+}  // namespace voxsurf
+
+namespace voxsurf {
+namespace {
+
+// A ParaView collection of VTK XML (.vtr) steps with their own times, and a per-frame mesh
+// sequence: the steps the frames need are loaded (and only those), each frame shows the step
+// its time maps to, and every distinct mesh file is a new surface state (index build).
+TEST(AnimationPlan, PvdOfVtrStepsAndAMeshSequence) {
+  const fs::path dir = freshDir();
+  std::vector<PvdEntry> entries;
+  const double times[4] = {0.0, 0.5, 1.5, 3.0};  // uneven on purpose
+  for (int s = 0; s < 4; ++s) {
+    const fs::path f = dir / "xml" / ("d_" + std::to_string(s) + ".vtr");
+    fs::create_directories(f.parent_path());
+    writeVtr(f, constantField(0.1 * (s + 1)), VtrEncoding::AppendedRaw, s % 2 == 1);
+    entries.push_back({times[s], fs::path("d_" + std::to_string(s) + ".vtr"), 0});
+  }
+  writePvd(dir / "xml" / "series.pvd", entries);
+  for (int f = 1; f <= 3; ++f) writeText(dir / ("m" + std::to_string(f) + ".obj"), kClosedCubeObj);
+  // At 1 fps: frame f shows time f - 1 -> steps 0 (t=0), 1 (t=1 holds 0.5), 2 (t=2 holds 1.5).
+  const Scene scene = sceneFrom(dir,
+                                "animation: {fps: 1, frames: \"1-3\"}\n"
+                                "volume: {pvd: xml/series.pvd, interpolation: hold}\n"
+                                "meshes: [{sequence: 'm%d.obj'}]\n" +
+                                    std::string(kStaticCamera));
+  const AnimationPlan plan = makePlan(scene, {});
+  ASSERT_EQ(plan.steps.size(), 4u);
+  EXPECT_EQ(plan.neededSteps, (std::vector<int>{0, 1, 2}));
+  ASSERT_EQ(plan.jobs.size(), 3u);
+  EXPECT_EQ(plan.jobs[1].steps.steps, (Steps{{1, 1.0}}));
+  EXPECT_EQ(plan.jobs[2].steps.steps, (Steps{{2, 1.0}}));
+  EXPECT_EQ(plan.meshFiles.size(), 3u);
+  EXPECT_EQ(plan.meshStates, 3);
+  CapturingSource source(scene, plan);
+  const FrameGraphStats st = runPlan(plan, source);
+  EXPECT_EQ(source.volumeLoads(), 3) << "step 3 (t = 3 s) is never needed";
+  EXPECT_EQ(st.indexBuilds, 3) << "one per mesh file";
+  ASSERT_EQ(source.frames.size(), 3u);
+  // Different steps (different constant values) give different images.
+  EXPECT_NE(std::memcmp(source.frames[1][0].pixels.data(), source.frames[3][0].pixels.data(),
+                        source.frames[1][0].pixels.size() * sizeof(Rgba)),
+            0);
 }
 
 }  // namespace
