@@ -20,15 +20,28 @@ Rgb Shader::lightSum(const Vec3f& n, const Vec3f& v, float kd, float ks, float s
   return sum;
 }
 
+Rgb Shader::lightSumTwoSided(const Vec3f& n, const Vec3f& v, float kd, float ks, float shininess) const {
+  Rgb sum;
+  auto addLight = [&](const Vec3f& l, const Rgb& intensity) {
+    const float nl = dot(n, l);
+    const Vec3f r = n * (2.0f * nl) - l;  // reflection of L about the line of N: even in N
+    const float rv = std::max(0.0f, dot(r, v));
+    const float spec = ks > 0 ? ks * std::pow(rv, shininess) : 0.0f;
+    sum += intensity * (kd * std::abs(nl) + spec);
+  };
+  for (const auto& light : m_lighting.lights) addLight(Vec3f(light.toLight), light.intensity);
+  if (m_lighting.headlight) addLight(v, m_lighting.headlightIntensity);
+  return sum;
+}
+
 Rgb Shader::shadeVolume(const Rgb& c, const Vec3f& gradient, const Vec3f& viewDir, double t,
                         const VolumeShading& vs) const {
   if (!vs.enabled) return c;
   const float g = length(gradient);
   Rgb C = c * vs.emission;
   if (g > 0 && std::isfinite(g)) {
-    Vec3f n = gradient * (1.0f / g);
-    if (dot(n, viewDir) < 0) n = -n;
-    C += c * lightSum(n, viewDir, vs.diffuse, vs.specular, vs.shininess) * depthCue(t);
+    const Vec3f n = gradient * (1.0f / g);
+    C += c * lightSumTwoSided(n, viewDir, vs.diffuse, vs.specular, vs.shininess) * depthCue(t);
   }
   return C;
 }

@@ -2,9 +2,13 @@
 // Phong shading with depth cueing: eq. (1) for volume samples, eq. (4) for surface hits and
 // eq. (5) for translucent surface opacity.
 //
-// Conventions (documented in docs/shading.md):
-//  - N is flipped to face the viewer (N . V >= 0): volume gradients have no preferred sign and
-//    surfaces are two-sided. N . L and R . V are clamped at 0 (no negative light).
+// Conventions (documented in docs/algorithm.md):
+//  - Surfaces (eq. 4): N is flipped to face the viewer (two-sided surfaces); N . L and R . V
+//    are clamped at 0.
+//  - Volume samples (eq. 1): the gradient has no preferred sign, so lighting is two-sided and
+//    CONTINUOUS in N: |N . L| for the diffuse term, R = 2 (N . L) N - L (even in N) for the
+//    specular term. Flipping N towards the viewer instead makes the integrand jump where N . V
+//    changes sign, and the volume integral then converges only at first order in the step.
 //  - The specular term is multiplied by the colour as eq. (1)/(4) are written in the paper.
 //  - t in 1 / (k1 + k2 t) is the world distance from the eye.
 #include "base/Color.h"
@@ -20,6 +24,8 @@ class Shader {
 
   /// sum_j [Kd (N . L_j) I_j + Ks (R_j . V)^n I_j] with N, V unit (N already facing V).
   Rgb lightSum(const Vec3f& n, const Vec3f& v, float kd, float ks, float shininess) const;
+  /// The two-sided, sign-free form used for volume samples: |N . L| and R = 2 (N . L) N - L.
+  Rgb lightSumTwoSided(const Vec3f& n, const Vec3f& v, float kd, float ks, float shininess) const;
   float depthCue(double t) const {
     const double d = m_lighting.depthCueK1 + m_lighting.depthCueK2 * (t > 0 ? t : 0.0);
     return d > 0 ? float(1.0 / d) : 1.0f;

@@ -313,3 +313,41 @@ TEST(ShaderEq5, OpaqueMaterialIsExactlyOne) {
 
 }  // namespace
 }  // namespace voxsurf
+
+namespace voxsurf {
+namespace {
+
+// Regression (found by the step-ladder benchmark): flipping the volume gradient towards the
+// viewer made eq. (1) jump where N . V changes sign, and the booth's lit iso-shells converged
+// at first order only. Volume lighting is two-sided and continuous in N instead.
+TEST(Shader, VolumeLightingIsTwoSidedAndContinuousInTheGradient) {
+  Lighting lighting;
+  lighting.lights = {{normalize(Vec3{0.3, -0.4, 1.0}), {1, 1, 1}}};
+  const Shader sh(lighting);
+  VolumeShading vs;
+  vs.emission = 0.1f;
+  vs.diffuse = 0.6f;
+  vs.specular = 0.3f;
+  vs.shininess = 8.0f;
+  const Rgb c{1.0f, 0.5f, 0.25f};
+  const Vec3f v{0, 0, 1};
+  const Vec3f l(normalize(Vec3{0.3, -0.4, 1.0}));
+  // Light behind the sample's gradient: diffuse is Kd |N . L| I (plus the sign-free specular).
+  const Vec3f n(normalize(Vec3{0.2, 0.1, -1.0}));
+  const float nl = dot(n, l);
+  ASSERT_LT(nl, 0);
+  const Vec3f r = n * (2 * nl) - l;
+  const float spec = 0.3f * std::pow(std::max(0.0f, dot(r, v)), 8.0f);
+  const Rgb got = sh.shadeVolume(c, n, v, 0.0, vs);
+  EXPECT_NEAR(got.r, 1.0f * 0.1f + 1.0f * (0.6f * std::abs(nl) + spec), 1e-6);
+  // Continuous across N . V = 0: gradients just either side of the silhouette shade alike.
+  for (double eps : {1e-3, 1e-5}) {
+    const Vec3f a(normalize(Vec3{1.0, 0.2, eps})), b(normalize(Vec3{1.0, 0.2, -eps}));
+    const Rgb ga = sh.shadeVolume(c, a, v, 0.0, vs), gb = sh.shadeVolume(c, b, v, 0.0, vs);
+    EXPECT_NEAR(ga.r, gb.r, 10 * eps) << eps;
+    EXPECT_NEAR(ga.g, gb.g, 10 * eps) << eps;
+  }
+}
+
+}  // namespace
+}  // namespace voxsurf
