@@ -74,7 +74,8 @@ std::pair<int, int> parseSize(const std::string& s) {
   int w = 0, h = 0;
   char x = 0;
   std::istringstream in(s);
-  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || w < 1 || h < 1) usage("bad size '" + s + "' (want WxH)");
+  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || w < 1 || h < 1)
+    usage("bad size '" + s + "' (want WxH)");
   return {w, h};
 }
 
@@ -86,21 +87,36 @@ Options parseArgs(int argc, char** argv) {
       if (i + 1 >= argc) usage(a + " needs a value");
       return argv[++i];
     };
-    if (a == "--size") o.size = parseSize(value());
-    else if (a == "--ladder-size") o.ladderSize = parseSize(value());
-    else if (a == "--repeat") o.repeat = std::max(1, std::atoi(value().c_str()));
-    else if (a == "--threads") o.threads = std::max(0, std::atoi(value().c_str()));
-    else if (a == "--ref-div") o.refDiv = std::max(2, std::atoi(value().c_str()));
-    else if (a == "--ref-step") o.refStep = std::atof(value().c_str());
-    else if (a == "--skip-ladder") o.skipLadder = true;
-    else if (a == "--diag") o.diag = true;
-    else if (a == "--diag-size") o.diagSize = parseSize(value());
-    else if (a == "--diag-levels") o.diagLevels = std::max(2, std::atoi(value().c_str()));
-    else if (a == "--ref-div-max") o.refDivMax = std::max(2, std::atoi(value().c_str()));
-    else if (a == "--help" || a == "-h") usage("help");
-    else if (!a.empty() && a[0] == '-') usage("unknown option " + a);
-    else if (o.scene.empty()) o.scene = a;
-    else usage("more than one scene");
+    if (a == "--size")
+      o.size = parseSize(value());
+    else if (a == "--ladder-size")
+      o.ladderSize = parseSize(value());
+    else if (a == "--repeat")
+      o.repeat = std::max(1, std::atoi(value().c_str()));
+    else if (a == "--threads")
+      o.threads = std::max(0, std::atoi(value().c_str()));
+    else if (a == "--ref-div")
+      o.refDiv = std::max(2, std::atoi(value().c_str()));
+    else if (a == "--ref-step")
+      o.refStep = std::atof(value().c_str());
+    else if (a == "--skip-ladder")
+      o.skipLadder = true;
+    else if (a == "--diag")
+      o.diag = true;
+    else if (a == "--diag-size")
+      o.diagSize = parseSize(value());
+    else if (a == "--diag-levels")
+      o.diagLevels = std::max(2, std::atoi(value().c_str()));
+    else if (a == "--ref-div-max")
+      o.refDivMax = std::max(2, std::atoi(value().c_str()));
+    else if (a == "--help" || a == "-h")
+      usage("help");
+    else if (!a.empty() && a[0] == '-')
+      usage("unknown option " + a);
+    else if (o.scene.empty())
+      o.scene = a;
+    else
+      usage("more than one scene");
   }
   if (o.scene.empty()) usage("no scene file");
   return o;
@@ -177,7 +193,8 @@ Diff compare(const Image& a, const Image& b) {
 
 std::string rgba(const Rgba& c) {
   char buf[160];
-  std::snprintf(buf, sizeof buf, "(%.9g, %.9g, %.9g, %.9g)", double(c.r), double(c.g), double(c.b), double(c.a));
+  std::snprintf(buf, sizeof buf, "(%.9g, %.9g, %.9g, %.9g)", double(c.r), double(c.g), double(c.b),
+                double(c.a));
   return buf;
 }
 
@@ -196,12 +213,13 @@ std::string verdict(const Diff& d) {
 double processCpuSeconds() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 struct Timed {
   Image image;
-  RenderStats stats;      ///< of the last run
+  RenderStats stats;            ///< of the last run
   std::vector<double> seconds;  ///< wall (RenderStats::seconds)
   std::vector<double> cpu;      ///< process CPU time over the render, all threads
   double med() const { return median(seconds); }
@@ -215,7 +233,8 @@ Image renderOnce(const RenderScene& rs, const CameraDesc& cam, const RenderSetti
 }
 
 /// N interleaved runs of each configuration (A B A B ...); keeps the last image of each.
-std::vector<Timed> renderInterleaved(const std::vector<std::function<Image(RenderStats&)>>& configs, int repeat) {
+std::vector<Timed> renderInterleaved(const std::vector<std::function<Image(RenderStats&)>>& configs,
+                                     int repeat) {
   std::vector<Timed> out(configs.size());
   for (int r = 0; r < repeat; ++r)
     for (std::size_t c = 0; c < configs.size(); ++c) {
@@ -293,8 +312,8 @@ int main(int argc, char** argv) try {
   }
 
   std::cout << "# voxsurf_bench " << opt.scene << "\n\n";
-  std::cout << "machine: " << readCpuModel() << ", " << hwThreads << " hardware threads; load average at start "
-            << readLoad() << "\n\n";
+  std::cout << "machine: " << readCpuModel() << ", " << hwThreads
+            << " hardware threads; load average at start " << readLoad() << "\n\n";
   std::cout << "image " << base.width << "x" << base.height << ", threads "
             << (opt.threads > 0 ? std::to_string(opt.threads) : "all (" + std::to_string(hwThreads) + ")")
             << ", every time is the median of " << N << " runs\n\n";
@@ -324,7 +343,8 @@ int main(int argc, char** argv) try {
   for (int b = 0; b < 3; ++b) {
     RenderSettings s = base;
     s.indexBuilder = builders[b];
-    indexConfigs.push_back([&, b, s](RenderStats& st) { return renderOnce(rsIndex[std::size_t(b)], cam, s, st); });
+    indexConfigs.push_back(
+        [&, b, s](RenderStats& st) { return renderOnce(rsIndex[std::size_t(b)], cam, s, st); });
   }
   const std::string indexLoad0 = readLoad();
   const std::vector<Timed> indexRuns = renderInterleaved(indexConfigs, N);
@@ -332,19 +352,22 @@ int main(int argc, char** argv) try {
   const Lattice& il = accels[0].grid.lattice;
   std::cout << "## a. Voxel-polygon index (" << prepared->surfaces.size() << " triangles, index lattice "
             << il.cellCount(0) << "x" << il.cellCount(1) << "x" << il.cellCount(2) << " = " << il.totalCells()
-            << " cells); load average " << indexLoad0 << " before the renders, " << indexLoad1 << " after\n\n";
-  std::cout << "| builder | occupied cells | entries | max list | bytes | build ms (median) | render ms (median) | "
-               "min ms | CPU ms (median) | triangle tests | image vs Exact |\n";
+            << " cells); load average " << indexLoad0 << " before the renders, " << indexLoad1
+            << " after\n\n";
+  std::cout
+      << "| builder | occupied cells | entries | max list | bytes | build ms (median) | render ms (median) | "
+         "min ms | CPU ms (median) | triangle tests | image vs Exact |\n";
   std::cout << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   bool allOk = true;
   for (int b = 0; b < 3; ++b) {
     const SurfaceIndexStats& st = accels[std::size_t(b)].index.stats();
     const Diff d = compare(indexRuns[0].image, indexRuns[std::size_t(b)].image);
     allOk = allOk && d.identical();
-    std::cout << "| " << builderNames[b] << " | " << st.occupiedCells << " | " << st.entries << " | " << st.maxListSize
-              << " | " << st.bytes << " | " << fmt("%.3f", buildMed[std::size_t(b)] * 1e3) << " (index "
-              << fmt("%.3f", buildStatMed[std::size_t(b)] * 1e3) << ") | " << ms(indexRuns[std::size_t(b)].med())
-              << " | " << ms(indexRuns[std::size_t(b)].min()) << " | " << ms(indexRuns[std::size_t(b)].cpuMed()) << " | "
+    std::cout << "| " << builderNames[b] << " | " << st.occupiedCells << " | " << st.entries << " | "
+              << st.maxListSize << " | " << st.bytes << " | " << fmt("%.3f", buildMed[std::size_t(b)] * 1e3)
+              << " (index " << fmt("%.3f", buildStatMed[std::size_t(b)] * 1e3) << ") | "
+              << ms(indexRuns[std::size_t(b)].med()) << " | " << ms(indexRuns[std::size_t(b)].min()) << " | "
+              << ms(indexRuns[std::size_t(b)].cpuMed()) << " | "
               << indexRuns[std::size_t(b)].stats.triangleTests << " | " << (b == 0 ? "-" : verdict(d))
               << " |\n";
   }
@@ -375,21 +398,25 @@ int main(int argc, char** argv) try {
     headlineMax = skipRuns[0].max();
     headlineCpu = skipRuns[0].cpuMed();
     headlineStats = skipRuns[0].stats;
-    std::cout << "## c. Empty-space skipping (step " << fmt("%.6g", skipRuns[0].stats.step) << "); load average "
-              << load0 << " before, " << load1 << " after\n\n";
-    std::cout << "active cells " << rsSkip.activeCells.activeCount() << " of " << rsSkip.activeCells.cellCount()
-              << " (" << fmt("%.1f", 100.0 * double(rsSkip.activeCells.activeCount()) /
-                                          double(std::max<std::size_t>(1, rsSkip.activeCells.cellCount())))
+    std::cout << "## c. Empty-space skipping (step " << fmt("%.6g", skipRuns[0].stats.step)
+              << "); load average " << load0 << " before, " << load1 << " after\n\n";
+    std::cout << "active cells " << rsSkip.activeCells.activeCount() << " of "
+              << rsSkip.activeCells.cellCount() << " ("
+              << fmt("%.1f", 100.0 * double(rsSkip.activeCells.activeCount()) /
+                                 double(std::max<std::size_t>(1, rsSkip.activeCells.cellCount())))
               << " %), ActiveCells built in " << fmt("%.3f", activeBuildSeconds * 1e3) << " ms (median)\n\n";
-    std::cout << "| skipping | render ms (median) | min ms | CPU ms (median) | volume samples | samples/s (M) |\n"
-                 "|---|---:|---:|---:|---:|---:|\n";
+    std::cout
+        << "| skipping | render ms (median) | min ms | CPU ms (median) | volume samples | samples/s (M) |\n"
+           "|---|---:|---:|---:|---:|---:|\n";
     for (int i = 0; i < 2; ++i)
       std::cout << "| " << (i == 0 ? "on" : "off") << " | " << ms(skipRuns[std::size_t(i)].med()) << " | "
-                << ms(skipRuns[std::size_t(i)].min()) << " | " << ms(skipRuns[std::size_t(i)].cpuMed()) << " | "
-                << skipRuns[std::size_t(i)].stats.samples << " | "
-                << mega(double(skipRuns[std::size_t(i)].stats.samples) / skipRuns[std::size_t(i)].med()) << " |\n";
-    std::cout << "\noff/on time ratio " << fmt("%.2f", skipRuns[1].med() / skipRuns[0].med()) << "x (CPU time "
-              << fmt("%.2f", skipRuns[1].cpuMed() / skipRuns[0].cpuMed()) << "x); max abs RGBA "
+                << ms(skipRuns[std::size_t(i)].min()) << " | " << ms(skipRuns[std::size_t(i)].cpuMed())
+                << " | " << skipRuns[std::size_t(i)].stats.samples << " | "
+                << mega(double(skipRuns[std::size_t(i)].stats.samples) / skipRuns[std::size_t(i)].med())
+                << " |\n";
+    std::cout << "\noff/on time ratio " << fmt("%.2f", skipRuns[1].med() / skipRuns[0].med())
+              << "x (CPU time " << fmt("%.2f", skipRuns[1].cpuMed() / skipRuns[0].cpuMed())
+              << "x); max abs RGBA "
               << "difference " << sci(d.maxAbs) << "; bit-identical (RGBA + depth): " << verdict(d) << "\n\n";
   } else {
     std::vector<std::function<Image(RenderStats&)>> one = {
@@ -419,13 +446,15 @@ int main(int argc, char** argv) try {
     const Diff d = compare(runs[0].image, runs[1].image);
     allOk = allOk && d.identical();
     std::cout << "## d. Threads; load average " << load0 << " before, " << load1 << " after\n\n"
-              << "| threads | render ms (median) | min ms | CPU ms (median) | rays/s (M) |\n|---|---:|---:|---:|---:|\n";
+              << "| threads | render ms (median) | min ms | CPU ms (median) | rays/s (M) "
+                 "|\n|---|---:|---:|---:|---:|\n";
     for (int i = 0; i < 2; ++i)
-      std::cout << "| " << (i + 1) << " | " << ms(runs[std::size_t(i)].med()) << " | " << ms(runs[std::size_t(i)].min())
-                << " | " << ms(runs[std::size_t(i)].cpuMed()) << " | "
+      std::cout << "| " << (i + 1) << " | " << ms(runs[std::size_t(i)].med()) << " | "
+                << ms(runs[std::size_t(i)].min()) << " | " << ms(runs[std::size_t(i)].cpuMed()) << " | "
                 << mega(double(runs[std::size_t(i)].stats.rays) / runs[std::size_t(i)].med()) << " |\n";
-    std::cout << "\n1/2-thread time ratio (speed-up) " << fmt("%.2f", runs[0].med() / runs[1].med()) << "x on "
-              << hwThreads << " hardware threads (CPU time 2/1: " << fmt("%.2f", runs[1].cpuMed() / runs[0].cpuMed())
+    std::cout << "\n1/2-thread time ratio (speed-up) " << fmt("%.2f", runs[0].med() / runs[1].med())
+              << "x on " << hwThreads
+              << " hardware threads (CPU time 2/1: " << fmt("%.2f", runs[1].cpuMed() / runs[0].cpuMed())
               << "x, the parallel overhead); bit-identical: " << verdict(d) << "\n\n";
   }
 
@@ -490,28 +519,29 @@ int main(int argc, char** argv) try {
     headlineErr = errs[2];
 
     std::cout << "## b. Step ladder, " << ls.width << "x" << ls.height << ", h = " << fmt("%.6g", h)
-              << " (the scene's step); load average " << ladderLoad0 << " before the timed rungs, " << ladderLoad1
-              << " after\n\n";
+              << " (the scene's step); load average " << ladderLoad0 << " before the timed rungs, "
+              << ladderLoad1 << " after\n\n";
     std::cout << "Reference convergence (each level against the next, half its step):\n\n"
                  "| reference step | h / step | volume samples | render s | RMSE vs next | max abs vs next | "
                  "max at (x,y): this vs next |\n|---|---:|---:|---:|---:|---:|---|\n";
     for (std::size_t i = 0; i < levels.size(); ++i) {
       const Level& l = levels[i];
-      std::cout << "| " << fmt("%.6g", l.step) << " | " << fmt("%.0f", h / l.step) << " | " << l.stats.samples << " | "
-                << fmt("%.2f", l.stats.seconds) << " | ";
+      std::cout << "| " << fmt("%.6g", l.step) << " | " << fmt("%.0f", h / l.step) << " | " << l.stats.samples
+                << " | " << fmt("%.2f", l.stats.seconds) << " | ";
       if (i + 1 < levels.size())
         std::cout << sci(l.vsNext.rmse) << " | " << sci(l.vsNext.maxAbs) << " | (" << l.vsNext.maxX << ","
                   << l.vsNext.maxY << "): " << rgba(l.vsNext.maxA) << " vs " << rgba(l.vsNext.maxB) << " |\n";
       else
         std::cout << "reference | | |\n";
     }
-    std::cout << "\nReference = step " << fmt("%.6g", refStep) << "; its last difference (RMSE " << sci(refSelf.rmse)
-              << ", max " << sci(refSelf.maxAbs) << ") is " << fmt("%.3f", refSelf.rmse / finestErr.rmse)
-              << " of the finest rung's RMSE and " << fmt("%.3f", refSelf.maxAbs / finestErr.maxAbs)
-              << " of its max: " << (refOk ? "converged below the errors shown" : "NOT CONVERGED (cap reached)")
-              << ".\n\n";
+    std::cout << "\nReference = step " << fmt("%.6g", refStep) << "; its last difference (RMSE "
+              << sci(refSelf.rmse) << ", max " << sci(refSelf.maxAbs) << ") is "
+              << fmt("%.3f", refSelf.rmse / finestErr.rmse) << " of the finest rung's RMSE and "
+              << fmt("%.3f", refSelf.maxAbs / finestErr.maxAbs) << " of its max: "
+              << (refOk ? "converged below the errors shown" : "NOT CONVERGED (cap reached)") << ".\n\n";
 
-    std::cout << "| step | render ms (median) | min ms | CPU ms (median) | rays/s (M) | volume samples | samples/s (M) | RMSE vs ref | "
+    std::cout << "| step | render ms (median) | min ms | CPU ms (median) | rays/s (M) | volume samples | "
+                 "samples/s (M) | RMSE vs ref | "
                  "max abs vs ref | order (RMSE) | order (max) | max at (x,y) |\n";
     std::cout << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
     for (std::size_t i = 0; i < rungs.size(); ++i) {
@@ -525,9 +555,11 @@ int main(int argc, char** argv) try {
       }
       const double med = rungs[i].med();
       std::cout << "| " << labels[i] << " = " << fmt("%.6g", rungs[i].stats.step) << " | " << ms(med) << " | "
-                << ms(rungs[i].min()) << " | " << ms(rungs[i].cpuMed()) << " | " << mega(double(rungs[i].stats.rays) / med) << " | " << rungs[i].stats.samples << " | "
-                << mega(double(rungs[i].stats.samples) / med) << " | " << sci(d.rmse) << " | " << sci(d.maxAbs)
-                << " | " << oR << " | " << oM << " | (" << d.maxX << "," << d.maxY << ") |\n";
+                << ms(rungs[i].min()) << " | " << ms(rungs[i].cpuMed()) << " | "
+                << mega(double(rungs[i].stats.rays) / med) << " | " << rungs[i].stats.samples << " | "
+                << mega(double(rungs[i].stats.samples) / med) << " | " << sci(d.rmse) << " | "
+                << sci(d.maxAbs) << " | " << oR << " | " << oM << " | (" << d.maxX << "," << d.maxY
+                << ") |\n";
     }
     std::cout << "\nRMSE and max abs over the premultiplied float RGBA of every pixel (depth excluded); "
                  "order = log(e_prev / e) / log 2 between successive rungs (2 = second order).\n\n";
@@ -540,7 +572,8 @@ int main(int argc, char** argv) try {
     const double h = sceneStep;
     std::cout << "## Diagnostics: self-convergence by variant (" << ds.width << "x" << ds.height
               << "; image at step h/k against h/2k)\n\n";
-    std::cout << "| variant | RMSE, k = 1, 2, 4, ..., " << (1 << (opt.diagLevels - 1)) << " | order (RMSE) | max abs | "
+    std::cout << "| variant | RMSE, k = 1, 2, 4, ..., " << (1 << (opt.diagLevels - 1))
+              << " | order (RMSE) | max abs | "
               << "order (max) | max at (x,y), finest pair |\n|---|---|---|---|---|---|\n";
     for (int v = 0; v < 4; ++v) {
       RenderScene rs = rsSkip;
@@ -576,30 +609,35 @@ int main(int argc, char** argv) try {
         eM << sep << sci(d[i].maxAbs);
         if (i > 0) {
           const char* sep2 = i > 1 ? ", " : "";
-          oR << sep2 << (d[i].rmse > 0 ? fmt("%.2f", std::log2(d[i - 1].rmse / d[i].rmse)) : std::string("-"));
-          oM << sep2 << (d[i].maxAbs > 0 ? fmt("%.2f", std::log2(d[i - 1].maxAbs / d[i].maxAbs)) : std::string("-"));
+          oR << sep2
+             << (d[i].rmse > 0 ? fmt("%.2f", std::log2(d[i - 1].rmse / d[i].rmse)) : std::string("-"));
+          oM << sep2
+             << (d[i].maxAbs > 0 ? fmt("%.2f", std::log2(d[i - 1].maxAbs / d[i].maxAbs)) : std::string("-"));
         }
       }
-      std::cout << "| " << name << " | " << eR.str() << " | " << oR.str() << " | " << eM.str() << " | " << oM.str()
-                << " | (" << d.back().maxX << "," << d.back().maxY << ") |\n";
+      std::cout << "| " << name << " | " << eR.str() << " | " << oR.str() << " | " << eM.str() << " | "
+                << oM.str() << " | (" << d.back().maxX << "," << d.back().maxY << ") |\n";
     }
     std::cout << "\n";
   }
 
   // ---- headline -------------------------------------------------------------------------------
-  std::cout << "## Headline\n\n" << base.width << "x" << base.height << ", step " << fmt("%.6g", headlineStats.step)
-            << ", skipping on, index Exact: render " << ms(headlineMed) << " ms (median of " << N << ", range "
-            << ms(headlineMin) << " - " << ms(headlineMax) << "; the runs of section c), CPU " << ms(headlineCpu)
-            << " ms (median, all threads), "
+  std::cout << "## Headline\n\n"
+            << base.width << "x" << base.height << ", step " << fmt("%.6g", headlineStats.step)
+            << ", skipping on, index Exact: render " << ms(headlineMed) << " ms (median of " << N
+            << ", range " << ms(headlineMin) << " - " << ms(headlineMax) << "; the runs of section c), CPU "
+            << ms(headlineCpu) << " ms (median, all threads), "
             << mega(double(headlineStats.rays) / headlineMed) << " M rays/s, " << headlineStats.samples
             << " volume samples, " << mega(double(headlineStats.samples) / headlineMed) << " M samples/s, "
             << headlineStats.triangleTests << " triangle tests";
   if (headlineErr)
-    std::cout << "; error at this step vs the reference (ladder rung h, " << ladderWH.first << "x" << ladderWH.second
-              << "): RMSE " << sci(headlineErr->rmse) << ", max abs " << sci(headlineErr->maxAbs);
+    std::cout << "; error at this step vs the reference (ladder rung h, " << ladderWH.first << "x"
+              << ladderWH.second << "): RMSE " << sci(headlineErr->rmse) << ", max abs "
+              << sci(headlineErr->maxAbs);
   std::cout << "\n\n";
   std::cout << "load average at end " << readLoad() << "; bench wall time "
-            << fmt("%.0f", std::chrono::duration<double>(std::chrono::steady_clock::now() - benchStart).count())
+            << fmt("%.0f",
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - benchStart).count())
             << " s\n";
   return allOk ? 0 : 1;
 } catch (const std::exception& e) {

@@ -88,8 +88,8 @@ void BM_RayTriangleWatertight(benchmark::State& state) {
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) {
       TriangleHit h;
-      const bool hit = intersectWatertight(setup, soup.v[3 * i], soup.v[3 * i + 1], soup.v[3 * i + 2], 0.0,
-                                           1e30, h);
+      const bool hit =
+          intersectWatertight(setup, soup.v[3 * i], soup.v[3 * i + 1], soup.v[3 * i + 2], 0.0, 1e30, h);
       hits += hit;
       benchmark::DoNotOptimize(h);
     }
@@ -154,7 +154,8 @@ const ScalarField& field128() {
       for (int j = 0; j < L.nodeCount(1); ++j)
         for (int i = 0; i < L.nodeCount(0); ++i) {
           const double x = L.coord(0, i), y = L.coord(1, j), z = L.coord(2, k);
-          v[L.nodeId(i, j, k)] = float(std::exp(-((x - 1.5) * (x - 1.5) + (y - 1.2) * (y - 1.2) + (z - 0.9) * (z - 0.9))));
+          v[L.nodeId(i, j, k)] =
+              float(std::exp(-((x - 1.5) * (x - 1.5) + (y - 1.2) * (y - 1.2) + (z - 0.9) * (z - 0.9))));
         }
     return ScalarField(std::move(L), std::move(v), "bench");
   }();
@@ -178,7 +179,8 @@ std::vector<Located> fieldPoints(const ScalarField& f, bool coherent) {
   const Vec3 o = b.lo + e * 0.001, d = normalize(e) * (0.998 * length(e) / double(n));
   for (std::size_t i = 0; pts.size() < n; ++i) {
     Located l;
-    l.p = coherent ? o + d * double(i) : Vec3{b.lo.x + e.x * u(rng), b.lo.y + e.y * u(rng), b.lo.z + e.z * u(rng)};
+    l.p = coherent ? o + d * double(i)
+                   : Vec3{b.lo.x + e.x * u(rng), b.lo.y + e.y * u(rng), b.lo.z + e.z * u(rng)};
     if (f.locate(l.p, l.c)) pts.push_back(l);
   }
   return pts;
@@ -264,7 +266,8 @@ BENCHMARK(BM_CellRaySamplerEval)->ArgName("gradient")->Arg(0)->Arg(1);
 TransferFunction fig6Tf() {
   TransferFunctionDesc d;
   d.unitLength = 0.04;
-  d.points = {{0.0, {0.2f, 0.4f, 1.0f}, 0.0f}, {0.5, {0.3f, 0.9f, 0.3f}, 0.05f}, {1.0, {1.0f, 0.2f, 0.1f}, 0.2f}};
+  d.points = {
+      {0.0, {0.2f, 0.4f, 1.0f}, 0.0f}, {0.5, {0.3f, 0.9f, 0.3f}, 0.05f}, {1.0, {1.0f, 0.2f, 0.1f}, 0.2f}};
   d.isoContours = {{0.2, {0.25f, 0.5f, 1.0f}, 0.45f, 0.02},
                    {0.4, {0.35f, 0.95f, 0.3f}, 0.7f, 0.02},
                    {0.7, {1.0f, 0.3f, 0.1f}, 0.95f, 0.02}};

@@ -33,7 +33,8 @@ std::vector<StepFile> listSteps(const AnimatedVolumeDesc& v, double fps) {
     }
     case AnimatedVolumeDesc::Source::Pvd: {
       const auto entries = readPvd(v.path);
-      if (entries.empty()) throw InputError(v.pathLoc.where() + ": volume.pvd: the collection lists no data sets");
+      if (entries.empty())
+        throw InputError(v.pathLoc.where() + ": volume.pvd: the collection lists no data sets");
       int n = 0;
       for (const auto& e : entries)
         if (e.part == entries.front().part) steps.push_back({e.file, e.time, n++});
@@ -45,19 +46,26 @@ std::vector<StepFile> listSteps(const AnimatedVolumeDesc& v, double fps) {
 
 StepInterpolation interpolationOf(AnimatedVolumeDesc::Interpolation i) {
   switch (i) {
-    case AnimatedVolumeDesc::Interpolation::Hold: return StepInterpolation::Hold;
-    case AnimatedVolumeDesc::Interpolation::Nearest: return StepInterpolation::Nearest;
-    case AnimatedVolumeDesc::Interpolation::Linear: return StepInterpolation::Linear;
+    case AnimatedVolumeDesc::Interpolation::Hold:
+      return StepInterpolation::Hold;
+    case AnimatedVolumeDesc::Interpolation::Nearest:
+      return StepInterpolation::Nearest;
+    case AnimatedVolumeDesc::Interpolation::Linear:
+      return StepInterpolation::Linear;
   }
   return StepInterpolation::Hold;
 }
 
 SequenceEnd endOf(AnimatedVolumeDesc::SequenceEnd e) {
   switch (e) {
-    case AnimatedVolumeDesc::SequenceEnd::Clip: return SequenceEnd::Clip;
-    case AnimatedVolumeDesc::SequenceEnd::Extend: return SequenceEnd::Extend;
-    case AnimatedVolumeDesc::SequenceEnd::Repeat: return SequenceEnd::Repeat;
-    case AnimatedVolumeDesc::SequenceEnd::PingPong: return SequenceEnd::PingPong;
+    case AnimatedVolumeDesc::SequenceEnd::Clip:
+      return SequenceEnd::Clip;
+    case AnimatedVolumeDesc::SequenceEnd::Extend:
+      return SequenceEnd::Extend;
+    case AnimatedVolumeDesc::SequenceEnd::Repeat:
+      return SequenceEnd::Repeat;
+    case AnimatedVolumeDesc::SequenceEnd::PingPong:
+      return SequenceEnd::PingPong;
   }
   return SequenceEnd::Extend;
 }
@@ -81,7 +89,8 @@ struct CameraTrack {
         ck.fovYDegrees = k.fovYDegrees;
         keys.push_back(ck);
       }
-      path.emplace(std::move(keys), base, a.cameraPath->constantSpeed ? PathTiming::ConstantSpeed : PathTiming::KeyTimes);
+      path.emplace(std::move(keys), base,
+                   a.cameraPath->constantSpeed ? PathTiming::ConstantSpeed : PathTiming::KeyTimes);
     } else if (a.cameraOrbit) {
       const auto& o = *a.cameraOrbit;
       OrbitDesc d;
@@ -91,7 +100,8 @@ struct CameraTrack {
       d.targetHeight = o.targetHeight - o.center.z;
       d.startAngleDegrees = o.startDegrees;
       const double duration = std::max(lastTime - firstTime + 1.0 / a.fps, 1e-9);
-      d.degreesPerSecond = o.degreesPerSecond ? *o.degreesPerSecond : orbitDegreesPerSecond(*o.turns, duration);
+      d.degreesPerSecond =
+          o.degreesPerSecond ? *o.degreesPerSecond : orbitDegreesPerSecond(*o.turns, duration);
       orbit.emplace(d, base);
     }
   }
@@ -143,8 +153,8 @@ AnimationPlan makePlan(const Scene& scene, const PlanOptions& options) {
     if (times.size() == 1) {
       mapping.emplace(TimeMapping::uniformFrames(1, 1.0, 1.0, StepInterpolation::Hold, SequenceEnd::Extend));
     } else {
-      mapping.emplace(TimeMapping::fromTimes(times, a.fps, frameOffset, interpolationOf(a.volume->interpolation),
-                                             endOf(a.volume->sequenceEnd)));
+      mapping.emplace(TimeMapping::fromTimes(
+          times, a.fps, frameOffset, interpolationOf(a.volume->interpolation), endOf(a.volume->sequenceEnd)));
     }
     plan.bytesPerStep = fileSize(plan.steps.front().file) * 4;  // values + 3 gradient components per node
   } else if (scene.volume) {
@@ -154,12 +164,14 @@ AnimationPlan makePlan(const Scene& scene, const PlanOptions& options) {
   std::filesystem::path exrPattern = options.outputPattern ? *options.outputPattern : scene.output.exr;
   // The default output (out/<scene stem>.exr) gets a frame placeholder for animations.
   const std::filesystem::path defaultExr =
-      (scene.sourceFile.parent_path() / "out" / (scene.sourceFile.stem().string() + ".exr")).lexically_normal();
+      (scene.sourceFile.parent_path() / "out" / (scene.sourceFile.stem().string() + ".exr"))
+          .lexically_normal();
   if (plan.animated && !options.outputPattern && exrPattern.lexically_normal() == defaultExr &&
       !hasFramePlaceholder(exrPattern.string()))
     exrPattern.replace_extension(".####.exr");
   if (plan.animated) {
-    validateOutputPattern(exrPattern.string(), frames.size(), plan.stereo && a.stereo->layout == StereoDesc::Layout::Separate,
+    validateOutputPattern(exrPattern.string(), frames.size(),
+                          plan.stereo && a.stereo->layout == StereoDesc::Layout::Separate,
                           options.outputPattern ? "--out" : "output.exr");
   }
   const double firstTime = a.timeOfFrame(frames.front()), lastTime = a.timeOfFrame(frames.back());
@@ -202,7 +214,8 @@ AnimationPlan makePlan(const Scene& scene, const PlanOptions& options) {
     }
     if (scene.output.png) {
       const std::string png = scene.output.png->string();
-      job.png = plan.animated ? std::filesystem::path(expandPattern(png, f, rig ? "left" : "")) : *scene.output.png;
+      job.png =
+          plan.animated ? std::filesystem::path(expandPattern(png, f, rig ? "left" : "")) : *scene.output.png;
     }
     plan.jobs.push_back(std::move(job));
   }
@@ -220,8 +233,8 @@ std::string describePlan(const Scene& scene, const AnimationPlan& plan) {
   os << " at " << plan.fps << " fps, " << (plan.stereo ? "stereo (left, right)" : "mono") << ", "
      << scene.settings.width << "x" << scene.settings.height << "\n";
   if (!plan.steps.empty() || scene.volume) {
-    os << "volume steps needed: " << plan.neededSteps.size() << " of " << std::max<std::size_t>(plan.steps.size(), 1)
-       << "\n";
+    os << "volume steps needed: " << plan.neededSteps.size() << " of "
+       << std::max<std::size_t>(plan.steps.size(), 1) << "\n";
     for (int s : plan.neededSteps) {
       if (plan.steps.empty()) {
         os << "  [0] " << scene.volume->name() << " (loaded with the scene)\n";
@@ -238,9 +251,11 @@ std::string describePlan(const Scene& scene, const AnimationPlan& plan) {
   os << "\n";
   for (const auto& m : plan.meshFiles) os << "  " << m.string() << "\n";
   os << "index builds: " << plan.meshStates
-     << " surface state(s); one build per state while the volume lattice stays the same, plus one per lattice change\n";
-  const std::size_t resident = plan.bytesPerStep * std::size_t(std::min<std::size_t>(std::size_t(plan.residentSteps) + 1,
-                                                                                     std::max<std::size_t>(plan.neededSteps.size(), 1)));
+     << " surface state(s); one build per state while the volume lattice stays the same, plus one per "
+        "lattice change\n";
+  const std::size_t resident = plan.bytesPerStep * std::size_t(std::min<std::size_t>(
+                                                       std::size_t(plan.residentSteps) + 1,
+                                                       std::max<std::size_t>(plan.neededSteps.size(), 1)));
   const std::size_t image = std::size_t(scene.settings.width) * std::size_t(scene.settings.height) * 20 *
                             (plan.stereo ? 2 : 1) * std::size_t(plan.residentSteps);
   os << "memory estimate: " << (resident + image) / (1024 * 1024) << " MiB (" << plan.residentSteps

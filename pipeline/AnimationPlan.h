@@ -21,22 +21,22 @@ struct StepFile {
 };
 
 struct PlanOptions {
-  std::optional<std::string> frames;      ///< --frames, overrides animation.frames
-  std::optional<ChunkSpec> chunk;         ///< --chunk I/N
+  std::optional<std::string> frames;                   ///< --frames, overrides animation.frames
+  std::optional<ChunkSpec> chunk;                      ///< --chunk I/N
   std::optional<std::filesystem::path> outputPattern;  ///< --out
 };
 
 struct AnimationPlan {
   std::vector<FrameJob> jobs;
-  std::vector<StepFile> steps;      ///< every step of the volume sequence (index = step)
-  std::vector<int> neededSteps;     ///< distinct steps the jobs use, ascending
+  std::vector<StepFile> steps;                   ///< every step of the volume sequence (index = step)
+  std::vector<int> neededSteps;                  ///< distinct steps the jobs use, ascending
   std::vector<std::filesystem::path> meshFiles;  ///< mesh sequence files the jobs use
-  int meshStates = 0;               ///< distinct surface states (index builds if the lattice is fixed)
-  std::size_t bytesPerStep = 0;     ///< estimate (from file sizes)
+  int meshStates = 0;            ///< distinct surface states (index builds if the lattice is fixed)
+  std::size_t bytesPerStep = 0;  ///< estimate (from file sizes)
   int residentSteps = 2;
   double fps = 24;
   bool stereo = false;
-  bool animated = false;            ///< false: a single still frame (`voxsurf render` as before)
+  bool animated = false;  ///< false: a single still frame (`voxsurf render` as before)
 };
 
 /// Throws InputError (bad frame spec, empty sequence, missing .pvd entries, bad output pattern).

@@ -150,7 +150,8 @@ std::vector<Image> renderViews(const FrameJob& job, const Msg& m, FrameSource& s
 
 }  // namespace
 
-FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& source, const FrameGraphOptions& options) {
+FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& source,
+                              const FrameGraphOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   FrameGraphStats stats;
   StepCache cache(jobs, source, stats);

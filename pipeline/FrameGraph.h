@@ -21,7 +21,7 @@
 namespace voxsurf {
 
 struct FrameGraphOptions {
-  int residentFrames = 2;            ///< >= 1
+  int residentFrames = 2;                     ///< >= 1
   const std::atomic<bool>* cancel = nullptr;  ///< set (e.g. by SIGINT): no new frames start
   /// Called after each frame is written (from the write stage): frame, seconds it took to render.
   std::function<void(const FrameJob&, double renderSeconds)> onFrameWritten;
@@ -39,7 +39,8 @@ struct FrameGraphStats {
 
 /// Runs `jobs` in order. An error in any stage stops the graph: every frame before the failing
 /// one is still written, none after it; the error is rethrown once the graph has drained.
-FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& source, const FrameGraphOptions& options);
+FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& source,
+                              const FrameGraphOptions& options);
 
 /// The same frames one after another with no overlap (the reference for the graph's
 /// throughput and for bit-identity tests). Honours options.cancel and options.onFrameWritten;

@@ -10,19 +10,19 @@
 namespace voxsurf {
 
 struct ViewJob {
-  std::string name;                 ///< "" for mono, "left" / "right" for stereo
+  std::string name;  ///< "" for mono, "left" / "right" for stereo
   CameraDesc camera;
-  std::filesystem::path output;     ///< per-view file (stereo 'separate'); empty: the frame's file
+  std::filesystem::path output;  ///< per-view file (stereo 'separate'); empty: the frame's file
 };
 
 struct FrameJob {
   int frame = 0;
-  double time = 0;                  ///< scene time, seconds
-  StepSample steps;                 ///< volume steps and weights; empty = no volume this frame
-  std::string meshStateKey;         ///< frames with equal keys have identical surfaces
+  double time = 0;           ///< scene time, seconds
+  StepSample steps;          ///< volume steps and weights; empty = no volume this frame
+  std::string meshStateKey;  ///< frames with equal keys have identical surfaces
   std::vector<ViewJob> views;
-  std::filesystem::path output;     ///< mono or multi-view file; empty when every view has its own
-  std::filesystem::path png;        ///< optional preview (first view), may be empty
+  std::filesystem::path output;  ///< mono or multi-view file; empty when every view has its own
+  std::filesystem::path png;     ///< optional preview (first view), may be empty
 
   /// Every file this frame writes (for --resume and plans).
   std::vector<std::filesystem::path> outputs() const {

@@ -55,7 +55,8 @@ std::string stepsAttribute(const StepSample& steps) {
   return os.str();
 }
 
-void writeFrameOutputs(const FrameJob& job, const std::vector<Image>& views, const FrameOutputOptions& options) {
+void writeFrameOutputs(const FrameJob& job, const std::vector<Image>& views,
+                       const FrameOutputOptions& options) {
   if (views.size() != job.views.size() || views.empty())
     throw RenderError("frame " + std::to_string(job.frame) + ": view count mismatch");
   auto frameFor = [&](std::size_t first, std::size_t count) {

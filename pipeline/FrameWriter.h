@@ -28,6 +28,7 @@ Imath::M44f worldToNdcMatrix(const CameraDesc& camera, int width, int height);
 /// "step:weight,step:weight" for the voxsurf:timeSteps attribute ("" without a volume).
 std::string stepsAttribute(const StepSample& steps);
 
-void writeFrameOutputs(const FrameJob& job, const std::vector<Image>& views, const FrameOutputOptions& options);
+void writeFrameOutputs(const FrameJob& job, const std::vector<Image>& views,
+                       const FrameOutputOptions& options);
 
 }  // namespace voxsurf

@@ -22,8 +22,9 @@ InterpolatedVolume::InterpolatedVolume(std::shared_ptr<const Volume> a, std::sha
                                        double weightB)
     : m_a(std::move(a)), m_b(std::move(b)), m_w(weightB) {
   if (!sameLattice(*m_a, *m_b))
-    throw InputError("volume.interpolation: linear needs time steps on the same lattice and transform; these two "
-                     "steps differ (use 'hold' or 'nearest')");
+    throw InputError(
+        "volume.interpolation: linear needs time steps on the same lattice and transform; these two "
+        "steps differ (use 'hold' or 'nearest')");
 }
 
 std::unique_ptr<VolumeAccessor> InterpolatedVolume::makeAccessor() const {
@@ -49,7 +50,8 @@ bool InterpolatedVolume::loadCell(const CellIndex& c, CellData& out, VolumeAcces
 
 float InterpolatedVolume::valueAt(const Vec3& p, VolumeAccessor* accessor) const {
   auto* pa = static_cast<PairAccessor*>(accessor);
-  const float a = m_a->valueAt(p, pa ? pa->a.get() : nullptr), b = m_b->valueAt(p, pa ? pa->b.get() : nullptr);
+  const float a = m_a->valueAt(p, pa ? pa->a.get() : nullptr),
+              b = m_b->valueAt(p, pa ? pa->b.get() : nullptr);
   return float((1.0 - m_w) * a + m_w * b);
 }
 

@@ -38,8 +38,9 @@ std::string MeshTrack::stateKey(int frame) const {
     if (!m.sequence.empty()) os << expandPattern(m.sequence.string(), frame) << ';';
     if (!m.keyframes.empty()) {
       const Transform t = keyframeAt(m.keyframes, frame);
-      os << t.scale.x << ',' << t.scale.y << ',' << t.scale.z << ',' << t.rotateDegrees.x << ',' << t.rotateDegrees.y
-         << ',' << t.rotateDegrees.z << ',' << t.translate.x << ',' << t.translate.y << ',' << t.translate.z;
+      os << t.scale.x << ',' << t.scale.y << ',' << t.scale.z << ',' << t.rotateDegrees.x << ','
+         << t.rotateDegrees.y << ',' << t.rotateDegrees.z << ',' << t.translate.x << ',' << t.translate.y
+         << ',' << t.translate.z;
     }
     os << '|';
   }

@@ -28,8 +28,8 @@ int parseInt(const std::string& flag, const char* text, int lo, int hi) {
   char* end = nullptr;
   const long v = std::strtol(text, &end, 10);
   if (!*text || *end || v < lo || v > hi)
-    throw voxsurf::InputError(flag + " expects an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                              "], got '" + text + "'");
+    throw voxsurf::InputError(flag + " expects an integer in [" + std::to_string(lo) + ", " +
+                              std::to_string(hi) + "], got '" + text + "'");
   return int(v);
 }
 
@@ -38,8 +38,10 @@ Options parse(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if ((a == "--steps" || a == "--res") && i + 1 < argc) {
-      if (a == "--steps") o.steps = parseInt(a, argv[++i], 1, 9999);
-      else o.res = parseInt(a, argv[++i], 5, 400);
+      if (a == "--steps")
+        o.steps = parseInt(a, argv[++i], 1, 9999);
+      else
+        o.res = parseInt(a, argv[++i], 5, 400);
     } else if (!a.empty() && a[0] != '-' && o.outDir.empty()) {
       o.outDir = a;
     } else {
@@ -78,13 +80,15 @@ int main(int argc, char** argv) {
       maxBytes = std::max<std::size_t>(maxBytes, std::size_t(grid->memUsage()));
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("%d steps (%.2f s apart), voxel %.4g m: up to %llu active voxels, %.1f MB per grid; "
-                "obstacle.obj; %s in %.2f s\n",
-                opt.steps, kStepSeconds, params.voxelSize, static_cast<unsigned long long>(maxActive),
-                double(maxBytes) / 1e6, opt.outDir.string().c_str(), seconds);
+    std::printf(
+        "%d steps (%.2f s apart), voxel %.4g m: up to %llu active voxels, %.1f MB per grid; "
+        "obstacle.obj; %s in %.2f s\n",
+        opt.steps, kStepSeconds, params.voxelSize, static_cast<unsigned long long>(maxActive),
+        double(maxBytes) / 1e6, opt.outDir.string().c_str(), seconds);
     return 0;
   } catch (const InputError& e) {
-    std::fprintf(stderr, "voxsurf_generate_plume: %s\nusage: voxsurf_generate_plume OUTDIR [--steps N] [--res R]\n",
+    std::fprintf(stderr,
+                 "voxsurf_generate_plume: %s\nusage: voxsurf_generate_plume OUTDIR [--steps N] [--res R]\n",
                  e.what());
     return 2;
   } catch (const std::exception& e) {

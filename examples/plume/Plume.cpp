@@ -6,9 +6,9 @@
 namespace voxsurf::plume {
 
 namespace {
-constexpr double kSway = 0.03;        // m, sideways sway of the centreline
-constexpr double kUpdraft = 0.35;     // m/s, speed the turbulence pattern is carried up with
-constexpr double kSourceDepth = 0.01; // m, the source sits this far above the table top
+constexpr double kSway = 0.03;         // m, sideways sway of the centreline
+constexpr double kUpdraft = 0.35;      // m/s, speed the turbulence pattern is carried up with
+constexpr double kSourceDepth = 0.01;  // m, the source sits this far above the table top
 
 double smoothstep(double a, double b, double x) {
   const double u = std::clamp((x - a) / (b - a), 0.0, 1.0);
@@ -49,10 +49,11 @@ double PlumeState::density(const Slice& s, const Vec3& p) const {
   const double stem = s.stemAmp * std::exp(-(dx * dx + dy * dy) * s.stemInvTwoSigma2);
   const Vec3 c = p - m_capCentre;
   const double cap = m_capAmp * std::exp(-0.5 * ((c.x * c.x + c.y * c.y) / (m_capSigmaH * m_capSigmaH) +
-                                                  c.z * c.z / (m_capSigmaZ * m_capSigmaZ)));
+                                                 c.z * c.z / (m_capSigmaZ * m_capSigmaZ)));
   const double zeta = p.z - kUpdraft * m_t;
-  const double turbulence = 1 + 0.25 * std::sin(9.1 * p.x + 4.3 * p.y + 11.0 * zeta) *
-                                    std::sin(5.3 * p.x - 8.7 * p.y + 7.0 * zeta + 1.3) +
+  const double turbulence = 1 +
+                            0.25 * std::sin(9.1 * p.x + 4.3 * p.y + 11.0 * zeta) *
+                                std::sin(5.3 * p.x - 8.7 * p.y + 7.0 * zeta + 1.3) +
                             0.15 * std::sin(17.0 * p.x - 13.0 * p.y + 23.0 * zeta + 0.7);
   return (stem + cap) * turbulence;
 }

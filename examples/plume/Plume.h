@@ -44,7 +44,7 @@ class PlumeState {
 
  private:
   struct Slice {
-    double cx = 0, cy = 0;   // stem centre
+    double cx = 0, cy = 0;  // stem centre
     double stemInvTwoSigma2 = 0, stemAmp = 0;
   };
   Slice slice(double z) const;

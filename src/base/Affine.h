@@ -30,7 +30,8 @@ struct Affine3 {
   }
   Vec3 apply(const Vec3& p) const { return linear(p) + b; }
   double determinant() const {
-    return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+    return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+           a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
            a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
   }
   /// Inverse map; the caller checks determinant() != 0.

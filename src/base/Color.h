@@ -7,7 +7,12 @@ struct Rgb {
   constexpr Rgb operator+(const Rgb& o) const { return {r + o.r, g + o.g, b + o.b}; }
   constexpr Rgb operator*(const Rgb& o) const { return {r * o.r, g * o.g, b * o.b}; }
   constexpr Rgb operator*(float s) const { return {r * s, g * s, b * s}; }
-  constexpr Rgb& operator+=(const Rgb& o) { r += o.r; g += o.g; b += o.b; return *this; }
+  constexpr Rgb& operator+=(const Rgb& o) {
+    r += o.r;
+    g += o.g;
+    b += o.b;
+    return *this;
+  }
   constexpr bool operator==(const Rgb&) const = default;
 };
 

@@ -18,7 +18,9 @@ struct Image {
 
   Image() = default;
   Image(int w, int h)
-      : width(w), height(h), pixels(std::size_t(w) * std::size_t(h)),
+      : width(w),
+        height(h),
+        pixels(std::size_t(w) * std::size_t(h)),
         depth(std::size_t(w) * std::size_t(h), std::numeric_limits<float>::infinity()) {}
 
   Rgba& at(int x, int y) { return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }

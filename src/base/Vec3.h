@@ -23,22 +23,43 @@ struct Vec3T {
   constexpr Vec3T operator-() const { return {-x, -y, -z}; }
   constexpr Vec3T operator*(T s) const { return {x * s, y * s, z * s}; }
   constexpr Vec3T operator/(T s) const { return {x / s, y / s, z / s}; }
-  constexpr Vec3T& operator+=(const Vec3T& o) { x += o.x; y += o.y; z += o.z; return *this; }
-  constexpr Vec3T& operator-=(const Vec3T& o) { x -= o.x; y -= o.y; z -= o.z; return *this; }
-  constexpr Vec3T& operator*=(T s) { x *= s; y *= s; z *= s; return *this; }
+  constexpr Vec3T& operator+=(const Vec3T& o) {
+    x += o.x;
+    y += o.y;
+    z += o.z;
+    return *this;
+  }
+  constexpr Vec3T& operator-=(const Vec3T& o) {
+    x -= o.x;
+    y -= o.y;
+    z -= o.z;
+    return *this;
+  }
+  constexpr Vec3T& operator*=(T s) {
+    x *= s;
+    y *= s;
+    z *= s;
+    return *this;
+  }
   constexpr bool operator==(const Vec3T&) const = default;
 };
 
 template <typename T>
-constexpr Vec3T<T> operator*(T s, const Vec3T<T>& v) { return v * s; }
+constexpr Vec3T<T> operator*(T s, const Vec3T<T>& v) {
+  return v * s;
+}
 template <typename T>
-constexpr T dot(const Vec3T<T>& a, const Vec3T<T>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+constexpr T dot(const Vec3T<T>& a, const Vec3T<T>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 template <typename T>
 constexpr Vec3T<T> cross(const Vec3T<T>& a, const Vec3T<T>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 template <typename T>
-inline T length(const Vec3T<T>& v) { return std::sqrt(dot(v, v)); }
+inline T length(const Vec3T<T>& v) {
+  return std::sqrt(dot(v, v));
+}
 /// Unit vector; the zero vector stays zero (callers that need a direction check for it).
 template <typename T>
 inline Vec3T<T> normalize(const Vec3T<T>& v) {
@@ -46,7 +67,9 @@ inline Vec3T<T> normalize(const Vec3T<T>& v) {
   return l > T(0) ? v / l : Vec3T<T>{};
 }
 template <typename T>
-inline bool isFinite(const Vec3T<T>& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+inline bool isFinite(const Vec3T<T>& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 template <typename T>
 constexpr Vec3T<T> cwiseMin(const Vec3T<T>& a, const Vec3T<T>& b) {
   return {a.x < b.x ? a.x : b.x, a.y < b.y ? a.y : b.y, a.z < b.z ? a.z : b.z};
@@ -63,7 +86,10 @@ using Vec3f = Vec3T<float>;
 struct Box3 {
   Vec3 lo{1e300, 1e300, 1e300};
   Vec3 hi{-1e300, -1e300, -1e300};
-  void extend(const Vec3& p) { lo = cwiseMin(lo, p); hi = cwiseMax(hi, p); }
+  void extend(const Vec3& p) {
+    lo = cwiseMin(lo, p);
+    hi = cwiseMax(hi, p);
+  }
   bool empty() const { return lo.x > hi.x || lo.y > hi.y || lo.z > hi.z; }
 };
 

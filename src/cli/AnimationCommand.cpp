@@ -42,7 +42,8 @@ PlanOptions planOptions(const RenderArgs& args) {
       const ChunkSpec count = parseChunk("1" + spec.substr(5), "--chunk");
       if (index < 1 || index > count.count)
         throw InputError("--chunk " + spec + ": SLURM_ARRAY_TASK_ID is " + std::to_string(index) +
-                         ", but chunk indices are 1-based: submit with --array=1-" + std::to_string(count.count));
+                         ", but chunk indices are 1-based: submit with --array=1-" +
+                         std::to_string(count.count));
       spec = std::to_string(index) + spec.substr(5);
     }
     o.chunk = parseChunk(spec, "--chunk");
@@ -64,12 +65,14 @@ void runAnimation(const RenderArgs& args, const Scene& scene, AnimationPlan plan
     plan.jobs = std::move(todo);
   }
   if (!args.quiet && args.resume)
-    std::fprintf(stderr, "voxsurf: --resume: %zu of %zu frames already complete\n", requested - plan.jobs.size(), requested);
+    std::fprintf(stderr, "voxsurf: --resume: %zu of %zu frames already complete\n",
+                 requested - plan.jobs.size(), requested);
   if (plan.jobs.empty()) return;
 
   SceneFrameSource source(scene, plan);
   g_interrupted = false;
-  struct sigaction sa {}, old {};
+  struct sigaction sa {
+  }, old{};
   sa.sa_handler = onSigint;
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, &old);
@@ -87,8 +90,9 @@ void runAnimation(const RenderArgs& args, const Scene& scene, AnimationPlan plan
     const double eta = elapsed / done * (total - done);
     if (tty) {
       const int width = 30, fill = done * width / total;
-      std::fprintf(stderr, "\r[%.*s%*s] %d/%d frames  %.2f s/frame  ETA %s ", fill, "##############################",
-                   width - fill, "", done, total, renderSeconds, clock(eta).c_str());
+      std::fprintf(stderr, "\r[%.*s%*s] %d/%d frames  %.2f s/frame  ETA %s ", fill,
+                   "##############################", width - fill, "", done, total, renderSeconds,
+                   clock(eta).c_str());
     } else {
       std::fprintf(stderr, "voxsurf: frame %d (%d/%d) rendered in %.3f s, ETA %s\n", job.frame, done, total,
                    renderSeconds, clock(eta).c_str());
@@ -97,7 +101,8 @@ void runAnimation(const RenderArgs& args, const Scene& scene, AnimationPlan plan
   };
   FrameGraphStats stats;
   try {
-    stats = args.sequential ? runFramesSequentially(plan.jobs, source, opt) : runFrameGraph(plan.jobs, source, opt);
+    stats = args.sequential ? runFramesSequentially(plan.jobs, source, opt)
+                            : runFrameGraph(plan.jobs, source, opt);
   } catch (...) {
     sigaction(SIGINT, &old, nullptr);
     if (tty) std::fprintf(stderr, "\n");
@@ -109,7 +114,8 @@ void runAnimation(const RenderArgs& args, const Scene& scene, AnimationPlan plan
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     std::fprintf(stderr,
-                 "voxsurf: %d frames in %.2f s (%.2f frames/s, %s); %d volume loads, %d index builds, peak %d resident "
+                 "voxsurf: %d frames in %.2f s (%.2f frames/s, %s); %d volume loads, %d index builds, peak "
+                 "%d resident "
                  "step(s) (%.1f MiB of volume data), max RSS %.1f MiB\n",
                  stats.framesWritten, stats.seconds, stats.framesWritten / std::max(stats.seconds, 1e-9),
                  args.sequential ? "sequential" : "task graph", stats.stepLoads, stats.indexBuilds,

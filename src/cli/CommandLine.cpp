@@ -126,8 +126,7 @@ Command parseCommandLine(const std::vector<std::string>& args) {
       throw UsageError("unexpected argument '" + a + "': only one scene file is rendered per call");
     }
   }
-  if (r.scene.empty())
-    throw UsageError(first + " needs a scene file: voxsurf " + first + " SCENE.yaml");
+  if (r.scene.empty()) throw UsageError(first + " needs a scene file: voxsurf " + first + " SCENE.yaml");
   return cmd;
 }
 

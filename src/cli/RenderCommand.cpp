@@ -31,9 +31,12 @@ double seconds(std::chrono::steady_clock::time_point since) {
 
 const char* builderName(IndexBuilder b) {
   switch (b) {
-    case IndexBuilder::Exact: return "exact";
-    case IndexBuilder::MinMax: return "minmax";
-    case IndexBuilder::None: return "none";
+    case IndexBuilder::Exact:
+      return "exact";
+    case IndexBuilder::MinMax:
+      return "minmax";
+    case IndexBuilder::None:
+      return "none";
   }
   return "?";
 }
@@ -133,15 +136,19 @@ void runRender(const RenderArgs& args) {
   const auto& L = prepared->accel.grid.lattice;
   std::fprintf(stderr, "voxsurf: %s %dx%d in %.3f s", args.scene.string().c_str(), scene.settings.width,
                scene.settings.height, median);
-  if (args.repeat > 1) std::fprintf(stderr, " (median of %d, min %.3f, max %.3f)", args.repeat, times.front(), times.back());
-  std::fprintf(stderr, "\n  load %.3f s, index %s over %dx%dx%d cells: %zu occupied, %zu entries, %.1f KiB, built in %.2f ms\n",
+  if (args.repeat > 1)
+    std::fprintf(stderr, " (median of %d, min %.3f, max %.3f)", args.repeat, times.front(), times.back());
+  std::fprintf(stderr,
+               "\n  load %.3f s, index %s over %dx%dx%d cells: %zu occupied, %zu entries, %.1f KiB, built in "
+               "%.2f ms\n",
                loadSeconds, builderName(prepared->accel.index.builder()), L.cellCount(0), L.cellCount(1),
-               L.cellCount(2), is.occupiedCells, is.entries, double(is.bytes) / 1024.0, is.buildSeconds * 1e3);
+               L.cellCount(2), is.occupiedCells, is.entries, double(is.bytes) / 1024.0,
+               is.buildSeconds * 1e3);
   std::fprintf(stderr, "  prepare %.3f s, %zu triangles (%zu degenerate skipped), step %.5g\n", prepSeconds,
                prepared->surfaces.size(), prepared->surfaces.skippedDegenerate(), stats.step);
   std::fprintf(stderr, "  %llu rays, %llu volume samples (%.2f M samples/s), %llu triangle tests\n",
-               (unsigned long long)stats.rays, (unsigned long long)stats.samples, double(stats.samples) / median / 1e6,
-               (unsigned long long)stats.triangleTests);
+               (unsigned long long)stats.rays, (unsigned long long)stats.samples,
+               double(stats.samples) / median / 1e6, (unsigned long long)stats.triangleTests);
   if (!args.noWrite) {
     std::fprintf(stderr, "  wrote %s", scene.output.exr.string().c_str());
     if (scene.output.png) std::fprintf(stderr, " and %s", scene.output.png->string().c_str());

@@ -15,10 +15,18 @@ int main(int argc, char** argv) {
   try {
     const cli::Command cmd = cli::parseCommandLine(args);
     switch (cmd.kind) {
-      case cli::Command::Kind::Help: std::fputs(cli::usageText(), stdout); return 0;
-      case cli::Command::Kind::Version: std::puts("voxsurf 0.1.0"); return 0;
-      case cli::Command::Kind::Render: cli::runRender(cmd.render); return 0;
-      case cli::Command::Kind::Info: cli::runInfo(cmd.render); return 0;
+      case cli::Command::Kind::Help:
+        std::fputs(cli::usageText(), stdout);
+        return 0;
+      case cli::Command::Kind::Version:
+        std::puts("voxsurf 0.1.0");
+        return 0;
+      case cli::Command::Kind::Render:
+        cli::runRender(cmd.render);
+        return 0;
+      case cli::Command::Kind::Info:
+        cli::runInfo(cmd.render);
+        return 0;
     }
   } catch (const cli::UsageError& e) {
     std::fprintf(stderr, "voxsurf: %s\n", e.what());

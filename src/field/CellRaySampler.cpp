@@ -13,8 +13,8 @@ void cubic(const double c[2][2][2], const double p[3], const double q[3], double
   const double a4 = c[0][1][1] - c[0][0][1] - c[0][1][0] + c[0][0][0];
   const double a5 = c[1][0][1] - c[0][0][1] - c[1][0][0] + c[0][0][0];
   const double a6 = c[1][1][0] - c[0][1][0] - c[1][0][0] + c[0][0][0];
-  const double a7 = c[1][1][1] - c[0][1][1] - c[1][0][1] - c[1][1][0] + c[0][0][1] + c[0][1][0] + c[1][0][0] -
-                    c[0][0][0];
+  const double a7 =
+      c[1][1][1] - c[0][1][1] - c[1][0][1] - c[1][1][0] + c[0][0][1] + c[0][1][0] + c[1][0][0] - c[0][0][0];
   const double pu = p[0], pv = p[1], pw = p[2], qu = q[0], qv = q[1], qw = q[2];
   // f = a0 + a1 u + a2 v + a3 w + a4 uv + a5 uw + a6 vw + a7 uvw
   const double uv0 = pu * pv, uv1 = pu * qv + qu * pv, uv2 = qu * qv;

@@ -14,8 +14,8 @@ ScalarField::ScalarField(Lattice lattice, std::vector<float> values, std::string
   if (m_values.size() != m_lattice.totalNodes()) {
     std::ostringstream os;
     os << "field '" << m_name << "' has " << m_values.size() << " values but its lattice has "
-       << m_lattice.nodeCount(0) << " x " << m_lattice.nodeCount(1) << " x " << m_lattice.nodeCount(2) << " = "
-       << m_lattice.totalNodes() << " nodes";
+       << m_lattice.nodeCount(0) << " x " << m_lattice.nodeCount(1) << " x " << m_lattice.nodeCount(2)
+       << " = " << m_lattice.totalNodes() << " nodes";
     throw InputError(os.str());
   }
   bool any = false;
@@ -25,7 +25,10 @@ ScalarField::ScalarField(Lattice lattice, std::vector<float> values, std::string
       ++m_nonFinite;
       continue;
     }
-    if (!any) { m_min = m_max = v; any = true; }
+    if (!any) {
+      m_min = m_max = v;
+      any = true;
+    }
     m_min = std::min(m_min, v);
     m_max = std::max(m_max, v);
   }
@@ -40,7 +43,9 @@ void ScalarField::computeGradients() {
   const int n[3] = {m_lattice.nodeCount(0), m_lattice.nodeCount(1), m_lattice.nodeCount(2)};
   // Central: h0^2, h1^2 and the denominator (one division, as in the formula above, so exact
   // cases stay exact); one-sided: 1/h.
-  struct Weights3 { double h0sq, h1sq, den, invLo, invHi; };
+  struct Weights3 {
+    double h0sq, h1sq, den, invLo, invHi;
+  };
   std::vector<Weights3> w[3];
   for (int a = 0; a < 3; ++a) {
     w[a].resize(std::size_t(n[a]));
@@ -73,7 +78,8 @@ void ScalarField::computeGradients() {
           double d = 0;
           if (hasLo && hasHi)
             d = (c.h0sq * v[std::ptrdiff_t(id) + stride[a]] - c.h1sq * v[std::ptrdiff_t(id) - stride[a]] +
-                 (c.h1sq - c.h0sq) * f) / c.den;
+                 (c.h1sq - c.h0sq) * f) /
+                c.den;
           else if (hasHi)
             d = (v[std::ptrdiff_t(id) + stride[a]] - f) * c.invHi;
           else if (hasLo)

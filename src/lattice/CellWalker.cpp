@@ -51,7 +51,10 @@ CellWalker::CellWalker(const Lattice& lattice, const Vec3& origin, const Vec3& d
       int lo = 0, hi = cells - 1;
       while (lo < hi) {
         const int mid = (lo + hi + 1) / 2;
-        if (planeT(a, mid) <= tEnter) lo = mid; else hi = mid - 1;
+        if (planeT(a, mid) <= tEnter)
+          lo = mid;
+        else
+          hi = mid - 1;
       }
       m_cell[s] = lo;
       m_step[a] = 1;
@@ -61,7 +64,10 @@ CellWalker::CellWalker(const Lattice& lattice, const Vec3& origin, const Vec3& d
       int lo = 1, hi = cells;
       while (lo < hi) {
         const int mid = (lo + hi) / 2;
-        if (planeT(a, mid) <= tEnter) hi = mid; else lo = mid + 1;
+        if (planeT(a, mid) <= tEnter)
+          hi = mid;
+        else
+          lo = mid + 1;
       }
       m_cell[s] = lo - 1;
       m_step[a] = -1;

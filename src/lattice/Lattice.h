@@ -34,10 +34,12 @@ class Lattice {
 
   /// Linear ids, x fastest: node (i,j,k) -> i + nx*(j + ny*k); cells likewise with cell counts.
   std::size_t nodeId(int i, int j, int k) const {
-    return std::size_t(i) + std::size_t(nodeCount(0)) * (std::size_t(j) + std::size_t(nodeCount(1)) * std::size_t(k));
+    return std::size_t(i) +
+           std::size_t(nodeCount(0)) * (std::size_t(j) + std::size_t(nodeCount(1)) * std::size_t(k));
   }
   std::size_t cellId(const CellIndex& c) const {
-    return std::size_t(c[0]) + std::size_t(cellCount(0)) * (std::size_t(c[1]) + std::size_t(cellCount(1)) * std::size_t(c[2]));
+    return std::size_t(c[0]) +
+           std::size_t(cellCount(0)) * (std::size_t(c[1]) + std::size_t(cellCount(1)) * std::size_t(c[2]));
   }
 
  private:

@@ -7,7 +7,8 @@
 
 namespace voxsurf {
 
-Camera::Camera(const CameraDesc& desc, int width, int height) : m_desc(desc), m_width(width), m_height(height) {
+Camera::Camera(const CameraDesc& desc, int width, int height)
+    : m_desc(desc), m_width(width), m_height(height) {
   if (width < 1 || height < 1) throw InputError("image width and height must be >= 1");
   if (!isFinite(desc.position) || !isFinite(desc.lookAt) || !isFinite(desc.up))
     throw InputError("camera position, look_at and up must be finite");
@@ -21,7 +22,8 @@ Camera::Camera(const CameraDesc& desc, int width, int height) : m_desc(desc), m_
   m_up = cross(m_right, m_forward);
   const double aspect = double(width) / double(height);
   if (desc.projection == CameraDesc::Projection::Perspective) {
-    if (!(desc.fovYDegrees > 0 && desc.fovYDegrees < 180)) throw InputError("camera fov_y must be in (0, 180) degrees");
+    if (!(desc.fovYDegrees > 0 && desc.fovYDegrees < 180))
+      throw InputError("camera fov_y must be in (0, 180) degrees");
     m_halfHeight = std::tan(desc.fovYDegrees * std::numbers::pi / 360.0);
   } else {
     if (!(desc.orthoHeight > 0)) throw InputError("camera ortho_height must be > 0");
@@ -29,7 +31,8 @@ Camera::Camera(const CameraDesc& desc, int width, int height) : m_desc(desc), m_
   }
   m_halfWidth = m_halfHeight * aspect;
   if (!(desc.nearClip >= 0) || !std::isfinite(desc.nearClip)) throw InputError("camera near must be >= 0");
-  if (!std::isfinite(desc.shiftX) || !std::isfinite(desc.shiftY)) throw InputError("camera shift must be finite");
+  if (!std::isfinite(desc.shiftX) || !std::isfinite(desc.shiftY))
+    throw InputError("camera shift must be finite");
 }
 
 void Camera::ray(double px, double py, Vec3& origin, Vec3& dir) const {

@@ -48,7 +48,7 @@ double defaultStep(const Volume& volume) {
 
 struct RayIntegrator::RayState {
   Vec3 origin, dir;  // in the volume's space (walk, triangle tests, sampling); t is shared with world
-  Vec3f viewDir;  // towards the eye
+  Vec3f viewDir;     // towards the eye
   double tStart = 0;
   double transmittance = 1;
   double r = 0, g = 0, b = 0;
@@ -77,7 +77,8 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
   m_solidBounds = scene.surfaces->solidBounds();
   if (!m_solidBounds.empty()) {
     const Vec3 e = m_solidBounds.hi - m_solidBounds.lo;
-    const double margin = 1e-6 * std::max({e.x, e.y, e.z}) + 1e-9 * scene.surfaces->coordinateScale() + 1e-300;
+    const double margin =
+        1e-6 * std::max({e.x, e.y, e.z}) + 1e-9 * scene.surfaces->coordinateScale() + 1e-300;
     m_solidBounds.lo -= Vec3{margin, margin, margin};
     m_solidBounds.hi += Vec3{margin, margin, margin};
   }
@@ -156,7 +157,8 @@ void RayIntegrator::shadeHit(RayState& s, const SurfaceHit& h) const {
   if (alpha >= 1.0f || s.transmittance <= 1.0 - double(m_settings.terminationOpacity)) s.done = true;
 }
 
-RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStart, RayScratch& scratch) const {
+RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStart,
+                               RayScratch& scratch) const {
   RayResult result;
   result.depth = std::numeric_limits<float>::infinity();
   if (!isFinite(origin) || !isFinite(dir) || dot(dir, dir) == 0.0 || !(tStart >= 0)) return result;
@@ -230,8 +232,9 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
       scratch.history.insert(h);
     }
     CellIndex vc{};
-    const bool volumeCell = sampleVolume && grid.toVolumeCell(span.cell, vc) &&
-                            (!m_settings.skipEmpty || m_scene.activeCells.active(vc, m_scene.volume->lattice()));
+    const bool volumeCell =
+        sampleVolume && grid.toVolumeCell(span.cell, vc) &&
+        (!m_settings.skipEmpty || m_scene.activeCells.active(vc, m_scene.volume->lattice()));
     double cursor = span.t0;
     while (!s.done && scratch.history.takeCluster(span.t1, false, scratch.events)) {
       if (volumeCell) integrateVolume(s, cursor, scratch.events.front().t, vc);

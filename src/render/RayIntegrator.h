@@ -31,10 +31,10 @@ struct RayScratch {
   std::vector<SurfaceHit> events;      ///< the current cluster's resolved events
   std::vector<std::uint32_t> mailbox;  ///< per triangle: stamp of the last ray that tested it
   std::uint32_t stamp = 0;
-  std::vector<int> insideDepth;        ///< per object
+  std::vector<int> insideDepth;              ///< per object
   std::unique_ptr<VolumeAccessor> accessor;  ///< for `accessorOwner`
   const Volume* accessorOwner = nullptr;
-  std::uint64_t samples = 0;           ///< volume samples taken (statistics)
+  std::uint64_t samples = 0;  ///< volume samples taken (statistics)
   std::uint64_t triangleTests = 0;
 
   void prepare(std::size_t triangles, std::size_t objects, const Volume* volume) {
@@ -51,7 +51,7 @@ struct RayScratch {
 };
 
 struct RayResult {
-  Rgba color;  ///< premultiplied
+  Rgba color;       ///< premultiplied
   float depth = 0;  ///< world distance where accumulated alpha first reached 0.5, else +inf
 };
 

@@ -31,11 +31,11 @@ struct SurfaceAccel {
 };
 
 struct RenderScene {
-  const Volume* volume = nullptr;       ///< may be null (meshes only)
+  const Volume* volume = nullptr;  ///< may be null (meshes only)
   TransferFunction transferFunction;
   VolumeShading volumeShading;
-  const SurfaceSet* surfaces = nullptr; ///< never null (may be empty)
-  const SurfaceAccel* accel = nullptr;  ///< built for `volume`'s lattice and `surfaces`
+  const SurfaceSet* surfaces = nullptr;  ///< never null (may be empty)
+  const SurfaceAccel* accel = nullptr;   ///< built for `volume`'s lattice and `surfaces`
   Lighting lighting;
   /// Empty-space skipping for `volume` under `transferFunction`; empty = sample every cell.
   /// Rebuild it whenever either changes (see ActiveCells.h).

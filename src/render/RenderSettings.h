@@ -7,9 +7,9 @@ namespace voxsurf {
 struct RenderSettings {
   int width = 640;
   int height = 360;
-  double step = 0.0;              ///< volume sampling distance, world units; 0 = half the smallest cell
-  bool showVolumeInside = false;  ///< sample the volume inside solids too (paper's INflag variation)
-  Rgb background{0, 0, 0};        ///< composited under the image only for previews; EXR alpha stays
+  double step = 0.0;                  ///< volume sampling distance, world units; 0 = half the smallest cell
+  bool showVolumeInside = false;      ///< sample the volume inside solids too (paper's INflag variation)
+  Rgb background{0, 0, 0};            ///< composited under the image only for previews; EXR alpha stays
   float terminationOpacity = 0.999f;  ///< early ray termination threshold
   int tileSize = 16;
   IndexBuilder indexBuilder = IndexBuilder::Exact;  ///< None: every polygon tested in every cell
@@ -17,7 +17,7 @@ struct RenderSettings {
   /// opacity are not sampled (RenderScene::activeCells when built, else tested per visit);
   /// false samples every cell (the reference for the bit-identity test).
   bool skipEmpty = true;
-  int threads = 0;                ///< 0 = all hardware threads
+  int threads = 0;  ///< 0 = all hardware threads
 };
 
 }  // namespace voxsurf

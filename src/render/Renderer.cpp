@@ -47,7 +47,9 @@ Image renderImage(const RenderScene& scene, const CameraDesc& cameraDesc, const 
       if (progress) progress(double(n) / double(tiles));
     }
   };
-  auto run = [&] { tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), body, tbb::simple_partitioner()); };
+  auto run = [&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), body, tbb::simple_partitioner());
+  };
   if (settings.threads > 0 && settings.threads != tbb::this_task_arena::max_concurrency()) {
     tbb::task_arena arena(settings.threads);
     arena.execute(run);

@@ -14,9 +14,9 @@ namespace voxsurf {
 struct RenderStats {
   double seconds = 0;
   std::uint64_t rays = 0;
-  std::uint64_t samples = 0;        ///< volume samples
+  std::uint64_t samples = 0;  ///< volume samples
   std::uint64_t triangleTests = 0;
-  double step = 0;                  ///< the sampling step used (world units)
+  double step = 0;  ///< the sampling step used (world units)
 };
 
 /// Called from worker threads with the fraction of tiles done; must be thread-safe.

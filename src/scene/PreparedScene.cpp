@@ -5,7 +5,8 @@ namespace voxsurf {
 std::unique_ptr<PreparedScene> prepareScene(const Scene& scene) {
   auto p = std::make_unique<PreparedScene>();
   const Affine3 toVolume = scene.volume ? scene.volume->worldToVolume() : Affine3::identity();
-  for (const SceneObject& o : scene.objects) p->surfaces.addObject(o.mesh, o.material, o.solid, o.name, toVolume);
+  for (const SceneObject& o : scene.objects)
+    p->surfaces.addObject(o.mesh, o.material, o.solid, o.name, toVolume);
   const Lattice* lattice = scene.volume ? &scene.volume->lattice() : nullptr;
   p->accel = SurfaceAccel::build(lattice, p->surfaces, scene.settings.indexBuilder);
   RenderScene& rs = p->renderScene;

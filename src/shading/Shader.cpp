@@ -46,7 +46,8 @@ Rgb Shader::shadeVolume(const Rgb& c, const Vec3f& gradient, const Vec3f& viewDi
   return C;
 }
 
-Rgb Shader::shadeSurface(const Rgb& c, const Vec3f& normal, const Vec3f& viewDir, double t, const Material& m) const {
+Rgb Shader::shadeSurface(const Rgb& c, const Vec3f& normal, const Vec3f& viewDir, double t,
+                         const Material& m) const {
   Vec3f n = normal;
   if (dot(n, viewDir) < 0) n = -n;
   return c * m.ambient + c * lightSum(n, viewDir, m.diffuse, m.specular, m.shininess) * depthCue(t);

@@ -33,9 +33,11 @@ class Shader {
 
   /// Eq. (1): C = c Ke + c / (k1 + k2 t) * lightSum. `gradient` need not be normalised; a zero
   /// gradient gives emission only.
-  Rgb shadeVolume(const Rgb& c, const Vec3f& gradient, const Vec3f& viewDir, double t, const VolumeShading& vs) const;
+  Rgb shadeVolume(const Rgb& c, const Vec3f& gradient, const Vec3f& viewDir, double t,
+                  const VolumeShading& vs) const;
   /// Eq. (4) with the surface colour c (material, face or colour-mapped).
-  Rgb shadeSurface(const Rgb& c, const Vec3f& normal, const Vec3f& viewDir, double t, const Material& m) const;
+  Rgb shadeSurface(const Rgb& c, const Vec3f& normal, const Vec3f& viewDir, double t,
+                   const Material& m) const;
   /// Eq. (5): alpha = 1 - Kt, Kt = Kt0 - (Kt0 - Kt1) (1 - |N . V|)^p; 1 for opaque materials.
   static float surfaceAlpha(const Material& m, const Vec3f& normal, const Vec3f& viewDir);
 

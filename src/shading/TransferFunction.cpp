@@ -60,7 +60,8 @@ TransferFunction::TransferFunction(const TransferFunctionDesc& desc)
   }
   for (double s : m_sigma) m_anyOpacity = m_anyOpacity || s > 0;
   m_positivePrefix.assign(m_sigma.size() + 1, 0);
-  for (std::size_t i = 0; i < m_sigma.size(); ++i) m_positivePrefix[i + 1] = m_positivePrefix[i] + (m_sigma[i] > 0);
+  for (std::size_t i = 0; i < m_sigma.size(); ++i)
+    m_positivePrefix[i + 1] = m_positivePrefix[i] + (m_sigma[i] > 0);
   for (const auto& iso : m_iso) m_anyOpacity = m_anyOpacity || iso.opacity > 0;
 }
 
@@ -94,7 +95,8 @@ bool TransferFunction::mayBeVisible(float lo, float hi, float maxGradient) const
   // Iso-contour shells of half-width r |grad f| <= r maxGradient (with a rounding margin).
   for (const auto& iso : m_iso) {
     if (!(iso.opacity > 0)) continue;
-    const double dist = iso.value < lo ? double(lo) - iso.value : (iso.value > hi ? iso.value - double(hi) : 0.0);
+    const double dist =
+        iso.value < lo ? double(lo) - iso.value : (iso.value > hi ? iso.value - double(hi) : 0.0);
     const double reach = iso.thickness * double(maxGradient) * (1 + 1e-5) + 1e-12 * std::abs(iso.value);
     if (dist <= reach) return true;
   }

@@ -22,10 +22,10 @@ struct IsoContour {
 };
 
 struct TransferFunctionDesc {
-  std::vector<TfControlPoint> points;  ///< sorted by value; colour/opacity piecewise linear
-  std::vector<IsoContour> isoContours; ///< combined with the table: 1 - prod(1 - alpha)
-  double unitLength = 1.0;             ///< world length over which `opacity` is reached
-  int tableSize = 1024;                ///< look-up table resolution
+  std::vector<TfControlPoint> points;   ///< sorted by value; colour/opacity piecewise linear
+  std::vector<IsoContour> isoContours;  ///< combined with the table: 1 - prod(1 - alpha)
+  double unitLength = 1.0;              ///< world length over which `opacity` is reached
+  int tableSize = 1024;                 ///< look-up table resolution
 };
 
 }  // namespace voxsurf

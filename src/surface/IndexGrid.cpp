@@ -35,7 +35,8 @@ std::vector<double> uniform(double lo, double hi, int cells) {
 
 IndexGrid makeIndexGrid(const Lattice* volume, const Box3& geometry, std::size_t triangleCount) {
   IndexGrid g;
-  if (!volume && geometry.empty()) throw InputError("nothing to render: the scene has no volume and no meshes");
+  if (!volume && geometry.empty())
+    throw InputError("nothing to render: the scene has no volume and no meshes");
   if (!volume) {
     // Uniform grid over the geometry with about 2 cells per triangle, shaped like the box.
     const Box3 b = inflate(geometry);

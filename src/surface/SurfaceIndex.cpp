@@ -20,8 +20,8 @@ std::pair<int, int> cellRange(const Lattice& L, int axis, double a, double b) {
 }
 
 double relativeMargin(const Vec3& lo, const Vec3& hi) {
-  const double scale = std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x), std::abs(hi.y),
-                                 std::abs(hi.z)});
+  const double scale = std::max(
+      {std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x), std::abs(hi.y), std::abs(hi.z)});
   const Vec3 e = hi - lo;
   return 1e-9 * std::max({e.x, e.y, e.z}) + 4e-16 * scale;
 }
@@ -83,9 +83,11 @@ SurfaceIndex SurfaceIndex::build(const SurfaceSet& surfaces, const IndexGrid& gr
       index.m_stats.maxListSize =
           std::max(index.m_stats.maxListSize, std::size_t(index.m_offsets[c + 1] - index.m_offsets[c]));
   }
-  index.m_stats.bytes = index.m_cells.size() * sizeof(std::uint64_t) + index.m_offsets.size() * sizeof(std::uint32_t) +
+  index.m_stats.bytes = index.m_cells.size() * sizeof(std::uint64_t) +
+                        index.m_offsets.size() * sizeof(std::uint32_t) +
                         index.m_triangles.size() * sizeof(std::uint32_t);
-  index.m_stats.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  index.m_stats.buildSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return index;
 }
 

@@ -24,7 +24,7 @@ struct SurfaceIndexStats {
   std::size_t occupiedCells = 0;
   std::size_t entries = 0;  ///< sum of list sizes
   std::size_t maxListSize = 0;
-  std::size_t bytes = 0;    ///< memory of the index arrays
+  std::size_t bytes = 0;  ///< memory of the index arrays
   double buildSeconds = 0;
 };
 
@@ -39,9 +39,9 @@ class SurfaceIndex {
 
  private:
   IndexBuilder m_builder = IndexBuilder::Exact;
-  std::vector<std::uint64_t> m_cells;     ///< occupied cell ids, sorted
-  std::vector<std::uint32_t> m_offsets;   ///< m_cells.size() + 1
-  std::vector<std::uint32_t> m_triangles; ///< concatenated lists
+  std::vector<std::uint64_t> m_cells;      ///< occupied cell ids, sorted
+  std::vector<std::uint32_t> m_offsets;    ///< m_cells.size() + 1
+  std::vector<std::uint32_t> m_triangles;  ///< concatenated lists
   SurfaceIndexStats m_stats;
 };
 

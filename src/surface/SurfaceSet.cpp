@@ -30,8 +30,9 @@ std::uint32_t SurfaceSet::addObject(const TriangleMesh& mesh, const Material& ma
       ++m_skipped;
       continue;
     }
-    const Vec3f flat(normalize(identity ? n : cross(mesh.positions[tri[1]] - mesh.positions[tri[0]],
-                                                    mesh.positions[tri[2]] - mesh.positions[tri[0]])));
+    const Vec3f flat(normalize(identity ? n
+                                        : cross(mesh.positions[tri[1]] - mesh.positions[tri[0]],
+                                                mesh.positions[tri[2]] - mesh.positions[tri[0]])));
     if (t < mesh.cornerNormals.size()) {
       st.normals = mesh.cornerNormals[t];
       for (auto& cn : st.normals)

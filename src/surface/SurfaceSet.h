@@ -35,8 +35,8 @@ class SurfaceSet {
   /// Adds a mesh; degenerate triangles (zero area, non-finite vertices) are skipped and counted.
   /// Vertices are stored in the space `toSpace` maps world points to (the volume's space, where
   /// rays are walked and tested); shading normals stay in world space.
-  std::uint32_t addObject(const TriangleMesh& mesh, const Material& material, bool solid, const std::string& name,
-                          const Affine3& toSpace = Affine3::identity());
+  std::uint32_t addObject(const TriangleMesh& mesh, const Material& material, bool solid,
+                          const std::string& name, const Affine3& toSpace = Affine3::identity());
 
   const std::vector<SurfaceTriangle>& triangles() const { return m_triangles; }
   const std::vector<SurfaceObject>& objects() const { return m_objects; }

@@ -14,7 +14,8 @@ bool separated(const Vec3& axis, const Vec3& a, const Vec3& b, const Vec3& c, co
 }
 }  // namespace
 
-bool triangleOverlapsBox(const Vec3& v0, const Vec3& v1, const Vec3& v2, const Vec3& boxLo, const Vec3& boxHi) {
+bool triangleOverlapsBox(const Vec3& v0, const Vec3& v1, const Vec3& v2, const Vec3& boxLo,
+                         const Vec3& boxHi) {
   const Vec3 centre = (boxLo + boxHi) * 0.5;
   const Vec3 h = (boxHi - boxLo) * 0.5;
   const Vec3 a = v0 - centre, b = v1 - centre, c = v2 - centre;

@@ -13,11 +13,11 @@
 namespace voxsurf {
 
 struct TriangleMesh {
-  std::string name;                                  ///< source file or generator name
-  std::vector<Vec3> positions;                       ///< world units (after any transform)
+  std::string name;                                     ///< source file or generator name
+  std::vector<Vec3> positions;                          ///< world units (after any transform)
   std::vector<std::array<std::uint32_t, 3>> triangles;  ///< indices into positions, CCW seen from outside
-  std::vector<std::array<Vec3f, 3>> cornerNormals;   ///< unit shading normal per triangle corner
-  std::vector<Rgb> faceColors;                       ///< empty, or one linear colour per triangle
+  std::vector<std::array<Vec3f, 3>> cornerNormals;      ///< unit shading normal per triangle corner
+  std::vector<Rgb> faceColors;                          ///< empty, or one linear colour per triangle
   /// True when every edge of the source polygon mesh is shared by exactly two faces (no
   /// boundary edges): the mesh bounds a solid. Open meshes are thin sheets.
   bool closed = false;

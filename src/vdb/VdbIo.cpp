@@ -25,7 +25,8 @@ std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "
 void openForReading(openvdb::io::File& f, const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec))
-    throw InputError("VDB file " + quoted(file) + " does not exist; check the path (relative paths are resolved "
+    throw InputError("VDB file " + quoted(file) +
+                     " does not exist; check the path (relative paths are resolved "
                      "against the current directory or the scene file)");
   if (!std::filesystem::is_regular_file(file, ec))
     throw InputError("VDB file " + quoted(file) + " is not a regular file");
@@ -88,7 +89,8 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
       bestDistance = d;
     }
   }
-  if (best && bestDistance <= std::max<std::size_t>(2, name.size() / 3)) os << "; did you mean '" << best->name << "'?";
+  if (best && bestDistance <= std::max<std::size_t>(2, name.size() / 3))
+    os << "; did you mean '" << best->name << "'?";
   os << " Float grids in the file: " << listGrids(grids, true, false);
   throw InputError(os.str());
 }
@@ -96,7 +98,8 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 // The grid to read: `name`, or the first float grid. Throws with the file's grid list.
 const GridInfo& chooseGrid(const std::filesystem::path& file, const std::string& name,
                            const std::vector<GridInfo>& grids) {
-  const auto firstFloat = std::find_if(grids.begin(), grids.end(), [](const GridInfo& g) { return g.isFloat; });
+  const auto firstFloat =
+      std::find_if(grids.begin(), grids.end(), [](const GridInfo& g) { return g.isFloat; });
   if (firstFloat == grids.end()) {
     if (grids.empty()) throw InputError(quoted(file) + " contains no grids");
     throw InputError(quoted(file) + " has no float grid (it holds " + listGrids(grids, false, true) +

@@ -34,8 +34,9 @@ std::string describe(const openvdb::FloatGrid& grid, const std::string& source) 
 Affine3 indexToWorldMap(const openvdb::FloatGrid& grid, const std::string& source) {
   const openvdb::math::Transform& xf = grid.transform();
   if (!xf.isLinear()) {
-    throw InputError(describe(grid, source) + " has a non-linear transform (" + xf.mapType() +
-                     "); only affine index-to-world maps are supported: resample the grid to a linear transform");
+    throw InputError(
+        describe(grid, source) + " has a non-linear transform (" + xf.mapType() +
+        "); only affine index-to-world maps are supported: resample the grid to a linear transform");
   }
   const openvdb::Mat4d m = xf.baseMap()->getAffineMap()->getMat4();
   Affine3 a;
@@ -69,7 +70,8 @@ inline bool probe(Acc& acc, const openvdb::Coord& ijk, float& v) {
 }  // namespace
 
 VdbVolume::VdbVolume(openvdb::FloatGrid::ConstPtr grid, const std::string& source) : m_grid(std::move(grid)) {
-  if (!m_grid) throw InputError("VdbVolume: null grid" + (source.empty() ? std::string() : " from " + source));
+  if (!m_grid)
+    throw InputError("VdbVolume: null grid" + (source.empty() ? std::string() : " from " + source));
   m_name = m_grid->getName();
   m_indexToWorld = indexToWorldMap(*m_grid, source);
   m_worldToIndex = m_indexToWorld.inverse();
@@ -83,7 +85,9 @@ VdbVolume::VdbVolume(openvdb::FloatGrid::ConstPtr grid, const std::string& sourc
   for (int a = 0; a < 3; ++a) m_stats.latticeBytes += m_lattice.coords(a).capacity() * sizeof(double);
 }
 
-std::unique_ptr<VolumeAccessor> VdbVolume::makeAccessor() const { return std::make_unique<VdbAccessor>(*m_grid); }
+std::unique_ptr<VolumeAccessor> VdbVolume::makeAccessor() const {
+  return std::make_unique<VdbAccessor>(*m_grid);
+}
 
 template <typename Acc>
 bool VdbVolume::loadCellWith(const CellIndex& c, CellData& out, Acc& acc) const {
@@ -113,9 +117,12 @@ bool VdbVolume::loadCellWith(const CellIndex& c, CellData& out, Acc& acc) const 
         hasLo = probe(acc, q, lo);
       }
       double d = 0;
-      if (hasLo && hasHi) d = 0.5 * (double(hi) - double(lo));
-      else if (hasHi) d = double(hi) - f;
-      else if (hasLo) d = f - double(lo);
+      if (hasLo && hasHi)
+        d = 0.5 * (double(hi) - double(lo));
+      else if (hasHi)
+        d = double(hi) - f;
+      else if (hasLo)
+        d = f - double(lo);
       g[std::size_t(a)] = d;
     }
     out.gradient[n] = Vec3f(m_worldToIndex.linearTransposed(g));

@@ -20,7 +20,6 @@ U byteSwap(U u) {
     return __builtin_bswap64(u);
 }
 
-
 enum class VtkType {
   Bit,
   Char,

@@ -155,9 +155,9 @@ TEST_F(Cli, HelpPrintsUsageOnStdout) {
     EXPECT_EQ(r.out.rfind("voxsurf - unified voxel/polygon ray caster", 0), 0u) << r.out;
     EXPECT_NE(r.out.find("Usage:\n  voxsurf render SCENE.yaml [options]\n"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("--threads N"), std::string::npos);
-    EXPECT_NE(
-        r.out.find("Exit codes: 0 success, 2 bad scene, arguments or input data, 1 render or I/O failure,\n130 interrupted"),
-        std::string::npos);
+    EXPECT_NE(r.out.find("Exit codes: 0 success, 2 bad scene, arguments or input data, 1 render or I/O "
+                         "failure,\n130 interrupted"),
+              std::string::npos);
     EXPECT_EQ(r.err, "");
   }
   EXPECT_EQ(listTree(m_dir), inputs());

@@ -21,7 +21,10 @@ TEST(CellRaySampler, MatchesDirectTrilinearValueAndGradient) {
     const CellIndex c{int(rng() % 4), int(rng() % 3), int(rng() % 3)};
     const Vec3 lo{L.coord(0, c[0]), L.coord(1, c[1]), L.coord(2, c[2])};
     const Vec3 hi{L.coord(0, c[0] + 1), L.coord(1, c[1] + 1), L.coord(2, c[2] + 1)};
-    auto inside = [&] { return Vec3{lo.x + (hi.x - lo.x) * u(rng), lo.y + (hi.y - lo.y) * u(rng), lo.z + (hi.z - lo.z) * u(rng)}; };
+    auto inside = [&] {
+      return Vec3{lo.x + (hi.x - lo.x) * u(rng), lo.y + (hi.y - lo.y) * u(rng),
+                  lo.z + (hi.z - lo.z) * u(rng)};
+    };
     const Vec3 a = inside(), b = inside();
     // A ray from far away (the eye 1e3 cell widths off) through a then b.
     const Vec3 d = normalize(b - a);
@@ -34,7 +37,8 @@ TEST(CellRaySampler, MatchesDirectTrilinearValueAndGradient) {
       const FieldSample ref = f.sample(c, o + d * t);
       EXPECT_NEAR(s.value(t), ref.value, 2e-5) << trial;
       const Vec3f g = s.gradient(t);
-      for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(g[k], ref.gradient[k], 2e-4 * (1 + std::abs(ref.gradient[k])));
+      for (std::size_t k = 0; k < 3; ++k)
+        EXPECT_NEAR(g[k], ref.gradient[k], 2e-4 * (1 + std::abs(ref.gradient[k])));
       ++checked;
     }
   }

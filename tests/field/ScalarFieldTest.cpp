@@ -37,7 +37,8 @@ ScalarField makeField(const Lattice& L, const Fn& f) {
 
 // A general trilinear function with dyadic coefficients: exact in float at the nodes.
 double trilinear(double x, double y, double z) {
-  return 1.5 + 0.5 * x - 0.25 * y + 2.0 * z + 0.125 * x * y - 0.75 * x * z + 0.375 * y * z + 0.0625 * x * y * z;
+  return 1.5 + 0.5 * x - 0.25 * y + 2.0 * z + 0.125 * x * y - 0.75 * x * z + 0.375 * y * z +
+         0.0625 * x * y * z;
 }
 Vec3 trilinearGrad(double x, double y, double z) {
   return {0.5 + 0.125 * y - 0.75 * z + 0.0625 * y * z, -0.25 + 0.125 * x + 0.375 * z + 0.0625 * x * z,
@@ -111,13 +112,15 @@ TEST(ScalarField, TrilinearFunctionIsReproducedAtRandomPointsWithItsExactGradien
             worstG = std::max(worstG, std::abs(double(s.gradient[a]) - g[a]));
           }
         }
-  std::printf("[ ScalarField ] %ld random samples: worst value error %.3g, gradient error %.3g\n", n, worstV, worstG);
+  std::printf("[ ScalarField ] %ld random samples: worst value error %.3g, gradient error %.3g\n", n, worstV,
+              worstG);
 }
 
 TEST(ScalarField, NodeGradientOfALinearFieldIsExactEverywhereIncludingBorders) {
   const Lattice L(kX, kY, kZ);
   const double a = 0.75, b = -2.5, c = 1.125;
-  const ScalarField F = makeField(L, [&](double x, double y, double z) { return a * x + b * y + c * z + 3.0; });
+  const ScalarField F =
+      makeField(L, [&](double x, double y, double z) { return a * x + b * y + c * z + 3.0; });
   for (int k = 0; k < L.nodeCount(2); ++k)
     for (int j = 0; j < L.nodeCount(1); ++j)
       for (int i = 0; i < L.nodeCount(0); ++i) {
@@ -175,8 +178,9 @@ TEST(ScalarField, QuadraticFieldInteriorGradientExactBorderErrorIsOrderH) {
     const double hy0 = 0.5, hy1 = 0.25;
     EXPECT_EQ(double(F.nodeGradient(2, 0, 0).y) - 0.0, 3 * hy0);  // 3 (y1^2 - y0^2) / hy0
     EXPECT_EQ(double(F.nodeGradient(2, ny - 1, 0).y) - 6 * 1.75, -3 * hy1);
-    std::printf("[ ScalarField ] quadratic, h = %.5g: border error %.5g (ratio to previous %.3g), interior exact\n",
-                h, errLo, level ? prevErr / errLo : 0.0);
+    std::printf(
+        "[ ScalarField ] quadratic, h = %.5g: border error %.5g (ratio to previous %.3g), interior exact\n",
+        h, errLo, level ? prevErr / errLo : 0.0);
     if (level) {
       EXPECT_DOUBLE_EQ(prevErr / errLo, 2.0);
     }  // O(h): halves with h
@@ -191,7 +195,8 @@ TEST(ScalarField, NonFiniteNodesBecomeNaNAndKeepNeighbourGradientsFinite) {
   std::vector<float> v(L.totalNodes());
   for (int k = 0; k < L.nodeCount(2); ++k)
     for (int j = 0; j < L.nodeCount(1); ++j)
-      for (int i = 0; i < L.nodeCount(0); ++i) v[L.nodeId(i, j, k)] = float(lin(L.coord(0, i), L.coord(1, j), L.coord(2, k)));
+      for (int i = 0; i < L.nodeCount(0); ++i)
+        v[L.nodeId(i, j, k)] = float(lin(L.coord(0, i), L.coord(1, j), L.coord(2, k)));
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
   // Interior NaN, +Inf on a face, -Inf at a corner, and a node whose both x-neighbours are NaN.
   v[L.nodeId(2, 2, 1)] = nan;
@@ -209,7 +214,10 @@ TEST(ScalarField, NonFiniteNodesBecomeNaNAndKeepNeighbourGradientsFinite) {
   // min / max over finite nodes only.
   double mn = 1e300, mx = -1e300;
   for (float x : F.values())
-    if (std::isfinite(x)) { mn = std::min(mn, double(x)); mx = std::max(mx, double(x)); }
+    if (std::isfinite(x)) {
+      mn = std::min(mn, double(x));
+      mx = std::max(mx, double(x));
+    }
   EXPECT_EQ(F.minValue(), float(mn));
   EXPECT_EQ(F.maxValue(), float(mx));
 
@@ -242,7 +250,8 @@ TEST(ScalarField, NonFiniteNodesBecomeNaNAndKeepNeighbourGradientsFinite) {
         // Even where the NaN corner has weight 0 (sampling exactly at the opposite corner).
         if (bad) {
           for (int d = 0; d < 8; ++d) {
-            const Vec3 corner{L.coord(0, i + (d & 1)), L.coord(1, j + ((d >> 1) & 1)), L.coord(2, k + ((d >> 2) & 1))};
+            const Vec3 corner{L.coord(0, i + (d & 1)), L.coord(1, j + ((d >> 1) & 1)),
+                              L.coord(2, k + ((d >> 2) & 1))};
             EXPECT_TRUE(std::isnan(F.sampleValue(cc, corner)));
           }
         }

@@ -81,15 +81,16 @@ std::vector<CellSpan> walk(const Lattice& L, const Vec3& o, const Vec3& d, doubl
 std::string describe(const Vec3& o, const Vec3& d, double tMin, double tMax) {
   std::ostringstream os;
   os.precision(17);
-  os << "o=(" << o.x << "," << o.y << "," << o.z << ") d=(" << d.x << "," << d.y << "," << d.z << ") t=[" << tMin
-     << "," << tMax << "]";
+  os << "o=(" << o.x << "," << o.y << "," << o.z << ") d=(" << d.x << "," << d.y << "," << d.z << ") t=["
+     << tMin << "," << tMax << "]";
   return os.str();
 }
 
 std::string dump(const std::vector<CellSpan>& v) {
   std::ostringstream os;
   os.precision(17);
-  for (const auto& s : v) os << " (" << s.cell[0] << "," << s.cell[1] << "," << s.cell[2] << ")[" << s.t0 << "," << s.t1 << "]";
+  for (const auto& s : v)
+    os << " (" << s.cell[0] << "," << s.cell[1] << "," << s.cell[2] << ")[" << s.t0 << "," << s.t1 << "]";
   return os.str();
 }
 
@@ -99,10 +100,12 @@ bool closeRel(double a, double b, double rel) {
 }
 
 // Returns an empty string when equal (cells identical, t within `rel`, 0 = bit-exact).
-std::string compareSpans(const std::vector<CellSpan>& got, const std::vector<CellSpan>& want, double rel = 0.0) {
+std::string compareSpans(const std::vector<CellSpan>& got, const std::vector<CellSpan>& want,
+                         double rel = 0.0) {
   bool ok = got.size() == want.size();
   for (std::size_t i = 0; ok && i < got.size(); ++i)
-    ok = got[i].cell == want[i].cell && closeRel(got[i].t0, want[i].t0, rel) && closeRel(got[i].t1, want[i].t1, rel);
+    ok = got[i].cell == want[i].cell && closeRel(got[i].t0, want[i].t0, rel) &&
+         closeRel(got[i].t1, want[i].t1, rel);
   if (ok) return {};
   return "\n  walker:" + dump(got) + "\n  oracle:" + dump(want);
 }
@@ -142,8 +145,8 @@ struct Checker {
     return got;
   }
   void report(const char* what) const {
-    std::printf("[ CellWalker ] %s: %ld rays checked against the oracle, %ld cells, %ld failures\n", what, rays,
-                cells, failures);
+    std::printf("[ CellWalker ] %s: %ld rays checked against the oracle, %ld cells, %ld failures\n", what,
+                rays, cells, failures);
     EXPECT_EQ(failures, 0);
   }
 };
@@ -196,15 +199,18 @@ TEST(CellWalker, MatchesOracleOnRandomRaysAndRandomNonUniformGrids) {
       }
       for (std::size_t a = 0; a < 3; ++a) {
         const double p = u01(rng);
-        if (p < 0.08) d[a] = 0.0;
-        else if (p < 0.12) d[a] = -0.0;
-        else if (p < 0.14) d[a] = std::copysign(1e-9, d[a]);
+        if (p < 0.08)
+          d[a] = 0.0;
+        else if (p < 0.12)
+          d[a] = -0.0;
+        else if (p < 0.14)
+          d[a] = std::copysign(1e-9, d[a]);
       }
       const double pt = u01(rng);
       const double tMin = pt < 0.5 ? 0.0 : (pt < 0.7 ? -kInf : 3 * gauss(rng));
       const double tMax = u01(rng) < 0.6 ? kInf : tMin + 4 * u01(rng);
-      const bool oInside = o.x >= b.lo.x && o.x <= b.hi.x && o.y >= b.lo.y && o.y <= b.hi.y && o.z >= b.lo.z &&
-                           o.z <= b.hi.z;
+      const bool oInside =
+          o.x >= b.lo.x && o.x <= b.hi.x && o.y >= b.lo.y && o.y <= b.hi.y && o.z >= b.lo.z && o.z <= b.hi.z;
       (oInside ? inside : outside)++;
       chk.check(L, o, d, tMin, tMax);
     }
@@ -233,7 +239,8 @@ TEST(CellWalker, AxisParallelRaysWithSignedZeroAndTinyComponents) {
     // Transverse positions: interior, an interior plane, the first and the last node.
     const double transverse[] = {2.5 * width, 3 * width, 0.0, top, pos[5]};
     for (int axis = 0; axis < 3; ++axis) {
-      const std::size_t s = std::size_t(axis), p = std::size_t((axis + 1) % 3), q = std::size_t((axis + 2) % 3);
+      const std::size_t s = std::size_t(axis), p = std::size_t((axis + 1) % 3),
+                        q = std::size_t((axis + 2) % 3);
       for (const double tp : transverse)
         for (const double tq : transverse)
           for (const int dirSign : {+1, -1}) {
@@ -253,7 +260,8 @@ TEST(CellWalker, AxisParallelRaysWithSignedZeroAndTinyComponents) {
               d[q] = zeros[z][1];
               lists[z] = chk.check(L, o, d, 0.0, kInf);
             }
-            for (int z = 1; z < 4; ++z) EXPECT_EQ(compareSpans(lists[z], lists[0]), "") << "+0/-0 lists differ";
+            for (int z = 1; z < 4; ++z)
+              EXPECT_EQ(compareSpans(lists[z], lists[0]), "") << "+0/-0 lists differ";
             // n cells, times exactly i * width (the node coordinates), transverse cell by the
             // half-open rule.
             ASSERT_EQ(lists[0].size(), std::size_t(n));
@@ -311,8 +319,8 @@ TEST(CellWalker, RaysThroughVerticesAndAlongEdgesHaveNoZeroLengthVisits) {
   {
     const int n = 8;
     const Lattice L(uniformAxis(n, 0.5), uniformAxis(n, 0.5), uniformAxis(n, 0.5));
-    const int steps[][3] = {{1, 1, 1}, {1, 1, 0}, {1, 0, 1}, {0, 1, 1}, {2, 1, 1}, {1, 2, 0},
-                            {1, 1, 2}, {3, 2, 1}, {2, 2, 1}, {1, 0, 0}};
+    const int steps[][3] = {{1, 1, 1}, {1, 1, 0}, {1, 0, 1}, {0, 1, 1}, {2, 1, 1},
+                            {1, 2, 0}, {1, 1, 2}, {3, 2, 1}, {2, 2, 1}, {1, 0, 0}};
     long diagonals = 0;
     for (const auto& st : steps)
       for (int sx : {1, -1})
@@ -328,7 +336,8 @@ TEST(CellWalker, RaysThroughVerticesAndAlongEdgesHaveNoZeroLengthVisits) {
                   if (st[0] == 1 && st[1] == 1 && st[2] == 1 && !got.empty()) {
                     ++diagonals;
                     for (std::size_t c = 1; c < got.size(); ++c)
-                      for (std::size_t a = 0; a < 3; ++a) EXPECT_EQ(std::abs(got[c].cell[a] - got[c - 1].cell[a]), 1);
+                      for (std::size_t a = 0; a < 3; ++a)
+                        EXPECT_EQ(std::abs(got[c].cell[a] - got[c - 1].cell[a]), 1);
                   }
                   // Also from outside the grid, aimed through the vertex.
                   chk.check(L, o - d * 3.0, d, 0.0, kInf);
@@ -464,7 +473,8 @@ TEST(CellWalker, WidthRatioOneMillionGivesExactChordSums) {
       for (const auto& s : got) {
         sum += s.t1 - s.t0;
         for (int a = 0; a < 3; ++a)
-          if (L.coord(a, s.cell[std::size_t(a)] + 1) - L.coord(a, s.cell[std::size_t(a)]) < 1e-5) ++thinVisits;
+          if (L.coord(a, s.cell[std::size_t(a)] + 1) - L.coord(a, s.cell[std::size_t(a)]) < 1e-5)
+            ++thinVisits;
       }
       const long double chord = exactChord(L, o, d);
       ASSERT_GT(chord, 0.0L);
@@ -515,17 +525,20 @@ TEST(CellWalker, ShiftedGridsGiveTheSameCellsAsUnshifted) {
   };
   for (const double shift : {1e3, 1e4, 1e5, 1e6, 1e7}) {
     for (int g = 0; g < 20; ++g) {
-      const std::vector<double> ax[3] = {dyadicAxis(ncells(rng)), dyadicAxis(ncells(rng)), dyadicAxis(ncells(rng))};
+      const std::vector<double> ax[3] = {dyadicAxis(ncells(rng)), dyadicAxis(ncells(rng)),
+                                         dyadicAxis(ncells(rng))};
       const Lattice L0(ax[0], ax[1], ax[2]);
       const Lattice L1(shifted(ax[0], shift), shifted(ax[1], shift), shifted(ax[2], shift));
       for (int r = 0; r < 50; ++r) {
         Vec3 o, d;
         for (std::size_t a = 0; a < 3; ++a) {
-          o[a] = std::round((ax[a].front() - 1 + (ax[a].back() - ax[a].front() + 2) * u01(rng)) * 1024) / 1024;
+          o[a] =
+              std::round((ax[a].front() - 1 + (ax[a].back() - ax[a].front() + 2) * u01(rng)) * 1024) / 1024;
           if (u01(rng) < 0.2) o[a] = ax[a][std::size_t(u01(rng) * double(ax[a].size()) * 0.999)];
         }
         if (u01(rng) < 0.3) {
-          for (std::size_t a = 0; a < 3; ++a) d[a] = ax[a][std::size_t(u01(rng) * double(ax[a].size()) * 0.999)] - o[a];
+          for (std::size_t a = 0; a < 3; ++a)
+            d[a] = ax[a][std::size_t(u01(rng) * double(ax[a].size()) * 0.999)] - o[a];
         } else {
           d = {gauss(rng), gauss(rng), gauss(rng)};
         }
@@ -560,7 +573,8 @@ TEST(CellWalker, ShiftedGridsGiveTheSameCellsAsUnshifted) {
       }
     }
   }
-  std::printf("[ CellWalker ] shifted: %ld bit-exact ray pairs, %ld rounded ray pairs\n", exactRays, randomRays);
+  std::printf("[ CellWalker ] shifted: %ld bit-exact ray pairs, %ld rounded ray pairs\n", exactRays,
+              randomRays);
   chk.report("shifted grids (1e3..1e7)");
 }
 
@@ -592,13 +606,13 @@ TEST(CellWalker, NonFiniteOrZeroInputAndEmptyIntervalsYieldNoCells) {
   expectNone(o, {0.0, 0.0, 0.0}, 0.0, kInf);
   expectNone(o, {-0.0, 0.0, -0.0}, 0.0, kInf);
   expectNone(o, {-0.0, -0.0, -0.0}, -kInf, kInf);
-  expectNone(o, d, 1.0, 0.5);   // tMin > tMax
-  expectNone(o, d, 2.0, 2.0);   // empty interval: no positive-length span
+  expectNone(o, d, 1.0, 0.5);  // tMin > tMax
+  expectNone(o, d, 2.0, 2.0);  // empty interval: no positive-length span
   expectNone(o, d, kNaN, 1.0);
   expectNone(o, d, 0.0, kNaN);
   expectNone(o, d, kInf, kInf);
-  expectNone(o, d, 100.0, kInf);                  // starts past the exit
-  expectNone({10.0, 0.5, 0.5}, d, 0.0, kInf);     // pointing away
+  expectNone(o, d, 100.0, kInf);                              // starts past the exit
+  expectNone({10.0, 0.5, 0.5}, d, 0.0, kInf);                 // pointing away
   expectNone({0.5, 7.0, 0.5}, {1.0, 0.0, 0.0}, -kInf, kInf);  // parallel, outside the slab
   expectNone({0.5, 5.0 + 1e-15, 0.5}, {1.0, -0.0, 0.0}, -kInf, kInf);
   // An empty (default) lattice.

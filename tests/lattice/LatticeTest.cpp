@@ -33,11 +33,11 @@ TEST(Lattice, AcceptsStrictlyIncreasingAxesAndReportsCounts) {
 
 TEST(Lattice, RejectsNonIncreasingCoordinatesOnEveryAxis) {
   const std::vector<std::vector<double>> bad{
-      {0.0, 0.0},             // repeated
-      {0.0, 1.0, 1.0, 2.0},   // repeated inside
-      {1.0, 0.0},             // decreasing
-      {0.0, 2.0, 1.0},        // decreasing later
-      {-0.0, 0.0},            // -0 == +0: not strictly increasing
+      {0.0, 0.0},            // repeated
+      {0.0, 1.0, 1.0, 2.0},  // repeated inside
+      {1.0, 0.0},            // decreasing
+      {0.0, 2.0, 1.0},       // decreasing later
+      {-0.0, 0.0},           // -0 == +0: not strictly increasing
       {0.0, std::nextafter(0.0, -1.0)},
   };
   for (const auto& b : bad) {
@@ -50,8 +50,8 @@ TEST(Lattice, RejectsNonIncreasingCoordinatesOnEveryAxis) {
 }
 
 TEST(Lattice, RejectsNonFiniteCoordinates) {
-  const std::vector<std::vector<double>> bad{
-      {kNaN, 1.0}, {0.0, kNaN}, {0.0, kNaN, 2.0}, {0.0, 1.0, kInf}, {-kInf, 0.0}, {kNaN, kNaN}};
+  const std::vector<std::vector<double>> bad{{kNaN, 1.0},      {0.0, kNaN},  {0.0, kNaN, 2.0},
+                                             {0.0, 1.0, kInf}, {-kInf, 0.0}, {kNaN, kNaN}};
   for (const auto& b : bad) {
     EXPECT_THROW(Lattice(b, kOk, kOk), InputError);
     EXPECT_THROW(Lattice(kOk, b, kOk), InputError);
@@ -120,9 +120,12 @@ TEST(Lattice, LocateAgreesWithLinearScanOnEveryAxis) {
     for (std::size_t i = 0; i + 1 < c.size(); ++i) probes.push_back(0.5 * (c[i] + c[i + 1]));
     for (double p : probes) {
       int expect;
-      if (p < c.front()) expect = -1;
-      else if (p > c.back()) expect = L.cellCount(a);
-      else if (p == c.back()) expect = L.cellCount(a) - 1;
+      if (p < c.front())
+        expect = -1;
+      else if (p > c.back())
+        expect = L.cellCount(a);
+      else if (p == c.back())
+        expect = L.cellCount(a) - 1;
       else {
         expect = 0;
         while (!(c[std::size_t(expect)] <= p && p < c[std::size_t(expect) + 1])) ++expect;

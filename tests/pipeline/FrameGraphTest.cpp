@@ -20,8 +20,10 @@ namespace {
 
 TriangleMesh box(const Vec3& lo, const Vec3& hi) {
   TriangleMesh m;
-  for (int i = 0; i < 8; ++i) m.positions.push_back({i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z});
-  const std::uint32_t q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (int i = 0; i < 8; ++i)
+    m.positions.push_back({i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z});
+  const std::uint32_t q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                 {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& f : q) {
     m.triangles.push_back({f[0], f[1], f[2]});
     m.triangles.push_back({f[0], f[2], f[3]});
@@ -83,7 +85,8 @@ class MemorySource : public FrameSource {
   std::mutex m_mutex;
 };
 
-std::vector<FrameJob> jobs(const std::vector<int>& frames, int framesPerStep, bool linear = false, bool stereo = false) {
+std::vector<FrameJob> jobs(const std::vector<int>& frames, int framesPerStep, bool linear = false,
+                           bool stereo = false) {
   std::vector<FrameJob> out;
   for (int f : frames) {
     FrameJob j;
@@ -127,7 +130,8 @@ TEST(FrameGraph, WritesExactlyTheRequestedFramesEachBitIdenticalToRenderingItAlo
     runFramesSequentially({js[i]}, alone);
     ASSERT_EQ(alone.written.at(js[i].frame).size(), 2u);
     for (int v = 0; v < 2; ++v)
-      EXPECT_TRUE(identical(src.written.at(js[i].frame)[std::size_t(v)], alone.written.at(js[i].frame)[std::size_t(v)]))
+      EXPECT_TRUE(identical(src.written.at(js[i].frame)[std::size_t(v)],
+                            alone.written.at(js[i].frame)[std::size_t(v)]))
           << "frame " << js[i].frame << " view " << v;
   }
 }
@@ -193,7 +197,8 @@ TEST(FrameGraph, CancelStopsStartingNewFrames) {
   EXPECT_TRUE(st.cancelled);
   EXPECT_GE(st.framesWritten, 3);
   EXPECT_LT(st.framesWritten, 24);
-  for (int f = 1; f <= st.framesWritten; ++f) EXPECT_EQ(src.written.count(f), 1u) << "frames written are a prefix";
+  for (int f = 1; f <= st.framesWritten; ++f)
+    EXPECT_EQ(src.written.count(f), 1u) << "frames written are a prefix";
 }
 
 TEST(FrameGraph, ALoadErrorStopsTheGraphAndIsRethrown) {

@@ -29,7 +29,8 @@ TEST(FrameWriter, NdcMatrixMatchesTheRenderersRays) {
   int checked = 0;
   for (int trial = 0; trial < 200; ++trial) {
     CameraDesc c;
-    c.projection = trial % 3 == 0 ? CameraDesc::Projection::Orthographic : CameraDesc::Projection::Perspective;
+    c.projection =
+        trial % 3 == 0 ? CameraDesc::Projection::Orthographic : CameraDesc::Projection::Perspective;
     c.position = {3 * u(rng), 3 * u(rng) - 6, 3 * u(rng)};
     c.lookAt = {u(rng), u(rng), u(rng)};
     c.fovYDegrees = 30 + 20 * (u(rng) + 1);

@@ -98,9 +98,19 @@ TEST(ClosedFormRender, TranslucentPlaneFollowsEquation5) {
     const RayResult r = f.trace({-1, 1.5, 1.0}, {1, 0, 0});
     const double as = 1.0 - 0.8, T1 = std::exp(-sigma() * 1.0), T2 = std::exp(-sigma() * 2.0);
     double R = 0, T = 1;
-    auto vol = [&](double Tseg) { R += T * (1 - Tseg) * 0.2; T *= Tseg; };
-    auto sheet = [&] { R += T * as * 1.0; T *= (1 - as); };
-    vol(T1); sheet(); vol(T2); sheet(); vol(T1);
+    auto vol = [&](double Tseg) {
+      R += T * (1 - Tseg) * 0.2;
+      T *= Tseg;
+    };
+    auto sheet = [&] {
+      R += T * as * 1.0;
+      T *= (1 - as);
+    };
+    vol(T1);
+    sheet();
+    vol(T2);
+    sheet();
+    vol(T1);
     EXPECT_NEAR(r.color.r, R, 2e-6);
     EXPECT_NEAR(r.color.a, 1 - T, 2e-6);
   }
@@ -115,10 +125,25 @@ TEST(ClosedFormRender, TranslucentPlaneFollowsEquation5) {
     const double tIn = (0 - o.x) / d.x, tS1 = (1 - o.x) / d.x, tS2 = (3 - o.x) / d.x;
     const double tOut = std::min((4 - o.x) / d.x, (3 - o.y) / d.y);
     double R = 0, T = 1;
-    auto vol = [&](double L) { const double Ts = std::exp(-sigma() * L); R += T * (1 - Ts) * 0.2; T *= Ts; };
-    auto sheet = [&] { R += T * (1 - kt); T *= kt; };
-    vol(tS1 - tIn); sheet();
-    if (tS2 < tOut) { vol(tS2 - tS1); sheet(); vol(tOut - tS2); } else { vol(tOut - tS1); sheet(); }
+    auto vol = [&](double L) {
+      const double Ts = std::exp(-sigma() * L);
+      R += T * (1 - Ts) * 0.2;
+      T *= Ts;
+    };
+    auto sheet = [&] {
+      R += T * (1 - kt);
+      T *= kt;
+    };
+    vol(tS1 - tIn);
+    sheet();
+    if (tS2 < tOut) {
+      vol(tS2 - tS1);
+      sheet();
+      vol(tOut - tS2);
+    } else {
+      vol(tOut - tS1);
+      sheet();
+    }
     EXPECT_NEAR(r.color.r, R, 5e-6);
     EXPECT_NEAR(r.color.a, 1 - T, 5e-6);
   }
@@ -127,7 +152,8 @@ TEST(ClosedFormRender, TranslucentPlaneFollowsEquation5) {
 TEST(ClosedFormRender, CameraInsideSolidHidesVolumeUntilExit) {
   SceneFixture f = constantVolume();
   // Fully transparent solid (alpha = 0): only the inside state matters.
-  f.surfaces.addObject(boxMesh({0.5, 0.5, 0.5}, {2.0, 2.5, 1.5}), flatMaterial({1, 0, 0}, true, 1.0f), true, "room");
+  f.surfaces.addObject(boxMesh({0.5, 0.5, 0.5}, {2.0, 2.5, 1.5}), flatMaterial({1, 0, 0}, true, 1.0f), true,
+                       "room");
   f.finish();
   const Vec3 eye{1.0, 1.0, 1.0};
   for (const Vec3 d : {Vec3{1, 0, 0}, Vec3{-1, 0, 0}, Vec3{0, 0, 1}, normalize(Vec3{1, 1, 0.2})}) {
@@ -213,7 +239,8 @@ TEST(ClosedFormRender, NonFiniteDataIsTransparentAndNeverNaN) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int i = 0; i < 3000; ++i) {
-    const RayResult r = f.trace({1.5 + 3 * u(rng), 1.5 + 3 * u(rng), 1.5 + 3 * u(rng)}, {u(rng), u(rng), u(rng)});
+    const RayResult r =
+        f.trace({1.5 + 3 * u(rng), 1.5 + 3 * u(rng), 1.5 + 3 * u(rng)}, {u(rng), u(rng), u(rng)});
     ASSERT_TRUE(std::isfinite(r.color.r) && std::isfinite(r.color.g) && std::isfinite(r.color.b) &&
                 std::isfinite(r.color.a));
   }
@@ -252,7 +279,8 @@ TEST(ClosedFormRender, CoplanarSurfacesCompositeInObjectOrder) {
   SceneFixture f;
   Material sheet = flatMaterial({0.0f, 1.0f, 0.0f}, true, 0.5f);
   f.surfaces.addObject(sheetX(1.0, -1, 3, -1, 3), sheet, false, "sheet");
-  f.surfaces.addObject(boxMesh({1.0, 0.0, 0.0}, {2.0, 2.0, 2.0}), flatMaterial({1.0f, 0.0f, 0.0f}), true, "box");
+  f.surfaces.addObject(boxMesh({1.0, 0.0, 0.0}, {2.0, 2.0, 2.0}), flatMaterial({1.0f, 0.0f, 0.0f}), true,
+                       "box");
   f.finish();
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.01, 1.99);
@@ -278,12 +306,14 @@ namespace {
 TEST(ClosedFormRender, GeometryOnTheVolumeBoundaryRendersFromBothSides) {
   SceneFixture f = constantVolume();
   const Rgb red{1, 0, 0}, green{0, 1, 0};
-  f.surfaces.addObject(boxMesh({-1.0, 1.0, 0.5}, {0.0, 2.0, 1.5}), flatMaterial(red), true, "outside, touching x=0");
+  f.surfaces.addObject(boxMesh({-1.0, 1.0, 0.5}, {0.0, 2.0, 1.5}), flatMaterial(red), true,
+                       "outside, touching x=0");
   f.surfaces.addObject(sheetX(4.0, 0.0, 3.0, 0.0, 2.0), flatMaterial(green, true, 0.5f), false, "on x=4");
   f.finish();
   const int padBelow = f.accel.grid.volumeOffset[0];
   EXPECT_GE(padBelow, 1) << "the box pokes out below x=0";
-  EXPECT_EQ(f.accel.grid.lattice.cellCount(0), f.field->lattice().cellCount(0) + padBelow) << "nothing above x=4";
+  EXPECT_EQ(f.accel.grid.lattice.cellCount(0), f.field->lattice().cellCount(0) + padBelow)
+      << "nothing above x=4";
   // From +x: the sheet (alpha 0.5) on the far face, the whole volume, then the red face at x=0.
   const RayResult r = f.trace({6, 1.5, 1.0}, {-1, 0, 0});
   const double T = std::exp(-sigma() * 4.0);

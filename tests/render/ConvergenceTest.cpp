@@ -22,8 +22,8 @@ struct LinearSlab {
     // Composite 5-point Gauss-Legendre on 4000 panels over s in [0, xs / dx].
     static const double xg[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
                                  0.9061798459386640};
-    static const double wg[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
-                                 0.2369268850561891};
+    static const double wg[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                 0.4786286704993665, 0.2369268850561891};
     const double S = xs / dx;
     const int n = 4000;
     double I = 0;
@@ -78,7 +78,10 @@ TEST(Convergence, MidpointWithPartialSegmentsIsSecondOrder) {
   const std::size_t first = steps.size() - 4;
   for (std::size_t i = first; i < steps.size(); ++i) {
     const double lx = std::log(steps[i]), ly = std::log(errors[i]);
-    sx += lx; sy += ly; sxx += lx * lx; sxy += lx * ly;
+    sx += lx;
+    sy += ly;
+    sxx += lx * lx;
+    sxy += lx * ly;
   }
   const double order = (4 * sxy - sx * sy) / (4 * sxx - sx * sx);
   std::printf("measured order (steps %g..%g): %.3f\n", steps[first], steps.back(), order);

@@ -17,7 +17,8 @@ SceneFixture mixedScene(const Vec3& shift, IndexBuilder builder) {
     for (double& v : c) v += shift[std::size_t(axis)];
     return c;
   };
-  f.setField(Lattice(sh(stretched(0, 4, 23, 8.0), 0), sh(stretched(0, 3, 17, 0.2), 1), sh(stretched(0, 2, 13, 3.0), 2)),
+  f.setField(Lattice(sh(stretched(0, 4, 23, 8.0), 0), sh(stretched(0, 3, 17, 0.2), 1),
+                     sh(stretched(0, 2, 13, 3.0), 2)),
              [&](const Vec3& q) {
                const Vec3 p = q - shift;
                return std::exp(-dot(p - Vec3{2, 1.5, 1}, p - Vec3{2, 1.5, 1}) / 1.5);
@@ -116,11 +117,13 @@ TEST(Invariants, FarFromOriginGivesTheSameImage) {
     for (std::size_t i = 0; i < img.pixels.size(); ++i) {
       const Rgba& p = img.pixels[i];
       const Rgba& q = ref.pixels[i];
-      const double d = std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b), std::abs(p.a - q.a)});
+      const double d =
+          std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b), std::abs(p.a - q.a)});
       maxDiff = std::max(maxDiff, d);
       bad += d > 1e-3;
     }
-    std::printf("shift %.0e: max |diff| %.2e, pixels > 1e-3: %d of %zu\n", s, maxDiff, bad, img.pixels.size());
+    std::printf("shift %.0e: max |diff| %.2e, pixels > 1e-3: %d of %zu\n", s, maxDiff, bad,
+                img.pixels.size());
     EXPECT_EQ(bad, 0) << "shift " << s;
   }
 }
@@ -152,9 +155,10 @@ TEST(Invariants, EmptySpaceSkippingIsBitIdentical) {
     f.scene.activeCells = ActiveCells();  // tested from the corners at each visit
     const Image visit = renderImage(f.scene, cameraFor({}), f.settings, &perVisit);
     ActiveCells cells(*f.field, f.scene.transferFunction);
-    std::printf("variant %d: %zu of %zu cells active, samples %llu -> %llu (precomputed) / %llu (per visit)\n",
-                variant, cells.activeCount(), cells.cellCount(), (unsigned long long)all.samples,
-                (unsigned long long)skipped.samples, (unsigned long long)perVisit.samples);
+    std::printf(
+        "variant %d: %zu of %zu cells active, samples %llu -> %llu (precomputed) / %llu (per visit)\n",
+        variant, cells.activeCount(), cells.cellCount(), (unsigned long long)all.samples,
+        (unsigned long long)skipped.samples, (unsigned long long)perVisit.samples);
     EXPECT_TRUE(bitIdentical(full, visit)) << "variant " << variant;
     EXPECT_EQ(skipped.samples, perVisit.samples);
     EXPECT_TRUE(bitIdentical(full, skip)) << "variant " << variant;

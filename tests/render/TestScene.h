@@ -35,8 +35,10 @@ inline std::vector<double> stretched(double lo, double hi, int cells, double rat
 inline TriangleMesh boxMesh(const Vec3& lo, const Vec3& hi) {
   TriangleMesh m;
   m.name = "box";
-  for (int i = 0; i < 8; ++i) m.positions.push_back({i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z});
-  const std::uint32_t q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (int i = 0; i < 8; ++i)
+    m.positions.push_back({i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z});
+  const std::uint32_t q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                 {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& f : q) {
     m.triangles.push_back({f[0], f[1], f[2]});
     m.triangles.push_back({f[0], f[2], f[3]});
@@ -55,7 +57,8 @@ inline TriangleMesh sphereMesh(const Vec3& c, double r, int rings, int segments)
     const double th = std::numbers::pi * i / rings;
     for (int j = 0; j < segments; ++j) {
       const double ph = 2 * std::numbers::pi * j / segments;
-      m.positions.push_back(c + Vec3{r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)});
+      m.positions.push_back(
+          c + Vec3{r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)});
     }
   }
   m.positions.push_back(c + Vec3{0, 0, -r});
@@ -67,10 +70,12 @@ inline TriangleMesh sphereMesh(const Vec3& c, double r, int rings, int segments)
       m.triangles.push_back({ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)});
       m.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
     }
-  for (int j = 0; j < segments; ++j) m.triangles.push_back({ring(rings - 1, j), south, ring(rings - 1, j + 1)});
+  for (int j = 0; j < segments; ++j)
+    m.triangles.push_back({ring(rings - 1, j), south, ring(rings - 1, j + 1)});
   m.cornerNormals.resize(m.triangles.size());
   for (std::size_t t = 0; t < m.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) m.cornerNormals[t][std::size_t(k)] = Vec3f(normalize(m.positions[m.triangles[t][std::size_t(k)]] - c));
+    for (int k = 0; k < 3; ++k)
+      m.cornerNormals[t][std::size_t(k)] = Vec3f(normalize(m.positions[m.triangles[t][std::size_t(k)]] - c));
   m.closed = isClosedTriangleMesh(m);
   return m;
 }

@@ -63,8 +63,8 @@ TEST(TransformedVolume, ConstantFieldInARotatedMirroredBoxMatchesBeerLambert) {
   const Affine3 inv = map.inverse();
   const Vec3 centreWorld = inv.apply({2.0, 1.5, 1.0});
   const Vec3 h{0.3, 0.3, 0.3};
-  f.surfaces.addObject(boxMesh(centreWorld - h, centreWorld + h), flatMaterial({1, 0, 0}, true, 1.0f), true, "cube",
-                       map);
+  f.surfaces.addObject(boxMesh(centreWorld - h, centreWorld + h), flatMaterial({1, 0, 0}, true, 1.0f), true,
+                       "cube", map);
   f.scene.volume = &volume;
   f.scene.surfaces = &f.surfaces;
   f.accel = SurfaceAccel::build(&field.lattice(), f.surfaces, IndexBuilder::Exact);

@@ -147,7 +147,8 @@ TEST(Shader, NormalIsFlippedToFaceTheViewer) {
   const VolumeShading vs = volumeShading();
   const Material m = material();
   const Vec3f v = toF(kV);
-  EXPECT_EQ(sh.shadeVolume(rgb(kC), -toF(kN) * 3.0f, v, kT, vs), sh.shadeVolume(rgb(kC), toF(kN) * 3.0f, v, kT, vs));
+  EXPECT_EQ(sh.shadeVolume(rgb(kC), -toF(kN) * 3.0f, v, kT, vs),
+            sh.shadeVolume(rgb(kC), toF(kN) * 3.0f, v, kT, vs));
   EXPECT_EQ(sh.shadeSurface(rgb(kC), -toF(kN), v, kT, m), sh.shadeSurface(rgb(kC), toF(kN), v, kT, m));
   // And the result is the lit one, not emission only.
   const double term = 0.6 * (2.0 / 3) + 0.5 * (16.0 / 81);

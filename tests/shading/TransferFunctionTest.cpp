@@ -378,7 +378,9 @@ double levoyAlpha(double alphaV, double fv, double r, double f, double grad) {
 
 TEST(TransferFunctionIso, LinearFalloffInsideTheShell) {
   const TransferFunction tf(isoDesc());
-  struct Case { float f, grad; };
+  struct Case {
+    float f, grad;
+  };
   // r |grad| = 0.125 for grad 0.5; 0.5 for grad 2.
   for (const Case c : {Case{0.5625f, 0.5f}, Case{0.4375f, 0.5f}, Case{0.5f, 0.5f}, Case{0.6f, 2.0f},
                        Case{0.125f, 2.0f}, Case{0.53125f, 0.5f}}) {

@@ -26,7 +26,8 @@ SurfaceHit hit(double t, std::uint32_t object, std::uint32_t primitive, bool fro
   return h;
 }
 
-using Key = std::tuple<double, std::uint32_t, std::uint32_t, bool, bool>;  // t, object, primitive, front, changesState
+using Key = std::tuple<double, std::uint32_t, std::uint32_t, bool,
+                       bool>;  // t, object, primitive, front, changesState
 
 // All events, cluster by cluster; a cluster boundary is marked by a Key with object = 999.
 std::vector<Key> drain(HitHistory& hh) {
@@ -44,10 +45,11 @@ const Key kEnd{0.0, 999u, 0u, false, false};
 TEST(HitHistory, SeparateHitsComeOutInTOrderOnePerCluster) {
   HitHistory hh;
   hh.clear(1e-9, 0);
-  for (const auto& h : {hit(3.0, 0, 5, true), hit(1.0, 2, 0, true), hit(2.0, 0, 1, false), hit(0.5, 3, 9, true)})
+  for (const auto& h :
+       {hit(3.0, 0, 5, true), hit(1.0, 2, 0, true), hit(2.0, 0, 1, false), hit(0.5, 3, 9, true)})
     hh.insert(h);
   EXPECT_EQ(hh.pending(), 4u);
-  const std::vector<Key> expect = {{0.5, 3, 9, true, true}, kEnd, {1.0, 2, 0, true, true}, kEnd,
+  const std::vector<Key> expect = {{0.5, 3, 9, true, true},  kEnd, {1.0, 2, 0, true, true}, kEnd,
                                    {2.0, 0, 1, false, true}, kEnd, {3.0, 0, 5, true, true}, kEnd};
   EXPECT_EQ(drain(hh), expect);
   EXPECT_EQ(hh.pending(), 0u);
@@ -71,8 +73,8 @@ TEST(HitHistory, EnterExitPairOfOneObjectLeavesTheStateUnchanged) {
   hh.insert(hit(2.0 + 1e-8, 0, 7, true));
   const auto out = drain(hh);
   ASSERT_EQ(out.size(), 2u);
-  EXPECT_EQ(std::get<2>(out[0]), 1u);      // the first in (t, object, primitive) order is shaded
-  EXPECT_FALSE(std::get<4>(out[0]));       // ... and does not toggle
+  EXPECT_EQ(std::get<2>(out[0]), 1u);  // the first in (t, object, primitive) order is shaded
+  EXPECT_FALSE(std::get<4>(out[0]));   // ... and does not toggle
 }
 
 TEST(HitHistory, CoplanarObjectsResolveInObjectOrderWhateverTheirT) {
@@ -83,7 +85,8 @@ TEST(HitHistory, CoplanarObjectsResolveInObjectOrderWhateverTheirT) {
   hh.insert(hit(1.0 + 6e-8, 1, 3, true));
   hh.insert(hit(1.0 + 1e-6, 0, 1, true));  // beyond the tolerance: its own cluster
   const std::vector<Key> expect = {{1.0 + 5e-8, 0, 9, false, true}, {1.0 + 6e-8, 1, 3, true, true},
-                                   {1.0, 2, 0, true, true}, kEnd, {1.0 + 1e-6, 0, 1, true, true}, kEnd};
+                                   {1.0, 2, 0, true, true},         kEnd,
+                                   {1.0 + 1e-6, 0, 1, true, true},  kEnd};
   EXPECT_EQ(drain(hh), expect);
 }
 
@@ -103,7 +106,8 @@ TEST(HitHistory, AClusterWaitsUntilNoUntestedTriangleCanJoinIt) {
   hh.clear(0.0, 0.1);
   hh.insert(hit(0.95, 0, 0, true));
   std::vector<SurfaceHit> ev;
-  EXPECT_FALSE(hh.takeCluster(1.0, false, ev)) << "0.95 + 0.1 > 1.0: a hit from the next cell could still join";
+  EXPECT_FALSE(hh.takeCluster(1.0, false, ev))
+      << "0.95 + 0.1 > 1.0: a hit from the next cell could still join";
   EXPECT_FALSE(hh.takeCluster(0.9, false, ev)) << "the cluster starts after the limit";
   hh.insert(hit(1.02, 0, 1, true));  // the next cell's duplicate
   ASSERT_TRUE(hh.takeCluster(2.0, false, ev));
@@ -120,8 +124,8 @@ TEST(HitHistory, AClusterWaitsUntilNoUntestedTriangleCanJoinIt) {
 // non-transitive comparator): every permutation now gives one event stream.
 TEST(HitHistory, ResultIsIndependentOfInsertionOrder) {
   const std::vector<std::vector<SurfaceHit>> sets = {
-      {hit(0.0, 2, 0, true), hit(0.6, 1, 0, true), hit(1.2, 0, 0, true)},             // non-transitive order
-      {hit(0.0, 0, 0, true), hit(0.6, 0, 1, true), hit(1.2, 0, 2, true)},             // merge chain
+      {hit(0.0, 2, 0, true), hit(0.6, 1, 0, true), hit(1.2, 0, 0, true)},  // non-transitive order
+      {hit(0.0, 0, 0, true), hit(0.6, 0, 1, true), hit(1.2, 0, 2, true)},  // merge chain
       {hit(1.0, 0, 3, true), hit(1.3, 0, 1, true), hit(0.8, 0, 7, true), hit(1.0, 0, 2, false),
        hit(1.0, 1, 0, true), hit(2.0, 0, 4, false), hit(2.0, 0, 5, false), hit(7.0, 0, 6, true)},
   };
@@ -136,7 +140,10 @@ TEST(HitHistory, ResultIsIndependentOfInsertionOrder) {
       hh.clear(0.0, 1.0);
       for (std::size_t i : perm) hh.insert(set[i]);
       const auto k = drain(hh);
-      if (!haveFirst) { first = k; haveFirst = true; }
+      if (!haveFirst) {
+        first = k;
+        haveFirst = true;
+      }
       ASSERT_EQ(k, first) << "permutation " << perms;
       ++perms;
     } while (std::next_permutation(perm.begin(), perm.end()));

@@ -40,7 +40,8 @@ RefHit reference(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b, con
   const LD s[3] = {LD(o.x) - a.x, LD(o.y) - a.y, LD(o.z) - a.z};
   const LD md[3] = {-LD(d.x), -LD(d.y), -LD(d.z)};
   auto det3 = [](const LD* x, const LD* y, const LD* z) {
-    return x[0] * (y[1] * z[2] - y[2] * z[1]) - y[0] * (x[1] * z[2] - x[2] * z[1]) + z[0] * (x[1] * y[2] - x[2] * y[1]);
+    return x[0] * (y[1] * z[2] - y[2] * z[1]) - y[0] * (x[1] * z[2] - x[2] * z[1]) +
+           z[0] * (x[1] * y[2] - x[2] * y[1]);
   };
   // [e1 e2 -d] (b1 b2 t)^T = s
   const LD D = det3(e1, e2, md);
@@ -91,7 +92,7 @@ TEST(RayTriangle, MissesOutsideEachEdgeAndOutsideTheInterval) {
   EXPECT_FALSE(hitOf({1, -0.001, 0}, {0, 0, 1}, v0, v1, v2, h));  // beyond edge v0-v1
   EXPECT_FALSE(hitOf({2.001, 2, 0}, {0, 0, 1}, v0, v1, v2, h));   // beyond edge v1-v2
   EXPECT_FALSE(hitOf({5, 5, 0}, {0, 0, 1}, v0, v1, v2, h));
-  EXPECT_FALSE(hitOf({1, 1, 3}, {0, 0, 1}, v0, v1, v2, h));       // behind the origin
+  EXPECT_FALSE(hitOf({1, 1, 3}, {0, 0, 1}, v0, v1, v2, h));  // behind the origin
   EXPECT_FALSE(hitOf({1, 1, 0}, {0, 0, 1}, v0, v1, v2, h, 0.0, 1.999));
   EXPECT_FALSE(hitOf({1, 1, 0}, {0, 0, 1}, v0, v1, v2, h, 2.001, kInf));
   EXPECT_TRUE(hitOf({1, 1, 0}, {0, 0, 1}, v0, v1, v2, h, 2.0, 2.0));  // closed interval
@@ -109,7 +110,10 @@ TEST(RayTriangle, TAndBarycentricsMatchAnIndependentSolveOnRandomRays) {
     const Vec3 n = cross(b - a, c - a);
     if (length(n) < 0.05) continue;
     double b1 = u(rng), b2 = u(rng);
-    if (b1 + b2 > 1) { b1 = 1 - b1; b2 = 1 - b2; }
+    if (b1 + b2 > 1) {
+      b1 = 1 - b1;
+      b2 = 1 - b2;
+    }
     const Vec3 target = a * (1 - b1 - b2) + b * b1 + c * b2;
     const Vec3 d = normalize(Vec3{g(rng), g(rng), g(rng)}) * (0.1 + 3 * u(rng));
     // Non-grazing only: |cos| between the ray and the plane normal >= 0.05.
@@ -167,7 +171,8 @@ TEST(RayTriangle, RayInTheTrianglePlaneNeverHits) {
   // Axis plane z = 0: rays along x, y and diagonals, through the interior, edges and vertices.
   const Vec3 a{0, 0, 0}, b{2, 0, 0}, c{0, 2, 0};
   for (const Vec3& o : {Vec3{-1, 0.5, 0}, Vec3{-1, 0, 0}, Vec3{0.5, 0.5, 0}, Vec3{-1, -1, 0}})
-    for (const Vec3& d : {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{1, 1, 0}, Vec3{1, 0.25, 0}, Vec3{-1, 0, 0}, Vec3{1, 0, -0.0}}) {
+    for (const Vec3& d :
+         {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{1, 1, 0}, Vec3{1, 0.25, 0}, Vec3{-1, 0, 0}, Vec3{1, 0, -0.0}}) {
       EXPECT_FALSE(hitOf(o, d, a, b, c, h, -kInf, kInf)) << o.x << "," << o.y << " d " << d.x << "," << d.y;
       EXPECT_FALSE(hitOf(o, d, a, c, b, h, -kInf, kInf));
     }
@@ -182,7 +187,10 @@ TEST(RayTriangle, DegenerateTrianglesNeverHitNorProduceNaN) {
   // Repeated vertices make det exactly 0 for ANY ray (two edge functions cancel exactly);
   // non-finite vertices make det non-finite.
   const std::vector<std::array<Vec3, 3>> anyRay = {
-      {a, a, b}, {a, b, a}, {b, a, a}, {a, a, a},
+      {a, a, b},
+      {a, b, a},
+      {b, a, a},
+      {a, a, a},
       {Vec3{kNaN, 0, 1}, Vec3{1, 0, 1}, Vec3{0, 1, 1}},
       {Vec3{0, 0, 1}, Vec3{kInf, 0, 1}, Vec3{0, 1, 1}},
       {Vec3{0, 0, 1}, Vec3{1, 0, 1}, Vec3{0, -kInf, 1}},
@@ -191,9 +199,12 @@ TEST(RayTriangle, DegenerateTrianglesNeverHitNorProduceNaN) {
   // Collinear (zero area) with dyadic coordinates, rays whose dominant direction component is a
   // power of two and the others dyadic: the shear is exact, so det is exactly 0. (For general
   // rays see CollinearTriangleIsNotHitByGeneralRays.)
-  const std::vector<std::array<Vec3, 3>> collinear = {
-      {a, b, c}, {a, c, b}, {Vec3{0, 0, 1}, Vec3{0.5, 0, 1}, Vec3{1, 0, 1}}, {Vec3{0, 0, 0}, Vec3{0.25, 0.5, 0.75}, Vec3{1, 2, 3}}};
-  const std::vector<Vec3> targets = {a, b, c, {0.5, 0.5, 1}, {1.5, 1.5, 1}, {0.25, 0, 1}, {0.125, 0.25, 0.375}, {0.1, 0.1, 1}};
+  const std::vector<std::array<Vec3, 3>> collinear = {{a, b, c},
+                                                      {a, c, b},
+                                                      {Vec3{0, 0, 1}, Vec3{0.5, 0, 1}, Vec3{1, 0, 1}},
+                                                      {Vec3{0, 0, 0}, Vec3{0.25, 0.5, 0.75}, Vec3{1, 2, 3}}};
+  const std::vector<Vec3> targets = {
+      a, b, c, {0.5, 0.5, 1}, {1.5, 1.5, 1}, {0.25, 0, 1}, {0.125, 0.25, 0.375}, {0.1, 0.1, 1}};
   const std::vector<Vec3> dyadicOrigins = {{0.25, -0.5, -1}, {0, 0, 5}, {-2, 1, 1}, {3, 2, 0.5}};
   const std::vector<Vec3> otherOrigins = {{0.3, -0.2, -1}, {0.1, 0.7, 3.3}, {-2.2, 1.1, 0.9}};
   long rays = 0;
@@ -201,9 +212,9 @@ TEST(RayTriangle, DegenerateTrianglesNeverHitNorProduceNaN) {
     TriangleHit h;
     h.t = 12345;
     EXPECT_FALSE(hitOf(o, d, t[0], t[1], t[2], h, -kInf, kInf))
-        << "degenerate hit: tri (" << t[0].x << "," << t[0].y << "," << t[0].z << ")(" << t[1].x << "," << t[1].y << ","
-        << t[1].z << ")(" << t[2].x << "," << t[2].y << "," << t[2].z << ") o=(" << o.x << "," << o.y << "," << o.z
-        << ") d=(" << d.x << "," << d.y << "," << d.z << ") t=" << h.t;
+        << "degenerate hit: tri (" << t[0].x << "," << t[0].y << "," << t[0].z << ")(" << t[1].x << ","
+        << t[1].y << "," << t[1].z << ")(" << t[2].x << "," << t[2].y << "," << t[2].z << ") o=(" << o.x
+        << "," << o.y << "," << o.z << ") d=(" << d.x << "," << d.y << "," << d.z << ") t=" << h.t;
     EXPECT_EQ(h.t, 12345.0) << "hit record written on a miss";
     ++rays;
   };
@@ -216,7 +227,8 @@ TEST(RayTriangle, DegenerateTrianglesNeverHitNorProduceNaN) {
   for (const auto& t : collinear)
     for (const Vec3& target : targets) {
       if (target.x == 0.1) continue;  // not dyadic
-      for (const Vec3& d : {Vec3{0, 0, 1}, Vec3{0.5, 0.25, -2}, Vec3{4, -1, 3}, Vec3{1, 1, -1}, Vec3{-1, 0.75, 0.125}})
+      for (const Vec3& d :
+           {Vec3{0, 0, 1}, Vec3{0.5, 0.25, -2}, Vec3{4, -1, 3}, Vec3{1, 1, -1}, Vec3{-1, 0.75, 0.125}})
         expectNoHit(t, target - d * 2.0, d);
       expectNoHit(t, {target.x, target.y, 0}, {0, 0, 1});
     }
@@ -240,8 +252,8 @@ TEST(RayTriangle, CollinearAndSliverTrianglesNeverReachTheRayTest) {
   ASSERT_TRUE(hitOf({0.3, -0.2, -1}, {0.7, 1.2, 2}, {0, 0, 1}, {1, 1, 1}, {2, 2, 1}, h, -kInf, kInf))
       << "the raw test's known limitation this contract exists for";
   TriangleMesh m;
-  m.positions = {{0, 0, 1}, {1, 1, 1}, {2, 2, 1}, {0.1, 0.7, 1}, {1.3, 1.9, 1 + 1e-13}, {2.5, 3.1, 1}, {0, 0, 0},
-                 {1, 0, 0}, {0, 1, 0}};
+  m.positions = {{0, 0, 1},     {1, 1, 1}, {2, 2, 1}, {0.1, 0.7, 1}, {1.3, 1.9, 1 + 1e-13},
+                 {2.5, 3.1, 1}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   m.triangles = {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}};  // exactly collinear, 1e-13 sliver, a real triangle
   setFlatNormals(m);
   SurfaceSet set;
@@ -272,8 +284,10 @@ double convexChord(const TriangleMesh& m, const Vec3& o, const Vec3& d, double& 
       continue;
     }
     const double t = num / den;
-    if (den < 0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
+    if (den < 0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
   }
   tEnter = t0;
   return (t1 - t0) * dl;
@@ -281,15 +295,16 @@ double convexChord(const TriangleMesh& m, const Vec3& o, const Vec3& d, double& 
 
 enum class Aim { Vertex, Edge, Diagonal };
 
-void castAll(const TriangleMesh& m, const Vec3& o, const Vec3& d, bool originInside, Aim aim, double coordScale,
-             WatertightStats& st, HitHistory& hist) {
+void castAll(const TriangleMesh& m, const Vec3& o, const Vec3& d, bool originInside, Aim aim,
+             double coordScale, WatertightStats& st, HitHistory& hist) {
   const RayTriangleSetup setup(o, d);
   hist.clear(1e-7, 1e-12 * coordScale);  // the integrator's rule (src/render/RayIntegrator.cpp)
   long raw = 0;
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
     const auto& tri = m.triangles[t];
     TriangleHit th;
-    if (!intersectWatertight(setup, m.positions[tri[0]], m.positions[tri[1]], m.positions[tri[2]], 0.0, kInf, th))
+    if (!intersectWatertight(setup, m.positions[tri[0]], m.positions[tri[1]], m.positions[tri[2]], 0.0, kInf,
+                             th))
       continue;
     ++raw;
     SurfaceHit h;
@@ -307,15 +322,21 @@ void castAll(const TriangleMesh& m, const Vec3& o, const Vec3& d, bool originIns
   st.rawHits += raw;
   const long removed = raw - long(crossings.size());
   st.merged += removed;
-  if (aim == Aim::Vertex) { ++st.vertexRays; st.vertexMerged += removed; }
-  else { ++st.edgeRays; st.edgeMerged += removed; }
+  if (aim == Aim::Vertex) {
+    ++st.vertexRays;
+    st.vertexMerged += removed;
+  } else {
+    ++st.edgeRays;
+    st.edgeMerged += removed;
+  }
 
   int fronts = 0, backs = 0;
   for (const auto& c : crossings) (c.front ? fronts : backs)++;
   std::string problem;
   if (originInside) {
     ++st.insideRays;
-    if (!(crossings.size() == 1 && !crossings[0].front)) problem = "inside ray: expected exactly one back crossing";
+    if (!(crossings.size() == 1 && !crossings[0].front))
+      problem = "inside ray: expected exactly one back crossing";
   } else {
     double tEnter = 0;
     const double chord = convexChord(m, o, d, tEnter);
@@ -332,9 +353,10 @@ void castAll(const TriangleMesh& m, const Vec3& o, const Vec3& d, bool originIns
   if (!problem.empty() && ++st.failures <= 10) {
     std::string list;
     for (const auto& c : crossings)
-      list += " (t=" + std::to_string(c.t) + (c.front ? " F" : " B") + " tri " + std::to_string(c.primitive) + ")";
-    ADD_FAILURE() << m.name << ": " << problem << "; raw " << raw << ", merged:" << list << "\n  o=(" << o.x << ","
-                  << o.y << "," << o.z << ") d=(" << d.x << "," << d.y << "," << d.z << ")";
+      list += " (t=" + std::to_string(c.t) + (c.front ? " F" : " B") + " tri " + std::to_string(c.primitive) +
+              ")";
+    ADD_FAILURE() << m.name << ": " << problem << "; raw " << raw << ", merged:" << list << "\n  o=(" << o.x
+                  << "," << o.y << "," << o.z << ") d=(" << d.x << "," << d.y << "," << d.z << ")";
   }
 }
 
@@ -353,8 +375,8 @@ double signedVolume(const TriangleMesh& m) {
 // Rays from outside (a shell around the mesh) and inside (near the centre), aimed at every kind
 // of shared feature.
 // `inner`: a radius inside the mesh; `outer`: a radius enclosing it.
-WatertightStats runWatertight(const TriangleMesh& m, const Vec3& centre, double inner, double outer, int raysPerKind,
-                              std::uint64_t seed, bool dyadicOrigins) {
+WatertightStats runWatertight(const TriangleMesh& m, const Vec3& centre, double inner, double outer,
+                              int raysPerKind, std::uint64_t seed, bool dyadicOrigins) {
   EXPECT_TRUE(isClosedTriangleMesh(m)) << m.name;
   EXPECT_GT(signedVolume(m), 0) << m.name << " must wind outwards";
   const auto es = testmesh::edges(m);
@@ -370,7 +392,8 @@ WatertightStats runWatertight(const TriangleMesh& m, const Vec3& centre, double 
     for (int kind = 0; kind < 3; ++kind)
       for (int r = 0; r < raysPerKind; ++r) {
         Vec3 dirv = normalize(Vec3{g(rng), g(rng), g(rng)});
-        Vec3 o = inside ? centre + dirv * (0.9 * inner * u(rng)) : centre + dirv * (outer * (1.05 + 3 * u(rng)));
+        Vec3 o =
+            inside ? centre + dirv * (0.9 * inner * u(rng)) : centre + dirv * (outer * (1.05 + 3 * u(rng)));
         o = {snap(o.x), snap(o.y), snap(o.z)};
         Vec3 target;
         Aim aim;
@@ -380,17 +403,19 @@ WatertightStats runWatertight(const TriangleMesh& m, const Vec3& centre, double 
         } else {
           const auto e = es[pickE(rng)];
           const Vec3 &a = m.positions[e.first], &b = m.positions[e.second];
-          const double s = kind == 1 ? u(rng) : std::ldexp(double(1 + int(u(rng) * 15)), -4);  // random / dyadic
+          const double s =
+              kind == 1 ? u(rng) : std::ldexp(double(1 + int(u(rng) * 15)), -4);  // random / dyadic
           target = a + (b - a) * s;
           aim = kind == 1 ? Aim::Edge : Aim::Diagonal;
         }
         castAll(m, o, target - o, inside == 1, aim, scale, st, hist);
       }
-  std::printf("[ RayTriangle ] %s: %ld rays (%ld through the interior from outside, %ld from inside, %ld misses, "
-              "%ld grazing), raw hits %ld, duplicates merged %ld (vertex rays %ld of %ld, edge rays %ld of %ld), "
-              "failures %ld\n",
-              m.name.c_str(), st.rays, st.throughRays, st.insideRays, st.missRays, st.grazingRays, st.rawHits,
-              st.merged, st.vertexMerged, st.vertexRays, st.edgeMerged, st.edgeRays, st.failures);
+  std::printf(
+      "[ RayTriangle ] %s: %ld rays (%ld through the interior from outside, %ld from inside, %ld misses, "
+      "%ld grazing), raw hits %ld, duplicates merged %ld (vertex rays %ld of %ld, edge rays %ld of %ld), "
+      "failures %ld\n",
+      m.name.c_str(), st.rays, st.throughRays, st.insideRays, st.missRays, st.grazingRays, st.rawHits,
+      st.merged, st.vertexMerged, st.vertexRays, st.edgeMerged, st.edgeRays, st.failures);
   EXPECT_EQ(st.failures, 0) << m.name;
   EXPECT_GT(st.vertexMerged, 0) << m.name << ": vertex rays must exercise duplicate merging";
   EXPECT_GT(st.throughRays, st.rays / 4);
@@ -434,7 +459,8 @@ TEST(RayTriangle, WatertightOnClosedMeshesOneCrossingPerSurfacePass) {
     total += st2.rays;
     merged += st2.merged;
   }
-  std::printf("[ RayTriangle ] watertightness: %ld rays in total, %ld raw duplicate hits merged\n", total, merged);
+  std::printf("[ RayTriangle ] watertightness: %ld rays in total, %ld raw duplicate hits merged\n", total,
+              merged);
   EXPECT_GE(total, 100000);
 }
 
@@ -449,16 +475,19 @@ TEST(RayTriangle, AxisAlignedCubeOrthographicRaysOnEdgesAndDiagonals) {
       for (int i = -8; i <= 8; ++i)
         for (int j = -8; j <= 8; ++j) {
           Vec3 o, d;
-          const std::size_t s = std::size_t(axis), p = std::size_t((axis + 1) % 3), q = std::size_t((axis + 2) % 3);
+          const std::size_t s = std::size_t(axis), p = std::size_t((axis + 1) % 3),
+                            q = std::size_t((axis + 2) % 3);
           o[s] = -3.0 * sgn;
           o[p] = i / 8.0;
           o[q] = j / 8.0;
           d[s] = sgn;
-          castAll(m, o, d, false, (i == j || i == -j || std::abs(i) == 8 || std::abs(j) == 8) ? Aim::Vertex : Aim::Edge,
-                  1.0, st, hist);
+          castAll(m, o, d, false,
+                  (i == j || i == -j || std::abs(i) == 8 || std::abs(j) == 8) ? Aim::Vertex : Aim::Edge, 1.0,
+                  st, hist);
         }
-  std::printf("[ RayTriangle ] orthographic cube: %ld rays, %ld through, %ld grazing, %ld merged, failures %ld\n",
-              st.rays, st.throughRays, st.grazingRays, st.merged, st.failures);
+  std::printf(
+      "[ RayTriangle ] orthographic cube: %ld rays, %ld through, %ld grazing, %ld merged, failures %ld\n",
+      st.rays, st.throughRays, st.grazingRays, st.merged, st.failures);
   EXPECT_EQ(st.failures, 0);
   // Every ray meets the closed box [-1, 1]^3 (rays on the border lie in a face plane and cross
   // at its edges): exactly front then back, no holes on edges or diagonals.

@@ -114,7 +114,9 @@ std::set<std::size_t> clippedCells(const Lattice& L, const Tri& t, double grow) 
   return out;
 }
 
-bool listHas(std::span<const std::uint32_t> l, std::uint32_t t) { return std::find(l.begin(), l.end(), t) != l.end(); }
+bool listHas(std::span<const std::uint32_t> l, std::uint32_t t) {
+  return std::find(l.begin(), l.end(), t) != l.end();
+}
 
 // Stats must describe the arrays exactly.
 void checkStats(const SurfaceIndex& idx, const Lattice& L, std::size_t triangles) {
@@ -150,10 +152,13 @@ std::vector<Tri> randomTriangles(std::mt19937_64& rng, const Lattice& L, int n) 
   std::vector<Tri> out;
   for (int i = 0; i < n; ++i) {
     const double size = u(rng) < 0.3 ? 1.0 : 0.15;  // some large, most small
-    Vec3 c{b.lo.x + (b.hi.x - b.lo.x) * u(rng), b.lo.y + (b.hi.y - b.lo.y) * u(rng), b.lo.z + (b.hi.z - b.lo.z) * u(rng)};
+    Vec3 c{b.lo.x + (b.hi.x - b.lo.x) * u(rng), b.lo.y + (b.hi.y - b.lo.y) * u(rng),
+           b.lo.z + (b.hi.z - b.lo.z) * u(rng)};
     Tri t;
     for (auto& v : t) {
-      v = c + Vec3{(u(rng) - 0.5) * (b.hi.x - b.lo.x), (u(rng) - 0.5) * (b.hi.y - b.lo.y), (u(rng) - 0.5) * (b.hi.z - b.lo.z)} * size;
+      v = c + Vec3{(u(rng) - 0.5) * (b.hi.x - b.lo.x), (u(rng) - 0.5) * (b.hi.y - b.lo.y),
+                   (u(rng) - 0.5) * (b.hi.z - b.lo.z)} *
+                  size;
       v = cwiseMax(b.lo, cwiseMin(b.hi, v));
     }
     if (length(cross(t[1] - t[0], t[2] - t[0])) < 1e-6) continue;
@@ -174,13 +179,15 @@ TEST(SurfaceIndex, ExactIsASubsetOfMinMaxAndContainsEveryTrulyOverlappedCell) {
   const Lattice& L = g.lattice;
   for (std::size_t c = 0; c < L.totalCells(); ++c) {
     const auto a = mm.trianglesIn(c), b = ex.trianglesIn(c);
-    EXPECT_TRUE(std::includes(a.begin(), a.end(), b.begin(), b.end())) << "Exact not within MinMax in cell " << c;
+    EXPECT_TRUE(std::includes(a.begin(), a.end(), b.begin(), b.end()))
+        << "Exact not within MinMax in cell " << c;
   }
   long oracleCells = 0, exactOnly = 0;
   for (std::size_t t = 0; t < tris.size(); ++t) {
     const auto cells = sampledCells(L, tris[t]);
     oracleCells += long(cells.size());
-    for (std::size_t c : cells) EXPECT_TRUE(listHas(ex.trianglesIn(c), std::uint32_t(t))) << "tri " << t << " cell " << c;
+    for (std::size_t c : cells)
+      EXPECT_TRUE(listHas(ex.trianglesIn(c), std::uint32_t(t))) << "tri " << t << " cell " << c;
   }
   exactOnly = long(ex.stats().entries) - oracleCells;
   // Clipping oracle: Exact holds every cell the closed triangle meets, and nothing further
@@ -190,16 +197,18 @@ TEST(SurfaceIndex, ExactIsASubsetOfMinMaxAndContainsEveryTrulyOverlappedCell) {
     const auto tight = clippedCells(L, tris[t], 0.0), loose = clippedCells(L, tris[t], 1e-6);
     clipTight += long(tight.size());
     clipLoose += long(loose.size());
-    for (std::size_t c : tight) EXPECT_TRUE(listHas(ex.trianglesIn(c), std::uint32_t(t))) << "clip: tri " << t << " cell " << c;
+    for (std::size_t c : tight)
+      EXPECT_TRUE(listHas(ex.trianglesIn(c), std::uint32_t(t))) << "clip: tri " << t << " cell " << c;
     for (std::size_t c = 0; c < L.totalCells(); ++c)
       if (listHas(ex.trianglesIn(c), std::uint32_t(t))) {
         EXPECT_TRUE(loose.count(c)) << "Exact lists tri " << t << " in cell " << c << " it does not meet";
       }
   }
   std::printf("[ SurfaceIndex ] clipping oracle: %ld cells met (%ld within 1e-6)\n", clipTight, clipLoose);
-  std::printf("[ SurfaceIndex ] %zu triangles: oracle cells %ld, Exact entries %zu (+%ld beyond the samples), MinMax "
-              "entries %zu\n",
-              tris.size(), oracleCells, ex.stats().entries, exactOnly, mm.stats().entries);
+  std::printf(
+      "[ SurfaceIndex ] %zu triangles: oracle cells %ld, Exact entries %zu (+%ld beyond the samples), MinMax "
+      "entries %zu\n",
+      tris.size(), oracleCells, ex.stats().entries, exactOnly, mm.stats().entries);
   EXPECT_GE(exactOnly, 0);
   EXPECT_LT(ex.stats().entries, mm.stats().entries) << "Exact must prune oblique triangles";
   checkStats(mm, L, tris.size());
@@ -260,10 +269,12 @@ TEST(SurfaceIndex, TriangleSpanningHundredsOfCellsIsListedInAllOfThem) {
     EXPECT_EQ(missing, 0) << "triangle " << t;
     std::size_t listed = 0;
     for (std::size_t c = 0; c < L.totalCells(); ++c) listed += listHas(ex.trianglesIn(c), t);
-    std::printf("[ SurfaceIndex ] triangle %u: %zu sampled cells, %zu Exact cells\n", t, cells.size(), listed);
+    std::printf("[ SurfaceIndex ] triangle %u: %zu sampled cells, %zu Exact cells\n", t, cells.size(),
+                listed);
     EXPECT_GE(listed, cells.size());
     // Exactly the cells the triangle meets (clipping oracle, 1e-6 slack for the margin).
-    const auto tight = clippedCells(L, t == 0 ? big : flat, 0.0), loose = clippedCells(L, t == 0 ? big : flat, 1e-6);
+    const auto tight = clippedCells(L, t == 0 ? big : flat, 0.0),
+               loose = clippedCells(L, t == 0 ? big : flat, 1e-6);
     EXPECT_GE(listed, tight.size());
     EXPECT_LE(listed, loose.size());
     for (std::size_t c : tight) EXPECT_TRUE(listHas(ex.trianglesIn(c), t));
@@ -307,14 +318,17 @@ TEST(SurfaceIndex, CsrMemoryIsIndependentOfTheNumberOfEmptyCells) {
   std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> u(0.02, 0.28);
   std::vector<Tri> tris;
-  for (int i = 0; i < 50; ++i) tris.push_back({Vec3{u(rng), u(rng), u(rng)}, Vec3{u(rng), u(rng), u(rng)}, Vec3{u(rng), u(rng), u(rng)}});
+  for (int i = 0; i < 50; ++i)
+    tris.push_back(
+        {Vec3{u(rng), u(rng), u(rng)}, Vec3{u(rng), u(rng), u(rng)}, Vec3{u(rng), u(rng), u(rng)}});
   const SurfaceSet set = makeSet(tris);
   for (IndexBuilder b : {IndexBuilder::Exact, IndexBuilder::MinMax}) {
     const SurfaceIndex a = SurfaceIndex::build(set, gridOf(small), b);
     const SurfaceIndex c = SurfaceIndex::build(set, gridOf(large), b);
     EXPECT_EQ(a.stats().occupiedCells, c.stats().occupiedCells);
     EXPECT_EQ(a.stats().entries, c.stats().entries);
-    EXPECT_EQ(a.stats().bytes, c.stats().bytes) << small.totalCells() << " vs " << large.totalCells() << " cells";
+    EXPECT_EQ(a.stats().bytes, c.stats().bytes)
+        << small.totalCells() << " vs " << large.totalCells() << " cells";
     std::printf("[ SurfaceIndex ] builder %d: %zu bytes for %zu and for %zu cells\n", int(b), a.stats().bytes,
                 small.totalCells(), large.totalCells());
   }
@@ -351,7 +365,8 @@ TEST(IndexGrid, GeometryOutsideTheVolumeGetsPaddingCellsAndMapsBack) {
     EXPECT_EQ(g.volumeCells[s], vol.cellCount(a));
     // The volume's own coordinates appear unchanged, as one run starting at the offset.
     ASSERT_GE(L.nodeCount(a), off + vol.nodeCount(a));
-    for (int i = 0; i < vol.nodeCount(a); ++i) EXPECT_EQ(L.coord(a, off + i), vol.coord(a, i)) << "axis " << a;
+    for (int i = 0; i < vol.nodeCount(a); ++i)
+      EXPECT_EQ(L.coord(a, off + i), vol.coord(a, i)) << "axis " << a;
     // The index lattice covers the geometry (strictly where it pokes out) and the volume.
     EXPECT_LE(L.coords(a).front(), std::min(geom.lo[s], vol.coords(a).front()));
     EXPECT_GE(L.coords(a).back(), std::max(geom.hi[s], vol.coords(a).back()));
@@ -381,7 +396,10 @@ TEST(IndexGrid, GeometryOutsideTheVolumeGetsPaddingCellsAndMapsBack) {
           expectIn = expectIn && v >= 0 && v < vol.cellCount(int(a));
         }
         ASSERT_EQ(in, expectIn) << i << " " << j << " " << k;
-        if (!in) { ++padding; continue; }
+        if (!in) {
+          ++padding;
+          continue;
+        }
         ++mapped;
         for (int a = 0; a < 3; ++a) {
           EXPECT_EQ(vc[std::size_t(a)], c[std::size_t(a)] - g.volumeOffset[std::size_t(a)]);
@@ -427,7 +445,8 @@ TEST(IndexGrid, WithoutVolumeAUniformGridCoversTheGeometry) {
     EXPECT_GE(L.cellCount(a), 1);
     EXPECT_LE(L.cellCount(a), 128);
     const double w = (L.coords(a).back() - L.coords(a).front()) / L.cellCount(a);
-    for (int i = 0; i < L.cellCount(a); ++i) EXPECT_NEAR(L.coord(a, i + 1) - L.coord(a, i), w, 1e-12 * (1 + std::abs(L.coord(a, i))));
+    for (int i = 0; i < L.cellCount(a); ++i)
+      EXPECT_NEAR(L.coord(a, i + 1) - L.coord(a, i), w, 1e-12 * (1 + std::abs(L.coord(a, i))));
   }
   // About two cells per triangle, shaped like the box.
   EXPECT_GE(L.totalCells(), 2000u);

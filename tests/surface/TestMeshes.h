@@ -15,13 +15,13 @@ namespace voxsurf::testmesh {
 
 inline TriangleMesh icosphere(int subdivisions, const Vec3& centre, double radius) {
   const double p = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Vec3> u = {{-1, p, 0}, {1, p, 0}, {-1, -p, 0}, {1, -p, 0}, {0, -1, p}, {0, 1, p},
-                         {0, -1, -p}, {0, 1, -p}, {p, 0, -1}, {p, 0, 1}, {-p, 0, -1}, {-p, 0, 1}};
+  std::vector<Vec3> u = {{-1, p, 0},  {1, p, 0},  {-1, -p, 0}, {1, -p, 0}, {0, -1, p},  {0, 1, p},
+                         {0, -1, -p}, {0, 1, -p}, {p, 0, -1},  {p, 0, 1},  {-p, 0, -1}, {-p, 0, 1}};
   for (auto& v : u) v = normalize(v);
-  std::vector<std::array<std::uint32_t, 3>> f = {
-      {0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6},
-      {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10},
-      {8, 6, 7}, {9, 8, 1}};
+  std::vector<std::array<std::uint32_t, 3>> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                                 {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                                 {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                                 {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
   for (int s = 0; s < subdivisions; ++s) {
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mid;
     auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
@@ -60,7 +60,8 @@ inline TriangleMesh uvSphere(int segments, int rings, const Vec3& centre, double
     const double th = pi * r / rings;
     for (int s = 0; s < segments; ++s) {
       const double ph = 2 * pi * s / segments;
-      m.positions.push_back(centre + Vec3{std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)} * radius);
+      m.positions.push_back(
+          centre + Vec3{std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)} * radius);
     }
   }
   m.positions.push_back(centre + Vec3{0, 0, -radius});
@@ -73,7 +74,8 @@ inline TriangleMesh uvSphere(int segments, int rings, const Vec3& centre, double
       m.triangles.push_back({a, d, c});  // quad split along the diagonal a-c
       m.triangles.push_back({a, c, b});
     }
-  for (int s = 0; s < segments; ++s) m.triangles.push_back({south, ring(rings - 1, s + 1), ring(rings - 1, s)});
+  for (int s = 0; s < segments; ++s)
+    m.triangles.push_back({south, ring(rings - 1, s + 1), ring(rings - 1, s)});
   // Make every triangle face outwards (the sphere is convex about its centre).
   for (auto& t : m.triangles) {
     const Vec3 n = cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]);
@@ -88,9 +90,11 @@ inline TriangleMesh uvSphere(int segments, int rings, const Vec3& centre, double
 inline TriangleMesh box(const Vec3& lo, const Vec3& hi) {
   TriangleMesh m;
   m.name = "box";
-  for (int i = 0; i < 8; ++i) m.positions.push_back({(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z});
+  for (int i = 0; i < 8; ++i)
+    m.positions.push_back({(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z});
   // Faces as quads (CCW from outside), split along the diagonal q0-q2.
-  const std::uint32_t quads[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  const std::uint32_t quads[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                     {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
   for (const auto& q : quads) {
     m.triangles.push_back({q[0], q[1], q[2]});
     m.triangles.push_back({q[0], q[2], q[3]});

@@ -64,7 +64,9 @@ TEST(TriangleMesh, SetFlatNormalsGivesUnitFaceNormals) {
   const Vec3 centre{0, 0, 0};
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
     const Vec3 n = normalize(faceNormal(m, t));
-    const Vec3 c = (m.positions[m.triangles[t][0]] + m.positions[m.triangles[t][1]] + m.positions[m.triangles[t][2]]) * (1.0 / 3.0);
+    const Vec3 c =
+        (m.positions[m.triangles[t][0]] + m.positions[m.triangles[t][1]] + m.positions[m.triangles[t][2]]) *
+        (1.0 / 3.0);
     EXPECT_GT(dot(n, c - centre), 0) << "outward";
     // Axis-aligned faces: exactly a unit axis vector.
     int nonZero = 0;
@@ -159,7 +161,8 @@ TEST(SurfaceSet, NormalsAndColoursFollowTheMesh) {
   SurfaceSet t;
   t.addObject(testmesh::box({0, 0, 0}, {1, 1, 1}), mat, false, "plain");
   EXPECT_EQ(t.triangles()[0].color, mat.color);
-  EXPECT_EQ(t.triangles()[0].normals[0], Vec3f(normalize(faceNormal(testmesh::box({0, 0, 0}, {1, 1, 1}), 0))));
+  EXPECT_EQ(t.triangles()[0].normals[0],
+            Vec3f(normalize(faceNormal(testmesh::box({0, 0, 0}, {1, 1, 1}), 0))));
 }
 
 }  // namespace

@@ -16,8 +16,8 @@ namespace voxsurf::test {
 using openvdb::Coord;
 using openvdb::CoordBBox;
 using openvdb::FloatGrid;
-using openvdb::math::Transform;
 using openvdb::Vec3d;
+using openvdb::math::Transform;
 
 /// World = index * voxel + translation.
 inline Transform::Ptr axisAlignedTransform(double voxel, const Vec3d& translation) {
@@ -50,7 +50,8 @@ inline FloatGrid::Ptr gridFrom(const CoordBBox& box, const std::function<float(c
 }
 
 inline FloatGrid::Ptr boxGrid(const Coord& lo, const Coord& hi, float value, Transform::Ptr xf) {
-  return gridFrom(CoordBBox(lo, hi), [value](const Coord&) { return value; }, std::move(xf));
+  return gridFrom(
+      CoordBBox(lo, hi), [value](const Coord&) { return value; }, std::move(xf));
 }
 
 inline Vec3 toVec3(const Vec3d& v) { return {v.x(), v.y(), v.z()}; }

@@ -33,7 +33,8 @@ std::filesystem::path mixedFile() {
   auto mask = openvdb::BoolGrid::create();
   mask->setName("mask");
   mask->tree().setValueOn(Coord(0, 0, 0), true);
-  FloatGrid::Ptr temperature = boxGrid(Coord(-2, -2, -2), Coord(2, 2, 2), 300.0f, axisAlignedTransform(0.5, {}));
+  FloatGrid::Ptr temperature =
+      boxGrid(Coord(-2, -2, -2), Coord(2, 2, 2), 300.0f, axisAlignedTransform(0.5, {}));
   temperature->setName("temperature");
   writeVdb(path, {vel, temperature, mask, density});
   return path;
@@ -54,7 +55,8 @@ TEST(VdbIo, DefaultGridIsTheFirstFloatGridByNameWithValuesAndTransformPreserved)
   ASSERT_TRUE(v->loadCell({1, 1, 1}, d, acc.get()));
   EXPECT_EQ(d.value[0], 0.25f);
   EXPECT_EQ(d.value[7], 7.0f);  // voxel (2,2,2)
-  const Affine3 expect = VdbVolume(boxGrid(Coord(0), Coord(1), 1.0f, rotatedScaledTransform())).worldToVolume();
+  const Affine3 expect =
+      VdbVolume(boxGrid(Coord(0), Coord(1), 1.0f, rotatedScaledTransform())).worldToVolume();
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(v->worldToVolume().a[i][j], expect.a[i][j]);
     EXPECT_DOUBLE_EQ(v->worldToVolume().b[std::size_t(i)], expect.b[std::size_t(i)]);
@@ -79,7 +81,8 @@ TEST(VdbIo, NotAVdbFile) {
   const auto path = tmpPath("text.vdb");
   std::ofstream(path) << "this is not a VDB file\n";
   EXPECT_CONTAINS(errorOf([&] { loadVdbVolume(path); }), "text.vdb' is not a readable OpenVDB file");
-  EXPECT_CONTAINS(errorOf([] { loadVdbVolume(std::filesystem::path(VOXSURF_TEST_TMPDIR)); }), "is not a regular file");
+  EXPECT_CONTAINS(errorOf([] { loadVdbVolume(std::filesystem::path(VOXSURF_TEST_TMPDIR)); }),
+                  "is not a regular file");
 }
 
 TEST(VdbIo, NoFloatGridListsTheGridsAndTheirTypes) {
@@ -102,7 +105,8 @@ TEST(VdbIo, MissingNamedGridSuggestsTheClosestFloatGrid) {
   EXPECT_CONTAINS(e, "Float grids in the file: 'density', 'temperature'");
   const std::string far = errorOf([&] { loadVdbVolume(path, "xyzzy"); });
   EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;
-  EXPECT_CONTAINS(errorOf([&] { loadVdbVolume(path, "vel"); }), "grid 'vel' in '" + path.string() + "' holds vec3s values, not float");
+  EXPECT_CONTAINS(errorOf([&] { loadVdbVolume(path, "vel"); }),
+                  "grid 'vel' in '" + path.string() + "' holds vec3s values, not float");
 }
 
 TEST(VdbIo, EmptyGridIsAnErrorUnlessAnEmptyVolumeIsAsked) {

@@ -173,7 +173,8 @@ TEST(VdbRender, SparseBallSamplesOnlyCellsWithAllCornersActive) {
     const RayResult r = integ.trace(o, d, 0, scratch);
     ASSERT_NEAR(r.color.a, 1 - std::exp(-rampSigma(0.5) * ref.length), 3e-6) << i;
     EXPECT_EQ(counting.withData.load(), ref.withData) << i;
-    EXPECT_EQ(counting.calls.load(), ref.visited) << i << ": every cell on the ray is visited (no hierarchical skip)";
+    EXPECT_EQ(counting.calls.load(), ref.visited)
+        << i << ": every cell on the ray is visited (no hierarchical skip)";
     if (ref.withData == 0) {
       ++missed;
       EXPECT_EQ(r.color.a, 0.0f) << i;
@@ -293,7 +294,8 @@ TEST(VdbRender, SmallActiveRegionInAHugeIndexBoxStaysSmall) {
   blueRamp(s.f);
   s.finish();
   const SurfaceIndexStats& is = s.f.accel.index.stats();
-  std::cout << "[ sparse   ] surface index: " << is.occupiedCells << " occupied cells, " << is.bytes << " B\n";
+  std::cout << "[ sparse   ] surface index: " << is.occupiedCells << " occupied cells, " << is.bytes
+            << " B\n";
   EXPECT_LT(is.bytes, std::size_t(64 * 1024));
   EXPECT_LE(is.occupiedCells, std::size_t(6 * 12 * 12));
 
@@ -328,7 +330,8 @@ TEST(VdbRender, TransparentSolidCubeInsideARotatedGridHidesTheVolumeInsideIt) {
     rayToIndex(*xf, o, d, oi, di);
     const double Lbox = chord(lo, hi, oi, di), Lcube = chord(centre - hw, centre + hw, o, d);
     throughCube += Lcube > 0;
-    ASSERT_NEAR(integ.trace(o, d, 0, scratch).color.a, 1 - std::exp(-rampSigma(0.5) * (Lbox - Lcube)), 3e-6) << i;
+    ASSERT_NEAR(integ.trace(o, d, 0, scratch).color.a, 1 - std::exp(-rampSigma(0.5) * (Lbox - Lcube)), 3e-6)
+        << i;
   }
   EXPECT_GT(throughCube, 1000);
 }

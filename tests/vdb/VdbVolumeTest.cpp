@@ -62,14 +62,16 @@ TEST(VdbVolume, FrustumTransformIsRejected) {
     const VdbVolume v(g, "'f.vdb'");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("grid 'smoke' in 'f.vdb' has a non-linear transform"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("grid 'smoke' in 'f.vdb' has a non-linear transform"),
+              std::string::npos)
         << e.what();
   }
 }
 
 TEST(VdbVolume, CornerValuesAreTheStoredVoxelsAndAnyInactiveCornerMeansNoData) {
   const auto f = [](const Coord& c) { return float(100 * c.x() + 10 * c.y() + c.z()); };
-  FloatGrid::Ptr g = gridFrom(CoordBBox(Coord(1, 2, 3), Coord(4, 5, 6)), f, axisAlignedTransform(0.5, {1, 2, 3}));
+  FloatGrid::Ptr g =
+      gridFrom(CoordBBox(Coord(1, 2, 3), Coord(4, 5, 6)), f, axisAlignedTransform(0.5, {1, 2, 3}));
   g->tree().setValueOff(Coord(3, 4, 5));
   const VdbVolume v(g);
   const auto acc = v.makeAccessor();
@@ -116,7 +118,9 @@ TEST(VdbVolume, NonFiniteActiveValuesAreNoData) {
 TEST(VdbVolume, GradientOfALinearFieldIsExactAndMapsToWorldWithTheTransposedMap) {
   const Transform::Ptr xf = rotatedScaledTransform();
   const Vec3 gIndex{2.0, -3.0, 0.5};
-  const auto f = [&](const Coord& c) { return float(1 + gIndex.x * c.x() + gIndex.y * c.y() + gIndex.z * c.z()); };
+  const auto f = [&](const Coord& c) {
+    return float(1 + gIndex.x * c.x() + gIndex.y * c.y() + gIndex.z * c.z());
+  };
   const VdbVolume v(gridFrom(CoordBBox(Coord(-2, 0, 1), Coord(3, 4, 5)), f, xf));
   const Vec3 expectWorld = v.worldToVolume().linearTransposed(gIndex);
   // Independently: the world gradient of f(worldToIndex(p)) by central differences through
@@ -143,8 +147,9 @@ TEST(VdbVolume, GradientOfALinearFieldIsExactAndMapsToWorldWithTheTransposedMap)
 TEST(VdbVolume, GradientIsCentralInsideAndOneSidedNextToInactiveVoxels) {
   // f = i^2 on x in [0, 4]: central difference at i is 2i; at the last active voxel (i = 4)
   // the +x neighbour is inactive, so the backward difference f(4) - f(3) = 7.
-  const VdbVolume v(gridFrom(CoordBBox(Coord(0, 0, 0), Coord(4, 1, 1)),
-                             [](const Coord& c) { return float(c.x() * c.x()); }, axisAlignedTransform(1.0, {})));
+  const VdbVolume v(gridFrom(
+      CoordBBox(Coord(0, 0, 0), Coord(4, 1, 1)), [](const Coord& c) { return float(c.x() * c.x()); },
+      axisAlignedTransform(1.0, {})));
   const auto acc = v.makeAccessor();
   CellData d;
   ASSERT_TRUE(v.loadCell({2, 0, 0}, d, acc.get()));
@@ -158,7 +163,9 @@ TEST(VdbVolume, GradientIsCentralInsideAndOneSidedNextToInactiveVoxels) {
 }
 
 TEST(VdbVolume, ValueAtIsTrilinearInIndexSpaceAndNaNOutsideActiveVoxels) {
-  const auto f = [](const Coord& c) { return float(1 + 2 * c.x() - c.y() + 3 * c.z() + 0.5 * c.x() * c.y() * c.z()); };
+  const auto f = [](const Coord& c) {
+    return float(1 + 2 * c.x() - c.y() + 3 * c.z() + 0.5 * c.x() * c.y() * c.z());
+  };
   const auto exact = [](const Vec3& p) { return 1 + 2 * p.x - p.y + 3 * p.z + 0.5 * p.x * p.y * p.z; };
   FloatGrid::Ptr g = gridFrom(CoordBBox(Coord(0, 0, 0), Coord(5, 5, 5)), f, rotatedScaledTransform());
   g->tree().setValueOff(Coord(5, 5, 5));

@@ -48,7 +48,8 @@ TEST(Plume, NothingAboveTheThresholdOutsideTheBounds) {
     int outside = 0;
     for (int i = 0; i < 20000; ++i) {
       const Vec3 q{ux(rng), uy(rng), uz(rng)};
-      const bool in = q.x >= b.lo.x && q.x <= b.hi.x && q.y >= b.lo.y && q.y <= b.hi.y && q.z >= b.lo.z && q.z <= b.hi.z;
+      const bool in =
+          q.x >= b.lo.x && q.x <= b.hi.x && q.y >= b.lo.y && q.y <= b.hi.y && q.z >= b.lo.z && q.z <= b.hi.z;
       if (in) continue;
       ++outside;
       ASSERT_LE(s.density(q), p.threshold) << t;
