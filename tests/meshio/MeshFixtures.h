@@ -1,4 +1,7 @@
 #pragma once
+#include <unistd.h>
+
+#include <gtest/gtest.h>
 // Mesh fixture files written in code with exactly known geometry, shared by the meshio tests.
 #include <array>
 #include <cstdint>
@@ -14,8 +17,12 @@
 
 namespace voxsurf::test {
 
+/// A file in a directory of this test's own (ctest runs tests in parallel processes).
 inline std::filesystem::path tmpPath(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(VOXSURF_TEST_TMPDIR) / "meshio";
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string test = info ? std::string(info->test_suite_name()) + "." + info->name() : "global";
+  const std::filesystem::path dir =
+      std::filesystem::path(VOXSURF_TEST_TMPDIR) / "meshio" / (test + "-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return dir / name;
 }

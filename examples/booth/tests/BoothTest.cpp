@@ -210,7 +210,9 @@ TEST(BoothMeshes, LieInsideTheBoothAndTheTableTopIsAtItsHeight) {
 class BoothFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    m_dir = std::filesystem::path(VOXSURF_TEST_TMPDIR) / "booth";
+    // A directory of this test's own: ctest runs the tests in parallel processes.
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    m_dir = std::filesystem::path(VOXSURF_TEST_TMPDIR) / "booth" / info->name();
     std::filesystem::create_directories(m_dir);
   }
   std::filesystem::path m_dir;
