@@ -20,6 +20,7 @@
 // user waits; process CPU time (getrusage, all threads) is printed next to it because it is
 // far less sensitive to other processes competing for the cores. Exit 1 on any MISMATCH.
 #include <algorithm>
+#include <CLI/CLI.hpp>
 #include <bit>
 #include <chrono>
 #include <cmath>
@@ -40,7 +41,9 @@
 #include "base/Error.h"
 #include "render/ActiveCells.h"
 #include "render/Renderer.h"
-#include "scene/PreparedScene.h"
+#include "pipeline/AnimationPlan.h"
+#include "pipeline/FramePreparation.h"
+#include "pipeline/SceneFrameSource.h"
 #include "scene/SceneLoader.h"
 
 using namespace voxsurf;
@@ -62,63 +65,42 @@ struct Options {
   bool diag = false;
 };
 
-[[noreturn]] void usage(const std::string& why) {
-  if (why != "help") std::cerr << "voxsurf_bench: " << why << "\n";
-  std::cerr << "usage: voxsurf_bench SCENE.yaml [--size WxH] [--ladder-size WxH] [--repeat N] [--threads N]\n"
-            << "                     [--ref-div D] [--ref-div-max M] [--ref-step S] [--skip-ladder]\n"
-            << "                     [--diag] [--diag-size WxH] [--diag-levels L]\n";
-  std::exit(why == "help" ? 0 : 2);
-}
-
 std::pair<int, int> parseSize(const std::string& s) {
   int w = 0, h = 0;
   char x = 0;
   std::istringstream in(s);
-  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || w < 1 || h < 1)
-    usage("bad size '" + s + "' (want WxH)");
+  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || w < 1 || h < 1 || !in.eof())
+    throw CLI::ValidationError("--size", "bad size '" + s + "' (want WxH)");
   return {w, h};
 }
 
+/// Exits (0 for --help, 2 for a bad argument, with CLI11's message) unless the arguments parse.
 Options parseArgs(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--size")
-      o.size = parseSize(value());
-    else if (a == "--ladder-size")
-      o.ladderSize = parseSize(value());
-    else if (a == "--repeat")
-      o.repeat = std::max(1, std::atoi(value().c_str()));
-    else if (a == "--threads")
-      o.threads = std::max(0, std::atoi(value().c_str()));
-    else if (a == "--ref-div")
-      o.refDiv = std::max(2, std::atoi(value().c_str()));
-    else if (a == "--ref-step")
-      o.refStep = std::atof(value().c_str());
-    else if (a == "--skip-ladder")
-      o.skipLadder = true;
-    else if (a == "--diag")
-      o.diag = true;
-    else if (a == "--diag-size")
-      o.diagSize = parseSize(value());
-    else if (a == "--diag-levels")
-      o.diagLevels = std::max(2, std::atoi(value().c_str()));
-    else if (a == "--ref-div-max")
-      o.refDivMax = std::max(2, std::atoi(value().c_str()));
-    else if (a == "--help" || a == "-h")
-      usage("help");
-    else if (!a.empty() && a[0] == '-')
-      usage("unknown option " + a);
-    else if (o.scene.empty())
-      o.scene = a;
-    else
-      usage("more than one scene");
+  CLI::App app{"voxsurf_bench: speed against error for one scene (docs/benchmarks.md)"};
+  std::string size, ladderSize, diagSize;
+  app.add_option("scene", o.scene, "scene file (any volume kind: .vtk, .vtr, .vdb, a sequence's frame 1)")
+      ->required();
+  app.add_option("--size", size, "image size WxH (default: the scene's)");
+  app.add_option("--ladder-size", ladderSize, "image size of the step ladder (default: --size)");
+  app.add_option("--repeat", o.repeat, "renders per timed figure (median)")->check(CLI::Range(1, 1000));
+  app.add_option("--threads", o.threads, "worker threads, 0 = all")->check(CLI::Range(0, 4096));
+  app.add_option("--ref-div", o.refDiv, "reference step h/D")->check(CLI::Range(2, 1 << 20));
+  app.add_option("--ref-div-max", o.refDivMax, "finest reference h/M")->check(CLI::Range(2, 1 << 20));
+  app.add_option("--ref-step", o.refStep, "reference step (overrides --ref-div)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--skip-ladder", o.skipLadder, "no step ladder");
+  app.add_flag("--diag", o.diag, "self-convergence diagnostics");
+  app.add_option("--diag-size", diagSize, "image size of the diagnostics");
+  app.add_option("--diag-levels", o.diagLevels, "levels of the diagnostics")->check(CLI::Range(2, 30));
+  try {
+    app.parse(argc, argv);
+    if (!size.empty()) o.size = parseSize(size);
+    if (!ladderSize.empty()) o.ladderSize = parseSize(ladderSize);
+    if (!diagSize.empty()) o.diagSize = parseSize(diagSize);
+  } catch (const CLI::ParseError& e) {
+    std::exit(app.exit(e));
   }
-  if (o.scene.empty()) usage("no scene file");
   return o;
 }
 
@@ -275,9 +257,15 @@ int main(int argc, char** argv) try {
   const Options opt = parseArgs(argc, argv);
   const auto benchStart = std::chrono::steady_clock::now();
   progress("loading " + opt.scene);
+  // The route every render takes (a still image is a one-frame plan): the plan's first frame,
+  // its volume loaded and its surfaces and index built as the frame graph does.
   const Scene scene = loadScene(opt.scene);
-  std::unique_ptr<PreparedScene> prepared = prepareScene(scene);
-  const CameraDesc& cam = scene.camera;
+  const AnimationPlan plan = makePlan(scene, {});
+  if (plan.jobs.empty()) throw InputError(opt.scene + ": the plan has no frames");
+  SceneFrameSource source(scene, plan, FrameSink::Discard);
+  const std::unique_ptr<PreparedFrame> prepared = prepareFrame(source, plan.jobs.front());
+  const Volume* volume = prepared->volume.get();
+  const CameraDesc& cam = plan.jobs.front().views.front().camera;
 
   RenderSettings base = scene.settings;
   if (opt.size) std::tie(base.width, base.height) = *opt.size;
@@ -286,13 +274,15 @@ int main(int argc, char** argv) try {
   const int hwThreads = int(std::thread::hardware_concurrency());
 
   // The render scene with skipping on (built here, whatever the scene file says) and off.
-  RenderScene rsSkip = prepared->renderScene;
+  RenderScene rsSkip = prepared->scene;
   double activeBuildSeconds = 0;
-  if (rsSkip.volume) {
+  // The precomputed table exists for dense volumes; sparse ones skip per visit either way.
+  const auto* dense = dynamic_cast<const ScalarField*>(volume);
+  if (dense) {
     std::vector<double> t;
     for (int r = 0; r < N; ++r) {
       const auto t0 = std::chrono::steady_clock::now();
-      rsSkip.activeCells = ActiveCells(*scene.volume, rsSkip.transferFunction);
+      rsSkip.activeCells = ActiveCells(*dense, rsSkip.transferFunction);
       t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
     activeBuildSeconds = median(t);
@@ -303,7 +293,7 @@ int main(int argc, char** argv) try {
   // The scene's step h (render.step, or the renderer's default for step 0, read back from a
   // 1x1 render's statistics).
   double sceneStep = base.step;
-  if (scene.volume && !(sceneStep > 0)) {
+  if (volume && !(sceneStep > 0)) {
     RenderSettings one = base;
     one.width = one.height = 1;
     RenderStats st;
@@ -320,7 +310,7 @@ int main(int argc, char** argv) try {
 
   // ---- a. index ------------------------------------------------------------------------------
   progress("index builders");
-  const Lattice* volLattice = scene.volume ? &scene.volume->lattice() : nullptr;
+  const Lattice* volLattice = volume ? &volume->lattice() : nullptr;
   const IndexBuilder builders[3] = {IndexBuilder::Exact, IndexBuilder::MinMax, IndexBuilder::None};
   const char* builderNames[3] = {"Exact", "MinMax", "None"};
   std::vector<SurfaceAccel> accels(3);
@@ -329,7 +319,7 @@ int main(int argc, char** argv) try {
     std::vector<double> wall, stat;
     for (int r = 0; r < N; ++r) {
       const auto t0 = std::chrono::steady_clock::now();
-      SurfaceAccel a = SurfaceAccel::build(volLattice, prepared->surfaces, builders[b]);
+      SurfaceAccel a = SurfaceAccel::build(volLattice, prepared->surfaces->surfaces, builders[b]);
       wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       stat.push_back(a.index.stats().buildSeconds);
       accels[std::size_t(b)] = std::move(a);
@@ -350,7 +340,7 @@ int main(int argc, char** argv) try {
   const std::vector<Timed> indexRuns = renderInterleaved(indexConfigs, N);
   const std::string indexLoad1 = readLoad();
   const Lattice& il = accels[0].grid.lattice;
-  std::cout << "## a. Voxel-polygon index (" << prepared->surfaces.size() << " triangles, index lattice "
+  std::cout << "## a. Voxel-polygon index (" << prepared->surfaces->surfaces.size() << " triangles, index lattice "
             << il.cellCount(0) << "x" << il.cellCount(1) << "x" << il.cellCount(2) << " = " << il.totalCells()
             << " cells); load average " << indexLoad0 << " before the renders, " << indexLoad1
             << " after\n\n";
@@ -379,7 +369,7 @@ int main(int argc, char** argv) try {
   // ---- headline + c. skipping -----------------------------------------------------------------
   double headlineMed = 0, headlineMin = 0, headlineMax = 0, headlineCpu = 0;
   RenderStats headlineStats;
-  if (scene.volume) {
+  if (volume) {
     progress("empty-space skipping on/off");
     std::vector<std::function<Image(RenderStats&)>> skipConfigs = {
         [&](RenderStats& st) { return renderOnce(rsSkip, cam, base, st); },
@@ -461,7 +451,7 @@ int main(int argc, char** argv) try {
   // ---- b. step ladder -------------------------------------------------------------------------
   std::optional<Diff> headlineErr;
   std::pair<int, int> ladderWH{base.width, base.height};
-  if (scene.volume && !opt.skipLadder) {
+  if (volume && !opt.skipLadder) {
     RenderSettings ls = base;
     if (opt.ladderSize) std::tie(ls.width, ls.height) = *opt.ladderSize;
     ladderWH = {ls.width, ls.height};
@@ -566,7 +556,7 @@ int main(int argc, char** argv) try {
   }
 
   // ---- diagnostics: which feature limits the convergence order --------------------------------
-  if (scene.volume && opt.diag) {
+  if (volume && opt.diag) {
     RenderSettings ds = base;
     std::tie(ds.width, ds.height) = opt.diagSize;
     const double h = sceneStep;

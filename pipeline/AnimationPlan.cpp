@@ -10,6 +10,7 @@
 #include "pipeline/FramePattern.h"
 #include "pipeline/MeshTrack.h"
 #include "pipeline/StereoRig.h"
+#include "scene/VolumeFile.h"
 #include "volumeio/PvdReader.h"
 
 namespace voxsurf {
@@ -112,11 +113,6 @@ struct CameraTrack {
   }
 };
 
-std::size_t fileSize(const std::filesystem::path& p) {
-  std::error_code ec;
-  const auto s = std::filesystem::file_size(p, ec);
-  return ec ? 0 : std::size_t(s);
-}
 
 }  // namespace
 
@@ -126,8 +122,11 @@ AnimationPlan makePlan(const Scene& scene, const PlanOptions& options) {
   plan.fps = a.fps;
   plan.residentSteps = a.residentSteps;
   plan.stereo = a.stereo.has_value();
-  plan.animated = options.frames || !a.frames.empty() || a.volume || !a.meshes.empty() || a.cameraPath ||
-                  a.cameraOrbit || a.stereo;
+  // An animation: frames asked for, or anything that changes from frame to frame. A still image
+  // (one volume file, static meshes and camera, mono or stereo) is the one-frame plan of frame 1.
+  const bool volumeSeries = a.volume && a.volume->source != AnimatedVolumeDesc::Source::File;
+  plan.animated = options.frames || options.chunk || !a.frames.empty() || volumeSeries || !a.meshes.empty() ||
+                  a.cameraPath || a.cameraOrbit;
 
   // Frames.
   std::vector<int> frames = {1};
@@ -156,9 +155,7 @@ AnimationPlan makePlan(const Scene& scene, const PlanOptions& options) {
       mapping.emplace(TimeMapping::fromTimes(
           times, a.fps, frameOffset, interpolationOf(a.volume->interpolation), endOf(a.volume->sequenceEnd)));
     }
-    plan.bytesPerStep = fileSize(plan.steps.front().file) * 4;  // values + 3 gradient components per node
-  } else if (scene.volume) {
-    plan.bytesPerStep = scene.volume->memoryBytes();
+    plan.bytesPerStep = estimateVolumeBytes(plan.steps.front().file, a.volume->grid);
   }
 
   std::filesystem::path exrPattern = options.outputPattern ? *options.outputPattern : scene.output.exr;
@@ -169,11 +166,9 @@ AnimationPlan makePlan(const Scene& scene, const PlanOptions& options) {
   if (plan.animated && !options.outputPattern && exrPattern.lexically_normal() == defaultExr &&
       !hasFramePlaceholder(exrPattern.string()))
     exrPattern.replace_extension(".####.exr");
-  if (plan.animated) {
-    validateOutputPattern(exrPattern.string(), frames.size(),
-                          plan.stereo && a.stereo->layout == StereoDesc::Layout::Separate,
-                          options.outputPattern ? "--out" : "output.exr");
-  }
+  validateOutputPattern(exrPattern.string(), frames.size(),
+                        plan.stereo && a.stereo->layout == StereoDesc::Layout::Separate,
+                        options.outputPattern ? "--out" : "output.exr");
   const double firstTime = a.timeOfFrame(frames.front()), lastTime = a.timeOfFrame(frames.back());
   const CameraTrack cameras(scene, firstTime, lastTime);
   const MeshTrack meshes(scene);
@@ -190,9 +185,6 @@ AnimationPlan makePlan(const Scene& scene, const PlanOptions& options) {
     if (mapping) {
       job.steps = mapping->sample(double(f));
       for (const auto& [s, w] : job.steps.steps) needed.insert(s);
-    } else if (scene.volume) {
-      job.steps.steps = {{0, 1.0}};
-      needed.insert(0);
     }
     job.meshStateKey = meshes.stateKey(f);
     states.insert(job.meshStateKey);
@@ -210,13 +202,9 @@ AnimationPlan makePlan(const Scene& scene, const PlanOptions& options) {
       }
     } else {
       job.views = {{"", centre, {}}};
-      job.output = plan.animated ? std::filesystem::path(expandPattern(pattern, f)) : exrPattern;
+      job.output = expandPattern(pattern, f);
     }
-    if (scene.output.png) {
-      const std::string png = scene.output.png->string();
-      job.png =
-          plan.animated ? std::filesystem::path(expandPattern(png, f, rig ? "left" : "")) : *scene.output.png;
-    }
+    if (scene.output.png) job.png = expandPattern(scene.output.png->string(), f, rig ? "left" : "");
     plan.jobs.push_back(std::move(job));
   }
   plan.neededSteps.assign(needed.begin(), needed.end());
@@ -232,14 +220,9 @@ std::string describePlan(const Scene& scene, const AnimationPlan& plan) {
   if (!plan.jobs.empty()) os << " (" << plan.jobs.front().frame << " .. " << plan.jobs.back().frame << ")";
   os << " at " << plan.fps << " fps, " << (plan.stereo ? "stereo (left, right)" : "mono") << ", "
      << scene.settings.width << "x" << scene.settings.height << "\n";
-  if (!plan.steps.empty() || scene.volume) {
-    os << "volume steps needed: " << plan.neededSteps.size() << " of "
-       << std::max<std::size_t>(plan.steps.size(), 1) << "\n";
+  if (!plan.steps.empty()) {
+    os << "volume steps needed: " << plan.neededSteps.size() << " of " << plan.steps.size() << "\n";
     for (int s : plan.neededSteps) {
-      if (plan.steps.empty()) {
-        os << "  [0] " << scene.volume->name() << " (loaded with the scene)\n";
-        continue;
-      }
       const StepFile& f = plan.steps[std::size_t(s)];
       os << "  [" << s << "] t=" << f.time << " s  " << f.file.string() << "\n";
     }
@@ -253,13 +236,19 @@ std::string describePlan(const Scene& scene, const AnimationPlan& plan) {
   os << "index builds: " << plan.meshStates
      << " surface state(s); one build per state while the volume lattice stays the same, plus one per "
         "lattice change\n";
-  const std::size_t resident = plan.bytesPerStep * std::size_t(std::min<std::size_t>(
-                                                       std::size_t(plan.residentSteps) + 1,
-                                                       std::max<std::size_t>(plan.neededSteps.size(), 1)));
+  // Frames in flight hold their steps (one more with linear interpolation) and their images.
+  const bool linear = scene.animation.volume &&
+                      scene.animation.volume->interpolation == AnimatedVolumeDesc::Interpolation::Linear;
+  const std::size_t inFlight = std::min<std::size_t>(std::size_t(plan.residentSteps), plan.jobs.size());
+  const std::size_t residentSteps =
+      std::min(inFlight + (linear ? 1 : 0), plan.neededSteps.size());
+  const std::size_t resident = plan.bytesPerStep * residentSteps;
   const std::size_t image = std::size_t(scene.settings.width) * std::size_t(scene.settings.height) * 20 *
-                            (plan.stereo ? 2 : 1) * std::size_t(plan.residentSteps);
-  os << "memory estimate: " << (resident + image) / (1024 * 1024) << " MiB (" << plan.residentSteps
-     << " resident step(s) of ~" << plan.bytesPerStep / (1024 * 1024) << " MiB + images)\n";
+                            (plan.stereo ? 2 : 1) * inFlight;
+  const auto mib = [](std::size_t b) { return double(b) / (1024.0 * 1024.0); };
+  os.precision(3);
+  os << "memory estimate: " << mib(resident + image) << " MiB (" << residentSteps
+     << " resident step(s) of ~" << mib(plan.bytesPerStep) << " MiB + " << mib(image) << " MiB of images)\n";
   os << "outputs:";
   std::size_t shown = 0;
   for (const auto& j : plan.jobs)

@@ -36,7 +36,9 @@ struct AnimationPlan {
   int residentSteps = 2;
   double fps = 24;
   bool stereo = false;
-  bool animated = false;  ///< false: a single still frame (`voxsurf render` as before)
+  /// False for a still image (frame 1 of a scene with nothing that changes): its default output
+  /// out/<stem>.exr gets no frame number. Stills and animations take the same route otherwise.
+  bool animated = false;
 };
 
 /// Throws InputError (bad frame spec, empty sequence, missing .pvd entries, bad output pattern).

@@ -1,7 +1,7 @@
 #include "pipeline/FrameGraph.h"
 
+#include <algorithm>
 #include <chrono>
-#include <cstring>
 #include <exception>
 #include <map>
 #include <memory>
@@ -9,6 +9,7 @@
 
 #include <tbb/flow_graph.h>
 
+#include "pipeline/FramePreparation.h"
 #include "pipeline/InterpolatedVolume.h"
 #include "render/Renderer.h"
 
@@ -83,68 +84,75 @@ class StepCache {
   std::size_t m_nextToLoad = 0;
 };
 
-// Surfaces, index and render scene of one (lattice, surfaces) state; shared by frames.
-struct Prepared {
-  bool hasVolume = false;  // the lattice and map the index was built on (copies: no step is kept alive)
-  Lattice lattice;
-  Affine3 map;
-  std::string meshKey;
-  SurfaceSet surfaces;
-  SurfaceAccel accel;
-};
-
+// Reuses the previous frame's surfaces and index while its (lattice, surfaces) state holds.
 class Preparer {
  public:
   Preparer(FrameSource& source, FrameGraphStats& stats) : m_source(source), m_stats(stats) {}
 
-  std::shared_ptr<Prepared> prepare(const FrameJob& job, const std::shared_ptr<const Volume>& volume) {
-    if (m_last && m_last->meshKey == job.meshStateKey && sameLattice(*m_last, volume.get())) return m_last;
-    auto p = std::make_shared<Prepared>();
-    p->hasVolume = volume != nullptr;
-    if (volume) {
-      p->lattice = volume->lattice();
-      p->map = volume->worldToVolume();
-    }
-    p->meshKey = job.meshStateKey;
-    m_source.buildSurfaces(job, volume ? volume->worldToVolume() : Affine3::identity(), p->surfaces);
-    p->accel = SurfaceAccel::build(volume ? &volume->lattice() : nullptr, p->surfaces,
-                                   m_source.settings().indexBuilder);
+  std::shared_ptr<PreparedSurfaces> prepare(const FrameJob& job, const std::shared_ptr<const Volume>& volume,
+                                            FrameReport& report) {
+    if (m_last && m_last->fits(job.meshStateKey, volume.get())) return m_last;
+    const auto t0 = std::chrono::steady_clock::now();
+    m_last = prepareSurfaces(m_source, job, volume.get());
     ++m_stats.indexBuilds;
-    m_last = p;
-    return p;
+    report.indexBuilt = true;
+    report.prepareSeconds = since(t0);
+    return m_last;
   }
 
  private:
-  static bool sameLattice(const Prepared& p, const Volume* v) {
-    if (!p.hasVolume || !v) return !p.hasVolume && !v;
-    for (int a = 0; a < 3; ++a)
-      if (p.lattice.coords(a) != v->lattice().coords(a)) return false;
-    return std::memcmp(&p.map, &v->worldToVolume(), sizeof(Affine3)) == 0;
-  }
   FrameSource& m_source;
   FrameGraphStats& m_stats;
-  std::shared_ptr<Prepared> m_last;
+  std::shared_ptr<PreparedSurfaces> m_last;
 };
 
 struct InFlight {
   std::size_t index = 0;
   std::shared_ptr<const Volume> volume;
-  std::shared_ptr<Prepared> prepared;
+  std::shared_ptr<PreparedSurfaces> prepared;
   std::vector<Image> images;
-  double renderSeconds = 0;
+  FrameReport report;
 };
 using Msg = std::shared_ptr<InFlight>;
 
-std::vector<Image> renderViews(const FrameJob& job, const Msg& m, FrameSource& source, double& seconds) {
+std::shared_ptr<const Volume> loadVolume(StepCache& cache, std::size_t index, FrameReport& report) {
   const auto t0 = std::chrono::steady_clock::now();
-  RenderScene scene = source.sceneTemplate();
-  scene.volume = m->volume.get();
-  scene.surfaces = &m->prepared->surfaces;
-  scene.accel = &m->prepared->accel;
-  scene.activeCells = ActiveCells();  // per-visit exact skipping (RayIntegrator)
+  auto v = cache.acquire(index);
+  report.loadSeconds = since(t0);
+  return v;
+}
+
+// Renders every view `options.repeat` times; the report gets the median time and the last
+// repeat's statistics, summed over the views.
+std::vector<Image> renderViews(const FrameJob& job, InFlight& m, FrameSource& source,
+                               const FrameGraphOptions& options) {
+  const RenderScene scene = frameRenderScene(source, m.volume.get(), *m.prepared);
+  FrameReport& r = m.report;
   std::vector<Image> images;
-  for (const ViewJob& v : job.views) images.push_back(renderImage(scene, v.camera, source.settings()));
-  seconds = since(t0);
+  for (int rep = 0; rep < std::max(1, options.repeat); ++rep) {
+    images.clear();
+    r.render = RenderStats{};
+    double seconds = 0;
+    for (const ViewJob& v : job.views) {
+      RenderStats st;
+      images.push_back(renderImage(scene, v.camera, source.settings(), &st, options.renderProgress));
+      seconds += st.seconds;
+      r.render.seconds += st.seconds;
+      r.render.rays += st.rays;
+      r.render.samples += st.samples;
+      r.render.triangleTests += st.triangleTests;
+      r.render.step = st.step;
+    }
+    r.repeatSeconds.push_back(seconds);
+  }
+  std::sort(r.repeatSeconds.begin(), r.repeatSeconds.end());
+  r.renderSeconds = r.repeatSeconds[r.repeatSeconds.size() / 2];
+  const PreparedSurfaces& p = *m.prepared;
+  r.index = p.accel.index.stats();
+  r.indexBuilder = p.accel.index.builder();
+  for (int a = 0; a < 3; ++a) r.indexCells[a] = p.accel.grid.lattice.cellCount(a);
+  r.triangles = p.surfaces.size();
+  r.degenerateTriangles = p.surfaces.skippedDegenerate();
   return images;
 }
 
@@ -188,7 +196,7 @@ FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& so
   function_node<Msg, Msg> load(g, serial, [&](Msg m) -> Msg {
     if (skip(m)) return m;
     try {
-      m->volume = cache.acquire(m->index);
+      m->volume = loadVolume(cache, m->index, m->report);
     } catch (...) {
       fail(m->index);
     }
@@ -197,7 +205,7 @@ FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& so
   function_node<Msg, Msg> prepare(g, serial, [&](Msg m) -> Msg {
     if (skip(m)) return m;
     try {
-      m->prepared = preparer.prepare(jobs[m->index], m->volume);
+      m->prepared = preparer.prepare(jobs[m->index], m->volume, m->report);
     } catch (...) {
       fail(m->index);
     }
@@ -206,7 +214,7 @@ FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& so
   function_node<Msg, Msg> render(g, serial, [&](Msg m) -> Msg {
     if (skip(m)) return m;
     try {
-      m->images = renderViews(jobs[m->index], m, source, m->renderSeconds);
+      m->images = renderViews(jobs[m->index], *m, source, options);
       m->prepared.reset();
     } catch (...) {
       fail(m->index);
@@ -219,7 +227,7 @@ FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& so
       if (!skip(m) && !m->images.empty()) {
         source.writeFrame(jobs[m->index], m->images);
         ++stats.framesWritten;
-        if (options.onFrameWritten) options.onFrameWritten(jobs[m->index], m->renderSeconds);
+        if (options.onFrameWritten) options.onFrameWritten(jobs[m->index], m->report);
       }
       m->volume.reset();
       cache.release(m->index);
@@ -254,12 +262,13 @@ FrameGraphStats runFramesSequentially(const std::vector<FrameJob>& jobs, FrameSo
     }
     auto m = std::make_shared<InFlight>();
     m->index = i;
-    m->volume = cache.acquire(i);
-    m->prepared = preparer.prepare(jobs[i], m->volume);
-    m->images = renderViews(jobs[i], m, source, m->renderSeconds);
+    m->volume = loadVolume(cache, i, m->report);
+    m->prepared = preparer.prepare(jobs[i], m->volume, m->report);
+    m->images = renderViews(jobs[i], *m, source, options);
+    m->prepared.reset();
     source.writeFrame(jobs[i], m->images);
     ++stats.framesWritten;
-    if (options.onFrameWritten) options.onFrameWritten(jobs[i], m->renderSeconds);
+    if (options.onFrameWritten) options.onFrameWritten(jobs[i], m->report);
     m->volume.reset();
     cache.release(i);
   }

@@ -17,14 +17,34 @@
 #include <vector>
 
 #include "pipeline/FrameSource.h"
+#include "render/Renderer.h"
+#include "surface/SurfaceIndex.h"
 
 namespace voxsurf {
+
+/// What one frame cost, for the per-frame log line and the single-frame summary.
+struct FrameReport {
+  double loadSeconds = 0;     ///< loading this frame's volume steps (0 when all were resident)
+  double prepareSeconds = 0;  ///< building surfaces and index (0 when reused)
+  bool indexBuilt = false;    ///< false: the previous frame's index was reused
+  /// All views, median over FrameGraphOptions::repeat renders; repeatSeconds has every render.
+  double renderSeconds = 0;
+  std::vector<double> repeatSeconds;  ///< sorted
+  RenderStats render;                 ///< summed over the views (of the last repeat)
+  SurfaceIndexStats index;            ///< of the index this frame used
+  IndexBuilder indexBuilder = IndexBuilder::Exact;
+  int indexCells[3] = {0, 0, 0};  ///< cells of the walk lattice per axis
+  std::size_t triangles = 0, degenerateTriangles = 0;
+};
 
 struct FrameGraphOptions {
   int residentFrames = 2;                     ///< >= 1
   const std::atomic<bool>* cancel = nullptr;  ///< set (e.g. by SIGINT): no new frames start
-  /// Called after each frame is written (from the write stage): frame, seconds it took to render.
-  std::function<void(const FrameJob&, double renderSeconds)> onFrameWritten;
+  int repeat = 1;  ///< render every view this many times (benchmarking); the median is reported
+  /// Fraction of the current frame's tiles done, from worker threads (must be thread-safe).
+  ProgressFn renderProgress;
+  /// Called after each frame is written (from the write stage).
+  std::function<void(const FrameJob&, const FrameReport&)> onFrameWritten;
 };
 
 struct FrameGraphStats {

@@ -61,7 +61,11 @@ void writeFrameOutputs(const FrameJob& job, const std::vector<Image>& views,
     throw RenderError("frame " + std::to_string(job.frame) + ": view count mismatch");
   auto frameFor = [&](std::size_t first, std::size_t count) {
     ExrFrame f;
-    for (std::size_t v = first; v < first + count; ++v) f.views.push_back({job.views[v].name, &views[v]});
+    for (std::size_t v = first; v < first + count; ++v) {
+      const CameraDesc& c = job.views[v].camera;
+      f.views.push_back({job.views[v].name, &views[v], worldToCameraMatrix(c),
+                         worldToNdcMatrix(c, views[v].width, views[v].height)});
+    }
     const CameraDesc& cam = job.views[first].camera;
     f.worldToCamera = worldToCameraMatrix(cam);
     f.worldToNDC = worldToNdcMatrix(cam, views[first].width, views[first].height);

@@ -1,26 +1,27 @@
 #include "pipeline/SceneFrameSource.h"
 
-#include <algorithm>
-#include <cctype>
-
 #include "base/Error.h"
-#include "vdb/VdbIo.h"
-#include "volumeio/VtkRectilinear.h"
-#include "volumeio/VtrReader.h"
+#include "scene/VolumeFile.h"
 
 namespace voxsurf {
 
-std::shared_ptr<const Volume> loadVolumeFile(const std::filesystem::path& file, const std::string& grid,
-                                             const std::string& array) {
-  std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  if (ext == ".vdb") return loadVdbVolume(file, grid);
-  if (ext == ".vtr") return std::make_shared<ScalarField>(readVtr(file, array));
-  return std::make_shared<ScalarField>(readVtkRectilinear(file, array));
+namespace {
+const char* volumeKey(AnimatedVolumeDesc::Source source) {
+  switch (source) {
+    case AnimatedVolumeDesc::Source::File:
+      return "volume.file";
+    case AnimatedVolumeDesc::Source::Sequence:
+      return "volume.sequence";
+    case AnimatedVolumeDesc::Source::Pvd:
+      return "volume.pvd";
+  }
+  return "volume";
 }
+}  // namespace
 
-SceneFrameSource::SceneFrameSource(const Scene& scene, const AnimationPlan& plan)
-    : m_scene(scene), m_plan(plan), m_meshes(scene) {
+SceneFrameSource::SceneFrameSource(const Scene& scene, const AnimationPlan& plan, FrameSink sink,
+                                   VolumeStepStore* store)
+    : m_scene(scene), m_plan(plan), m_sink(sink), m_store(store), m_meshes(scene) {
   m_template.transferFunction = TransferFunction(scene.transferFunction);
   m_template.volumeShading = scene.volumeShading;
   m_template.lighting = scene.lighting;
@@ -30,19 +31,24 @@ SceneFrameSource::SceneFrameSource(const Scene& scene, const AnimationPlan& plan
 }
 
 std::shared_ptr<const Volume> SceneFrameSource::loadStep(int step) {
-  ++m_loads;
-  if (m_plan.steps.empty()) {
-    // The single volume loaded with the scene: shared without copying (the scene outlives the run).
-    if (!m_scene.volume) throw RenderError("frame needs a volume step but the scene has none");
-    return std::shared_ptr<const Volume>(std::shared_ptr<const Volume>{}, &*m_scene.volume);
+  if (m_store) {
+    const auto it = m_store->find(step);
+    if (it != m_store->end()) return it->second;
   }
+  if (!m_scene.animation.volume) throw RenderError("frame needs a volume step but the scene has none");
   const StepFile& f = m_plan.steps.at(std::size_t(step));
   const auto& v = *m_scene.animation.volume;
+  ++m_loads;
+  std::shared_ptr<const Volume> volume;
   try {
-    return loadVolumeFile(f.file, v.grid, v.arrayName);
+    volume = loadVolumeFile(f.file, v.grid, v.arrayName);
   } catch (const InputError& e) {
-    throw InputError(v.pathLoc.where() + ": time step " + std::to_string(step) + ": " + e.what());
+    // "time step N" only where there are steps to tell apart.
+    const std::string which = m_plan.steps.size() > 1 ? "time step " + std::to_string(step) + ": " : "";
+    throw InputError(v.pathLoc.where() + ": " + volumeKey(v.source) + ": " + which + e.what());
   }
+  if (m_store) m_store->emplace(step, volume);
+  return volume;
 }
 
 void SceneFrameSource::buildSurfaces(const FrameJob& job, const Affine3& worldToVolume, SurfaceSet& out) {
@@ -50,7 +56,27 @@ void SceneFrameSource::buildSurfaces(const FrameJob& job, const Affine3& worldTo
 }
 
 void SceneFrameSource::writeFrame(const FrameJob& job, const std::vector<Image>& views) {
-  writeFrameOutputs(job, views, m_output);
+  switch (m_sink) {
+    case FrameSink::Write:
+      writeFrameOutputs(job, views, m_output);
+      return;
+    case FrameSink::Keep: {
+      std::lock_guard lock(m_keptMutex);
+      m_kept[job.frame] = views;
+      return;
+    }
+    case FrameSink::Discard:
+      return;
+  }
+}
+
+std::vector<Image> SceneFrameSource::takeImages(int frame) {
+  std::lock_guard lock(m_keptMutex);
+  const auto it = m_kept.find(frame);
+  if (it == m_kept.end()) return {};
+  std::vector<Image> out = std::move(it->second);
+  m_kept.erase(it);
+  return out;
 }
 
 }  // namespace voxsurf

@@ -7,7 +7,7 @@ target_include_directories(voxsurf_plume PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(voxsurf_plume PUBLIC voxsurf_booth OpenVDB::openvdb PRIVATE voxsurf_warnings)
 
 add_executable(voxsurf_generate_plume GeneratePlume.cpp)
-target_link_libraries(voxsurf_generate_plume PRIVATE voxsurf_plume voxsurf::vdb voxsurf_warnings)
+target_link_libraries(voxsurf_generate_plume PRIVATE voxsurf_plume voxsurf::vdb CLI11::CLI11 voxsurf_warnings)
 set_target_properties(voxsurf_generate_plume PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 set(plume_dir ${CMAKE_BINARY_DIR}/examples/plume)

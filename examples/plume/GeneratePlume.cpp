@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "base/Error.h"
 #include "booth/BoothGeometry.h"
 #include "plume/Plume.h"
@@ -24,31 +26,18 @@ struct Options {
   int res = 50;  // voxels per metre
 };
 
-int parseInt(const std::string& flag, const char* text, int lo, int hi) {
-  char* end = nullptr;
-  const long v = std::strtol(text, &end, 10);
-  if (!*text || *end || v < lo || v > hi)
-    throw voxsurf::InputError(flag + " expects an integer in [" + std::to_string(lo) + ", " +
-                              std::to_string(hi) + "], got '" + text + "'");
-  return int(v);
-}
-
+/// Exits (0 for --help, 2 with CLI11's message for a bad argument) unless the arguments parse.
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if ((a == "--steps" || a == "--res") && i + 1 < argc) {
-      if (a == "--steps")
-        o.steps = parseInt(a, argv[++i], 1, 9999);
-      else
-        o.res = parseInt(a, argv[++i], 5, 400);
-    } else if (!a.empty() && a[0] != '-' && o.outDir.empty()) {
-      o.outDir = a;
-    } else {
-      throw voxsurf::InputError("unexpected argument '" + a + "'");
-    }
+  CLI::App app{"voxsurf_generate_plume: the smoke-plume time series of the pipeline example"};
+  app.add_option("OUTDIR", o.outDir, "directory for plume.NNNN.vdb and obstacle.obj")->required();
+  app.add_option("--steps", o.steps, "time steps, 0.25 s apart")->check(CLI::Range(1, 9999));
+  app.add_option("--res", o.res, "voxels per metre")->check(CLI::Range(5, 400));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    std::exit(app.exit(e));
   }
-  if (o.outDir.empty()) throw voxsurf::InputError("missing OUTDIR");
   return o;
 }
 
@@ -86,11 +75,6 @@ int main(int argc, char** argv) {
         opt.steps, kStepSeconds, params.voxelSize, static_cast<unsigned long long>(maxActive),
         double(maxBytes) / 1e6, opt.outDir.string().c_str(), seconds);
     return 0;
-  } catch (const InputError& e) {
-    std::fprintf(stderr,
-                 "voxsurf_generate_plume: %s\nusage: voxsurf_generate_plume OUTDIR [--steps N] [--res R]\n",
-                 e.what());
-    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "voxsurf_generate_plume: %s\n", e.what());
     return 1;

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include <CLI/CLI.hpp>
+
 namespace voxsurf::cli {
 
 const char* usageText() {
@@ -10,17 +12,19 @@ const char* usageText() {
 
 Usage:
   voxsurf render SCENE.yaml [options]
-  voxsurf info SCENE.yaml [--frames SPEC] [--chunk I/N] [--out PATTERN]
+  voxsurf info SCENE.yaml [--frames SPEC] [--chunk I/N] [--out PATTERN] [--size WxH]
   voxsurf --help | --version
 
 render options:
-  --out PATH.exr       write the EXR here instead of the scene's output.exr
-  --png PATH.png       also write an sRGB PNG preview here (overrides output.png)
+  --out PATH.exr       write the EXR here instead of the scene's output.exr; a scene preview
+                       (output.png) moves with it: same path and stem, .png
+  --png PATH.png       write the sRGB PNG preview here (overrides output.png and --out's)
+  --no-png             write no PNG preview
   --threads N          worker threads (default: render.threads, 0 = all cores)
   --step S             volume sampling step in world units (overrides render.step; 0 = auto)
   --index KIND         voxel-polygon index: exact | minmax | none (overrides render.index)
   --size WxH           image size (overrides image.width / image.height)
-  --repeat N           render N times and report the median time (benchmarking)
+  --repeat N           render every frame N times and report the median time (benchmarking)
   --no-write           render only, write no files (benchmarking)
   --quiet              no progress or summary on stderr
 
@@ -34,12 +38,15 @@ animation options (render and info):
   --sequential         render frames one after another without overlapping loads and writes
   --out PATTERN        output pattern: #### or %04d for the frame, %V / %v for the view (stereo)
 
+A still image is a one-frame animation: every scene, whatever its volume kind (.vtk, .vtr,
+.vdb, sequences, .pvd) and frame count, takes the same route and honours the same flags.
+
 info prints the plan: which files, grids, time steps and index builds the frames need, and a
-memory estimate; it loads no volume data.
+memory estimate; it loads no volume data. It takes the render options that change the plan.
 
 The scene file format is documented in docs/scene-reference.md.
 Exit codes: 0 success, 2 bad scene, arguments or input data, 1 render or I/O failure,
-130 interrupted (SIGINT; frames already written are complete).
+130 interrupted (SIGINT), 143 terminated (SIGTERM); frames already written are complete.
 )";
 }
 
@@ -51,6 +58,96 @@ T number(const std::string& flag, const std::string& text) {
   const auto r = std::from_chars(text.data(), end, v);
   if (r.ec != std::errc{} || r.ptr != end) throw UsageError(flag + " expects a number, got '" + text + "'");
   return v;
+}
+
+// Every option is taken as text by CLI11 (which owns the grammar: subcommands, flags, values,
+// unknown options) and converted here, so each value error names its flag the same way.
+struct RawArgs {
+  std::string scene, out, png, threads, step, index, size, repeat, frames, chunk, resident;
+  bool noPng = false, resume = false, sequential = false, quiet = false, noWrite = false;
+};
+
+void addOptions(CLI::App& app, RawArgs& raw) {
+  app.add_option("scene", raw.scene);
+  app.add_option("--out,-o", raw.out);
+  app.add_option("--png", raw.png);
+  app.add_flag("--no-png", raw.noPng);
+  app.add_option("--threads", raw.threads);
+  app.add_option("--step", raw.step);
+  app.add_option("--index", raw.index);
+  app.add_option("--size", raw.size);
+  app.add_option("--repeat", raw.repeat);
+  app.add_option("--frames", raw.frames);
+  app.add_option("--chunk", raw.chunk);
+  app.add_option("--resident", raw.resident);
+  app.add_flag("--resume", raw.resume);
+  app.add_flag("--sequential", raw.sequential);
+  app.add_flag("--no-write", raw.noWrite);
+  app.add_flag("--quiet,-q", raw.quiet);
+}
+
+// CLI11's messages, in this command's words.
+[[noreturn]] void rethrowParseError(const CLI::ParseError& e, const CLI::App& sub) {
+  const std::string what = e.what();
+  if (dynamic_cast<const CLI::ExtrasError*>(&e)) {
+    for (const std::string& extra : sub.remaining()) {
+      if (!extra.empty() && extra[0] == '-') throw UsageError("unknown option '" + extra + "' (see voxsurf --help)");
+      throw UsageError("unexpected argument '" + extra + "': only one scene file is rendered per call");
+    }
+  }
+  if (dynamic_cast<const CLI::ArgumentMismatch*>(&e)) {
+    const auto colon = what.find(':');
+    throw UsageError(what.substr(0, colon) + " needs a value");
+  }
+  throw UsageError(what + " (see voxsurf --help)");
+}
+
+RenderArgs convert(const RawArgs& raw, const std::string& command) {
+  RenderArgs r;
+  if (raw.scene.empty())
+    throw UsageError(command + " needs a scene file: voxsurf " + command + " SCENE.yaml");
+  r.scene = raw.scene;
+  if (!raw.out.empty()) r.out = raw.out;
+  if (!raw.png.empty()) r.png = raw.png;
+  if (raw.noPng && r.png) throw UsageError("--png and --no-png contradict each other; give one");
+  r.noPng = raw.noPng;
+  if (!raw.threads.empty()) {
+    r.threads = number<int>("--threads", raw.threads);
+    if (*r.threads < 0) throw UsageError("--threads must be >= 0");
+  }
+  if (!raw.step.empty()) {
+    r.step = number<double>("--step", raw.step);
+    if (!(std::isfinite(*r.step) && *r.step >= 0))
+      throw UsageError("--step must be a finite number >= 0, got '" + raw.step + "'");
+  }
+  if (!raw.index.empty()) {
+    r.index = parseIndexBuilderName(raw.index);
+    if (!r.index)
+      throw UsageError("--index must be " + std::string(kIndexBuilderNames) + ", got '" + raw.index + "'");
+  }
+  if (!raw.size.empty()) {
+    const auto x = raw.size.find('x');
+    if (x == std::string::npos) throw UsageError("--size expects WxH, e.g. 1280x720");
+    r.width = number<int>("--size", raw.size.substr(0, x));
+    r.height = number<int>("--size", raw.size.substr(x + 1));
+    if (*r.width < 1 || *r.height < 1 || *r.width > 16384 || *r.height > 16384)
+      throw UsageError("--size must be between 1x1 and 16384x16384");
+  }
+  if (!raw.repeat.empty()) {
+    r.repeat = number<int>("--repeat", raw.repeat);
+    if (r.repeat < 1) throw UsageError("--repeat must be >= 1");
+  }
+  if (!raw.frames.empty()) r.frames = raw.frames;
+  if (!raw.chunk.empty()) r.chunk = raw.chunk;
+  if (!raw.resident.empty()) {
+    r.resident = number<int>("--resident", raw.resident);
+    if (*r.resident < 1) throw UsageError("--resident must be >= 1");
+  }
+  r.resume = raw.resume;
+  r.sequential = raw.sequential;
+  r.noWrite = raw.noWrite;
+  r.quiet = raw.quiet;
+  return r;
 }
 }  // namespace
 
@@ -65,68 +162,23 @@ Command parseCommandLine(const std::vector<std::string>& args) {
   }
   if (first != "render" && first != "info")
     throw UsageError("unknown command '" + first + "'; the commands are 'render' and 'info' (see --help)");
+  for (std::size_t i = 1; i < args.size(); ++i)
+    if (args[i] == "--help" || args[i] == "-h") return cmd;  // help wins wherever it stands
   cmd.kind = first == "info" ? Command::Kind::Info : Command::Kind::Render;
-  RenderArgs& r = cmd.render;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      cmd.kind = Command::Kind::Help;
-      return cmd;
-    } else if (a == "--out" || a == "-o") {
-      r.out = value();
-    } else if (a == "--png") {
-      r.png = value();
-    } else if (a == "--threads") {
-      r.threads = number<int>(a, value());
-      if (*r.threads < 0) throw UsageError("--threads must be >= 0");
-    } else if (a == "--step") {
-      const std::string& text = value();
-      r.step = number<double>(a, text);
-      if (!(std::isfinite(*r.step) && *r.step >= 0))
-        throw UsageError("--step must be a finite number >= 0, got '" + text + "'");
-    } else if (a == "--index") {
-      r.index = value();
-      if (*r.index != "exact" && *r.index != "minmax" && *r.index != "none")
-        throw UsageError("--index must be exact, minmax or none, got '" + *r.index + "'");
-    } else if (a == "--size") {
-      const std::string& v = value();
-      const auto x = v.find('x');
-      if (x == std::string::npos) throw UsageError("--size expects WxH, e.g. 1280x720");
-      r.width = number<int>(a, v.substr(0, x));
-      r.height = number<int>(a, v.substr(x + 1));
-      if (*r.width < 1 || *r.height < 1 || *r.width > 16384 || *r.height > 16384)
-        throw UsageError("--size must be between 1x1 and 16384x16384");
-    } else if (a == "--repeat") {
-      r.repeat = number<int>(a, value());
-      if (r.repeat < 1) throw UsageError("--repeat must be >= 1");
-    } else if (a == "--frames") {
-      r.frames = value();
-    } else if (a == "--chunk") {
-      r.chunk = value();
-    } else if (a == "--resident") {
-      r.resident = number<int>(a, value());
-      if (*r.resident < 1) throw UsageError("--resident must be >= 1");
-    } else if (a == "--resume") {
-      r.resume = true;
-    } else if (a == "--sequential") {
-      r.sequential = true;
-    } else if (a == "--no-write") {
-      r.noWrite = true;
-    } else if (a == "--quiet" || a == "-q") {
-      r.quiet = true;
-    } else if (!a.empty() && a[0] == '-') {
-      throw UsageError("unknown option '" + a + "' (see voxsurf --help)");
-    } else if (r.scene.empty()) {
-      r.scene = a;
-    } else {
-      throw UsageError("unexpected argument '" + a + "': only one scene file is rendered per call");
-    }
+
+  CLI::App app{"voxsurf"};
+  app.set_help_flag();  // --help is handled above, with this command's own usage text
+  app.allow_extras(false);
+  RawArgs raw;
+  addOptions(app, raw);
+  // CLI11 parses a reversed vector of arguments (argv without the program name).
+  std::vector<std::string> rest(args.rbegin(), args.rend() - 1);
+  try {
+    app.parse(rest);
+  } catch (const CLI::ParseError& e) {
+    rethrowParseError(e, app);
   }
-  if (r.scene.empty()) throw UsageError(first + " needs a scene file: voxsurf " + first + " SCENE.yaml");
+  cmd.render = convert(raw, first);
   return cmd;
 }
 

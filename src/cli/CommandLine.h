@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "surface/IndexBuilder.h"
+
 namespace voxsurf::cli {
 
 class UsageError : public std::runtime_error {
@@ -13,19 +15,21 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// SIGINT stopped an animation; frames written so far are complete (exit code 130).
+/// SIGINT (exit code 130) or SIGTERM (143) stopped a render; frames written so far are complete.
 class Interrupted : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  Interrupted(const std::string& what, int code) : std::runtime_error(what), exitCode(code) {}
+  int exitCode;
 };
 
 struct RenderArgs {
   std::filesystem::path scene;
   std::optional<std::filesystem::path> out;  ///< overrides output.exr
-  std::optional<std::filesystem::path> png;  ///< overrides output.png
+  std::optional<std::filesystem::path> png;  ///< overrides output.png (and the one --out moves)
+  bool noPng = false;                        ///< write no preview
   std::optional<int> threads;                ///< overrides render.threads
   std::optional<double> step;                ///< overrides render.step
-  std::optional<std::string> index;          ///< overrides render.index
+  std::optional<IndexBuilder> index;         ///< overrides render.index
   std::optional<int> width, height;          ///< override image size
   std::optional<std::string> frames;         ///< --frames spec (animation)
   std::optional<std::string> chunk;          ///< --chunk I/N (I may be 'slurm': SLURM_ARRAY_TASK_ID)

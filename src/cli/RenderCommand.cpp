@@ -1,67 +1,78 @@
 #include "cli/RenderCommand.h"
 
-#include "cli/AnimationCommand.h"
-
 #include <unistd.h>
 
-#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <mutex>
+#include <set>
 #include <string>
 #include <system_error>
 #include <vector>
 
 #include "base/Error.h"
-#include "imageio/ExrWriter.h"
-#include "imageio/PngWriter.h"
-#include "render/Renderer.h"
-#include "scene/PreparedScene.h"
+#include "cli/RenderLog.h"
+#include "cli/StopSignals.h"
+#include "pipeline/AnimationPlan.h"
+#include "pipeline/FrameGraph.h"
+#include "pipeline/FrameRange.h"
+#include "pipeline/SceneFrameSource.h"
 #include "scene/SceneLoader.h"
 
 namespace voxsurf::cli {
 
 namespace {
+namespace fs = std::filesystem;
+
 double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-const char* builderName(IndexBuilder b) {
-  switch (b) {
-    case IndexBuilder::Exact:
-      return "exact";
-    case IndexBuilder::MinMax:
-      return "minmax";
-    case IndexBuilder::None:
-      return "none";
-  }
-  return "?";
-}
-
+/// The command line over the scene, the same for every kind of scene and frame count.
 void applyOverrides(const RenderArgs& args, Scene& scene) {
-  if (args.out) scene.output.exr = *args.out;
+  if (args.out) {
+    scene.output.exr = *args.out;
+    // The scene's preview moves with the EXR: same directory and stem (placeholders included).
+    if (scene.output.png) scene.output.png = fs::path(*args.out).replace_extension(".png");
+  }
   if (args.png) scene.output.png = *args.png;
+  if (args.noPng) scene.output.png.reset();
   if (args.threads) scene.settings.threads = *args.threads;
   if (args.step) scene.settings.step = *args.step;
   if (args.width) scene.settings.width = *args.width;
   if (args.height) scene.settings.height = *args.height;
-  if (args.index)
-    scene.settings.indexBuilder = *args.index == "exact"    ? IndexBuilder::Exact
-                                  : *args.index == "minmax" ? IndexBuilder::MinMax
-                                                            : IndexBuilder::None;
+  if (args.index) scene.settings.indexBuilder = *args.index;
   if (scene.output.exr.extension() != ".exr")
     throw UsageError("output path '" + scene.output.exr.string() + "' must end in .exr");
 }
 
+PlanOptions planOptions(const RenderArgs& args) {
+  PlanOptions o;
+  o.frames = args.frames;
+  o.outputPattern = args.out;
+  if (args.chunk) {
+    std::string spec = *args.chunk;
+    if (spec.rfind("slurm/", 0) == 0) {
+      const int index = chunkIndexFromEnv("SLURM_ARRAY_TASK_ID");
+      const ChunkSpec count = parseChunk("1" + spec.substr(5), "--chunk");
+      if (index < 1 || index > count.count)
+        throw InputError("--chunk " + spec + ": SLURM_ARRAY_TASK_ID is " + std::to_string(index) +
+                         ", but chunk indices are 1-based: submit with --array=1-" +
+                         std::to_string(count.count));
+      spec = std::to_string(index) + spec.substr(5);
+    }
+    o.chunk = parseChunk(spec, "--chunk");
+  }
+  return o;
+}
+
 /// Throws RenderError before anything is rendered when `target` obviously cannot be written: it
 /// is a directory, or the nearest existing ancestor of its directory is not a writable
-/// directory. The EXR and PNG are renamed into place one after the other, so without this check
-/// a PNG failing after the EXR was written would leave a failed run's EXR behind.
-void checkWritable(const std::filesystem::path& target) {
-  namespace fs = std::filesystem;
+/// directory. Without this check a late failure would cost the render, and a PNG failing after
+/// its EXR was written would leave half a frame behind.
+void checkWritable(const fs::path& target) {
   const auto fail = [&](const std::string& cause) {
     throw RenderError("cannot write '" + target.string() + "': " + cause);
   };
@@ -74,86 +85,95 @@ void checkWritable(const std::filesystem::path& target) {
   if (::access(dir.c_str(), W_OK | X_OK) != 0)
     fail("directory '" + dir.string() + "' is not writable (" + std::strerror(errno) + ")");
 }
+
+void checkOutputsWritable(const std::vector<FrameJob>& jobs) {
+  std::set<fs::path> checkedDirs;
+  for (const FrameJob& j : jobs) {
+    std::vector<fs::path> files = j.outputs();
+    if (!j.png.empty()) files.push_back(j.png);
+    for (const fs::path& f : files) {
+      std::error_code ec;
+      if (fs::is_directory(f, ec)) checkWritable(f);
+      if (checkedDirs.insert(f.parent_path()).second) checkWritable(f);
+    }
+  }
+}
+
+/// Drops the frames whose files all exist (each was renamed into place whole).
+void dropCompleteFrames(AnimationPlan& plan) {
+  std::vector<FrameJob> todo;
+  for (auto& j : plan.jobs) {
+    bool done = true;
+    for (const auto& o : j.outputs()) done = done && fs::is_regular_file(o);
+    if (!j.png.empty()) done = done && fs::is_regular_file(j.png);
+    if (!done) todo.push_back(std::move(j));
+  }
+  plan.jobs = std::move(todo);
+}
 }  // namespace
 
 void runRender(const RenderArgs& args) {
-  const bool tty = !args.quiet && isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
   Scene scene = loadScene(args.scene);
   applyOverrides(args, scene);
   AnimationPlan plan = makePlan(scene, planOptions(args));
-  if (plan.animated) {
-    if (!args.quiet)
-      for (const SceneObject& o : scene.objects)
-        for (const std::string& w : o.warnings) std::fprintf(stderr, "voxsurf: warning: %s\n", w.c_str());
-    runAnimation(args, scene, std::move(plan));
-    return;
-  }
-  if (!args.noWrite) {
-    checkWritable(scene.output.exr);
-    if (scene.output.png) checkWritable(*scene.output.png);
-  }
+  const double sceneLoadSeconds = seconds(t0);
   if (!args.quiet)
     for (const SceneObject& o : scene.objects)
       for (const std::string& w : o.warnings) std::fprintf(stderr, "voxsurf: warning: %s\n", w.c_str());
-  const double loadSeconds = seconds(t0);
+  if (!args.noWrite) checkOutputsWritable(plan.jobs);
 
-  const auto t1 = std::chrono::steady_clock::now();
-  const auto prepared = prepareScene(scene);
-  const double prepSeconds = seconds(t1);
+  const std::size_t requested = plan.jobs.size();
+  if (args.resume) {
+    dropCompleteFrames(plan);
+    if (!args.quiet)
+      std::fprintf(stderr, "voxsurf: --resume: %zu of %zu frames already complete\n",
+                   requested - plan.jobs.size(), requested);
+  }
+  if (plan.jobs.empty()) return;
 
-  std::mutex progressMutex;
-  int lastPercent = -1;
-  const ProgressFn progress = [&](double f) {
-    if (!tty) return;
-    const int pct = int(f * 100);
-    std::lock_guard lock(progressMutex);
-    if (pct == lastPercent) return;
-    lastPercent = pct;
-    std::fprintf(stderr, "\rrendering %s: %3d%%", args.scene.filename().string().c_str(), pct);
-    std::fflush(stderr);
+  const int total = int(plan.jobs.size());
+  SceneFrameSource source(scene, plan, args.noWrite ? FrameSink::Discard : FrameSink::Write);
+  StopSignals stop;
+  RenderLog log(args.scene.string(), total, args.quiet, isatty(STDERR_FILENO) != 0);
+  FrameReport single;
+  FrameGraphOptions opt;
+  opt.residentFrames = args.resident ? *args.resident : plan.residentSteps;
+  opt.cancel = &stop.requested();
+  opt.repeat = args.repeat;
+  opt.renderProgress = log.tileProgress();
+  opt.onFrameWritten = [&](const FrameJob& job, const FrameReport& report) {
+    log.frameWritten(job, report);
+    if (total == 1) single = report;
   };
+  FrameGraphStats stats;
+  try {
+    stats = args.sequential ? runFramesSequentially(plan.jobs, source, opt)
+                            : runFrameGraph(plan.jobs, source, opt);
+  } catch (...) {
+    log.finishProgress();
+    throw;
+  }
+  log.finishProgress();
+  if (total == 1 && stats.framesWritten == 1)
+    log.stillSummary(plan.jobs.front(), single, sceneLoadSeconds, scene.settings.width, scene.settings.height,
+                     args.repeat, !args.noWrite);
+  else
+    log.animationSummary(stats, args.sequential);
+  if (stats.cancelled || stop.exitCode() != 0) {
+    const int code = stop.exitCode() != 0 ? stop.exitCode() : 130;
+    throw Interrupted(std::string(code == 143 ? "terminated" : "interrupted") + ": " +
+                          std::to_string(stats.framesWritten) + " of " + std::to_string(total) +
+                          " frames written; rerun with --resume to finish",
+                      code);
+  }
+}
 
-  Image image;
-  RenderStats stats;
-  std::vector<double> times;
-  for (int rep = 0; rep < args.repeat; ++rep) {
-    lastPercent = -1;
-    image = renderImage(prepared->renderScene, scene.camera, scene.settings, &stats, progress);
-    times.push_back(stats.seconds);
-  }
-  if (tty) std::fprintf(stderr, "\r\033[K");
-  std::sort(times.begin(), times.end());
-  const double median = times[times.size() / 2];
-
-  if (!args.noWrite) {
-    // The EXR last: once it exists under its final name, the preview was written too.
-    if (scene.output.png) writePngPreview(*scene.output.png, image, scene.settings.background);
-    writeExr(scene.output.exr, image, scene.output.exrOptions);
-  }
-  if (args.quiet) return;
-  const auto& is = prepared->accel.index.stats();
-  const auto& L = prepared->accel.grid.lattice;
-  std::fprintf(stderr, "voxsurf: %s %dx%d in %.3f s", args.scene.string().c_str(), scene.settings.width,
-               scene.settings.height, median);
-  if (args.repeat > 1)
-    std::fprintf(stderr, " (median of %d, min %.3f, max %.3f)", args.repeat, times.front(), times.back());
-  std::fprintf(stderr,
-               "\n  load %.3f s, index %s over %dx%dx%d cells: %zu occupied, %zu entries, %.1f KiB, built in "
-               "%.2f ms\n",
-               loadSeconds, builderName(prepared->accel.index.builder()), L.cellCount(0), L.cellCount(1),
-               L.cellCount(2), is.occupiedCells, is.entries, double(is.bytes) / 1024.0,
-               is.buildSeconds * 1e3);
-  std::fprintf(stderr, "  prepare %.3f s, %zu triangles (%zu degenerate skipped), step %.5g\n", prepSeconds,
-               prepared->surfaces.size(), prepared->surfaces.skippedDegenerate(), stats.step);
-  std::fprintf(stderr, "  %llu rays, %llu volume samples (%.2f M samples/s), %llu triangle tests\n",
-               (unsigned long long)stats.rays, (unsigned long long)stats.samples,
-               double(stats.samples) / median / 1e6, (unsigned long long)stats.triangleTests);
-  if (!args.noWrite) {
-    std::fprintf(stderr, "  wrote %s", scene.output.exr.string().c_str());
-    if (scene.output.png) std::fprintf(stderr, " and %s", scene.output.png->string().c_str());
-    std::fprintf(stderr, "\n");
-  }
+void runInfo(const RenderArgs& args) {
+  Scene scene = loadScene(args.scene);
+  applyOverrides(args, scene);
+  const AnimationPlan plan = makePlan(scene, planOptions(args));
+  std::fputs(describePlan(scene, plan).c_str(), stdout);
 }
 
 }  // namespace voxsurf::cli

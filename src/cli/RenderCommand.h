@@ -1,9 +1,12 @@
 #pragma once
+// `voxsurf render` and `voxsurf info`. One route for every scene: load the scene, apply the
+// command line, plan the frames (a still image is the one-frame plan), run the frame graph,
+// report. Throws UsageError, InputError, RenderError or Interrupted (main maps them to exit codes).
 #include "cli/CommandLine.h"
 
 namespace voxsurf::cli {
 
-/// Loads, renders and writes one scene. Throws InputError / UsageError / RenderError.
 void runRender(const RenderArgs& args);
+void runInfo(const RenderArgs& args);
 
 }  // namespace voxsurf::cli

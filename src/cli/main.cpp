@@ -6,7 +6,6 @@
 
 #include "base/Error.h"
 #include "cli/CommandLine.h"
-#include "cli/AnimationCommand.h"
 #include "cli/RenderCommand.h"
 
 int main(int argc, char** argv) {
@@ -33,7 +32,7 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const cli::Interrupted& e) {
     std::fprintf(stderr, "voxsurf: %s\n", e.what());
-    return 130;
+    return e.exitCode;
   } catch (const InputError& e) {
     std::fprintf(stderr, "voxsurf: %s\n", e.what());
     return 2;

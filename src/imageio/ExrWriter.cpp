@@ -8,6 +8,7 @@
 #include <OpenEXR/ImfFramesPerSecond.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfMatrixAttribute.h>
 #include <OpenEXR/ImfMultiView.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
@@ -145,6 +146,13 @@ Imf::Header makeHeader(const ExrFrame& frame, const ExrOptions& options, int wid
 
   if (frame.worldToCamera) Imf::addWorldToCamera(header, *frame.worldToCamera);
   if (frame.worldToNDC) Imf::addWorldToNDC(header, *frame.worldToNDC);
+  if (!viewNames.empty()) {
+    for (const ExrView& view : frame.views) {
+      if (view.worldToCamera)
+        header.insert(view.name + ".worldToCamera", Imf::M44fAttribute(*view.worldToCamera));
+      if (view.worldToNDC) header.insert(view.name + ".worldToNDC", Imf::M44fAttribute(*view.worldToNDC));
+    }
+  }
   if (frame.framesPerSecond) {
     if (frame.framesPerSecond->denominator == 0) throw RenderError("framesPerSecond has denominator 0");
     Imf::addFramesPerSecond(

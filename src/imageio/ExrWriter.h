@@ -51,6 +51,10 @@ using ExrAttribute = std::variant<int, float, double, std::string>;
 struct ExrView {
   std::string name;  ///< e.g. "left"; non-empty, no '.', unique. Ignored for a single view.
   const Image* image = nullptr;
+  /// This view's camera. In a multi-view file they are written as `<name>.worldToCamera` and
+  /// `<name>.worldToNDC` (the prefix rule of the view's channels, "right.R"), for every view;
+  /// ignored for a single view (ExrFrame's matrices are that view's).
+  std::optional<Imath::M44f> worldToCamera = std::nullopt, worldToNDC = std::nullopt;
 };
 
 struct ExrFrame {
@@ -58,8 +62,9 @@ struct ExrFrame {
   /// part; views[0] is the default view with unprefixed channels (R, G, B, A, Z), every other
   /// view's channels are prefixed with its name ("right.R"). All views must share one size.
   std::vector<ExrView> views;
-  std::optional<Imath::M44f> worldToCamera;  ///< standard attribute, OpenEXR conventions
-  std::optional<Imath::M44f> worldToNDC;     ///< standard attribute, OpenEXR conventions
+  /// Standard attributes, OpenEXR conventions; in a multi-view file those of the default view.
+  std::optional<Imath::M44f> worldToCamera;
+  std::optional<Imath::M44f> worldToNDC;
   std::optional<FrameRate> framesPerSecond;
   /// Extra header attributes. Names must not clash with the ones the writer sets itself
   /// (channels, compression, dataWindow, multiView, worldToCamera, ...).

@@ -32,9 +32,9 @@ struct SceneFileLocation {
   }
 };
 
-/// The volume when loadScene() does not load it: a sequence, a .pvd collection, or a single
-/// .vtr / .vdb file (then Scene::volume is empty and this describes it). A single legacy VTK
-/// file is loaded into Scene::volume and not described here.
+/// The scene's volume as the scene file names it: one file (.vtk, .vtr or .vdb), a numbered
+/// sequence, or a .pvd collection. Never loaded by loadScene(): the frame pipeline loads the
+/// steps the planned frames need.
 struct AnimatedVolumeDesc {
   enum class Source {
     File,      ///< `volume.file`: one step, shown in every frame
@@ -138,7 +138,7 @@ struct AnimationDesc {
   SceneFileLocation framesLoc;
   double timeOffset = 0;  ///< scene time of frame 1, seconds
   int residentSteps = 2;  ///< how many volume time steps may be loaded at once
-  /// Set exactly when the scene has a volume that loadScene() did not load (Scene::volume empty).
+  /// Set exactly when the scene has a volume.
   std::optional<AnimatedVolumeDesc> volume;
   std::vector<MeshAnimationDesc> meshes;     ///< animated meshes only, in file order
   std::optional<CameraPathDesc> cameraPath;  ///< at most one of cameraPath and cameraOrbit

@@ -4,7 +4,6 @@
 #include <optional>
 #include <vector>
 
-#include "field/ScalarField.h"
 #include "imageio/ExrWriter.h"
 #include "render/Camera.h"
 #include "render/RenderSettings.h"
@@ -24,9 +23,6 @@ struct OutputSettings {
 
 struct Scene {
   std::filesystem::path sourceFile;  ///< the scene file (baseDir/displayName for parseScene)
-  /// Absent for a meshes-only scene, and when the volume is a sequence, a .pvd or a .vtr /
-  /// .vdb file: then animation.volume describes it and the pipeline loads it.
-  std::optional<ScalarField> volume;
   TransferFunctionDesc transferFunction;
   VolumeShading volumeShading;
   std::vector<SceneObject> objects;  ///< the `file` meshes; `sequence` meshes are in animation.meshes
@@ -37,7 +33,10 @@ struct Scene {
   CameraDesc camera;
   RenderSettings settings;
   OutputSettings output;    ///< exr / png may hold frame and view placeholders, not expanded
-  AnimationDesc animation;  ///< parsed and validated only; the pipeline expands it
+  /// Parsed and validated only; the pipeline expands it. animation.volume describes the volume
+  /// (one file, a sequence or a .pvd) for still images too: the scene never loads volume data,
+  /// the frame pipeline loads the steps its frames need (scene/VolumeFile.h).
+  AnimationDesc animation;
 };
 
 }  // namespace voxsurf

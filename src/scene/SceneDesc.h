@@ -24,12 +24,6 @@ struct VolumeDesc {
   AnimatedVolumeDesc series;
   SourceLoc pathLoc;
   std::string key;  ///< "volume.file", "volume.sequence" or "volume.pvd", for messages
-
-  /// A single legacy VTK file: the one kind loadScene() loads itself.
-  bool loadedByScene() const {
-    return series.source == AnimatedVolumeDesc::Source::File &&
-           series.format == AnimatedVolumeDesc::Format::LegacyVtk;
-  }
 };
 
 struct NamedMaterial {

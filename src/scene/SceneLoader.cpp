@@ -11,20 +11,11 @@
 #include "scene/AnimationParser.h"
 #include "scene/SceneParser.h"
 #include "scene/SceneValidator.h"
-#include "volumeio/VtkRectilinear.h"
 
 namespace voxsurf {
 namespace {
 
 using namespace detail::scene;
-
-ScalarField loadVolume(const ParseContext& ctx, const VolumeDesc& v) {
-  try {
-    return readVtkRectilinear(v.series.path, v.series.arrayName);
-  } catch (const InputError& e) {
-    ctx.fail(v.pathLoc, v.key + ": " + e.what());
-  }
-}
 
 SceneObject loadObject(const ParseContext& ctx, const MeshDesc& m) {
   SceneObject object;
@@ -96,11 +87,7 @@ Scene buildScene(SceneDesc&& d) {
   Scene s;
   s.sourceFile = d.sourceFile;
   s.animation = std::move(d.animation);
-  if (d.volume && d.volume->loadedByScene()) {
-    s.volume = loadVolume(ctx, *d.volume);
-  } else if (d.volume) {
-    s.animation.volume = d.volume->series;
-  }
+  if (d.volume) s.animation.volume = d.volume->series;
   for (std::size_t i = 0; i < d.meshes.size(); ++i) {
     const MeshDesc& m = d.meshes[i];
     std::optional<std::size_t> objectIndex;

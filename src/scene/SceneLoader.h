@@ -1,8 +1,8 @@
 #pragma once
 // Scene files: parse (YAML -> description), validate (cross-key rules, referenced files),
-// build (load the volume and meshes into a Scene). The animation keys are parsed and validated
-// into Scene::animation but not expanded: a volume sequence / .pvd / .vtr / .vdb file and
-// `sequence` meshes are described there and not loaded (Scene::volume stays empty, the meshes
+// build (load the static meshes into a Scene). The animation keys are parsed and validated
+// into Scene::animation but not expanded: the volume (one file of any kind, a sequence or a
+// .pvd) and `sequence` meshes are described there and not loaded (the meshes
 // are not in Scene::objects); the frame pipeline loads them. Every key is documented in
 // docs/scene-reference.md; knownSceneKeys() (SceneSchema.h) lists them for the test that keeps
 // the page in sync.

@@ -16,12 +16,13 @@
 #include <utility>
 #include <vector>
 
+#include "base/Error.h"
 #include "field/ScalarField.h"
 #include "pipeline/AnimationPlan.h"
 #include "pipeline/FrameGraph.h"
 #include "pipeline/SceneFrameSource.h"
 #include "render/Renderer.h"
-#include "scene/PreparedScene.h"
+#include "scene/VolumeFile.h"
 #include "scene/SceneLoader.h"
 #include "volumeio/PvdReader.h"
 #include "volumeio/VtkRectilinear.h"
@@ -122,10 +123,28 @@ FrameGraphStats runPlan(const AnimationPlan& plan, FrameSource& source) {
   return runFrameGraph(plan.jobs, source, options);
 }
 
-/// The single-frame path (prepareScene + renderImage with the scene's camera): the reference.
+/// The reference for the graph: the core alone, assembled by hand (volume file, surfaces, index,
+/// precomputed empty-space table for a dense volume, renderImage with the scene's camera).
 Image renderAlone(const Scene& scene) {
-  const auto prepared = prepareScene(scene);
-  return renderImage(prepared->renderScene, scene.camera, scene.settings);
+  std::shared_ptr<const Volume> volume;
+  if (scene.animation.volume)
+    volume = loadVolumeFile(scene.animation.volume->path, scene.animation.volume->grid,
+                            scene.animation.volume->arrayName);
+  const Affine3 toVolume = volume ? volume->worldToVolume() : Affine3::identity();
+  SurfaceSet surfaces;
+  for (const SceneObject& o : scene.objects) surfaces.addObject(o.mesh, o.material, o.solid, o.name, toVolume);
+  const SurfaceAccel accel =
+      SurfaceAccel::build(volume ? &volume->lattice() : nullptr, surfaces, scene.settings.indexBuilder);
+  RenderScene rs;
+  rs.volume = volume.get();
+  rs.transferFunction = TransferFunction(scene.transferFunction);
+  rs.volumeShading = scene.volumeShading;
+  rs.surfaces = &surfaces;
+  rs.accel = &accel;
+  rs.lighting = scene.lighting;
+  if (const auto* dense = dynamic_cast<const ScalarField*>(volume.get()))
+    rs.activeCells = ActiveCells(*dense, rs.transferFunction);
+  return renderImage(rs, scene.camera, scene.settings);
 }
 
 /// Largest difference over R, G, B, A and depth (equal infinities count as 0).
@@ -158,6 +177,48 @@ PlanOptions framesOption(const std::string& spec) {
   PlanOptions o;
   o.frames = spec;
   return o;
+}
+
+template <typename Fn>
+std::string inputErrorText(Fn&& fn) {
+  try {
+    fn();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no InputError thrown)";
+}
+
+// The scene describes its volume and the pipeline loads it, for a still image too: a data error
+// there names the scene key and its location, and a time step only where there are several.
+TEST(AnimationPlan, VolumeLoadErrorsNameTheKeyAndItsLocation) {
+  const fs::path dir = freshDir();
+  writeVtkRectilinear(dir / "grid.vtk", constantField(0.5));
+  const Scene still = sceneFrom(dir, std::string("volume:\n  file: grid.vtk\n  array: nope\n") + kStaticCamera);
+  const AnimationPlan plan = makePlan(still, {});
+  ASSERT_EQ(plan.jobs.size(), 1u);
+  EXPECT_FALSE(plan.animated);
+  SceneFrameSource source(still, plan, FrameSink::Discard);
+  const std::string message = inputErrorText([&] { runFramesSequentially(plan.jobs, source); });
+  EXPECT_EQ(message.rfind((dir / "scene.yaml").string() + ":2:9: volume.file: ", 0), 0u) << message;
+  EXPECT_EQ(message.find("time step"), std::string::npos) << message;
+
+  writeText(dir / "bad.vtk", "# vtk DataFile Version 3.0\nnot a grid\nASCII\nDATASET POLYDATA\n");
+  const Scene bad = sceneFrom(dir, std::string("volume:\n  file: bad.vtk\n") + kStaticCamera);
+  const AnimationPlan badPlan = makePlan(bad, {});
+  SceneFrameSource badSource(bad, badPlan, FrameSink::Discard);
+  const std::string badMessage = inputErrorText([&] { runFramesSequentially(badPlan.jobs, badSource); });
+  EXPECT_EQ(badMessage.rfind((dir / "scene.yaml").string() + ":2:9: volume.file: ", 0), 0u) << badMessage;
+
+  writeConstantSequence(dir, 2);
+  const Scene series = sceneFrom(dir, std::string("volume:\n  sequence: seq/d.####.vtk\n  array: nope\n") +
+                                          kStaticCamera);
+  const AnimationPlan seriesPlan = makePlan(series, framesOption("1-2"));
+  SceneFrameSource seriesSource(series, seriesPlan, FrameSink::Discard);
+  const std::string seriesMessage =
+      inputErrorText([&] { runFramesSequentially(seriesPlan.jobs, seriesSource); });
+  EXPECT_EQ(seriesMessage.rfind((dir / "scene.yaml").string() + ":2:13: volume.sequence: time step 0: ", 0), 0u)
+      << seriesMessage;
 }
 
 // --- model only what a scene needs -----------------------------------------------------------
@@ -329,7 +390,7 @@ TEST(AnimationPlan, StaticSceneBuildsItsIndexOnce) {
                                 "output: {exr: out/f.####.exr}\n" +
                                     std::string(kCameraPath));
   const AnimationPlan plan = makePlan(scene, framesOption("1-10"));
-  EXPECT_TRUE(plan.steps.empty());
+  EXPECT_EQ(plan.steps.size(), 1u);  // one file: a one-step series
   EXPECT_EQ(plan.neededSteps, (std::vector<int>{0}));
   EXPECT_EQ(plan.meshStates, 1);
   CapturingSource source(scene, plan);

@@ -190,7 +190,7 @@ TEST(FrameGraph, CancelStopsStartingNewFrames) {
   FrameGraphOptions opt;
   opt.residentFrames = 1;
   opt.cancel = &cancel;
-  opt.onFrameWritten = [&](const FrameJob& j, double) {
+  opt.onFrameWritten = [&](const FrameJob& j, const FrameReport&) {
     if (j.frame == 3) cancel = true;
   };
   const FrameGraphStats st = runFrameGraph(jobs(frames, 2), src, opt);

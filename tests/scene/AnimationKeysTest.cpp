@@ -54,7 +54,7 @@ TEST_F(AnimationKeys, SequenceSceneParsesEveryKey) {
   EXPECT_DOUBLE_EQ(a.timeOfFrame(1), 0.5);
   EXPECT_DOUBLE_EQ(a.timeOfFrame(16), 1.0);
 
-  EXPECT_FALSE(s.volume.has_value());  // the pipeline loads sequences
+  ASSERT_TRUE(s.animation.volume.has_value());  // described; the pipeline loads it
   ASSERT_TRUE(a.volume.has_value());
   const Series& v = *a.volume;
   EXPECT_EQ(v.source, Series::Source::Sequence);
@@ -144,7 +144,7 @@ TEST_F(AnimationKeys, PvdSceneWithOrbitAndDefaultStereo) {
   EXPECT_DOUBLE_EQ(a.fps, 12);
   EXPECT_EQ(a.frames, "");
   EXPECT_FALSE(a.framesLoc.known());
-  EXPECT_FALSE(s.volume.has_value());
+  ASSERT_TRUE(s.animation.volume.has_value());
   ASSERT_TRUE(a.volume.has_value());
   EXPECT_EQ(a.volume->source, Series::Source::Pvd);
   EXPECT_EQ(a.volume->path, m_dir / "series/run.pvd");
@@ -179,7 +179,6 @@ TEST_F(AnimationKeys, PvdSceneWithOrbitAndDefaultStereo) {
 
 TEST_F(AnimationKeys, VdbFileIsAOneStepSeriesAndStaticCameraStays) {
   const Scene s = parseScene(test::kVdbTurnsScene, m_dir, "vdb.yaml");
-  EXPECT_FALSE(s.volume.has_value());
   ASSERT_TRUE(s.animation.volume.has_value());
   const Series& v = *s.animation.volume;
   EXPECT_EQ(v.source, Series::Source::File);
@@ -202,7 +201,6 @@ TEST_F(AnimationKeys, VtrFileAndUppercaseExtensionsAreDescribed) {
   test::writeText(m_dir / "grid.vtr", "not read\n");
   test::writeText(m_dir / "GRID.VDB", "not read\n");
   const Scene vtr = parse(std::string("volume: {file: grid.vtr, array: rho}\n") + kCamera);
-  EXPECT_FALSE(vtr.volume.has_value());
   ASSERT_TRUE(vtr.animation.volume.has_value());
   EXPECT_EQ(vtr.animation.volume->format, std::optional<Series::Format>(Series::Format::Vtr));
   EXPECT_EQ(vtr.animation.volume->arrayName, "rho");
@@ -214,13 +212,13 @@ TEST_F(AnimationKeys, VtrFileAndUppercaseExtensionsAreDescribed) {
 
 TEST_F(AnimationKeys, SceneWithoutAnimationKeysHasAnEmptyAnimation) {
   const Scene s = parse(std::string("volume: {file: grid.vtk}\n") + kMesh + kCamera);
-  EXPECT_TRUE(s.volume.has_value());  // legacy VTK: loaded as before
+  ASSERT_TRUE(s.animation.volume.has_value());  // one file: a one-step series like any other
+  EXPECT_EQ(s.animation.volume->source, AnimatedVolumeDesc::Source::File);
   const AnimationDesc& a = s.animation;
   EXPECT_DOUBLE_EQ(a.fps, 24);
   EXPECT_EQ(a.frames, "");
   EXPECT_DOUBLE_EQ(a.timeOffset, 0);
   EXPECT_EQ(a.residentSteps, 2);
-  EXPECT_FALSE(a.volume.has_value());
   EXPECT_TRUE(a.meshes.empty());
   EXPECT_FALSE(a.cameraPath.has_value());
   EXPECT_FALSE(a.cameraOrbit.has_value());

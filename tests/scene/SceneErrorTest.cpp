@@ -242,13 +242,8 @@ TEST_F(SceneErrors, SyntaxAndShapeErrors) {
                   "duplicate name 'a' in 'materials'");
 }
 
-TEST_F(SceneErrors, LoaderErrorsAreWrappedWithTheKeyLocation) {
-  test::writeText(m_dir / "bad.vtk", "# vtk DataFile Version 3.0\nnot a grid\nASCII\nDATASET POLYDATA\n");
-  EXPECT_STARTS_WITH(errorOf(std::string("volume:\n  file: bad.vtk\n") + kCamera),
-                     "scene.yaml:2:9: volume.file: ");
-  EXPECT_STARTS_WITH(errorOf(std::string("volume:\n  file: grid.vtk\n  array: nope\n") + kCamera),
-                     "scene.yaml:2:9: volume.file: ");
-}
+// Errors in the volume's data surface when the pipeline loads it (the scene only describes the
+// volume): AnimationPlan's VolumeLoadErrorsNameTheKeyAndItsLocation.
 
 TEST(SceneLoadErrors, MissingSceneFile) {
   const fs::path missing = fs::path(VOXSURF_TEST_TMPDIR) / "scene" / "does-not-exist.yaml";

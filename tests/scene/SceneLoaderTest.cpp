@@ -7,6 +7,8 @@
 
 #include "scene/AnimationTestScenes.h"
 #include "scene/SceneLoader.h"
+#include "field/ScalarField.h"
+#include "scene/VolumeFile.h"
 #include "scene/SceneTestFiles.h"
 
 namespace voxsurf {
@@ -116,10 +118,15 @@ TEST(SceneLoader, FullSceneRoundTripsEveryValue) {
   const Scene s = parseScene(kFullScene, dir, "full.yaml");
 
   EXPECT_EQ(s.sourceFile, dir / "full.yaml");
-  ASSERT_TRUE(s.volume.has_value());
-  EXPECT_EQ(s.volume->name(), "dust");
-  EXPECT_EQ(s.volume->lattice().nodeCount(0), 2);
-  EXPECT_FLOAT_EQ(s.volume->value(1, 1, 1), 7.0f);
+  ASSERT_TRUE(s.animation.volume.has_value());
+  EXPECT_EQ(s.animation.volume->path, dir / "data/booth.vtk");
+  const auto loaded = loadVolumeFile(s.animation.volume->path, s.animation.volume->grid,
+                                     s.animation.volume->arrayName);
+  const auto* volume = dynamic_cast<const ScalarField*>(loaded.get());
+  ASSERT_NE(volume, nullptr);
+  EXPECT_EQ(volume->name(), "dust");
+  EXPECT_EQ(volume->lattice().nodeCount(0), 2);
+  EXPECT_FLOAT_EQ(volume->value(1, 1, 1), 7.0f);
 
   const TransferFunctionDesc& tf = s.transferFunction;
   EXPECT_DOUBLE_EQ(tf.unitLength, 2.5);
@@ -215,7 +222,7 @@ TEST(SceneLoader, MinimalSceneGetsTheDocumentedDefaults) {
   const Scene s =
       parseScene("meshes:\n  - file: tetra.obj\ncamera: {position: [0, -5, 0], look_at: [0, 0, 0]}\n", dir,
                  "minimal.yaml");
-  EXPECT_FALSE(s.volume.has_value());
+  EXPECT_FALSE(s.animation.volume.has_value());
 
   const TransferFunctionDesc tf0;
   EXPECT_TRUE(s.transferFunction.points.empty());
@@ -304,9 +311,13 @@ TEST(SceneLoader, LoadSceneResolvesPathsAgainstTheSceneFileDirectory) {
                   "output: {png: preview.png}\n");
   const Scene s = loadScene(dir / "scenes/booth.yaml");
   EXPECT_EQ(s.sourceFile, dir / "scenes/booth.yaml");
-  ASSERT_TRUE(s.volume.has_value());
-  EXPECT_EQ(s.volume->name(), "density");
-  EXPECT_FLOAT_EQ(s.volume->maxValue(), 7.0f);
+  ASSERT_TRUE(s.animation.volume.has_value());
+  EXPECT_EQ(s.animation.volume->path, dir / "vol/grid.vtk");
+  const auto loaded = loadVolumeFile(s.animation.volume->path, "", s.animation.volume->arrayName);
+  const auto* volume = dynamic_cast<const ScalarField*>(loaded.get());
+  ASSERT_NE(volume, nullptr);
+  EXPECT_EQ(volume->name(), "density");
+  EXPECT_FLOAT_EQ(volume->maxValue(), 7.0f);
   EXPECT_TRUE(s.objects.empty());
   EXPECT_EQ(s.output.exr, dir / "scenes/out/booth.exr");
   EXPECT_EQ(s.output.png, dir / "scenes/preview.png");

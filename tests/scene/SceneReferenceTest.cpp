@@ -89,7 +89,8 @@ TEST(SceneReference, FullExampleIsAValidScene) {
   test::writeTinyVtk(dir / "booth.vtk", "dust");
   test::writeTetraObj(dir / "table.obj");
   const Scene s = parseScene(example, dir, "booth.yaml");
-  EXPECT_TRUE(s.volume.has_value());
+  ASSERT_TRUE(s.animation.volume.has_value());
+  EXPECT_EQ(s.animation.volume->path, dir / "booth.vtk");
   EXPECT_EQ(s.objects.size(), 2u);
   EXPECT_EQ(s.output.exr, dir / "out/booth.exr");
 }
@@ -100,7 +101,6 @@ TEST(SceneReference, AnimationExampleIsAValidScene) {
   const fs::path dir = test::sceneTestDir("reference-animation");
   test::writeTetraObj(dir / "table.obj");  // the sequences are not read by the loader
   const Scene s = parseScene(blocks[1], dir, "plume.yaml");
-  EXPECT_FALSE(s.volume.has_value());
   ASSERT_TRUE(s.animation.volume.has_value());
   EXPECT_EQ(s.animation.volume->source, AnimatedVolumeDesc::Source::Sequence);
   EXPECT_EQ(s.objects.size(), 1u);

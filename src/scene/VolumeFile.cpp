@@ -1,0 +1,54 @@
+#include "scene/VolumeFile.h"
+
+#include <algorithm>
+#include <cctype>
+#include <system_error>
+
+#include <openvdb/io/File.h>
+
+#include "vdb/VdbIo.h"
+#include "volumeio/VtkRectilinear.h"
+#include "volumeio/VtrReader.h"
+
+namespace voxsurf {
+
+namespace {
+std::string lowerExtension(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+std::size_t vdbGridBytes(const std::filesystem::path& file, const std::string& gridName) {
+  try {
+    initializeOpenVdb();
+    openvdb::io::File f(file.string());
+    f.open(/*delayLoad=*/false);
+    const std::string name = gridName.empty() ? listFloatGrids(file).at(0) : gridName;
+    const openvdb::GridBase::Ptr meta = f.readGridMetadata(name);
+    f.close();
+    if (const auto bytes = meta->getMetadata<openvdb::Int64Metadata>(openvdb::GridBase::META_FILE_MEM_BYTES))
+      return std::size_t(std::max<openvdb::Int64>(bytes->value(), 0));
+  } catch (...) {
+    // Unreadable or no such grid: the load itself reports it with a proper message.
+  }
+  return 0;
+}
+}  // namespace
+
+std::shared_ptr<const Volume> loadVolumeFile(const std::filesystem::path& file, const std::string& grid,
+                                             const std::string& array) {
+  const std::string ext = lowerExtension(file);
+  if (ext == ".vdb") return loadVdbVolume(file, grid);
+  if (ext == ".vtr") return std::make_shared<ScalarField>(readVtr(file, array));
+  return std::make_shared<ScalarField>(readVtkRectilinear(file, array));
+}
+
+std::size_t estimateVolumeBytes(const std::filesystem::path& file, const std::string& grid) {
+  if (lowerExtension(file) == ".vdb") return vdbGridBytes(file, grid);
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(file, ec);
+  return ec ? 0 : std::size_t(size) * 4;
+}
+
+}  // namespace voxsurf

@@ -1,0 +1,27 @@
+#pragma once
+// Volume files by kind: the one place that maps a file to its reader (.vdb -> OpenVDB grid,
+// .vtr -> VTK XML rectilinear grid, anything else -> legacy VTK rectilinear grid). The scene
+// describes its volume (Scene::volume); the frame pipeline loads it through this, for still
+// images and animations alike.
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "field/Volume.h"
+
+namespace voxsurf {
+
+/// Loads one volume file by its extension (case-insensitive). `grid` names the VDB grid (empty:
+/// the first float grid), `array` the VTK array (empty: the first scalar array). Throws
+/// InputError naming the file.
+std::shared_ptr<const Volume> loadVolumeFile(const std::filesystem::path& file, const std::string& grid,
+                                             const std::string& array);
+
+/// Resident bytes a loaded volume will take, estimated without reading its data: for .vdb the
+/// grid's own `file_mem_bytes` metadata (what OpenVDB recorded when it wrote the grid), for VTK
+/// files the value bytes (file size) plus three gradient components per node (x 4). 0 when the
+/// file cannot be read (the load reports that).
+std::size_t estimateVolumeBytes(const std::filesystem::path& file, const std::string& grid);
+
+}  // namespace voxsurf
