@@ -122,11 +122,13 @@ AnimationPlan makePlan(const Scene& scene, const PlanOptions& options) {
   plan.fps = a.fps;
   plan.residentSteps = a.residentSteps;
   plan.stereo = a.stereo.has_value();
+
+  if (a.volume) plan.steps = listSteps(*a.volume, a.fps);
   // An animation: frames asked for, or anything that changes from frame to frame. A still image
-  // (one volume file, static meshes and camera, mono or stereo) is the one-frame plan of frame 1.
-  const bool volumeSeries = a.volume && a.volume->source != AnimatedVolumeDesc::Source::File;
-  plan.animated = options.frames || options.chunk || !a.frames.empty() || volumeSeries || !a.meshes.empty() ||
-                  a.cameraPath || a.cameraOrbit;
+  // (a volume of one step, static meshes and camera, mono or stereo) is the one-frame plan of
+  // frame 1.
+  plan.animated = options.frames || options.chunk || !a.frames.empty() || plan.steps.size() > 1 ||
+                  !a.meshes.empty() || a.cameraPath || a.cameraOrbit;
 
   // Frames.
   std::vector<int> frames = {1};
@@ -145,7 +147,6 @@ AnimationPlan makePlan(const Scene& scene, const PlanOptions& options) {
   // Volume steps and their mapping to frames.
   std::optional<TimeMapping> mapping;
   if (a.volume) {
-    plan.steps = listSteps(*a.volume, a.fps);
     std::vector<double> times;
     for (const auto& s : plan.steps) times.push_back(s.time);
     const double frameOffset = 1.0 - a.timeOffset * a.fps;  // the frame that shows scene time 0
