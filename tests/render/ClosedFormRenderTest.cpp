@@ -1,4 +1,4 @@
-// Renders compared against closed-form answers (HARD_CASES rows 3, 5, 12, 13, 19, 21-24, 27).
+// Renders compared against closed-form answers (docs/hard-cases.md rows 3, 5-7, 11-13, 19, 24, 26, 27, 29).
 #include <gtest/gtest.h>
 
 #include <cmath>

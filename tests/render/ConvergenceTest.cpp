@@ -1,5 +1,5 @@
 // Error against a converged reference as the step shrinks: the measured order of the midpoint
-// scheme with opacity correction and partial segments (HARD_CASES rows 21-24).
+// scheme with opacity correction and partial segments (docs/hard-cases.md rows 21-24).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // Shader: eq. (1) volume samples, eq. (4) surface hits, eq. (5) translucent opacity, depth cue,
 // headlight. Expected values are computed here in double precision from the paper's formulas
-// (PAPER.md) with the conventions of Shader.h; the shader computes in float, hence 1e-6 relative.
+// (docs/algorithm.md) with the conventions of Shader.h; the shader computes in float, hence 1e-6 relative.
 #include <gtest/gtest.h>
 
 #include <algorithm>

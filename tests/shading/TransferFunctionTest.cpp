@@ -148,7 +148,7 @@ TEST(TransferFunction, NoControlPointsIsTransparent) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Opacity per unit length (HARD_CASES: opacity correction is what makes sampling converge)
+// Opacity per unit length (docs/hard-cases.md: opacity correction is what makes sampling converge)
 
 TEST(TransferFunction, OpacityIsPerUnitLength) {
   TransferFunctionDesc d;
