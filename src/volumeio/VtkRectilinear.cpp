@@ -55,8 +55,8 @@ void RectilinearParser::parsePreamble() {
   if (line.size() < kMagic.size() || !iequals(line.substr(0, kMagic.size()), kMagic)) {
     if (line.find("<?xml") != std::string_view::npos || line.find("<VTKFile") != std::string_view::npos) {
       m_in.fail(
-          "not a legacy VTK file: this is an XML VTK file (.vtr/.vti), which is not supported; "
-          "save the data as a legacy .vtk RECTILINEAR_GRID");
+          "not a legacy VTK file: this is an XML VTK file; a RectilinearGrid is read as .vtr, so "
+          "give the file the .vtr extension (.vti image data is not supported)");
     }
     m_in.fail("not a legacy VTK file: the first line is " + quoteForMessage(line) +
               ", expected '# vtk DataFile Version x.y'");
