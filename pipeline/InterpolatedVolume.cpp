@@ -1,5 +1,6 @@
 #include "pipeline/InterpolatedVolume.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "base/Error.h"
@@ -46,6 +47,31 @@ bool InterpolatedVolume::loadCell(const CellIndex& c, CellData& out, VolumeAcces
     out.gradient[n] = out.gradient[n] * u + b.gradient[n] * w;
   }
   return true;
+}
+
+bool InterpolatedVolume::loadCellValues(const CellIndex& c, float value[8], VolumeAccessor* accessor) const {
+  auto* pa = static_cast<PairAccessor*>(accessor);
+  float b[8];
+  const bool okA = m_a->loadCellValues(c, value, pa ? pa->a.get() : nullptr);
+  const bool okB = m_b->loadCellValues(c, b, pa ? pa->b.get() : nullptr);
+  if (!okA || !okB) return false;
+  const float w = float(m_w), u = 1.0f - w;
+  for (int n = 0; n < 8; ++n) value[n] = u * value[n] + w * b[n];
+  return true;
+}
+
+BlockRange InterpolatedVolume::blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,
+                                          VolumeAccessor* accessor) const {
+  auto* pa = static_cast<PairAccessor*>(accessor);
+  const BlockRange a = m_a->blockRange(first, end, withGradient, pa ? pa->a.get() : nullptr);
+  const BlockRange b = m_b->blockRange(first, end, withGradient, pa ? pa->b.get() : nullptr);
+  BlockRange r;
+  r.anyData = a.anyData && b.anyData;
+  r.allData = a.allData && b.allData;
+  r.lo = std::min(a.lo, b.lo);
+  r.hi = std::max(a.hi, b.hi);
+  r.maxGradient = std::max(a.maxGradient, b.maxGradient);
+  return r;
 }
 
 float InterpolatedVolume::valueAt(const Vec3& p, VolumeAccessor* accessor) const {

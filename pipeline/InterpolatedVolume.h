@@ -18,6 +18,11 @@ class InterpolatedVolume : public Volume {
   const Affine3& worldToVolume() const override { return m_a->worldToVolume(); }
   std::unique_ptr<VolumeAccessor> makeAccessor() const override;
   bool loadCell(const CellIndex& c, CellData& out, VolumeAccessor* accessor) const override;
+  bool loadCellValues(const CellIndex& c, float value[8], VolumeAccessor* accessor) const override;
+  /// The union of both steps' ranges (a blend lies between them; its gradient is at most the
+  /// larger bound); data only where both have it.
+  BlockRange blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,
+                        VolumeAccessor* accessor) const override;
   float valueAt(const Vec3& p, VolumeAccessor* accessor) const override;
   const std::string& name() const override { return m_a->name(); }
 

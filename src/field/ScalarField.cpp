@@ -146,6 +146,40 @@ bool ScalarField::loadCell(const CellIndex& c, CellData& out, VolumeAccessor*) c
   return finite;  // a no-data corner makes the whole cell transparent (the NaN policy)
 }
 
+bool ScalarField::loadCellValues(const CellIndex& c, float value[8], VolumeAccessor*) const {
+  const std::size_t nx = std::size_t(m_lattice.nodeCount(0));
+  const std::size_t nxy = nx * std::size_t(m_lattice.nodeCount(1));
+  const std::size_t base = m_lattice.nodeId(c[0], c[1], c[2]);
+  const std::size_t offset[8] = {0, 1, nx, nx + 1, nxy, nxy + 1, nxy + nx, nxy + nx + 1};
+  bool finite = true;
+  for (int n = 0; n < 8; ++n) {
+    value[n] = m_values[base + offset[n]];
+    finite = finite && !std::isnan(value[n]);
+  }
+  return finite;
+}
+
+BlockRange ScalarField::blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,
+                                   VolumeAccessor*) const {
+  BlockRange r;
+  for (int k = first[2]; k <= end[2]; ++k)
+    for (int j = first[1]; j <= end[1]; ++j) {
+      const std::size_t row = m_lattice.nodeId(0, j, k);
+      for (int i = first[0]; i <= end[0]; ++i) {
+        const float v = m_values[row + std::size_t(i)];
+        if (std::isnan(v)) {
+          r.allData = false;
+          continue;
+        }
+        r.anyData = true;
+        r.lo = std::min(r.lo, v);
+        r.hi = std::max(r.hi, v);
+        if (withGradient) r.maxGradient = std::max(r.maxGradient, length(m_gradients[row + std::size_t(i)]));
+      }
+    }
+  return r;
+}
+
 float ScalarField::valueAt(const Vec3& p, VolumeAccessor*) const {
   CellIndex c;
   if (!locate(p, c)) return std::numeric_limits<float>::quiet_NaN();

@@ -32,6 +32,11 @@ class ScalarField : public Volume {
   const Affine3& worldToVolume() const override { return m_identity; }
   std::unique_ptr<VolumeAccessor> makeAccessor() const override { return nullptr; }
   bool loadCell(const CellIndex& c, CellData& out, VolumeAccessor*) const override;
+  bool loadCellValues(const CellIndex& c, float value[8], VolumeAccessor*) const override;
+  /// Over the block's nodes: their finite values and node gradients (a NaN node means the cells
+  /// around it have no data).
+  BlockRange blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,
+                        VolumeAccessor*) const override;
   float valueAt(const Vec3& p, VolumeAccessor*) const override;
   std::size_t memoryBytes() const override {
     return m_values.size() * sizeof(float) + m_gradients.size() * sizeof(Vec3f);

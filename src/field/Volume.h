@@ -4,6 +4,7 @@
 //  - ScalarField (rectilinear, dense, lattice in world units, identity map);
 //  - VdbVolume (OpenVDB, sparse, index-space lattice, the grid's affine transform).
 // Cells are the boxes between 8 neighbouring lattice nodes; corner order is di + 2 dj + 4 dk.
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -16,6 +17,17 @@ namespace voxsurf {
 struct CellData {
   float value[8];
   Vec3f gradient[8];
+};
+
+/// The value range of a block of cells, for empty-space skipping (render/BrickTable.h).
+/// Conservative: every sample a cell of the block with data can produce has a value in
+/// [lo, hi] and a gradient magnitude <= maxGradient.
+struct BlockRange {
+  float lo = std::numeric_limits<float>::infinity();
+  float hi = -std::numeric_limits<float>::infinity();
+  float maxGradient = 0;  ///< only when asked for (withGradient); else 0
+  bool anyData = false;   ///< some cell of the block may have data
+  bool allData = true;    ///< every cell of the block has data (no data boundary inside)
 };
 
 /// Per-thread state of a volume (e.g. an OpenVDB value accessor). Created by makeAccessor(),
@@ -36,6 +48,12 @@ class Volume {
   /// Corner data of cell c; false when the cell has no data (sparse inactive space, or a corner
   /// without data) and must not be sampled.
   virtual bool loadCell(const CellIndex& c, CellData& out, VolumeAccessor* accessor) const = 0;
+  /// The corner values only: cheaper where no gradient is needed. Same data rule as loadCell.
+  virtual bool loadCellValues(const CellIndex& c, float value[8], VolumeAccessor* accessor) const;
+  /// The range of the cells [first, end) (per axis, end exclusive). The default loads every
+  /// cell; volumes override it with something faster. Thread-safe with per-thread accessors.
+  virtual BlockRange blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,
+                                VolumeAccessor* accessor) const;
   /// Trilinear value at a volume-space point (NaN outside the data).
   virtual float valueAt(const Vec3& volumePoint, VolumeAccessor* accessor) const = 0;
   virtual const std::string& name() const = 0;

@@ -1,5 +1,7 @@
 #include "render/RayIntegrator.h"
 
+#include "render/RayState.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -46,32 +48,30 @@ double defaultStep(const Volume& volume) {
   return 0.5 * best;
 }
 
-struct RayIntegrator::RayState {
-  Vec3 origin, dir;  // in the volume's space (walk, triangle tests, sampling); t is shared with world
-  Vec3f viewDir;     // towards the eye
-  double tStart = 0;
-  double transmittance = 1;
-  double r = 0, g = 0, b = 0;
-  float depth = std::numeric_limits<float>::infinity();
-  int solidsInside = 0;  // objects with insideDepth > 0
-  bool done = false;
-  RayScratch* scratch = nullptr;
-
-  void composite(const Rgb& c, double alpha, double t) {
-    const double w = transmittance * alpha;
-    r += w * c.r;
-    g += w * c.g;
-    b += w * c.b;
-    transmittance *= (1.0 - alpha);
-    if (transmittance <= 0.5 && std::isinf(depth)) depth = float(t);
-  }
-};
-
 RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& settings)
     : m_scene(scene), m_settings(settings), m_shader(scene.lighting) {
   if (scene.volume) {
     m_step = settings.step > 0 ? settings.step : defaultStep(*scene.volume);
     m_volumeVisible = scene.transferFunction.anyOpacity();
+    m_needGradient = scene.transferFunction.hasIsoContours() || scene.volumeShading.enabled;
+  }
+  if (scene.volume && m_volumeVisible && settings.sampling == Sampling::Lattice &&
+      BrickTable::bricksFor(scene.volume->lattice()) <= BrickTable::kMaxBricks) {
+    m_bricks = scene.bricks ? scene.bricks
+                            : std::make_shared<BrickTable>(*scene.volume, scene.transferFunction,
+                                                           settings.skipEmpty, scene.accel->grid,
+                                                           scene.accel->index);
+    // Cells narrower than the step along an axis (world units) get their faces cut.
+    const Lattice& L = scene.volume->lattice();
+    const Affine3 toWorld = scene.volume->worldToVolume().inverse();
+    for (int a = 0; a < 3; ++a) {
+      Vec3 axis;
+      axis[std::size_t(a)] = 1.0;
+      const double worldPerUnit = length(toWorld.linear(axis));
+      m_thin[a].resize(std::size_t(L.cellCount(a)));
+      for (int i = 0; i < L.cellCount(a); ++i)
+        m_thin[a][std::size_t(i)] = (L.coord(a, i + 1) - L.coord(a, i)) * worldPerUnit < m_step ? 1 : 0;
+    }
   }
   for (const auto& o : scene.surfaces->objects()) m_anySolid = m_anySolid || o.solid;
   m_solidBounds = scene.surfaces->solidBounds();
@@ -211,10 +211,8 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
     if (h.t >= tStart) shadeHit(s, h);
   };
 
-  CellWalker walker(grid.lattice, s.origin, s.dir, tBegin, kInf);
-  CellSpan span;
-  while (!s.done && walker.next(span)) {
-    for (const std::uint32_t ti : index.trianglesIn(grid.lattice.cellId(span.cell))) {
+  auto testTriangles = [&](const CellIndex& cell) {
+    for (const std::uint32_t ti : index.trianglesIn(grid.lattice.cellId(cell))) {
       if (scratch.mailbox[ti] == scratch.stamp) continue;
       scratch.mailbox[ti] = scratch.stamp;
       ++scratch.triangleTests;
@@ -231,19 +229,78 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
       h.b2 = float(th.b2);
       scratch.history.insert(h);
     }
+  };
+  // The t at which the ray leaves brick `b` (volume cells), from the index lattice's planes as
+  // the walker computes them, so a walker restarted there starts in the next cell.
+  auto brickExit = [&](const CellIndex& vc) {
+    double t = kInf;
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t ax = std::size_t(a);
+      if (s.dir[ax] == 0.0) continue;
+      const int lo = (vc[ax] / BrickTable::kSize) * BrickTable::kSize;
+      const int hi = std::min(lo + BrickTable::kSize, grid.volumeCells[ax]);
+      const int node = (s.dir[ax] > 0 ? hi : lo) + grid.volumeOffset[ax];
+      t = std::min(t, (grid.lattice.coord(a, node) - s.origin[ax]) / s.dir[ax]);
+    }
+    return t;
+  };
+
+  const bool lattice = sampleVolume && m_bricks;
+  CellWalker walker(grid.lattice, s.origin, s.dir, tBegin, kInf);
+  CellSpan span;
+  std::size_t lastBrick = SIZE_MAX;
+  double walkEnd = tBegin;
+  while (!s.done && walker.next(span)) {
+    ++scratch.cellsVisited;
+    walkEnd = span.t1;
     CellIndex vc{};
-    const bool volumeCell =
-        sampleVolume && grid.toVolumeCell(span.cell, vc) &&
-        (!m_settings.skipEmpty || m_scene.activeCells.active(vc, m_scene.volume->lattice()));
+    const bool inVolume = sampleVolume && grid.toVolumeCell(span.cell, vc);
+    if (!lattice) {
+      testTriangles(span.cell);
+      const bool volumeCell =
+          inVolume && (!m_settings.skipEmpty || m_scene.activeCells.active(vc, m_scene.volume->lattice()));
+      double cursor = span.t0;
+      while (!s.done && scratch.history.takeCluster(span.t1, false, scratch.events)) {
+        if (volumeCell) integrateVolume(s, cursor, scratch.events.front().t, vc);
+        for (const SurfaceHit& e : scratch.events)
+          if (!s.done) applyHit(e);
+        cursor = std::max(cursor, scratch.events.front().t);
+      }
+      if (volumeCell && !s.done) integrateVolume(s, cursor, span.t1, vc);
+      continue;
+    }
+    const std::size_t brickId = inVolume ? m_bricks->id(BrickTable::brickOf(vc)) : SIZE_MAX;
+    const BrickTable::Brick* brick = inVolume ? &m_bricks->at(brickId) : nullptr;
+    if (!brick || brick->triangles) testTriangles(span.cell);
+    const bool cutFaces = !inVolume || brick->state == BrickTable::State::Partial || thinCell(vc);
+    std::swap(s.prev, s.cur);
+    s.cur.t0 = span.t0;
+    s.cur.t1 = span.t1;
+    s.cur.vc = vc;
+    s.cur.volumeCell = inVolume && brick->state != BrickTable::State::Empty;
+    s.cur.loaded = false;
+    s.zero = !s.cur.volumeCell;
+    if (cutFaces || brickId != lastBrick) closeAt(s, span.t0);
+    lastBrick = brickId;
     double cursor = span.t0;
     while (!s.done && scratch.history.takeCluster(span.t1, false, scratch.events)) {
-      if (volumeCell) integrateVolume(s, cursor, scratch.events.front().t, vc);
+      march(s, cursor, scratch.events.front().t, true);
       for (const SurfaceHit& e : scratch.events)
         if (!s.done) applyHit(e);
       cursor = std::max(cursor, scratch.events.front().t);
     }
-    if (volumeCell && !s.done) integrateVolume(s, cursor, span.t1, vc);
+    if (!s.done) march(s, cursor, span.t1, cutFaces);
+    // An Empty brick without triangles: nothing in it to sample or hit, cross it in one step.
+    if (!s.done && brick && brick->state == BrickTable::State::Empty && !brick->triangles) {
+      const double tExit = brickExit(vc);
+      if (tExit > span.t1) {
+        walker = CellWalker(grid.lattice, s.origin, s.dir, tExit, kInf);
+        s.pend = std::numeric_limits<double>::quiet_NaN();  // the next piece starts at tExit
+        walkEnd = tExit;
+      }
+    }
   }
+  if (lattice && !s.done) closeAt(s, walkEnd);
   // Clusters left when the walk ends (hits on or just past the lattice's exit face).
   while (!s.done && scratch.history.takeCluster(kInf, true, scratch.events))
     for (const SurfaceHit& e : scratch.events)

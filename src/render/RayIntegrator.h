@@ -3,10 +3,16 @@
 // cell's polygons once per ray into the hit history, integrate the volume between hits outside
 // solids, shade and composite hits front to back, stop on exit, opacity ~1 or an opaque hit.
 //
-// Sampling: the sampled part of the ray is cut at the global step lattice t = tStart + k*step
-// (never restarted per cell), at cell faces and at surface hits; each piece of length L is
-// integrated with the midpoint rule: alpha = 1 - exp(-sigma(mid) L). Partial pieces before a
-// hit or the grid exit are integrated, not dropped (2nd-order convergence in the step).
+// Sampling (RenderSettings::sampling): the sampled part of the ray is cut into pieces, each
+// integrated with the midpoint rule, alpha = 1 - exp(-sigma(mid) L), with sigma from the
+// trilinear field of the cell that holds the midpoint. Lattice (default): cuts at the global
+// step lattice t = tStart + k*step (never restarted per cell), at surface hits, at brick faces
+// (BrickTable.h), and at the faces of cells that are thinner than the step, lie next to missing
+// data or outside the volume; so there is about one sample per step, no piece crosses a jump
+// in the data, and thin cells are still sampled. CellPieces: also at every cell face. Partial
+// pieces before a hit or the grid exit are integrated, not dropped (2nd-order convergence).
+// Bricks that are Empty under the transfer function and hold no triangles are crossed in one
+// step of the walk.
 //
 // Inside state: one depth counter per solid object. Rays whose start lies inside the solids'
 // bounding box are extended backwards to outside it; crossings on that unseen prefix only
@@ -36,6 +42,7 @@ struct RayScratch {
   const Volume* accessorOwner = nullptr;
   std::uint64_t samples = 0;  ///< volume samples taken (statistics)
   std::uint64_t triangleTests = 0;
+  std::uint64_t cellsVisited = 0;  ///< walk steps (a crossed empty brick counts once)
 
   void prepare(std::size_t triangles, std::size_t objects, const Volume* volume) {
     if (volume != accessorOwner) {
@@ -63,10 +70,19 @@ class RayIntegrator {
   RayResult trace(const Vec3& origin, const Vec3& dir, double tStart, RayScratch& scratch) const;
 
   double step() const { return m_step; }
+  const BrickTable* bricks() const { return m_bricks.get(); }
 
  private:
   struct RayState;
+  struct MarchCell;
+  // CellPieces: one cell's range [a, b].
   void integrateVolume(RayState& s, double a, double b, const CellIndex& volumeCell) const;
+  // Lattice (VolumeMarch.cpp): pieces up to b, the last one closed at b when `close`.
+  void march(RayState& s, double a, double b, bool close) const;
+  void closeAt(RayState& s, double t) const;
+  void samplePiece(RayState& s, double p0, double p1) const;
+  void loadMarchCell(RayState& s, MarchCell& c) const;
+  bool thinCell(const CellIndex& volumeCell) const;
   void shadeHit(RayState& s, const SurfaceHit& h) const;
 
   const RenderScene& m_scene;
@@ -76,6 +92,9 @@ class RayIntegrator {
   bool m_volumeVisible = false;
   Box3 m_solidBounds;
   bool m_anySolid = false;
+  bool m_needGradient = false;
+  std::shared_ptr<const BrickTable> m_bricks;    ///< Lattice sampling with a volume
+  std::vector<std::uint8_t> m_thin[3];            ///< per axis and cell: narrower than the step
 };
 
 /// The default step for `step == 0`: half the smallest per-axis median cell width, in world units.

@@ -6,6 +6,7 @@
 
 #include "field/ScalarField.h"
 #include "render/ActiveCells.h"
+#include "render/BrickTable.h"
 #include "shading/Lighting.h"
 #include "shading/Material.h"
 #include "shading/TransferFunction.h"
@@ -40,6 +41,9 @@ struct RenderScene {
   /// Empty-space skipping for `volume` under `transferFunction`; empty = sample every cell.
   /// Rebuild it whenever either changes (see ActiveCells.h).
   ActiveCells activeCells;
+  /// Bricks for `volume` under `transferFunction` and `accel` (render/BrickTable.h); null: the
+  /// renderer builds them per image. Share one per frame between views.
+  std::shared_ptr<const BrickTable> bricks;
 };
 
 }  // namespace voxsurf

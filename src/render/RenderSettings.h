@@ -4,6 +4,15 @@
 
 namespace voxsurf {
 
+/// How the sampled part of a ray is cut into midpoint-rule pieces (docs/algorithm.md).
+enum class Sampling {
+  /// At the global step lattice t = tStart + k step, at surface hits, at brick faces, and at the
+  /// faces of cells thinner than the step or next to missing data: about one sample per step.
+  Lattice,
+  /// Also at every cell face (the scheme before 0.2): more samples, the same order.
+  CellPieces,
+};
+
 struct RenderSettings {
   int width = 640;
   int height = 360;
@@ -18,6 +27,7 @@ struct RenderSettings {
   /// false samples every cell (the reference for the bit-identity test).
   bool skipEmpty = true;
   int threads = 0;  ///< 0 = all hardware threads
+  Sampling sampling = Sampling::Lattice;
 };
 
 }  // namespace voxsurf

@@ -36,6 +36,11 @@ class SurfaceIndex {
   std::span<const std::uint32_t> trianglesIn(std::size_t cellId) const;
   const SurfaceIndexStats& stats() const { return m_stats; }
   IndexBuilder builder() const { return m_builder; }
+  /// Ids of the cells with a non-empty list, sorted (empty for IndexBuilder::None, where every
+  /// cell lists every triangle).
+  std::span<const std::uint64_t> occupiedCells() const { return m_cells; }
+  /// Triangles listed per cell with IndexBuilder::None (all of them), else 0.
+  std::size_t everywhereCount() const { return m_builder == IndexBuilder::None ? m_triangles.size() : 0; }
 
  private:
   IndexBuilder m_builder = IndexBuilder::Exact;

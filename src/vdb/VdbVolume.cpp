@@ -1,5 +1,6 @@
 #include "vdb/VdbVolume.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -138,6 +139,85 @@ bool VdbVolume::loadCell(const CellIndex& c, CellData& out, VolumeAccessor* acce
   }
   TemporaryAccessor acc(m_grid->constTree());
   return loadCellWith(c, out, acc);
+}
+
+bool VdbVolume::loadCellValues(const CellIndex& c, float value[8], VolumeAccessor* accessor) const {
+  const openvdb::Coord base = m_origin + openvdb::Coord(c[0], c[1], c[2]);
+  auto load = [&](auto& acc) {
+    for (int n = 0; n < 8; ++n)
+      if (!probe(acc, base.offsetBy(n & 1, (n >> 1) & 1, (n >> 2) & 1), value[n])) return false;
+    return true;
+  };
+  if (accessor) return load(static_cast<VdbAccessor*>(accessor)->acc);
+  TemporaryAccessor acc(m_grid->constTree());
+  return load(acc);
+}
+
+template <typename Acc>
+BlockRange VdbVolume::blockRangeWith(const CellIndex& first, const CellIndex& end, bool withGradient,
+                                     Acc& acc) const {
+  BlockRange r;
+  // The block's nodes (voxels), grown by one voxel when the gradient bound needs neighbours.
+  const int grow = withGradient ? 1 : 0;
+  const openvdb::Coord lo = m_origin + openvdb::Coord(first[0], first[1], first[2]);
+  const openvdb::Coord hi = m_origin + openvdb::Coord(end[0], end[1], end[2]);  // inclusive
+  float gLo = std::numeric_limits<float>::infinity(), gHi = -gLo;
+  bool allActive = true;
+  const auto visit = [&](const openvdb::Coord& ijk, float v, bool on) {
+    const bool inner = ijk.x() >= lo.x() && ijk.x() <= hi.x() && ijk.y() >= lo.y() && ijk.y() <= hi.y() &&
+                       ijk.z() >= lo.z() && ijk.z() <= hi.z();
+    const bool data = on && std::isfinite(v);
+    if (inner) {
+      if (!data) {
+        allActive = false;
+        return;
+      }
+      r.anyData = true;
+      r.lo = std::min(r.lo, v);
+      r.hi = std::max(r.hi, v);
+    }
+    if (data) {
+      gLo = std::min(gLo, v);
+      gHi = std::max(gHi, v);
+    }
+  };
+  constexpr int L = openvdb::FloatTree::LeafNodeType::DIM;
+  const openvdb::Coord glo = lo.offsetBy(-grow), ghi = hi.offsetBy(grow);
+  for (int bx = glo.x() & ~(L - 1); bx <= ghi.x(); bx += L)
+    for (int by = glo.y() & ~(L - 1); by <= ghi.y(); by += L)
+      for (int bz = glo.z() & ~(L - 1); bz <= ghi.z(); bz += L) {
+        const openvdb::Coord origin(bx, by, bz);
+        const auto* leaf = acc.probeConstLeaf(origin);
+        float tileValue = 0;
+        const bool tileOn = leaf ? false : acc.probeValue(origin, tileValue);
+        for (int x = std::max(bx, glo.x()); x <= std::min(bx + L - 1, ghi.x()); ++x)
+          for (int y = std::max(by, glo.y()); y <= std::min(by + L - 1, ghi.y()); ++y)
+            for (int z = std::max(bz, glo.z()); z <= std::min(bz + L - 1, ghi.z()); ++z) {
+              const openvdb::Coord ijk(x, y, z);
+              if (leaf) {
+                const auto off = leaf->coordToOffset(ijk);
+                visit(ijk, leaf->getValue(off), leaf->isValueOn(off));
+              } else {
+                visit(ijk, tileValue, tileOn);
+              }
+            }
+      }
+  // A cell has data only if all 8 corners do; "some data" is conservative (any active node).
+  r.allData = allActive;
+  if (withGradient && gHi >= gLo) {
+    double norm = 0;  // Frobenius norm of the index-from-world linear part
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) norm += m_worldToIndex.a[i][j] * m_worldToIndex.a[i][j];
+    r.maxGradient = float(std::sqrt(norm) * std::sqrt(3.0) * (double(gHi) - double(gLo)) * 1.0001);
+  }
+  return r;
+}
+
+BlockRange VdbVolume::blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,
+                                 VolumeAccessor* accessor) const {
+  if (accessor) return blockRangeWith(first, end, withGradient, static_cast<VdbAccessor*>(accessor)->acc);
+  TemporaryAccessor acc(m_grid->constTree());
+  return blockRangeWith(first, end, withGradient, acc);
 }
 
 template <typename Acc>

@@ -53,6 +53,12 @@ class VdbVolume : public Volume {
   /// nullptr works too but builds a temporary accessor per call (slow).
   std::unique_ptr<VolumeAccessor> makeAccessor() const override;
   bool loadCell(const CellIndex& c, CellData& out, VolumeAccessor* accessor) const override;
+  bool loadCellValues(const CellIndex& c, float value[8], VolumeAccessor* accessor) const override;
+  /// From the tree's leaves and tiles, 8^3 voxels at a time (no per-voxel probes). The gradient
+  /// bound is |A| sqrt(3) (max - min) over the block grown by one voxel (every central or
+  /// one-sided difference is at most max - min), A the linear part of worldToVolume().
+  BlockRange blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,
+                        VolumeAccessor* accessor) const override;
   /// Trilinear in the 8 voxels around the index-space point; NaN unless all are active and finite.
   float valueAt(const Vec3& indexPoint, VolumeAccessor* accessor) const override;
   const std::string& name() const override { return m_name; }
@@ -71,6 +77,8 @@ class VdbVolume : public Volume {
   bool loadCellWith(const CellIndex& c, CellData& out, Acc& acc) const;
   template <typename Acc>
   float valueAtWith(const Vec3& p, Acc& acc) const;
+  template <typename Acc>
+  BlockRange blockRangeWith(const CellIndex& first, const CellIndex& end, bool withGradient, Acc& acc) const;
 
   openvdb::FloatGrid::ConstPtr m_grid;
   Lattice m_lattice;

@@ -35,6 +35,16 @@ class CountingVolume : public Volume {
     if (ok) ++withData;
     return ok;
   }
+  bool loadCellValues(const CellIndex& c, float value[8], VolumeAccessor* a) const override {
+    ++calls;
+    const bool ok = m_v.loadCellValues(c, value, a);
+    if (ok) ++withData;
+    return ok;
+  }
+  BlockRange blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,
+                        VolumeAccessor* a) const override {
+    return m_v.blockRange(first, end, withGradient, a);
+  }
   float valueAt(const Vec3& p, VolumeAccessor* a) const override { return m_v.valueAt(p, a); }
   const std::string& name() const override { return m_v.name(); }
   void reset() { calls = withData = 0; }
@@ -161,6 +171,7 @@ TEST(VdbRender, SparseBallSamplesOnlyCellsWithAllCornersActive) {
   RayScratch scratch;
   RayGen gen;
   int through = 0, missed = 0;
+  std::uint64_t walkedCells = 0, referenceCells = 0;
   for (int i = 0; i < 300; ++i) {
     Vec3 o, d, oi, di;
     // Half aimed at the ball, half anywhere in the 256^3 box (mostly inactive space).
@@ -170,11 +181,16 @@ TEST(VdbRender, SparseBallSamplesOnlyCellsWithAllCornersActive) {
     const BallScene::Reference ref = BallScene::reference(index, oi, di);
     counting.reset();
     scratch.samples = 0;
+    scratch.cellsVisited = 0;
     const RayResult r = integ.trace(o, d, 0, scratch);
     ASSERT_NEAR(r.color.a, 1 - std::exp(-rampSigma(0.5) * ref.length), 3e-6) << i;
-    EXPECT_EQ(counting.withData.load(), ref.withData) << i;
-    EXPECT_EQ(counting.calls.load(), ref.visited)
-        << i << ": every cell on the ray is visited (no hierarchical skip)";
+    // Corner data is loaded only where a sample falls, never outside the cells with data...
+    EXPECT_LE(counting.withData.load(), ref.withData) << i;
+    EXPECT_LE(counting.calls.load(), ref.visited) << i;
+    // ...and empty bricks are crossed in one walk step each: the walk costs bricks, not cells.
+    EXPECT_LE(scratch.cellsVisited, ref.visited) << i;
+    walkedCells += scratch.cellsVisited;
+    referenceCells += ref.visited;
     if (ref.withData == 0) {
       ++missed;
       EXPECT_EQ(r.color.a, 0.0f) << i;
@@ -186,6 +202,31 @@ TEST(VdbRender, SparseBallSamplesOnlyCellsWithAllCornersActive) {
   }
   EXPECT_GT(through, 100);
   EXPECT_GT(missed, 30);
+  std::printf("[ walk     ] %llu walk steps for %llu cells crossed\n", (unsigned long long)walkedCells,
+              (unsigned long long)referenceCells);
+  EXPECT_LT(walkedCells * 3, referenceCells) << "no hierarchical skip";
+}
+
+// A ray through empty space costs O(bricks crossed), not O(cells): along x at index (y, z) =
+// (100, 10), far from the ball and the marker voxels, 256 cells make 32 bricks.
+TEST(VdbRender, ARayThroughEmptySpaceCostsOneStepPerBrick) {
+  const VdbVolume vdb(BallScene::grid());
+  SceneFixture f;
+  blueRamp(f);
+  f.scene.volume = &vdb;
+  f.scene.surfaces = &f.surfaces;
+  f.accel = SurfaceAccel::build(&vdb.lattice(), f.surfaces, IndexBuilder::Exact);
+  f.scene.accel = &f.accel;
+  const RayIntegrator integ(f.scene, f.settings);
+  const Transform& xf = vdb.grid().transform();
+  const Vec3 o = toVec3(xf.indexToWorld(Vec3d(-3, 100.5, 10.5)));
+  const Vec3 d = normalize(toVec3(xf.indexToWorld(Vec3d(300, 100.5, 10.5))) - o);
+  RayScratch scratch;
+  const RayResult r = integ.trace(o, d, 0, scratch);
+  EXPECT_EQ(r.color.a, 0.0f);
+  EXPECT_EQ(scratch.samples, 0u);
+  EXPECT_LE(scratch.cellsVisited, 32u) << "empty bricks walked cell by cell";
+  EXPECT_GE(scratch.cellsVisited, 1u);
 }
 
 TEST(VdbRender, ImageOfInactiveSpaceTakesNoSamples) {

@@ -1,0 +1,66 @@
+#include "render/BrickTable.h"
+
+#include <algorithm>
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+namespace voxsurf {
+
+BrickTable::BrickTable(const Volume& volume, const TransferFunction& tf, bool skipEmpty, const IndexGrid& grid,
+                       const SurfaceIndex& index) {
+  const Lattice& L = volume.lattice();
+  for (int a = 0; a < 3; ++a) m_count[a] = (L.cellCount(a) + kSize - 1) / kSize;
+  m_bricks.assign(std::size_t(m_count[0]) * std::size_t(m_count[1]) * std::size_t(m_count[2]), Brick{});
+  const bool withGradient = tf.hasIsoContours();
+
+  tbb::enumerable_thread_specific<std::unique_ptr<VolumeAccessor>> accessors(
+      [&] { return volume.makeAccessor(); });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m_bricks.size(), 64), [&](const auto& r) {
+    VolumeAccessor* acc = accessors.local().get();
+    for (std::size_t b = r.begin(); b != r.end(); ++b) {
+      const int bx = int(b % std::size_t(m_count[0]));
+      const int by = int((b / std::size_t(m_count[0])) % std::size_t(m_count[1]));
+      const int bz = int(b / (std::size_t(m_count[0]) * std::size_t(m_count[1])));
+      const CellIndex first{bx * kSize, by * kSize, bz * kSize};
+      const CellIndex end{std::min(first[0] + kSize, L.cellCount(0)), std::min(first[1] + kSize, L.cellCount(1)),
+                          std::min(first[2] + kSize, L.cellCount(2))};
+      const BlockRange range = volume.blockRange(first, end, withGradient, acc);
+      Brick& brick = m_bricks[b];
+      brick.triangles = false;
+      const bool visible = range.anyData && tf.mayBeVisible(range.lo, range.hi, range.maxGradient);
+      if (skipEmpty && !visible)
+        brick.state = State::Empty;
+      else
+        brick.state = range.allData ? State::Full : State::Partial;
+    }
+  });
+
+  // Triangles: every occupied index cell marks its volume brick (padding cells have none).
+  const Lattice& IL = grid.lattice;
+  auto mark = [&](const CellIndex& indexCell) {
+    CellIndex vc;
+    if (grid.toVolumeCell(indexCell, vc)) m_bricks[id(brickOf(vc))].triangles = true;
+  };
+  if (index.everywhereCount() > 0) {
+    for (Brick& b : m_bricks) b.triangles = true;
+  } else {
+    const std::size_t nx = std::size_t(IL.cellCount(0)), ny = std::size_t(IL.cellCount(1));
+    for (const std::uint64_t cellId : index.occupiedCells())
+      mark({int(cellId % nx), int((cellId / nx) % ny), int(cellId / (nx * ny))});
+  }
+}
+
+std::size_t BrickTable::bricksFor(const Lattice& L) {
+  std::size_t n = 1;
+  for (int a = 0; a < 3; ++a) n *= std::size_t((L.cellCount(a) + kSize - 1) / kSize);
+  return n;
+}
+
+std::size_t BrickTable::emptyCount() const {
+  return std::size_t(
+      std::count_if(m_bricks.begin(), m_bricks.end(), [](const Brick& b) { return b.state == State::Empty; }));
+}
+
+}  // namespace voxsurf

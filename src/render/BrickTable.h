@@ -1,0 +1,57 @@
+#pragma once
+// Empty-space skipping in bricks (macrocells) of kSize^3 volume cells. Per brick, from the
+// volume's block range under the transfer function and from the voxel-polygon index:
+//  - Empty:   no sample in the brick can have sigma > 0 (exact: the TF test of ActiveCells.h on
+//             the brick's range); with no triangles either, a ray crosses it in one step;
+//  - Full:    every cell has data, so the trilinear field is continuous across the brick;
+//  - Partial: some cells may have no data (NaN nodes, inactive VDB voxels): the sampler cuts at
+//             every cell face there, as it does at brick faces, so no sample straddles a jump.
+// Built once per (volume, transfer function, index), in parallel; a few bytes per brick.
+#include <cstdint>
+#include <vector>
+
+#include "field/Volume.h"
+#include "shading/TransferFunction.h"
+#include "surface/IndexGrid.h"
+#include "surface/SurfaceIndex.h"
+
+namespace voxsurf {
+
+class BrickTable {
+ public:
+  static constexpr int kSize = 8;
+  /// Lattices needing more bricks than this (a few huge sparse VDB index boxes) get no table;
+  /// the integrator then cuts at every cell face and skips cell by cell.
+  static constexpr std::size_t kMaxBricks = std::size_t(1) << 24;
+  static std::size_t bricksFor(const Lattice& lattice);
+  enum class State : std::uint8_t { Empty, Full, Partial };
+  struct Brick {
+    State state = State::Partial;
+    bool triangles = true;  ///< some index cell of the brick lists a triangle
+  };
+
+  BrickTable() = default;
+  /// `skipEmpty` false: no brick is Empty (the reference for the bit-identity test).
+  BrickTable(const Volume& volume, const TransferFunction& tf, bool skipEmpty, const IndexGrid& grid,
+             const SurfaceIndex& index);
+
+  bool empty() const { return m_bricks.empty(); }
+  /// Brick coordinates of a volume cell.
+  static CellIndex brickOf(const CellIndex& volumeCell) {
+    return {volumeCell[0] / kSize, volumeCell[1] / kSize, volumeCell[2] / kSize};
+  }
+  std::size_t id(const CellIndex& brick) const {
+    return std::size_t(brick[0]) +
+           std::size_t(m_count[0]) * (std::size_t(brick[1]) + std::size_t(m_count[1]) * std::size_t(brick[2]));
+  }
+  const Brick& at(std::size_t brickId) const { return m_bricks[brickId]; }
+  int count(int axis) const { return m_count[axis]; }
+  std::size_t emptyCount() const;
+  std::size_t size() const { return m_bricks.size(); }
+
+ private:
+  int m_count[3] = {0, 0, 0};
+  std::vector<Brick> m_bricks;
+};
+
+}  // namespace voxsurf
