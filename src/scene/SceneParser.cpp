@@ -225,6 +225,8 @@ struct Parser {
         "index", s.indexBuilder,
         {{"exact", IndexBuilder::Exact}, {"minmax", IndexBuilder::MinMax}, {"none", IndexBuilder::None}});
     s.threads = r.get<int>("threads", s.threads, Range::atLeast(0));
+    s.sampling = r.getEnum("sampling", s.sampling,
+                           {{"lattice", Sampling::Lattice}, {"cell_pieces", Sampling::CellPieces}});
     r.finish();
   }
 

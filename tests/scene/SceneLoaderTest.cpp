@@ -64,6 +64,7 @@ render:
   tile_size: 8
   index: minmax
   threads: 3
+  sampling: cell_pieces
 output:
   exr: renders/full.exr
   pixel_type: float
@@ -207,6 +208,7 @@ TEST(SceneLoader, FullSceneRoundTripsEveryValue) {
   EXPECT_EQ(r.tileSize, 8);
   EXPECT_EQ(r.indexBuilder, IndexBuilder::MinMax);
   EXPECT_EQ(r.threads, 3);
+  EXPECT_EQ(r.sampling, Sampling::CellPieces);
 
   EXPECT_EQ(s.output.exr, dir / "renders/full.exr");
   EXPECT_EQ(s.output.exrOptions.pixelType, ExrPixelType::Float);
@@ -266,6 +268,7 @@ TEST(SceneLoader, MinimalSceneGetsTheDocumentedDefaults) {
   EXPECT_FLOAT_EQ(s.settings.terminationOpacity, r0.terminationOpacity);
   EXPECT_EQ(s.settings.tileSize, 16);
   EXPECT_EQ(s.settings.indexBuilder, IndexBuilder::Exact);
+  EXPECT_EQ(s.settings.sampling, Sampling::Lattice);
   EXPECT_EQ(s.settings.threads, 0);
 
   EXPECT_EQ(s.output.exr, dir / "out/minimal.exr");
