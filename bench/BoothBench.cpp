@@ -5,8 +5,8 @@
 //                            [--diag] [--diag-size WxH] [--diag-levels L]
 //
 // Loads the scene once, then prints markdown tables on stdout (progress on stderr):
-//   a. the voxel-polygon index built with Exact, MinMax and None (sizes, median build time),
-//      and whether the images rendered with the three are bit-identical;
+//   a. the voxel-polygon index built with each builder (sizes, median build time),
+//      and whether the images rendered with them are bit-identical;
 //   c. empty-space skipping on/off: time ratio and bit-identity;
 //   d. 1 vs 2 threads: time ratio and bit-identity;
 //   b. the step ladder (4h .. h/4, h = the scene's step) against a reference: step h/D
@@ -42,6 +42,7 @@
 #include "render/Renderer.h"
 #include "scene/PreparedScene.h"
 #include "scene/SceneLoader.h"
+#include "surface/IndexBuilder.h"
 
 using namespace voxsurf;
 
@@ -321,15 +322,17 @@ int main(int argc, char** argv) try {
   // ---- a. index ------------------------------------------------------------------------------
   progress("index builders");
   const Lattice* volLattice = scene.volume ? &scene.volume->lattice() : nullptr;
-  const IndexBuilder builders[3] = {IndexBuilder::Exact, IndexBuilder::MinMax, IndexBuilder::None};
-  const char* builderNames[3] = {"Exact", "MinMax", "None"};
+  const auto& builders = kIndexBuilders;  // [0] = exact, the one the others are compared with
+  std::string allBuilders;                // "exact = minmax = none"
+  for (const IndexBuilder b : builders)
+    allBuilders += (allBuilders.empty() ? "" : " = ") + std::string(toString(b));
   std::vector<SurfaceAccel> accels(3);
   std::vector<double> buildMed(3), buildStatMed(3);
   for (int b = 0; b < 3; ++b) {
     std::vector<double> wall, stat;
     for (int r = 0; r < N; ++r) {
       const auto t0 = std::chrono::steady_clock::now();
-      SurfaceAccel a = SurfaceAccel::build(volLattice, prepared->surfaces, builders[b]);
+      SurfaceAccel a = SurfaceAccel::build(volLattice, prepared->surfaces, builders[std::size_t(b)]);
       wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       stat.push_back(a.index.stats().buildSeconds);
       accels[std::size_t(b)] = std::move(a);
@@ -342,7 +345,7 @@ int main(int argc, char** argv) try {
   std::vector<std::function<Image(RenderStats&)>> indexConfigs;
   for (int b = 0; b < 3; ++b) {
     RenderSettings s = base;
-    s.indexBuilder = builders[b];
+    s.indexBuilder = builders[std::size_t(b)];
     indexConfigs.push_back(
         [&, b, s](RenderStats& st) { return renderOnce(rsIndex[std::size_t(b)], cam, s, st); });
   }
@@ -356,25 +359,29 @@ int main(int argc, char** argv) try {
             << " after\n\n";
   std::cout
       << "| builder | occupied cells | entries | max list | bytes | build ms (median) | render ms (median) | "
-         "min ms | CPU ms (median) | triangle tests | image vs Exact |\n";
+         "min ms | CPU ms (median) | triangle tests | image vs "
+      << toString(builders[0]) << " |\n";
   std::cout << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   bool allOk = true;
   for (int b = 0; b < 3; ++b) {
     const SurfaceIndexStats& st = accels[std::size_t(b)].index.stats();
     const Diff d = compare(indexRuns[0].image, indexRuns[std::size_t(b)].image);
     allOk = allOk && d.identical();
-    std::cout << "| " << builderNames[b] << " | " << st.occupiedCells << " | " << st.entries << " | "
-              << st.maxListSize << " | " << st.bytes << " | " << fmt("%.3f", buildMed[std::size_t(b)] * 1e3)
-              << " (index " << fmt("%.3f", buildStatMed[std::size_t(b)] * 1e3) << ") | "
+    std::cout << "| " << toString(builders[std::size_t(b)]) << " | " << st.occupiedCells << " | "
+              << st.entries << " | " << st.maxListSize << " | " << st.bytes << " | "
+              << fmt("%.3f", buildMed[std::size_t(b)] * 1e3) << " (index "
+              << fmt("%.3f", buildStatMed[std::size_t(b)] * 1e3) << ") | "
               << ms(indexRuns[std::size_t(b)].med()) << " | " << ms(indexRuns[std::size_t(b)].min()) << " | "
               << ms(indexRuns[std::size_t(b)].cpuMed()) << " | "
               << indexRuns[std::size_t(b)].stats.triangleTests << " | " << (b == 0 ? "-" : verdict(d))
               << " |\n";
   }
   std::cout << "\nbuild ms: wall time of SurfaceAccel::build (grid + index); (index) = SurfaceIndex's own "
-               "buildSeconds. None is the brute-force reference: every cell lists every triangle (one shared "
+               "buildSeconds. "
+            << toString(IndexBuilder::None)
+            << " is the brute-force reference: every cell lists every triangle (one shared "
                "list). Images compared bit for bit, RGBA and depth: "
-            << (allOk ? "Exact = MinMax = None: OK" : "MISMATCH") << "\n\n";
+            << (allOk ? allBuilders + ": OK" : "MISMATCH") << "\n\n";
 
   // ---- headline + c. skipping -----------------------------------------------------------------
   double headlineMed = 0, headlineMin = 0, headlineMax = 0, headlineCpu = 0;
@@ -624,11 +631,12 @@ int main(int argc, char** argv) try {
   // ---- headline -------------------------------------------------------------------------------
   std::cout << "## Headline\n\n"
             << base.width << "x" << base.height << ", step " << fmt("%.6g", headlineStats.step)
-            << ", skipping on, index Exact: render " << ms(headlineMed) << " ms (median of " << N
-            << ", range " << ms(headlineMin) << " - " << ms(headlineMax) << "; the runs of section c), CPU "
-            << ms(headlineCpu) << " ms (median, all threads), "
-            << mega(double(headlineStats.rays) / headlineMed) << " M rays/s, " << headlineStats.samples
-            << " volume samples, " << mega(double(headlineStats.samples) / headlineMed) << " M samples/s, "
+            << ", skipping on, index " << toString(prepared->accel.index.builder()) << ": render "
+            << ms(headlineMed) << " ms (median of " << N << ", range " << ms(headlineMin) << " - "
+            << ms(headlineMax) << "; the runs of section c), CPU " << ms(headlineCpu)
+            << " ms (median, all threads), " << mega(double(headlineStats.rays) / headlineMed)
+            << " M rays/s, " << headlineStats.samples << " volume samples, "
+            << mega(double(headlineStats.samples) / headlineMed) << " M samples/s, "
             << headlineStats.triangleTests << " triangle tests";
   if (headlineErr)
     std::cout << "; error at this step vs the reference (ladder rung h, " << ladderWH.first << "x"

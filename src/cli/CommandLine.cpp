@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "surface/IndexBuilder.h"
+
 namespace voxsurf::cli {
 
 const char* usageText() {
@@ -90,8 +92,8 @@ Command parseCommandLine(const std::vector<std::string>& args) {
         throw UsageError("--step must be a finite number >= 0, got '" + text + "'");
     } else if (a == "--index") {
       r.index = value();
-      if (*r.index != "exact" && *r.index != "minmax" && *r.index != "none")
-        throw UsageError("--index must be exact, minmax or none, got '" + *r.index + "'");
+      if (!parseIndexBuilder(*r.index))
+        throw UsageError("--index must be " + indexBuilderChoices() + ", got '" + *r.index + "'");
     } else if (a == "--size") {
       const std::string& v = value();
       const auto x = v.find('x');

@@ -21,24 +21,13 @@
 #include "render/Renderer.h"
 #include "scene/PreparedScene.h"
 #include "scene/SceneLoader.h"
+#include "surface/IndexBuilder.h"
 
 namespace voxsurf::cli {
 
 namespace {
 double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
-const char* builderName(IndexBuilder b) {
-  switch (b) {
-    case IndexBuilder::Exact:
-      return "exact";
-    case IndexBuilder::MinMax:
-      return "minmax";
-    case IndexBuilder::None:
-      return "none";
-  }
-  return "?";
 }
 
 void applyOverrides(const RenderArgs& args, Scene& scene) {
@@ -48,10 +37,7 @@ void applyOverrides(const RenderArgs& args, Scene& scene) {
   if (args.step) scene.settings.step = *args.step;
   if (args.width) scene.settings.width = *args.width;
   if (args.height) scene.settings.height = *args.height;
-  if (args.index)
-    scene.settings.indexBuilder = *args.index == "exact"    ? IndexBuilder::Exact
-                                  : *args.index == "minmax" ? IndexBuilder::MinMax
-                                                            : IndexBuilder::None;
+  if (args.index) scene.settings.indexBuilder = *parseIndexBuilder(*args.index);
   if (scene.output.exr.extension() != ".exr")
     throw UsageError("output path '" + scene.output.exr.string() + "' must end in .exr");
 }
@@ -141,7 +127,7 @@ void runRender(const RenderArgs& args) {
   std::fprintf(stderr,
                "\n  load %.3f s, index %s over %dx%dx%d cells: %zu occupied, %zu entries, %.1f KiB, built in "
                "%.2f ms\n",
-               loadSeconds, builderName(prepared->accel.index.builder()), L.cellCount(0), L.cellCount(1),
+               loadSeconds, toString(prepared->accel.index.builder()), L.cellCount(0), L.cellCount(1),
                L.cellCount(2), is.occupiedCells, is.entries, double(is.bytes) / 1024.0,
                is.buildSeconds * 1e3);
   std::fprintf(stderr, "  prepare %.3f s, %zu triangles (%zu degenerate skipped), step %.5g\n", prepSeconds,

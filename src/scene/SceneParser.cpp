@@ -221,9 +221,8 @@ struct Parser {
     s.showVolumeInside = r.get<bool>("show_volume_inside", s.showVolumeInside);
     s.terminationOpacity = r.get<float>("termination_opacity", s.terminationOpacity, Range::openClosed(0, 1));
     s.tileSize = r.get<int>("tile_size", s.tileSize, Range::closed(1, 1024));
-    s.indexBuilder = r.getEnum(
-        "index", s.indexBuilder,
-        {{"exact", IndexBuilder::Exact}, {"minmax", IndexBuilder::MinMax}, {"none", IndexBuilder::None}});
+    if (const auto index = r.find("index"))
+      s.indexBuilder = kIndexBuilders[readEnumIndex(ctx, *index, indexBuilderNames())];
     s.threads = r.get<int>("threads", s.threads, Range::atLeast(0));
     r.finish();
   }

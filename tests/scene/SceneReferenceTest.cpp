@@ -9,6 +9,7 @@
 
 #include "scene/SceneLoader.h"
 #include "scene/SceneTestFiles.h"
+#include "surface/IndexBuilder.h"
 
 namespace voxsurf {
 namespace {
@@ -16,11 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path referencePage() {
-#ifdef VOXSURF_SOURCE_DIR
-  return fs::path(VOXSURF_SOURCE_DIR) / "docs" / "scene-reference.md";
-#else
   return fs::path(__FILE__).parent_path() / ".." / ".." / "docs" / "scene-reference.md";
-#endif
 }
 
 std::vector<std::string> referenceLines() {
@@ -80,6 +77,35 @@ TEST(SceneReference, DocumentsExactlyTheKeysTheLoaderAccepts) {
   const std::set<std::string> known(knownList.begin(), knownList.end());
   for (const std::string& k : known) EXPECT_TRUE(documented.count(k)) << "not documented: " << k;
   for (const std::string& k : documented) EXPECT_TRUE(known.count(k)) << "documented but not accepted: " << k;
+}
+
+/// The cells of the key table row for `key` ("| `key` | type | default | values | meaning |").
+std::vector<std::string> rowOf(const std::vector<std::string>& lines, const std::string& key) {
+  for (const std::string& line : lines) {
+    if (line.rfind("| `" + key + "` |", 0) != 0) continue;
+    std::vector<std::string> cells;
+    std::stringstream row(line.substr(1));
+    for (std::string cell; std::getline(row, cell, '|');) cells.push_back(cell);
+    return cells;
+  }
+  ADD_FAILURE() << "no row for " << key << " in " << referencePage();
+  return {};
+}
+
+/// The `quoted` words of a table cell, in order.
+std::vector<std::string> quotedWords(const std::string& cell) {
+  static const std::regex word("`([^`]+)`");
+  std::vector<std::string> words;
+  for (auto it = std::sregex_iterator(cell.begin(), cell.end(), word); it != std::sregex_iterator(); ++it)
+    words.push_back((*it)[1]);
+  return words;
+}
+
+TEST(SceneReference, DocumentsTheIndexBuildersByTheirNames) {
+  const std::vector<std::string> row = rowOf(referenceLines(), "render.index");
+  ASSERT_GE(row.size(), 4u);
+  EXPECT_EQ(quotedWords(row[2]), std::vector<std::string>{toString(RenderSettings{}.indexBuilder)});
+  EXPECT_EQ(quotedWords(row[3]), indexBuilderNames());
 }
 
 TEST(SceneReference, FullExampleIsAValidScene) {
