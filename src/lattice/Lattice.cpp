@@ -8,35 +8,40 @@
 
 namespace voxsurf {
 
-namespace {
-void validateAxis(const std::vector<double>& c, int axis) {
-  static const char* names = "xyz";
-  if (c.size() < 2) {
-    std::ostringstream os;
-    os << "lattice axis " << names[axis] << " has " << c.size()
-       << " coordinate(s); at least 2 are needed to form a cell";
-    throw InputError(os.str());
-  }
+std::optional<AxisProblem> Lattice::checkAxis(const std::vector<double>& c, int axis) {
+  if (c.size() < 2) return AxisProblem{AxisProblem::Kind::TooFewNodes, axis, c.size()};
   for (std::size_t i = 0; i < c.size(); ++i) {
-    if (!std::isfinite(c[i])) {
-      std::ostringstream os;
-      os << "lattice axis " << names[axis] << " coordinate " << i << " is not finite (" << c[i] << ")";
-      throw InputError(os.str());
-    }
-    if (i > 0 && !(c[i] > c[i - 1])) {
-      std::ostringstream os;
-      os.precision(17);
-      os << "lattice axis " << names[axis] << " coordinates must be strictly increasing, but coordinate " << i
-         << " (" << c[i] << ") <= coordinate " << i - 1 << " (" << c[i - 1] << ")";
-      throw InputError(os.str());
-    }
+    if (!std::isfinite(c[i])) return AxisProblem{AxisProblem::Kind::NotFinite, axis, i, c[i]};
+    if (i > 0 && !(c[i] > c[i - 1]))
+      return AxisProblem{AxisProblem::Kind::NotIncreasing, axis, i, c[i], c[i - 1]};
   }
+  return std::nullopt;
 }
-}  // namespace
+
+std::string Lattice::describe(const AxisProblem& p) {
+  static const char* names = "xyz";
+  std::ostringstream os;
+  os << "lattice axis " << names[p.axis];
+  switch (p.kind) {
+    case AxisProblem::Kind::TooFewNodes:
+      os << " has " << p.index << " coordinate(s); at least 2 are needed to form a cell";
+      break;
+    case AxisProblem::Kind::NotFinite:
+      os << " coordinate " << p.index << " is not finite (" << p.value << ")";
+      break;
+    case AxisProblem::Kind::NotIncreasing:
+      os.precision(17);
+      os << " coordinates must be strictly increasing, but coordinate " << p.index << " (" << p.value
+         << ") <= coordinate " << p.index - 1 << " (" << p.previous << ")";
+      break;
+  }
+  return os.str();
+}
 
 Lattice::Lattice(std::vector<double> x, std::vector<double> y, std::vector<double> z)
     : m_coords{std::move(x), std::move(y), std::move(z)} {
-  for (int a = 0; a < 3; ++a) validateAxis(m_coords[a], a);
+  for (int a = 0; a < 3; ++a)
+    if (const auto problem = checkAxis(m_coords[a], a)) throw InputError(describe(*problem));
 }
 
 std::size_t Lattice::totalNodes() const {

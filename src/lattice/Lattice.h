@@ -5,6 +5,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "base/Vec3.h"
@@ -13,11 +15,28 @@ namespace voxsurf {
 
 using CellIndex = std::array<int, 3>;
 
+/// The first thing wrong with one axis's node coordinates (Lattice::checkAxis), for callers that
+/// report it in their own terms (a file reader names the file, line and keyword).
+struct AxisProblem {
+  enum class Kind { TooFewNodes, NotFinite, NotIncreasing };
+  Kind kind = Kind::TooFewNodes;
+  int axis = 0;           ///< 0, 1, 2: x, y, z
+  std::size_t index = 0;  ///< the offending coordinate; TooFewNodes: the number of coordinates
+  double value = 0;       ///< coordinate `index` (NotFinite, NotIncreasing)
+  double previous = 0;    ///< coordinate `index - 1` (NotIncreasing)
+};
+
 class Lattice {
  public:
   Lattice() = default;
   /// Throws InputError unless every axis has >= 2 finite, strictly increasing coordinates.
   Lattice(std::vector<double> x, std::vector<double> y, std::vector<double> z);
+
+  /// The check the constructor makes on each axis: nullopt when `coords` are >= 2 finite,
+  /// strictly increasing values, else the first problem.
+  static std::optional<AxisProblem> checkAxis(const std::vector<double>& coords, int axis);
+  /// The constructor's message for `problem` ("lattice axis y coordinate 2 is not finite (inf)").
+  static std::string describe(const AxisProblem& problem);
 
   int nodeCount(int axis) const { return int(m_coords[axis].size()); }
   int cellCount(int axis) const { return int(m_coords[axis].size()) - 1; }

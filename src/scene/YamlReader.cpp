@@ -1,9 +1,7 @@
 #include "scene/YamlReader.h"
 
 #include <algorithm>
-#include <array>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <stdexcept>
 
@@ -51,12 +49,6 @@ bool decodeNumber(const YAML::Node& node, double& out) {
 }
 
 }  // namespace
-
-std::string formatNumber(double v) {
-  std::array<char, 32> buf{};
-  const auto result = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  return std::string(buf.data(), result.ptr);
-}
 
 std::string formatVec3(const Vec3& v) {
   return "[" + formatNumber(v.x) + ", " + formatNumber(v.y) + ", " + formatNumber(v.z) + "]";

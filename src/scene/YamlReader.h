@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "base/Color.h"
+#include "base/FormatNumber.h"
 #include "base/Vec3.h"
 #include "scene/SceneSchema.h"
 
@@ -71,9 +72,7 @@ struct Range {
   std::string describe(bool integer) const;
 };
 
-/// Shortest text that reads back as `v` ("0.5", "16384").
-std::string formatNumber(double v);
-/// "[x, y, z]" with formatNumber.
+/// "[x, y, z]" with formatNumber (base/FormatNumber.h).
 std::string formatVec3(const Vec3& v);
 /// How the value looks in a message: 'abc' for a scalar, "a list", "a map", "an empty value".
 std::string describeNode(const YAML::Node& node);

@@ -1,37 +1,19 @@
 #include "volumeio/PvdReader.h"
 
 #include <algorithm>
-#include <charconv>
 #include <climits>
 #include <cmath>
-#include <cstdlib>
 #include <string>
 #include <utility>
 
 #include "base/Error.h"
+#include "base/FormatNumber.h"
 #include "volumeio/MappedFile.h"
-#include "volumeio/VtkTypes.h"
+#include "volumeio/VtkText.h"
 #include "volumeio/VtrXml.h"
 
 namespace voxsurf {
 namespace {
-
-std::string_view trimmed(std::string_view s) {
-  const std::size_t b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string_view::npos) return {};
-  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
-}
-
-/// The whole (trimmed) text as a double; false if it is not exactly one number.
-bool parseTime(std::string_view text, double& v) {
-  text = trimmed(text);
-  if (!text.empty() && text[0] == '+') text.remove_prefix(1);
-  if (text.empty()) return false;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ptr != text.data() + text.size()) return false;
-  if (ec == std::errc::result_out_of_range) v = std::strtod(std::string(text).c_str(), nullptr);
-  return ec == std::errc() || ec == std::errc::result_out_of_range;
-}
 
 struct Located {
   PvdEntry entry;
@@ -51,20 +33,20 @@ Located parseDataSet(const detail::XmlSource& src, const detail::XmlElement& e,
                      const std::filesystem::path& baseDir) {
   Located out{{}, e.offset};
   const std::string& t = required(src, e, "timestep");
-  if (!parseTime(t, out.entry.time))
+  if (!detail::parseNumber(detail::trimmed(t), out.entry.time))
     src.fail(e.offset, "<DataSet> timestep " + detail::quoteForMessage(t) + " is not a number");
   if (!std::isfinite(out.entry.time)) {
     src.fail(e.offset, "<DataSet> timestep " + detail::quoteForMessage(t) +
                            " is not finite; every time step needs a finite time");
   }
   const std::string& f = required(src, e, "file");
-  if (trimmed(f).empty())
+  if (detail::trimmed(f).empty())
     src.fail(e.offset, "<DataSet> has an empty file attribute; give the data set's file name");
-  const std::filesystem::path p(std::string(trimmed(f)));
+  const std::filesystem::path p(std::string(detail::trimmed(f)));
   out.entry.file = p.is_absolute() ? p : (baseDir / p).lexically_normal();
   if (const std::string* part = e.attribute("part")) {
     long long v = 0;
-    if (!detail::parseInteger(trimmed(*part), v) || v < 0 || v > INT_MAX)
+    if (!detail::parseInteger(detail::trimmed(*part), v) || v < 0 || v > INT_MAX)
       src.fail(e.offset,
                "<DataSet> part " + detail::quoteForMessage(*part) + " is not a non-negative integer");
     out.entry.part = int(v);
@@ -80,7 +62,8 @@ std::vector<PvdEntry> readPvd(const std::filesystem::path& file) {
     throw InputError(file.string() + ": is a directory, not a .pvd file; give the path of a .pvd file");
   const detail::MappedFile bytes(file);
   const detail::XmlSource src(bytes.bytes(), file);
-  if (trimmed(bytes.bytes()).empty()) src.fail("the file is empty; expected a ParaView collection (.pvd)");
+  if (detail::trimmed(bytes.bytes()).empty())
+    src.fail("the file is empty; expected a ParaView collection (.pvd)");
   const detail::XmlDocument doc = detail::parseXml(src);
   const detail::XmlElement& root = doc.root;
   const std::string* type = root.attribute("type");
@@ -105,8 +88,8 @@ std::vector<PvdEntry> readPvd(const std::filesystem::path& file) {
     const Located &a = sets[i - 1], &b = sets[i];
     if (a.entry.time == b.entry.time && a.entry.part == b.entry.part) {
       const auto& [first, second] = a.offset < b.offset ? std::pair(a, b) : std::pair(b, a);
-      src.fail(second.offset, "this <DataSet> repeats timestep " + detail::formatNumber(a.entry.time) +
-                                  " part " + std::to_string(a.entry.part) + " of the DataSet at " +
+      src.fail(second.offset, "this <DataSet> repeats timestep " + formatNumber(a.entry.time) + " part " +
+                                  std::to_string(a.entry.part) + " of the DataSet at " +
                                   src.lineOf(first.offset) + " ('" + first.entry.file.string() +
                                   "'); each time step may list each part once");
     }

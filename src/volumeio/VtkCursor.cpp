@@ -1,79 +1,15 @@
 #include "volumeio/VtkCursor.h"
 
 #include <algorithm>
-#include <array>
 #include <bit>
 #include <cassert>
-#include <charconv>
-#include <cstdlib>
-#include <cstring>
 
 #include "base/Error.h"
+#include "volumeio/VtkBinary.h"
+#include "volumeio/VtkText.h"
 #include "volumeio/VtkTypes.h"
 
 namespace voxsurf::detail {
-namespace {
-
-constexpr std::array<bool, 256> kSpace = [] {
-  std::array<bool, 256> t{};
-  for (const unsigned char c : {' ', '\n', '\r', '\t', '\v', '\f'}) t[c] = true;
-  return t;
-}();
-inline bool isSpace(char c) { return kSpace[static_cast<unsigned char>(c)]; }
-
-/// Parses the number starting at `first` (which is not whitespace). On success returns the end
-/// of the number, which must be followed by whitespace or `last`; nullptr if the token is not
-/// exactly one number.
-template <class T>
-const char* parseReal(const char* first, const char* last, T& v) {
-  if (*first == '+') {  // from_chars rejects a leading '+'
-    ++first;
-    if (first == last || *first == '-') return nullptr;
-  }
-  auto [ptr, ec] = std::from_chars(first, last, v);
-  if (ptr == first || (ptr != last && !isSpace(*ptr))) return nullptr;
-  if (ec == std::errc::result_out_of_range) {  // overflow -> inf, underflow -> 0/denormal
-    const std::string s(first, ptr);
-    v = T(std::strtod(s.c_str(), nullptr));
-  } else if (ec != std::errc()) {
-    return nullptr;
-  }
-  return ptr;
-}
-
-template <std::size_t N>
-struct UIntOf;
-template <>
-struct UIntOf<1> {
-  using type = std::uint8_t;
-};
-template <>
-struct UIntOf<2> {
-  using type = std::uint16_t;
-};
-template <>
-struct UIntOf<4> {
-  using type = std::uint32_t;
-};
-template <>
-struct UIntOf<8> {
-  using type = std::uint64_t;
-};
-
-template <class Src, class Dst>
-void convertBigEndian(const char* src, std::size_t n, Dst* out) {
-  using Bits = typename UIntOf<sizeof(Src)>::type;
-  for (std::size_t i = 0; i < n; ++i) {
-    Bits b;
-    std::memcpy(&b, src + i * sizeof(Src), sizeof(Src));
-    if constexpr (std::endian::native == std::endian::little) b = byteSwap(b);
-    Src s;
-    std::memcpy(&s, &b, sizeof(Src));
-    out[i] = static_cast<Dst>(s);
-  }
-}
-
-}  // namespace
 
 // --- VtkCursor -----------------------------------------------------------------------------
 
@@ -95,12 +31,8 @@ std::vector<std::string_view> VtkCursor::nextLineTokens() {
     if (!nextRawLine(line)) break;
     m_lineStart = start;
     std::size_t i = 0;
-    while (i < line.size()) {
-      while (i < line.size() && isSpace(line[i])) ++i;
-      const std::size_t b = i;
-      while (i < line.size() && !isSpace(line[i])) ++i;
-      if (i > b) tokens.push_back(line.substr(b, i - b));
-    }
+    for (std::string_view token = nextToken(line, i); !token.empty(); token = nextToken(line, i))
+      tokens.push_back(token);
   }
   return tokens;
 }
@@ -123,33 +55,15 @@ void VtkCursor::readValues(VtkType type, std::size_t count, double* out, const s
 
 template <class T>
 void VtkCursor::readAscii(VtkType type, std::size_t count, T* out, const std::string& what) {
-  const char* const begin = m_text.data();
-  const char* const end = begin + m_text.size();
-  const char* p = begin + m_pos;
   for (std::size_t i = 0; i < count; ++i) {
-    while (p < end && isSpace(*p)) ++p;
-    if (p == end) failTruncated(what, count, i, "the end of the file");
-    const char* next;
+    const std::string_view token = nextToken(m_text, m_pos);
+    if (token.empty()) failTruncated(what, count, i, "the end of the file");
     // Parse at the declared precision so a float written with shortest digits reads back exactly.
-    if (type == VtkType::Float) {
-      float v;
-      next = parseReal(p, end, v);
-      if (out) out[i] = static_cast<T>(v);
-    } else {
-      double v;
-      next = parseReal(p, end, v);
-      if (out) out[i] = static_cast<T>(v);
-    }
-    if (!next) {
-      const char* tokenEnd = p;
-      while (tokenEnd < end && !isSpace(*tokenEnd)) ++tokenEnd;
-      failTruncated(
-          what, count, i,
-          quoteForMessage(std::string_view(p, std::size_t(tokenEnd - p))) + ", which is not a number");
-    }
-    p = next;
+    T v;
+    const bool ok = parseNumberAs(type == VtkType::Float, token, v);
+    if (out) out[i] = v;
+    if (!ok) failTruncated(what, count, i, quoteForMessage(token) + ", which is not a number");
   }
-  m_pos = std::size_t(p - begin);
 }
 
 template <class T>
@@ -159,43 +73,8 @@ void VtkCursor::readBinary(VtkType type, std::size_t count, T* out, const std::s
   if (count > remaining() / size) failTruncated(what, count, remaining() / size, "the end of the file");
   if (m_firstBinary == std::string::npos) m_firstBinary = m_pos;
   const char* src = m_text.data() + m_pos;
-  switch (type) {
-    case VtkType::Char:
-      convertBigEndian<std::int8_t>(src, count, out);
-      break;
-    case VtkType::UChar:
-      convertBigEndian<std::uint8_t>(src, count, out);
-      break;
-    case VtkType::Short:
-      convertBigEndian<std::int16_t>(src, count, out);
-      break;
-    case VtkType::UShort:
-      convertBigEndian<std::uint16_t>(src, count, out);
-      break;
-    case VtkType::Int:
-    case VtkType::IdType:
-      convertBigEndian<std::int32_t>(src, count, out);
-      break;
-    case VtkType::UInt:
-      convertBigEndian<std::uint32_t>(src, count, out);
-      break;
-    case VtkType::Long:
-    case VtkType::Int64:
-      convertBigEndian<std::int64_t>(src, count, out);
-      break;
-    case VtkType::ULong:
-    case VtkType::UInt64:
-      convertBigEndian<std::uint64_t>(src, count, out);
-      break;
-    case VtkType::Float:
-      convertBigEndian<float>(src, count, out);
-      break;
-    case VtkType::Double:
-      convertBigEndian<double>(src, count, out);
-      break;
-    default:
-      fail(what + ": cannot read values of type " + vtkTypeName(type) + " as numbers");
-  }
+  if (!convertValues(type, src, count, std::endian::native == std::endian::little, out))
+    fail(what + ": cannot read values of type " + vtkTypeName(type) + " as numbers");
   m_pos += count * size;
 }
 
@@ -240,11 +119,8 @@ void VtkCursor::skipBytes(std::size_t count, const std::string& what) {
 }
 
 void VtkCursor::skipAsciiTokens(std::size_t count, const std::string& what) {
-  for (std::size_t i = 0; i < count; ++i) {
-    while (m_pos < m_text.size() && isSpace(m_text[m_pos])) ++m_pos;
-    if (m_pos == m_text.size()) failTruncated(what, count, i, "the end of the file");
-    while (m_pos < m_text.size() && !isSpace(m_text[m_pos])) ++m_pos;
-  }
+  for (std::size_t i = 0; i < count; ++i)
+    if (nextToken(m_text, m_pos).empty()) failTruncated(what, count, i, "the end of the file");
 }
 
 // VTK's binary string arrays: each string has a big-endian length header whose top two bits

@@ -3,11 +3,12 @@
 #include "volumeio/VtkRectilinear.h"
 
 #include <climits>
-#include <cmath>
 
 #include "base/Error.h"
 #include "volumeio/MappedFile.h"
+#include "volumeio/NodeCoordinates.h"
 #include "volumeio/VtkRectilinearParser.h"
+#include "volumeio/VtkText.h"
 
 namespace voxsurf {
 namespace detail {
@@ -122,19 +123,7 @@ void RectilinearParser::parseCoordinates(int axis, const Tokens& t) {
   std::vector<double>& c = m_coords[std::size_t(axis)];
   c.resize(n);
   m_in.readValues(type, n, c.data(), kw);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::string at = std::string(1, letter) + "[" + std::to_string(i) + "] = ";
-    if (!std::isfinite(c[i])) {
-      m_in.fail(kw + ": " + at + formatNumber(c[i]) +
-                " is not finite; every coordinate must be a "
-                "finite number");
-    }
-    if (i > 0 && !(c[i] > c[i - 1])) {
-      m_in.fail(kw + " are not strictly increasing: " + at + formatNumber(c[i]) + " is not greater than " +
-                letter + "[" + std::to_string(i - 1) + "] = " + formatNumber(c[i - 1]) +
-                "; node coordinates must increase along each axis");
-    }
-  }
+  if (const std::string problem = coordinateProblem(c, axis, kw); !problem.empty()) m_in.fail(problem);
   m_haveCoords[std::size_t(axis)] = true;
   skipMetadataIfPresent();
 }

@@ -3,6 +3,7 @@
 #include "base/Error.h"
 #include "volumeio/MappedFile.h"
 #include "volumeio/VtkRectilinearParser.h"
+#include "volumeio/VtkText.h"
 
 namespace voxsurf::detail {
 namespace {

@@ -3,6 +3,8 @@
 #include <array>
 #include <charconv>
 
+#include "volumeio/VtkText.h"
+
 namespace voxsurf::detail {
 namespace {
 
@@ -10,7 +12,7 @@ struct TypeEntry {
   const char* name;
   VtkType type;
 };
-// First entry of each type is its canonical name.
+// Legacy names, case-insensitive; the first entry of each type is its canonical name.
 constexpr std::array<TypeEntry, 18> kTypes{{
     {"bit", VtkType::Bit},
     {"char", VtkType::Char},
@@ -31,6 +33,37 @@ constexpr std::array<TypeEntry, 18> kTypes{{
     {"utf8_string", VtkType::String},
     {"variant", VtkType::Variant},
 }};
+// VTK XML names, case-sensitive.
+constexpr std::array<TypeEntry, 10> kXmlTypes{{
+    {"Int8", VtkType::Char},
+    {"UInt8", VtkType::UChar},
+    {"Int16", VtkType::Short},
+    {"UInt16", VtkType::UShort},
+    {"Int32", VtkType::Int},
+    {"UInt32", VtkType::UInt},
+    {"Int64", VtkType::Int64},
+    {"UInt64", VtkType::UInt64},
+    {"Float32", VtkType::Float},
+    {"Float64", VtkType::Double},
+}};
+
+template <std::size_t N, class Equal>
+bool findType(const std::array<TypeEntry, N>& table, std::string_view name, Equal equal, VtkType& type) {
+  for (const auto& e : table) {
+    if (equal(name, e.name)) {
+      type = e.type;
+      return true;
+    }
+  }
+  return false;
+}
+
+template <std::size_t N>
+const char* nameOf(const std::array<TypeEntry, N>& table, VtkType type) {
+  for (const auto& e : table)
+    if (e.type == type) return e.name;
+  return "?";
+}
 
 }  // namespace
 
@@ -61,19 +94,21 @@ std::size_t vtkBinarySize(VtkType t) {
 }
 
 bool parseVtkType(std::string_view name, VtkType& type) {
-  for (const auto& e : kTypes) {
-    if (iequals(name, e.name)) {
-      type = e.type;
-      return true;
-    }
-  }
-  return false;
+  return findType(
+      kTypes, name, [](std::string_view a, std::string_view b) { return iequals(a, b); }, type);
 }
 
-const char* vtkTypeName(VtkType type) {
-  for (const auto& e : kTypes)
-    if (e.type == type) return e.name;
-  return "?";
+const char* vtkTypeName(VtkType type) { return nameOf(kTypes, type); }
+
+bool parseVtrType(std::string_view name, VtkType& type) {
+  return findType(
+      kXmlTypes, name, [](std::string_view a, std::string_view b) { return a == b; }, type);
+}
+
+const char* vtrTypeName(VtkType type) { return nameOf(kXmlTypes, type); }
+
+const char* vtrTypeNames() {
+  return "Float32, Float64, Int8, UInt8, Int16, UInt16, Int32, UInt32, Int64, UInt64";
 }
 
 bool isNumericVtkType(VtkType t) {
@@ -83,17 +118,6 @@ bool isNumericVtkType(VtkType t) {
 const char* numericVtkTypeNames() {
   return "float, double, char, unsigned_char, short, unsigned_short, int, unsigned_int, long, "
          "unsigned_long, vtktypeint64, vtktypeuint64, vtkIdType";
-}
-
-bool iequals(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    char x = a[i], y = b[i];
-    if (x >= 'A' && x <= 'Z') x = char(x - 'A' + 'a');
-    if (y >= 'A' && y <= 'Z') y = char(y - 'A' + 'a');
-    if (x != y) return false;
-  }
-  return true;
 }
 
 std::string decodeVtkName(std::string_view s) {
@@ -110,38 +134,6 @@ std::string decodeVtkName(std::string_view s) {
     }
   }
   return out;
-}
-
-std::string quoteForMessage(std::string_view text) {
-  std::string out = "'";
-  const std::size_t n = std::min<std::size_t>(text.size(), 40);
-  for (std::size_t i = 0; i < n; ++i) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c >= 32 && c < 127) {
-      out.push_back(char(c));
-    } else {
-      static const char* hex = "0123456789abcdef";
-      out += "\\x";
-      out.push_back(hex[c >> 4]);
-      out.push_back(hex[c & 15]);
-    }
-  }
-  if (text.size() > n) out += "...";
-  return out + "'";
-}
-
-std::string formatNumber(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-bool parseInteger(std::string_view token, long long& value) {
-  const char* first = token.data();
-  const char* last = first + token.size();
-  if (first != last && *first == '+') ++first;
-  auto [ptr, ec] = std::from_chars(first, last, value);
-  return ec == std::errc() && ptr == last && first != last;
 }
 
 }  // namespace voxsurf::detail

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "volumeio/VtkTypes.h"
+#include "volumeio/VtkText.h"
 
 namespace voxsurf::detail {
 namespace {
@@ -22,7 +22,8 @@ constexpr std::array<signed char, 256> kDecode = [] {
   t['+'] = 62;
   t['/'] = 63;
   t['='] = kPad;
-  for (const unsigned char c : {' ', '\n', '\r', '\t'}) t[c] = kSpaceChar;
+  for (int c = 0; c < 256; ++c)
+    if (isSpace(char(c))) t[std::size_t(c)] = kSpaceChar;
   return t;
 }();
 constexpr const char* kEncode = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";

@@ -3,37 +3,16 @@
 #include <zlib.h>
 
 #include <algorithm>
-#include <array>
 #include <bit>
-#include <charconv>
 #include <cstdint>
-#include <cstdlib>
-#include <cstring>
 #include <type_traits>
 
+#include "volumeio/VtkBinary.h"
+#include "volumeio/VtkText.h"
 #include "volumeio/VtrBase64.h"
 
 namespace voxsurf::detail {
 namespace {
-
-struct TypeEntry {
-  const char* name;
-  VtkType type;
-};
-constexpr std::array<TypeEntry, 10> kTypes{{
-    {"Int8", VtkType::Char},
-    {"UInt8", VtkType::UChar},
-    {"Int16", VtkType::Short},
-    {"UInt16", VtkType::UShort},
-    {"Int32", VtkType::Int},
-    {"UInt32", VtkType::UInt},
-    {"Int64", VtkType::Int64},
-    {"UInt64", VtkType::UInt64},
-    {"Float32", VtkType::Float},
-    {"Float64", VtkType::Double},
-}};
-constexpr const char* kTypeList =
-    "Float32, Float64, Int8, UInt8, Int16, UInt16, Int32, UInt32, Int64, UInt64";
 
 // Deflate cannot expand data more than about 1032:1; a header that claims more is corrupt
 // (the check also keeps a lying header from triggering a huge allocation).
@@ -74,58 +53,6 @@ class RawReader {
   std::string_view m_data;
   std::size_t m_pos = 0;
 };
-
-// --- Value conversion ----------------------------------------------------------------------
-
-template <std::size_t N>
-using UIntOf = std::conditional_t<
-    N == 1, std::uint8_t,
-    std::conditional_t<N == 2, std::uint16_t, std::conditional_t<N == 4, std::uint32_t, std::uint64_t>>>;
-
-template <class Src, class Dst>
-void convertWords(const char* src, std::size_t n, bool swap, Dst* out) {
-  if constexpr (std::is_same_v<Src, Dst>) {
-    if (!swap) {
-      std::memcpy(out, src, n * sizeof(Dst));
-      return;
-    }
-  }
-  using Bits = UIntOf<sizeof(Src)>;
-  for (std::size_t i = 0; i < n; ++i) {
-    Bits b;
-    std::memcpy(&b, src + i * sizeof(Src), sizeof(Src));
-    if (swap) b = byteSwap(b);
-    Src s;
-    std::memcpy(&s, &b, sizeof(Src));
-    out[i] = static_cast<Dst>(s);
-  }
-}
-
-template <class T>
-void convert(VtkType type, const char* src, std::size_t n, bool swap, T* out) {
-  switch (type) {
-    case VtkType::Char:
-      return convertWords<std::int8_t>(src, n, swap, out);
-    case VtkType::UChar:
-      return convertWords<std::uint8_t>(src, n, swap, out);
-    case VtkType::Short:
-      return convertWords<std::int16_t>(src, n, swap, out);
-    case VtkType::UShort:
-      return convertWords<std::uint16_t>(src, n, swap, out);
-    case VtkType::Int:
-      return convertWords<std::int32_t>(src, n, swap, out);
-    case VtkType::UInt:
-      return convertWords<std::uint32_t>(src, n, swap, out);
-    case VtkType::Int64:
-      return convertWords<std::int64_t>(src, n, swap, out);
-    case VtkType::UInt64:
-      return convertWords<std::uint64_t>(src, n, swap, out);
-    case VtkType::Float:
-      return convertWords<float>(src, n, swap, out);
-    default:
-      return convertWords<double>(src, n, swap, out);
-  }
-}
 
 std::uint64_t headerWord(const char* p, std::size_t size, bool bigEndian) {
   std::uint64_t v = 0;
@@ -180,7 +107,7 @@ class BinaryDecoder {
                 " follow before the end of " + m_where);
     }
     std::vector<T> out(m_ctx.request().count);
-    convert(m_type, data.data(), out.size(), swap(), out.data());
+    convertValues(m_type, data.data(), out.size(), swap(), out.data());
     return out;
   }
 
@@ -246,7 +173,7 @@ class BinaryDecoder {
                    bytesText(want) + " (a lying header); re-export the file");
       }
     }
-    if (!direct) convert(m_type, scratch.data(), out.size(), swap(), out.data());
+    if (!direct) convertValues(m_type, scratch.data(), out.size(), swap(), out.data());
     return out;
   }
 
@@ -292,23 +219,6 @@ std::vector<T> decodeBase64(std::string_view text, const ArrayContext& ctx, cons
 
 // --- ASCII -----------------------------------------------------------------------------------
 
-bool isSpace(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
-
-/// Parses a whole token at the given precision (so shortest-digit floats read back exactly).
-template <class P>
-bool parseNumber(std::string_view tok, P& v) {
-  const char* first = tok.data();
-  const char* last = first + tok.size();
-  if (*first == '+') ++first;
-  const auto [ptr, ec] = std::from_chars(first, last, v);
-  if (ptr != last || first == last) return false;
-  if (ec == std::errc::result_out_of_range) {  // overflow -> inf, underflow -> 0/denormal
-    v = P(std::strtod(std::string(first, last).c_str(), nullptr));
-    return true;
-  }
-  return ec == std::errc();
-}
-
 template <class T>
 std::vector<T> decodeAscii(const ArrayContext& ctx, VtkType type) {
   const VtrArrayRequest& req = ctx.request();
@@ -318,27 +228,13 @@ std::vector<T> decodeAscii(const ArrayContext& ctx, VtkType type) {
   out.reserve(std::min(req.count, textSize / 2 + 1));
   for (const std::string_view seg : req.element->text) {
     std::size_t i = 0;
-    while (i < seg.size()) {
-      while (i < seg.size() && isSpace(seg[i])) ++i;
-      const std::size_t b = i;
-      while (i < seg.size() && !isSpace(seg[i])) ++i;
-      if (i == b) break;
-      const std::string_view tok = seg.substr(b, i - b);
+    for (std::string_view tok = nextToken(seg, i); !tok.empty(); tok = nextToken(seg, i)) {
       if (out.size() == req.count) {
         ctx.fail("more values than the " + std::to_string(req.count) + " that " + req.countWhy + " (" +
                  quoteForMessage(tok) +
                  " follows them); the data count does not match the grid; re-export the file");
       }
-      bool ok;
-      if (type == VtkType::Float) {
-        float v;
-        ok = parseNumber(tok, v);
-        out.push_back(static_cast<T>(v));
-      } else {
-        double v;
-        ok = parseNumber(tok, v);
-        out.push_back(static_cast<T>(v));
-      }
+      const bool ok = parseNumberAs(type == VtkType::Float, tok, out.emplace_back());
       if (!ok) {
         ctx.fail("value " + std::to_string(out.size()) + " is " + quoteForMessage(tok) +
                  ", which is not a number; the file is damaged; re-export it");
@@ -355,33 +251,18 @@ std::vector<T> decodeAscii(const ArrayContext& ctx, VtkType type) {
 
 }  // namespace
 
-bool parseVtrType(std::string_view name, VtkType& type) {
-  for (const auto& e : kTypes) {
-    if (name == e.name) {
-      type = e.type;
-      return true;
-    }
-  }
-  return false;
-}
-
-const char* vtrTypeName(VtkType type) {
-  for (const auto& e : kTypes)
-    if (e.type == type) return e.name;
-  return "?";
-}
-
 template <class T>
 std::vector<T> VtrArrayDecoder::read(const VtrArrayRequest& request) const {
   const ArrayContext ctx(m_src, request);
   const XmlElement& e = *request.element;
   const std::string* typeName = e.attribute("type");
   if (!typeName)
-    ctx.fail("has no type attribute; expected type=\"Float32\" (or another of " + std::string(kTypeList) +
-             ")");
+    ctx.fail("has no type attribute; expected type=\"Float32\" (or another of " +
+             std::string(vtrTypeNames()) + ")");
   VtkType type;
   if (!parseVtrType(*typeName, type))
-    ctx.fail("unsupported data type " + quoteForMessage(*typeName) + "; use one of " + kTypeList);
+    ctx.fail("unsupported data type " + quoteForMessage(*typeName) + "; use one of " +
+             std::string(vtrTypeNames()));
   const std::string* format = e.attribute("format");
   if (!format) ctx.fail("has no format attribute; expected format=\"ascii\", \"binary\" or \"appended\"");
   if (*format == "ascii") return decodeAscii<T>(ctx, type);

@@ -40,12 +40,6 @@ struct VtrArrayRequest {
   std::string countWhy;
 };
 
-/// Parses a VTK XML numeric type name (Int8, UInt8, ..., UInt64, Float32, Float64; case-sensitive,
-/// as VTK writes them). False for anything else (String, Bit, legacy names like "float").
-bool parseVtrType(std::string_view name, VtkType& type);
-/// The VTK XML name of a numeric type ("Float32").
-const char* vtrTypeName(VtkType type);
-
 class VtrArrayDecoder {
  public:
   VtrArrayDecoder(const XmlSource& source, const VtrEncodingInfo& encoding)

@@ -4,11 +4,11 @@
 
 #include <array>
 #include <climits>
-#include <cmath>
 
 #include "base/Error.h"
 #include "volumeio/MappedFile.h"
-#include "volumeio/VtkTypes.h"
+#include "volumeio/NodeCoordinates.h"
+#include "volumeio/VtkText.h"
 #include "volumeio/VtrDataArray.h"
 #include "volumeio/VtrXml.h"
 
@@ -52,15 +52,14 @@ class VtrParser {
  private:
   void checkNotLegacy() const {
     const std::string_view t = m_src.text();
-    if (t.find_first_not_of(" \t\r\n") == std::string_view::npos)
-      m_src.fail("the file is empty; expected a VTK XML RectilinearGrid file (.vtr)");
+    if (trimmed(t).empty()) m_src.fail("the file is empty; expected a VTK XML RectilinearGrid file (.vtr)");
     constexpr std::string_view kLegacy = "# vtk DataFile";
     if (t.size() >= kLegacy.size() && iequals(t.substr(0, kLegacy.size()), kLegacy)) {
       m_src.fail(
           "this is a legacy VTK file ('# vtk DataFile ...'), not VTK XML; name it .vtk so the "
           "legacy reader (readVtkRectilinear) reads it");
     }
-    const std::size_t first = t.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
+    const std::size_t first = t.find_first_not_of(std::string(kSpaceChars) + "\xEF\xBB\xBF");  // BOM
     if (t[first] != '<')
       m_src.fail("not a VTK XML file: it starts with " + quoteForMessage(t.substr(first, 20)) +
                  ", expected '<?xml' or '<VTKFile'");
@@ -130,13 +129,9 @@ class VtrParser {
     Extent ext{};
     std::size_t n = 0, i = 0;
     const std::string& s = *text;
-    while (i < s.size()) {
-      while (i < s.size() && (s[i] == ' ' || s[i] == '\t' || s[i] == '\n' || s[i] == '\r')) ++i;
-      const std::size_t b = i;
-      while (i < s.size() && !(s[i] == ' ' || s[i] == '\t' || s[i] == '\n' || s[i] == '\r')) ++i;
-      if (i == b) break;
+    for (std::string_view token = nextToken(s, i); !token.empty(); token = nextToken(s, i)) {
       long long v = 0;
-      if (n == 6 || !parseInteger(std::string_view(s).substr(b, i - b), v)) n = 7;
+      if (n == 6 || !parseInteger(token, v)) n = 7;
       if (n < 6) ext[n] = v;
       ++n;
     }
@@ -210,19 +205,8 @@ class VtrParser {
                                 "the Piece Extent \"" + m_extentText + "\" gives n" + letter + " = " +
                                     std::to_string(m_dims[a]) + " nodes"};
       coords[a] = decoder.readDoubles(req);
-      const std::vector<double>& v = coords[a];
-      for (std::size_t i = 0; i < v.size(); ++i) {
-        const std::string at = std::string(1, letter) + "[" + std::to_string(i) + "] = ";
-        if (!std::isfinite(v[i]))
-          m_src.fail(e.offset, what + ": " + at + formatNumber(v[i]) +
-                                   " is not finite; every coordinate must be a finite number");
-        if (i > 0 && !(v[i] > v[i - 1])) {
-          m_src.fail(e.offset, what + " are not strictly increasing: " + at + formatNumber(v[i]) +
-                                   " is not greater than " + letter + "[" + std::to_string(i - 1) +
-                                   "] = " + formatNumber(v[i - 1]) +
-                                   "; node coordinates must increase along each axis");
-        }
-      }
+      if (const std::string problem = coordinateProblem(coords[a], int(a), what); !problem.empty())
+        m_src.fail(e.offset, problem);
     }
     return coords;
   }

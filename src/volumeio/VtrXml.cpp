@@ -4,14 +4,13 @@
 #include <charconv>
 
 #include "base/Error.h"
-#include "volumeio/VtkTypes.h"
+#include "volumeio/VtkText.h"
 
 namespace voxsurf::detail {
 namespace {
 
 constexpr std::size_t kMaxDepth = 64;  // VTK files nest 6 deep; this only guards the stack
 
-bool isSpace(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
 bool isNameEnd(char c) { return isSpace(c) || c == '/' || c == '>' || c == '=' || c == '<'; }
 
 void appendUtf8(std::string& out, unsigned long cp) {
@@ -85,9 +84,9 @@ class XmlParser {
   }
 
   void addText(std::string_view run, std::size_t at) {
-    const std::size_t first = run.find_first_not_of(" \n\r\t");
+    const std::size_t first = run.find_first_not_of(kSpaceChars);
     if (first == std::string_view::npos) return;
-    run = run.substr(first, run.find_last_not_of(" \n\r\t") - first + 1);
+    run = trimmed(run);
     if (m_stack.empty()) {
       m_src.fail(at + first, "text " + quoteForMessage(run) +
                                  " outside the root element; the file is not well-formed XML");
