@@ -18,7 +18,7 @@
 
 namespace voxsurf::detail {
 
-MappedFile::MappedFile(const std::filesystem::path& file) {
+MappedFile::MappedFile(const std::filesystem::path& file, std::string_view kind) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status status = fs::status(file, ec);
@@ -28,7 +28,8 @@ MappedFile::MappedFile(const std::filesystem::path& file) {
   if (!fs::exists(status))
     throw InputError(file.string() + ": file not found; check the path and the working directory");
   if (fs::is_directory(status))
-    throw InputError(file.string() + ": is a directory, not a VTK file; give the path of a .vtk file");
+    throw InputError(file.string() + ": is a directory, not " + std::string(kind) + "; give the path of " +
+                     std::string(kind));
 #ifdef VOXSURF_HAVE_MMAP
   const int fd = ::open(file.c_str(), O_RDONLY);
   if (fd < 0) {

@@ -15,7 +15,9 @@ namespace voxsurf::detail {
 class MappedFile {
  public:
   /// Throws InputError "<file>: ..." if the file is missing, a directory or unreadable.
-  explicit MappedFile(const std::filesystem::path& file);
+  /// `kind` names what the caller expected, for the directory message ("a .vtr file": "is a
+  /// directory, not a .vtr file; give the path of a .vtr file"); by default "a file".
+  explicit MappedFile(const std::filesystem::path& file, std::string_view kind = "a file");
   ~MappedFile();
   MappedFile(const MappedFile&) = delete;
   MappedFile& operator=(const MappedFile&) = delete;

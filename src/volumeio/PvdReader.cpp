@@ -57,10 +57,7 @@ Located parseDataSet(const detail::XmlSource& src, const detail::XmlElement& e,
 }  // namespace
 
 std::vector<PvdEntry> readPvd(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec))
-    throw InputError(file.string() + ": is a directory, not a .pvd file; give the path of a .pvd file");
-  const detail::MappedFile bytes(file);
+  const detail::MappedFile bytes(file, "a .pvd file");
   const detail::XmlSource src(bytes.bytes(), file);
   if (detail::trimmed(bytes.bytes()).empty())
     src.fail("the file is empty; expected a ParaView collection (.pvd)");

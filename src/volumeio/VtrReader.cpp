@@ -291,10 +291,7 @@ class VtrParser {
 }  // namespace detail
 
 ScalarField readVtr(const std::filesystem::path& file, const std::string& arrayName) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec))
-    throw InputError(file.string() + ": is a directory, not a .vtr file; give the path of a .vtr file");
-  const detail::MappedFile bytes(file);
+  const detail::MappedFile bytes(file, "a .vtr file");
   return detail::VtrParser(file, bytes.bytes(), arrayName).parse();
 }
 
