@@ -7,88 +7,19 @@
 #include <system_error>
 
 #include "base/Error.h"
+#include "scene/FilePattern.h"
 
 namespace voxsurf {
 namespace {
 
-constexpr int kMaxPad = 32;
+using Token = PatternToken;
 
-struct Token {
-  enum class Kind { Literal, Frame, View, ViewInitial };
-  Kind kind = Kind::Literal;
-  std::string text;  ///< Literal
-  int width = 0;     ///< Frame: minimum characters, 0 = unpadded
-};
-
-/// Splits a pattern into tokens. A malformed '%' sequence is kept as a literal and described in
-/// `error` (the first one only), so callers choose whether to throw.
-std::vector<Token> tokenize(std::string_view p, std::string& error) {
-  std::vector<Token> out;
-  auto literal = [&](std::string_view s) {
-    if (out.empty() || out.back().kind != Token::Kind::Literal) out.push_back({});
-    out.back().text += s;
-  };
-  std::size_t i = 0;
-  while (i < p.size()) {
-    if (p[i] == '#') {
-      const std::size_t j = std::min(p.find_first_not_of('#', i), p.size());
-      out.push_back({Token::Kind::Frame, "", int(std::min<std::size_t>(j - i, kMaxPad))});
-      if (j - i > std::size_t(kMaxPad) && error.empty())
-        error = "a run of more than " + std::to_string(kMaxPad) + " '#'";
-      i = j;
-      continue;
-    }
-    if (p[i] != '%') {
-      literal(p.substr(i, 1));
-      ++i;
-      continue;
-    }
-    const std::string_view rest = p.substr(i + 1);
-    if (rest.starts_with('%')) {
-      literal("%");
-      i += 2;
-    } else if (rest.starts_with('V') || rest.starts_with('v')) {
-      out.push_back({rest[0] == 'V' ? Token::Kind::View : Token::Kind::ViewInitial, "", 0});
-      i += 2;
-    } else if (rest.starts_with('d')) {
-      out.push_back({Token::Kind::Frame, "", 0});
-      i += 2;
-    } else {
-      // %0Nd: a '0' flag, then digits, then 'd'.
-      std::size_t j = 0;
-      while (j < rest.size() && rest[j] >= '0' && rest[j] <= '9') ++j;
-      int width = 0;
-      const bool ok = j >= 2 && rest[0] == '0' && j < rest.size() && rest[j] == 'd' &&
-                      std::from_chars(rest.data(), rest.data() + j, width).ec == std::errc() &&
-                      width <= kMaxPad;
-      if (ok) {
-        out.push_back({Token::Kind::Frame, "", width});
-        i += 1 + j + 1;
-      } else {
-        if (error.empty()) {
-          const std::size_t len = std::min<std::size_t>(rest.size(), j < rest.size() ? j + 1 : j);
-          error = "'%" + std::string(rest.substr(0, len)) + "' is not a placeholder";
-        }
-        literal("%");
-        ++i;
-      }
-    }
-  }
-  return out;
-}
-
-std::vector<Token> tokenizeOrThrow(std::string_view pattern) {
-  std::string error;
-  std::vector<Token> t = tokenize(pattern, error);
-  if (!error.empty())
-    throw InputError("file pattern '" + std::string(pattern) + "': " + error +
+FilePatternInfo scanOrThrow(std::string_view pattern) {
+  FilePatternInfo info = scanFilePattern(pattern);
+  if (!info.error.empty())
+    throw InputError("file pattern '" + std::string(pattern) + "': " + info.error +
                      "; use #### or %04d (padded frame), %d, %V / %v (stereo view) or %% (a literal %)");
-  return t;
-}
-
-bool hasKind(const std::vector<Token>& tokens, Token::Kind a, Token::Kind b) {
-  return std::any_of(tokens.begin(), tokens.end(),
-                     [&](const Token& t) { return t.kind == a || t.kind == b; });
+  return info;
 }
 
 std::string formatFrame(int frame, int width) {
@@ -138,28 +69,22 @@ std::string regexEscape(std::string_view s) {
 
 }  // namespace
 
-bool hasFramePlaceholder(std::string_view pattern) {
-  std::string error;
-  return hasKind(tokenize(pattern, error), Token::Kind::Frame, Token::Kind::Frame);
-}
+bool hasFramePlaceholder(std::string_view pattern) { return scanFilePattern(pattern).frame; }
 
-bool hasViewPlaceholder(std::string_view pattern) {
-  std::string error;
-  return hasKind(tokenize(pattern, error), Token::Kind::View, Token::Kind::ViewInitial);
-}
+bool hasViewPlaceholder(std::string_view pattern) { return scanFilePattern(pattern).view; }
 
 std::string expandPattern(std::string_view pattern, int frame, std::string_view view) {
-  return expandTokens(tokenizeOrThrow(pattern), pattern, frame, view);
+  return expandTokens(scanOrThrow(pattern).tokens, pattern, frame, view);
 }
 
 void validateOutputPattern(std::string_view pattern, std::size_t frameCount, bool stereo,
                            std::string_view what) {
-  const std::vector<Token> tokens = tokenizeOrThrow(pattern);
+  const FilePatternInfo info = scanOrThrow(pattern);
   const std::string head = std::string(what) + ": '" + std::string(pattern) + "'";
-  if (frameCount > 1 && !hasKind(tokens, Token::Kind::Frame, Token::Kind::Frame))
+  if (frameCount > 1 && !info.frame)
     throw InputError(head + " has no frame placeholder, so all " + std::to_string(frameCount) +
                      " frames would write one file; add #### or %04d (e.g. frame_####.exr)");
-  const bool view = hasKind(tokens, Token::Kind::View, Token::Kind::ViewInitial);
+  const bool view = info.view;
   if (stereo && !view)
     throw InputError(head +
                      " has no view placeholder, so both stereo views would write one file; add %V or %v");
@@ -171,11 +96,12 @@ std::vector<std::pair<int, std::filesystem::path>> findSequence(const std::files
   namespace fs = std::filesystem;
   const std::string name = pattern.filename().string();
   const fs::path dir = pattern.parent_path();
-  const std::vector<Token> tokens = tokenizeOrThrow(name);
+  const FilePatternInfo info = scanOrThrow(name);
+  const std::vector<Token>& tokens = info.tokens;
   if (hasFramePlaceholder(dir.string()))
     throw InputError("sequence '" + pattern.string() +
                      "': a frame placeholder may only be in the file name, not in the directory");
-  if (!hasKind(tokens, Token::Kind::Frame, Token::Kind::Frame))
+  if (!info.frame)
     throw InputError("sequence '" + pattern.string() +
                      "' has no frame placeholder; use e.g. density_####.vdb");
   std::string re;

@@ -1,15 +1,12 @@
 #pragma once
 // Per-frame file names: output patterns ("out/frame_####.exr", "img_%04d_%V.png") and input
-// sequences ("sim/density_####.vdb").
+// sequences ("sim/density_####.vdb"), expanded and matched against the disk. The grammar
+// (####, %d, %0Nd, %V, %v, %%) is parsed by scene/FilePattern.h, the one parser the scene checks
+// use too.
 //
-// Placeholders:
-//   a run of N '#'   the frame number zero-padded to N characters ("####", 7 -> "0007")
-//   %d, %0Nd         printf style: unpadded, or zero-padded to N characters (N <= 32)
-//   %V, %v           the stereo view name ("left") or its first letter ("l")
-//   %%               a literal '%'
 // Padding follows printf("%0Nd"): the sign counts towards the width (-1 -> "-001" for ####) and
 // a number wider than the pad is never truncated (12345 -> "12345"). Every frame placeholder in a
-// pattern gets the same frame. Any other '%' sequence is an error.
+// pattern gets the same frame. A malformed '%' sequence is an error.
 #include <filesystem>
 #include <string>
 #include <string_view>

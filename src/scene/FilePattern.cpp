@@ -1,9 +1,8 @@
 #include "scene/FilePattern.h"
 
 #include <algorithm>
-#include <utility>
 
-namespace voxsurf::detail::scene {
+namespace voxsurf {
 
 FilePatternInfo scanFilePattern(std::string_view p) {
   constexpr std::size_t kMaxPad = 32;
@@ -11,27 +10,38 @@ FilePatternInfo scanFilePattern(std::string_view p) {
   auto malformed = [&](std::string message) {
     if (info.error.empty()) info.error = std::move(message);
   };
+  auto literal = [&](std::string_view s) {
+    if (info.tokens.empty() || info.tokens.back().kind != PatternToken::Kind::Literal)
+      info.tokens.emplace_back();
+    info.tokens.back().text += s;
+  };
+  auto placeholder = [&](PatternToken::Kind kind, std::size_t width) {
+    info.tokens.push_back({kind, "", int(width)});
+    (kind == PatternToken::Kind::Frame ? info.frame : info.view) = true;
+  };
   std::size_t i = 0;
   while (i < p.size()) {
     if (p[i] == '#') {
       const std::size_t j = std::min(p.find_first_not_of('#', i), p.size());
       if (j - i > kMaxPad) malformed("a run of more than " + std::to_string(kMaxPad) + " '#'");
-      info.frame = true;
+      placeholder(PatternToken::Kind::Frame, std::min(j - i, kMaxPad));
       i = j;
       continue;
     }
     if (p[i] != '%') {
+      literal(p.substr(i, 1));
       ++i;
       continue;
     }
     const std::string_view rest = p.substr(i + 1);
     if (rest.starts_with('%')) {
+      literal("%");
       i += 2;
     } else if (rest.starts_with('V') || rest.starts_with('v')) {
-      info.view = true;
+      placeholder(rest[0] == 'V' ? PatternToken::Kind::View : PatternToken::Kind::ViewInitial, 0);
       i += 2;
     } else if (rest.starts_with('d')) {
-      info.frame = true;
+      placeholder(PatternToken::Kind::Frame, 0);
       i += 2;
     } else {
       // %0Nd: a '0' flag, then digits, then 'd', the width at most kMaxPad.
@@ -40,12 +50,12 @@ FilePatternInfo scanFilePattern(std::string_view p) {
         width = std::min<std::size_t>(width * 10 + std::size_t(rest[j] - '0'), kMaxPad + 1);
         ++j;
       }
-      const bool ok = j >= 2 && rest[0] == '0' && j < rest.size() && rest[j] == 'd' && width <= kMaxPad;
-      if (ok) {
-        info.frame = true;
+      if (j >= 2 && rest[0] == '0' && j < rest.size() && rest[j] == 'd' && width <= kMaxPad) {
+        placeholder(PatternToken::Kind::Frame, width);
         i += j + 2;
       } else {
         malformed("'%" + std::string(rest.substr(0, j < rest.size() ? j + 1 : j)) + "' is not a placeholder");
+        literal("%");
         ++i;
       }
     }
@@ -53,4 +63,4 @@ FilePatternInfo scanFilePattern(std::string_view p) {
   return info;
 }
 
-}  // namespace voxsurf::detail::scene
+}  // namespace voxsurf

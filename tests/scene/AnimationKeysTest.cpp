@@ -305,7 +305,6 @@ TEST_F(AnimationKeys, MixedFrameAndTimeKeysAreOrderedOnTheSceneClock) {
 }
 
 TEST(FilePattern, PlaceholdersFollowThePipelineGrammar) {
-  using detail::scene::scanFilePattern;
   EXPECT_TRUE(scanFilePattern("a.####.vdb").frame);
   EXPECT_TRUE(scanFilePattern("a_%d.vtr").frame);
   EXPECT_TRUE(scanFilePattern("a_%04d.vtr").frame);
