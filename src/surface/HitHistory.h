@@ -89,7 +89,6 @@ class HitHistory {
   }
 
   std::size_t pending() const { return m_hits.size() - m_next; }
-  std::size_t totalStored() const { return m_hits.size(); }
 
  private:
   std::vector<SurfaceHit> m_hits;
