@@ -50,46 +50,34 @@ void convertWords(const char* src, std::size_t n, bool swap, Dst* out) {
   }
 }
 
-/// Converts `n` values stored as `type` (vtkBinarySize(type) bytes each) to T. False, with
-/// nothing written, for a type that has no fixed-size binary form (bit, string, variant).
+/// Converts `n` values stored as `type` (vtkBinarySize(type) bytes each) to T. `type` must be
+/// numeric (isNumericVtkType).
 template <class T>
-bool convertValues(VtkType type, const char* src, std::size_t n, bool swap, T* out) {
+void convertValues(VtkType type, const char* src, std::size_t n, bool swap, T* out) {
   switch (type) {
     case VtkType::Char:
-      convertWords<std::int8_t>(src, n, swap, out);
-      return true;
+      return convertWords<std::int8_t>(src, n, swap, out);
     case VtkType::UChar:
-      convertWords<std::uint8_t>(src, n, swap, out);
-      return true;
+      return convertWords<std::uint8_t>(src, n, swap, out);
     case VtkType::Short:
-      convertWords<std::int16_t>(src, n, swap, out);
-      return true;
+      return convertWords<std::int16_t>(src, n, swap, out);
     case VtkType::UShort:
-      convertWords<std::uint16_t>(src, n, swap, out);
-      return true;
+      return convertWords<std::uint16_t>(src, n, swap, out);
     case VtkType::Int:
     case VtkType::IdType:  // written as 32 bits (see vtkBinarySize)
-      convertWords<std::int32_t>(src, n, swap, out);
-      return true;
+      return convertWords<std::int32_t>(src, n, swap, out);
     case VtkType::UInt:
-      convertWords<std::uint32_t>(src, n, swap, out);
-      return true;
+      return convertWords<std::uint32_t>(src, n, swap, out);
     case VtkType::Long:
     case VtkType::Int64:
-      convertWords<std::int64_t>(src, n, swap, out);
-      return true;
+      return convertWords<std::int64_t>(src, n, swap, out);
     case VtkType::ULong:
     case VtkType::UInt64:
-      convertWords<std::uint64_t>(src, n, swap, out);
-      return true;
+      return convertWords<std::uint64_t>(src, n, swap, out);
     case VtkType::Float:
-      convertWords<float>(src, n, swap, out);
-      return true;
-    case VtkType::Double:
-      convertWords<double>(src, n, swap, out);
-      return true;
+      return convertWords<float>(src, n, swap, out);
     default:
-      return false;
+      return convertWords<double>(src, n, swap, out);
   }
 }
 

@@ -68,13 +68,12 @@ void VtkCursor::readAscii(VtkType type, std::size_t count, T* out, const std::st
 
 template <class T>
 void VtkCursor::readBinary(VtkType type, std::size_t count, T* out, const std::string& what) {
+  if (!isNumericVtkType(type))
+    fail(what + ": cannot read values of type " + vtkTypeName(type) + " as numbers");
   const std::size_t size = vtkBinarySize(type);
-  assert(size > 0);
   if (count > remaining() / size) failTruncated(what, count, remaining() / size, "the end of the file");
   if (m_firstBinary == std::string::npos) m_firstBinary = m_pos;
-  const char* src = m_text.data() + m_pos;
-  if (!convertValues(type, src, count, std::endian::native == std::endian::little, out))
-    fail(what + ": cannot read values of type " + vtkTypeName(type) + " as numbers");
+  convertValues(type, m_text.data() + m_pos, count, std::endian::native == std::endian::little, out);
   m_pos += count * size;
 }
 
