@@ -12,6 +12,8 @@ option(VOXSURF_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(VOXSURF_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(VOXSURF_SANITIZE "Build with ASan + UBSan" OFF)
 
+include(cmake/VoxsurfModule.cmake)
+
 find_package(TBB REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(Imath REQUIRED)
@@ -21,6 +23,12 @@ find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
+if(VOXSURF_BUILD_TESTS)
+  # Found once, before any directory that adds tests (pipeline/, examples/).
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  enable_testing()
+endif()
 
 # Warnings as an INTERFACE target so every module and test shares them.
 add_library(voxsurf_warnings INTERFACE)
@@ -29,8 +37,6 @@ if(VOXSURF_SANITIZE)
   target_compile_options(voxsurf_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(voxsurf_warnings INTERFACE -fsanitize=address,undefined)
 endif()
-
-include(cmake/VoxsurfModule.cmake)
 
 # Modules in data-flow order. Each is src/<name>/ (one static library) with its tests in
 # tests/<name>/ (one GoogleTest executable), so a module builds and tests on its own.
@@ -52,13 +58,13 @@ target_include_directories(voxsurf PRIVATE src)
 target_link_libraries(voxsurf PRIVATE voxsurf::scene voxsurf::pipeline voxsurf_warnings)
 set_target_properties(voxsurf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+if(VOXSURF_BUILD_TESTS)
+  add_subdirectory(tests/support)
+endif()
 add_subdirectory(pipeline)
 add_subdirectory(examples)
 
 if(VOXSURF_BUILD_TESTS)
-  enable_testing()
-  find_package(GTest REQUIRED)
-  include(GoogleTest)
   voxsurf_module_tests(base)
   voxsurf_module_tests(lattice)
   voxsurf_module_tests(field)
@@ -66,11 +72,11 @@ if(VOXSURF_BUILD_TESTS)
   voxsurf_module_tests(shading)
   voxsurf_module_tests(render)
   voxsurf_module_tests(volumeio)
-  voxsurf_module_tests(vdb)
-  target_link_libraries(voxsurf_vdb_tests PRIVATE voxsurf::render)  # renders through the core
+  voxsurf_module_tests(vdb LIBS voxsurf::render)  # renders through the core
   voxsurf_module_tests(meshio)
   voxsurf_module_tests(imageio)
   voxsurf_module_tests(scene)
+  voxsurf_module_tests(pipeline)
   add_subdirectory(tests/cli)
 endif()
 

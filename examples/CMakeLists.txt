@@ -42,16 +42,7 @@ endforeach()
 add_custom_target(booth_data ALL DEPENDS ${booth_generated} ${booth_scenes})
 
 if(VOXSURF_BUILD_TESTS)
-  # The top level finds GTest after this directory is added, so find it here too.
-  enable_testing()
-  find_package(GTest REQUIRED)
-  include(GoogleTest)
-  file(GLOB booth_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/booth/tests/*.cpp)
-  add_executable(voxsurf_examples_tests ${booth_test_sources})
-  target_link_libraries(voxsurf_examples_tests PRIVATE
-    voxsurf_booth voxsurf::volumeio voxsurf::meshio voxsurf_warnings GTest::gtest_main)
-  target_compile_definitions(voxsurf_examples_tests PRIVATE
-    VOXSURF_TEST_TMPDIR="${CMAKE_BINARY_DIR}/test-tmp")
-  gtest_discover_tests(voxsurf_examples_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS examples)
+  voxsurf_tests(examples DIR ${CMAKE_CURRENT_SOURCE_DIR}/booth/tests
+                LIBS voxsurf_booth voxsurf::volumeio voxsurf::meshio)
 endif()
 add_subdirectory(plume)

@@ -36,8 +36,5 @@ add_custom_command(
 add_custom_target(plume_data ALL DEPENDS ${plume_generated} ${plume_dir}/plume.yaml)
 
 if(VOXSURF_BUILD_TESTS)
-  add_executable(voxsurf_plume_tests tests/PlumeTest.cpp)
-  target_link_libraries(voxsurf_plume_tests PRIVATE voxsurf_plume voxsurf::vdb voxsurf_warnings GTest::gtest_main)
-  target_compile_definitions(voxsurf_plume_tests PRIVATE VOXSURF_TEST_TMPDIR="${CMAKE_BINARY_DIR}/test-tmp")
-  gtest_discover_tests(voxsurf_plume_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS examples)
+  voxsurf_tests(plume DIR ${CMAKE_CURRENT_SOURCE_DIR}/tests LIBS voxsurf_plume voxsurf::vdb LABEL examples)
 endif()

@@ -1,11 +1,7 @@
 # CLI end-to-end tests: voxsurf_cli_tests runs the real `voxsurf` binary on scenes and data it
-# writes itself, each test in a fresh directory under ${CMAKE_BINARY_DIR}/test-tmp/cli.
-add_executable(voxsurf_cli_tests CliTest.cpp PipelineCliTest.cpp)
-target_include_directories(voxsurf_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(voxsurf_cli_tests PRIVATE voxsurf::imageio OpenEXR::OpenEXR voxsurf_warnings GTest::gtest_main)
+# writes itself, each test in a directory of its own (test::testDir()).
+voxsurf_tests(cli DIR ${CMAKE_CURRENT_SOURCE_DIR} LIBS voxsurf::imageio OpenEXR::OpenEXR)
 target_compile_definitions(voxsurf_cli_tests PRIVATE
   VOXSURF_BINARY="$<TARGET_FILE:voxsurf>"
-  VOXSURF_VERSION="${PROJECT_VERSION}"
-  VOXSURF_CLI_TMPDIR="${CMAKE_BINARY_DIR}/test-tmp/cli")
+  VOXSURF_VERSION="${PROJECT_VERSION}")
 add_dependencies(voxsurf_cli_tests voxsurf)
-gtest_discover_tests(voxsurf_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)

@@ -1,16 +1,19 @@
 #pragma once
 // Runs the real voxsurf binary (VOXSURF_BINARY) in a working directory and captures its exit
-// code, stdout and stderr; lists what a run left on disk. Used by the CLI end-to-end tests.
+// code, stdout and stderr; lists what a run left on disk; compares images bit for bit. Used by
+// the CLI end-to-end tests.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <set>
 #include <string>
 #include <vector>
+
+#include "base/Image.h"
+#include "support/TestSupport.h"
 
 namespace voxsurf::test {
 
@@ -20,16 +23,12 @@ struct CliRun {
   std::string err;    ///< everything written to stderr
 };
 
-inline std::string readBytes(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-inline void writeText(const std::filesystem::path& file, const std::string& text) {
-  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << text;
-  ASSERT_TRUE(out.good()) << file;
+/// The running test's working directory, <testDir()>/work, created empty; runVoxsurf keeps the
+/// captured output beside it, so listings of it show only what the command wrote.
+inline std::filesystem::path workDir() {
+  const std::filesystem::path dir = testDir() / "work";
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 /// `s` as one single-quoted POSIX shell word.
@@ -52,9 +51,28 @@ inline CliRun runVoxsurf(const std::filesystem::path& cwd, const std::vector<std
   CliRun run;
   if (status != -1 && WIFEXITED(status)) run.exitCode = WEXITSTATUS(status);
   if (status != -1 && WIFSIGNALED(status)) run.exitCode = 128 + WTERMSIG(status);
-  run.out = readBytes(outFile);
-  run.err = readBytes(errFile);
+  run.out = readFile(outFile);
+  run.err = readFile(errFile);
   return run;
+}
+
+/// The run's exit code and output, for failure messages.
+inline std::string runSummary(const CliRun& r) {
+  return "exit code " + std::to_string(r.exitCode) + "\n--- stdout:\n" + r.out + "--- stderr:\n" + r.err;
+}
+
+/// Whether two images are bit-identical in size, RGBA and depth.
+inline ::testing::AssertionResult sameBits(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height)
+    return ::testing::AssertionFailure()
+           << a.width << "x" << a.height << " vs " << b.width << "x" << b.height;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    if (std::memcmp(&a.pixels[i], &b.pixels[i], sizeof(Rgba)) != 0 ||
+        std::memcmp(&a.depth[i], &b.depth[i], sizeof(float)) != 0)
+      return ::testing::AssertionFailure()
+             << "first difference at pixel " << i % std::size_t(a.width) << ", " << i / std::size_t(a.width);
+  }
+  return ::testing::AssertionSuccess();
 }
 
 /// Every file and directory under `dir`, relative and '/'-separated; directories end in '/'.

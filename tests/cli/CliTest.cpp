@@ -19,8 +19,10 @@ namespace {
 namespace fs = std::filesystem;
 using test::CliRun;
 using test::listTree;
-using test::readBytes;
-using test::writeText;
+using test::readFile;
+using test::runSummary;
+using test::sameBits;
+using test::writeFile;
 
 /// 3x3x3 ASCII rectilinear grid, non-uniform: x {0, 0.5, 2}, y {0, 1, 2}, z {0, 1, 1.5}; node
 /// (i, j, k) holds (i + 3j + 9k) / 26, so values run from 0 to 1.
@@ -78,38 +80,15 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text;
 }
 
-std::string runSummary(const CliRun& r) {
-  return "exit code " + std::to_string(r.exitCode) + "\n--- stdout:\n" + r.out + "--- stderr:\n" + r.err;
-}
-
-/// Whether two images are bit-identical in size, RGBA and depth.
-::testing::AssertionResult sameBits(const Image& a, const Image& b) {
-  if (a.width != b.width || a.height != b.height)
-    return ::testing::AssertionFailure()
-           << a.width << "x" << a.height << " vs " << b.width << "x" << b.height;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-    if (std::memcmp(&a.pixels[i], &b.pixels[i], sizeof(Rgba)) != 0 ||
-        std::memcmp(&a.depth[i], &b.depth[i], sizeof(float)) != 0)
-      return ::testing::AssertionFailure()
-             << "first difference at pixel " << i % std::size_t(a.width) << ", " << i / std::size_t(a.width);
-  }
-  return ::testing::AssertionSuccess();
-}
-
-/// A fresh working directory per test, <VOXSURF_CLI_TMPDIR>/<Suite>.<Test>/work, holding the
+/// A fresh working directory per test (test::workDir()), holding the
 /// grid, the cube and the valid scene; the captured output goes beside it.
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path root =
-        fs::path(VOXSURF_CLI_TMPDIR) / (std::string(info->test_suite_name()) + "." + info->name());
-    fs::remove_all(root);
-    m_dir = root / "work";
-    fs::create_directories(m_dir);
-    writeText(m_dir / "grid.vtk", gridVtk());
-    writeText(m_dir / "cube.obj", kCubeObj);
-    writeText(m_dir / "scene.yaml", kGoodScene);
+    m_dir = test::workDir();
+    writeFile(m_dir / "grid.vtk", gridVtk());
+    writeFile(m_dir / "cube.obj", kCubeObj);
+    writeFile(m_dir / "scene.yaml", kGoodScene);
   }
 
   CliRun run(const std::vector<std::string>& args) const { return test::runVoxsurf(m_dir, args); }
@@ -117,7 +96,7 @@ class Cli : public ::testing::Test {
   /// Writes `yaml` as bad.yaml, runs it and expects exit 2 with exactly `message` on stderr and
   /// nothing written: the directory holds only the inputs.
   void expectSceneError(const std::string& yaml, const std::string& message) const {
-    writeText(m_dir / "bad.yaml", yaml);
+    writeFile(m_dir / "bad.yaml", yaml);
     const CliRun r = run({"render", "bad.yaml"});
     EXPECT_EQ(r.exitCode, 2) << runSummary(r);
     EXPECT_EQ(r.err, "voxsurf: " + message + "\n");
@@ -213,7 +192,7 @@ TEST_F(Cli, RendersTheSceneToItsExr) {
 }
 
 TEST_F(Cli, DefaultOutputIsOutSceneStemBesideTheScene) {
-  writeText(m_dir / "scenes/booth.yaml",
+  writeFile(m_dir / "scenes/booth.yaml",
             replaced(replaced(replaced(kGoodScene, "output: {exr: out/scene.exr}\n", ""), "grid.vtk",
                               "../grid.vtk"),
                      "cube.obj", "../cube.obj"));
@@ -238,13 +217,13 @@ std::pair<std::uint32_t, std::uint32_t> pngSize(const std::string& bytes) {
 }
 
 TEST_F(Cli, WritesThePngSetInTheScene) {
-  writeText(m_dir / "scene.yaml", replaced(kGoodScene, "output: {exr: out/scene.exr}",
+  writeFile(m_dir / "scene.yaml", replaced(kGoodScene, "output: {exr: out/scene.exr}",
                                            "output: {exr: out/scene.exr, png: out/scene.png}"));
   const CliRun r = run({"render", "scene.yaml"});
   ASSERT_EQ(r.exitCode, 0) << runSummary(r);
   EXPECT_NE(r.err.find("\n  wrote out/scene.exr and out/scene.png\n"), std::string::npos) << r.err;
   EXPECT_EQ(listTree(m_dir), inputsAnd({"out/", "out/scene.exr", "out/scene.png"}));
-  EXPECT_EQ(pngSize(readBytes(m_dir / "out/scene.png")), std::make_pair(64u, 48u));
+  EXPECT_EQ(pngSize(readFile(m_dir / "out/scene.png")), std::make_pair(64u, 48u));
 }
 
 TEST_F(Cli, PngFlagWritesAPreview) {
@@ -252,7 +231,7 @@ TEST_F(Cli, PngFlagWritesAPreview) {
   ASSERT_EQ(r.exitCode, 0) << runSummary(r);
   EXPECT_EQ(r.err, "");
   EXPECT_EQ(listTree(m_dir), inputsAnd({"out/", "out/scene.exr", "preview/", "preview/p.png"}));
-  EXPECT_EQ(pngSize(readBytes(m_dir / "preview/p.png")), std::make_pair(64u, 48u));
+  EXPECT_EQ(pngSize(readFile(m_dir / "preview/p.png")), std::make_pair(64u, 48u));
 }
 
 TEST_F(Cli, OutFlagOverridesTheExrPath) {
@@ -330,7 +309,7 @@ TEST_F(Cli, MissingMeshFile) {
 }
 
 TEST_F(Cli, MalformedVtkNonIncreasingCoordinates) {
-  writeText(m_dir / "grid.vtk", gridVtk("0 2 1"));
+  writeFile(m_dir / "grid.vtk", gridVtk("0 2 1"));
   expectSceneError(kGoodScene,
                    "bad.yaml:2:9: volume.file: grid.vtk: line 6: X_COORDINATES are not strictly increasing: "
                    "x[2] = 1 is not greater than x[1] = 2; node coordinates must increase along each axis");
@@ -356,13 +335,13 @@ TEST_F(Cli, SceneThatDoesNotExist) {
 
 TEST_F(Cli, SceneErrorLeavesAPreviousExrUntouched) {
   ASSERT_EQ(run({"render", "scene.yaml", "--quiet"}).exitCode, 0);
-  const std::string before = readBytes(m_dir / "out/scene.exr");
+  const std::string before = readFile(m_dir / "out/scene.exr");
   ASSERT_FALSE(before.empty());
-  writeText(m_dir / "scene.yaml", replaced(kGoodScene, "tile_size: 8", "tile_size: 8, stpe: 0.1"));
+  writeFile(m_dir / "scene.yaml", replaced(kGoodScene, "tile_size: 8", "tile_size: 8, stpe: 0.1"));
   const CliRun r = run({"render", "scene.yaml"});
   EXPECT_EQ(r.exitCode, 2) << runSummary(r);
   EXPECT_EQ(r.err, "voxsurf: scene.yaml:13:24: unknown key 'stpe' in 'render'; did you mean 'step'?\n");
-  EXPECT_TRUE(readBytes(m_dir / "out/scene.exr") == before) << "the previous EXR was changed";
+  EXPECT_TRUE(readFile(m_dir / "out/scene.exr") == before) << "the previous EXR was changed";
   EXPECT_EQ(listTree(m_dir), inputsAnd({"out/", "out/scene.exr"}));
 }
 
@@ -374,7 +353,7 @@ TEST_F(Cli, OutMustEndInExr) {
 }
 
 TEST_F(Cli, SceneOutputMustEndInExr) {
-  writeText(m_dir / "scene.yaml", replaced(kGoodScene, "exr: out/scene.exr", "exr: out/scene.png"));
+  writeFile(m_dir / "scene.yaml", replaced(kGoodScene, "exr: out/scene.exr", "exr: out/scene.png"));
   const CliRun r = run({"render", "scene.yaml"});
   EXPECT_EQ(r.exitCode, 2) << runSummary(r);
   EXPECT_NE(r.err.find("scene.yaml:14:15: output.exr must be a path ending in .exr, got 'out/scene.png'"),
@@ -407,7 +386,7 @@ TEST_F(Cli, BadFlagValues) {
 // --- output failures: exit 1, the path in the message, nothing written ------------------------
 
 TEST_F(Cli, ExrUnderARegularFileFailsWithThePath) {
-  writeText(m_dir / "blocker", "not a directory\n");
+  writeFile(m_dir / "blocker", "not a directory\n");
   for (const std::string out : {"blocker/x.exr", "blocker/sub/deeper/x.exr"}) {
     const CliRun r = run({"render", "scene.yaml", "--out", out});
     EXPECT_EQ(r.exitCode, 1) << runSummary(r);
@@ -425,7 +404,7 @@ TEST_F(Cli, ExrPathThatIsADirectoryFails) {
 }
 
 TEST_F(Cli, UnwritablePngLeavesNoExrBehind) {
-  writeText(m_dir / "blocker", "not a directory\n");
+  writeFile(m_dir / "blocker", "not a directory\n");
   const CliRun r = run({"render", "scene.yaml", "--png", "blocker/p.png"});
   EXPECT_EQ(r.exitCode, 1) << runSummary(r);
   EXPECT_EQ(r.err, "voxsurf: error: cannot write 'blocker/p.png': 'blocker' is not a directory\n");
@@ -434,11 +413,11 @@ TEST_F(Cli, UnwritablePngLeavesNoExrBehind) {
 
 TEST_F(Cli, OutputFailureLeavesAPreviousExrUntouched) {
   ASSERT_EQ(run({"render", "scene.yaml", "--quiet"}).exitCode, 0);
-  const std::string before = readBytes(m_dir / "out/scene.exr");
-  writeText(m_dir / "blocker", "not a directory\n");
+  const std::string before = readFile(m_dir / "out/scene.exr");
+  writeFile(m_dir / "blocker", "not a directory\n");
   const CliRun r = run({"render", "scene.yaml", "--size", "32x24", "--png", "blocker/p.png"});
   EXPECT_EQ(r.exitCode, 1) << runSummary(r);
-  EXPECT_TRUE(readBytes(m_dir / "out/scene.exr") == before) << "the previous EXR was changed";
+  EXPECT_TRUE(readFile(m_dir / "out/scene.exr") == before) << "the previous EXR was changed";
   EXPECT_EQ(listTree(m_dir), inputsAnd({"blocker", "out/", "out/scene.exr"}));
 }
 

@@ -32,9 +32,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::CliRun;
+using test::contains;
 using test::listTree;
-using test::readBytes;
-using test::writeText;
+using test::readFile;
+using test::runSummary;
+using test::sameBits;
+using test::writeFile;
 
 /// Step `step` of the sequence: the 3x3x3 grid x {0, 0.5, 2}, y {0, 1, 2}, z {0, 1, 1.5} with
 /// node n (x fastest) holding (n / 26) (0.5 + 0.05 step), so every step looks different.
@@ -96,26 +99,6 @@ const char* const kAnimatedScene =
 /// Arguments that make a frame take ~0.1 s on two cores (tiny sampling step, 64x48), so that
 /// a signal can arrive while frames are still in flight.
 const std::vector<std::string> kSlow = {"--size", "64x48", "--step", "0.0003"};
-
-std::string runSummary(const CliRun& r) {
-  return "exit code " + std::to_string(r.exitCode) + "\n--- stdout:\n" + r.out + "--- stderr:\n" + r.err;
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
-::testing::AssertionResult sameBits(const Image& a, const Image& b) {
-  if (a.width != b.width || a.height != b.height)
-    return ::testing::AssertionFailure()
-           << a.width << "x" << a.height << " vs " << b.width << "x" << b.height;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i)
-    if (std::memcmp(&a.pixels[i], &b.pixels[i], sizeof(Rgba)) != 0 ||
-        std::memcmp(&a.depth[i], &b.depth[i], sizeof(float)) != 0)
-      return ::testing::AssertionFailure()
-             << "first difference at pixel " << i % std::size_t(a.width) << ", " << i / std::size_t(a.width);
-  return ::testing::AssertionSuccess();
-}
 
 /// Names of the files in `dir` that end in .exr (final names; temporaries end in "-<n>").
 std::set<std::string> finalExrs(const fs::path& dir) {
@@ -225,7 +208,7 @@ class BackgroundRun {
     CliRun run;
     if (WIFEXITED(*m_status)) run.exitCode = WEXITSTATUS(*m_status);
     if (WIFSIGNALED(*m_status)) run.exitCode = 128 + WTERMSIG(*m_status);
-    run.err = readBytes(m_err);
+    run.err = readFile(m_err);
     return run;
   }
 
@@ -235,24 +218,19 @@ class BackgroundRun {
   std::optional<int> m_status;
 };
 
-/// A fresh working directory per test, <VOXSURF_CLI_TMPDIR>/<Suite>.<Test>/work, holding the
+/// A fresh working directory per test (test::workDir()), holding the
 /// ten steps, the cube and scene.yaml (output out/a.####.exr).
 class PipelineCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path root =
-        fs::path(VOXSURF_CLI_TMPDIR) / (std::string(info->test_suite_name()) + "." + info->name());
-    fs::remove_all(root);
-    m_dir = root / "work";
-    fs::create_directories(m_dir);
-    for (int s = 0; s < 10; ++s) writeText(m_dir / stepName(s), stepVtk(s));
-    writeText(m_dir / "cube.obj", kCubeObj);
+    m_dir = test::workDir();
+    for (int s = 0; s < 10; ++s) writeFile(m_dir / stepName(s), stepVtk(s));
+    writeFile(m_dir / "cube.obj", kCubeObj);
     writeScene("scene.yaml", "output: {exr: out/a.####.exr}\n");
   }
 
   void writeScene(const std::string& name, const std::string& extra) const {
-    writeText(m_dir / name, std::string(kAnimatedScene) + extra);
+    writeFile(m_dir / name, std::string(kAnimatedScene) + extra);
   }
 
   CliRun run(const std::vector<std::string>& args) const { return test::runVoxsurf(m_dir, args); }
@@ -316,7 +294,7 @@ TEST_F(PipelineCli, SequentialWritesTheSameFilesAsTheGraph) {
     char g[32], s[32];
     std::snprintf(g, sizeof g, "graph/g.%04d.exr", f);
     std::snprintf(s, sizeof s, "sequential/s.%04d.exr", f);
-    EXPECT_TRUE(readBytes(m_dir / g) == readBytes(m_dir / s)) << "frame " << f;
+    EXPECT_TRUE(readFile(m_dir / g) == readFile(m_dir / s)) << "frame " << f;
   }
 }
 
@@ -400,7 +378,7 @@ TEST_F(PipelineCli, StereoMultiviewFileHoldsLeftAndRightViews) {
 // Every step file is corrupt: `info` reads none of them, so it succeeds, and it names exactly the
 // steps the frames need (frames 3, 4, 5 are at 0.5, 0.75, 1.0 s: steps 1 and 2).
 TEST_F(PipelineCli, InfoPrintsThePlanAndLoadsNothing) {
-  for (int s = 0; s < 10; ++s) writeText(m_dir / stepName(s), "corrupt\n");
+  for (int s = 0; s < 10; ++s) writeFile(m_dir / stepName(s), "corrupt\n");
   const CliRun r = run({"info", "scene.yaml", "--frames", "3-5"});
   ASSERT_EQ(r.exitCode, 0) << runSummary(r);
   EXPECT_EQ(r.err, "");
@@ -419,7 +397,7 @@ TEST_F(PipelineCli, InfoPrintsThePlanAndLoadsNothing) {
 
 // Only steps 1 and 2 are valid VTK: rendering frames 3-5 never touches the others.
 TEST_F(PipelineCli, RenderLoadsOnlyTheStepsTheFramesNeed) {
-  for (int s : {0, 3, 4, 5, 6, 7, 8, 9}) writeText(m_dir / stepName(s), "corrupt\n");
+  for (int s : {0, 3, 4, 5, 6, 7, 8, 9}) writeFile(m_dir / stepName(s), "corrupt\n");
   const CliRun r = render({"--frames", "3-5"});
   ASSERT_EQ(r.exitCode, 0) << runSummary(r);
   EXPECT_TRUE(contains(r.err, "; 2 volume loads, ")) << r.err;
@@ -460,7 +438,7 @@ TEST_F(PipelineCli, ResumeAfterAKilledRunGivesTheSameFilesAsAnUninterruptedRun) 
     const ExrReadResult exr = readExr(e.path());
     EXPECT_EQ(exr.image.width, 64) << name;
     EXPECT_EQ(exr.image.height, 48) << name;
-    EXPECT_EQ(readBytes(e.path()), readBytes(m_dir / "ref" / name)) << name;
+    EXPECT_EQ(readFile(e.path()), readFile(m_dir / "ref" / name)) << name;
   }
 
   const CliRun resumed = run(withOut("out/k.####.exr", {"--resume"}));
@@ -470,16 +448,16 @@ TEST_F(PipelineCli, ResumeAfterAKilledRunGivesTheSameFilesAsAnUninterruptedRun) 
       << resumed.err;
   ASSERT_EQ(finalExrs(m_dir / "out"), frameRange("k", 1, 12));
   for (const std::string& name : frameRange("k", 1, 12))
-    EXPECT_TRUE(readBytes(m_dir / "out" / name) == readBytes(m_dir / "ref" / name)) << name << " differs";
+    EXPECT_TRUE(readFile(m_dir / "out" / name) == readFile(m_dir / "ref" / name)) << name << " differs";
 }
 
 TEST_F(PipelineCli, ResumeWithEverythingDoneRendersNothing) {
   ASSERT_EQ(render({"--frames", "1-3", "--quiet"}).exitCode, 0);
-  const std::string before = readBytes(m_dir / "out/a.0002.exr");
+  const std::string before = readFile(m_dir / "out/a.0002.exr");
   const CliRun r = render({"--frames", "1-3", "--resume"});
   ASSERT_EQ(r.exitCode, 0) << runSummary(r);
   EXPECT_EQ(r.err, "voxsurf: --resume: 3 of 3 frames already complete\n");
-  EXPECT_TRUE(readBytes(m_dir / "out/a.0002.exr") == before);
+  EXPECT_TRUE(readFile(m_dir / "out/a.0002.exr") == before);
 }
 
 /// Starts a slow 24-frame render, sends SIGINT once the first frame is on disk and returns the

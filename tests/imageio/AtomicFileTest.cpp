@@ -13,7 +13,7 @@ namespace {
 using detail::temporaryPathFor;
 using detail::writeFileAtomically;
 using test::filesIn;
-using test::freshTestDir;
+using test::testDir;
 
 std::string contents(const std::filesystem::path& p) {
   std::ifstream in(p);
@@ -33,7 +33,7 @@ TEST(AtomicFile, TemporaryIsASiblingThatDoesNotKeepTheExtension) {
 }
 
 TEST(AtomicFile, WritesThroughTheTemporaryThenRenames) {
-  const auto dir = freshTestDir();
+  const auto dir = testDir();
   const auto target = dir / "new" / "out.txt";
   std::filesystem::path seen;
   writeFileAtomically(target, [&](const std::filesystem::path& temporary) {
@@ -47,7 +47,7 @@ TEST(AtomicFile, WritesThroughTheTemporaryThenRenames) {
 }
 
 TEST(AtomicFile, FailedWriteRemovesTemporaryAndKeepsOldTarget) {
-  const auto dir = freshTestDir();
+  const auto dir = testDir();
   const auto target = dir / "out.txt";
   std::ofstream(target) << "old";
   try {
@@ -64,13 +64,13 @@ TEST(AtomicFile, FailedWriteRemovesTemporaryAndKeepsOldTarget) {
 }
 
 TEST(AtomicFile, NonStandardExceptionIsStillARenderError) {
-  const auto dir = freshTestDir();
+  const auto dir = testDir();
   EXPECT_THROW(writeFileAtomically(dir / "x", [](const std::filesystem::path&) { throw 42; }), RenderError);
   EXPECT_TRUE(filesIn(dir).empty());
 }
 
 TEST(AtomicFile, DirectoryPathIsRejected) {
-  const auto dir = freshTestDir();
+  const auto dir = testDir();
   bool called = false;
   EXPECT_THROW(writeFileAtomically(dir / "sub" / "", [&](const std::filesystem::path&) { called = true; }),
                RenderError);

@@ -18,8 +18,8 @@ namespace voxsurf {
 namespace {
 
 using test::component;
-using test::freshTestDir;
 using test::makeTestImage;
+using test::testDir;
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
@@ -69,7 +69,7 @@ std::vector<RawChannel> rgbaz(const Image& image, const std::string& prefix = ""
 const Imath::Box2i kWindow3x2({0, 0}, {2, 1});
 
 TEST(ExrReader, ReadsPlainFloatFileExactly) {
-  const auto path = freshTestDir() / "plain.exr";
+  const auto path = testDir() / "plain.exr";
   const Image image = makeTestImage(3, 2);
   writeRaw(path, kWindow3x2, rgbaz(image));
   const ExrReadResult r = readExr(path);
@@ -84,7 +84,7 @@ TEST(ExrReader, ReadsPlainFloatFileExactly) {
 }
 
 TEST(ExrReader, MissingZLeavesDepthInfinite) {
-  const auto path = freshTestDir() / "noz.exr";
+  const auto path = testDir() / "noz.exr";
   const Image image = makeTestImage(3, 2);
   writeRaw(path, kWindow3x2, rgbaz(image, "", false));
   const ExrReadResult r = readExr(path);
@@ -94,7 +94,7 @@ TEST(ExrReader, MissingZLeavesDepthInfinite) {
 }
 
 TEST(ExrReader, HalfChannelsWidenToFloat) {
-  const auto path = freshTestDir() / "half.exr";
+  const auto path = testDir() / "half.exr";
   auto channels = rgbaz(makeTestImage(3, 2), "", false);
   for (RawChannel& c : channels) c.type = Imf::HALF;
   channels[0].values = {0.1f, 0.5f, 65504.0f, -3.0f, 1e-5f, 2.0f};
@@ -108,7 +108,7 @@ TEST(ExrReader, HalfChannelsWidenToFloat) {
 }
 
 TEST(ExrReader, DataWindowOffsetIsDropped) {
-  const auto path = freshTestDir() / "offset.exr";
+  const auto path = testDir() / "offset.exr";
   const Image image = makeTestImage(3, 2);
   writeRaw(path, Imath::Box2i({5, 7}, {7, 8}), rgbaz(image));
   const ExrReadResult r = readExr(path);
@@ -119,7 +119,7 @@ TEST(ExrReader, DataWindowOffsetIsDropped) {
 }
 
 TEST(ExrReader, MultiViewSelectsViewsByNameDefaultFirst) {
-  const auto path = freshTestDir() / "stereo.exr";
+  const auto path = testDir() / "stereo.exr";
   const Image left = makeTestImage(3, 2, 0.0f), right = makeTestImage(3, 2, 10.0f);
   auto channels = rgbaz(left);
   auto rightChannels = rgbaz(right, "right.", false);  // right has no Z
@@ -140,7 +140,7 @@ TEST(ExrReader, MultiViewSelectsViewsByNameDefaultFirst) {
 }
 
 TEST(ExrReader, MissingViewListsTheViewsThatExist) {
-  const auto path = freshTestDir() / "stereo.exr";
+  const auto path = testDir() / "stereo.exr";
   const Image image = makeTestImage(3, 2);
   auto channels = rgbaz(image);
   auto right = rgbaz(image, "right.");
@@ -157,7 +157,7 @@ TEST(ExrReader, MissingViewListsTheViewsThatExist) {
 }
 
 TEST(ExrReader, PlainFileHasNoNamedViews) {
-  const auto path = freshTestDir() / "plain.exr";
+  const auto path = testDir() / "plain.exr";
   writeRaw(path, kWindow3x2, rgbaz(makeTestImage(3, 2)));
   try {
     readExr(path, "left");
@@ -168,7 +168,7 @@ TEST(ExrReader, PlainFileHasNoNamedViews) {
 }
 
 TEST(ExrReader, MissingColourChannelIsAnInputError) {
-  const auto path = freshTestDir() / "noalpha.exr";
+  const auto path = testDir() / "noalpha.exr";
   auto channels = rgbaz(makeTestImage(3, 2));
   channels.erase(channels.begin() + 3);  // A
   writeRaw(path, kWindow3x2, channels);
@@ -181,7 +181,7 @@ TEST(ExrReader, MissingColourChannelIsAnInputError) {
 }
 
 TEST(ExrReader, MissingOrCorruptFileIsAnInputErrorNamingIt) {
-  const auto dir = freshTestDir();
+  const auto dir = testDir();
   const auto missing = dir / "missing.exr";
   try {
     readExr(missing);
@@ -201,7 +201,7 @@ TEST(ExrReader, MissingOrCorruptFileIsAnInputErrorNamingIt) {
 }
 
 TEST(ExrReader, ReturnsStringAttributesOnly) {
-  const auto path = freshTestDir() / "attrs.exr";
+  const auto path = testDir() / "attrs.exr";
   writeRaw(path, kWindow3x2, rgbaz(makeTestImage(3, 2)), {},
            {{"owner", "voxsurf tests"}, {"voxsurf/scene", "a.yaml"}});
   const ExrReadResult r = readExr(path);
@@ -210,7 +210,7 @@ TEST(ExrReader, ReturnsStringAttributesOnly) {
 }
 
 TEST(ExrReader, RoundTripsEveryViewOfWriteExr) {
-  const auto path = freshTestDir() / "rt.exr";
+  const auto path = testDir() / "rt.exr";
   const Image left = makeTestImage(4, 3, 0.0f), right = makeTestImage(4, 3, 7.0f);
   ExrFrame frame;
   frame.views = {{"left", &left}, {"right", &right}};

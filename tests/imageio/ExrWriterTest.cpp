@@ -21,9 +21,9 @@ namespace {
 using test::channelNames;
 using test::component;
 using test::filesIn;
-using test::freshTestDir;
 using test::makeTestImage;
 using test::readChannel;
+using test::testDir;
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
@@ -39,7 +39,7 @@ ExrOptions floatOptions(ExrCompression c = ExrCompression::ZIP) {
 class LosslessCompression : public ::testing::TestWithParam<ExrCompression> {};
 
 TEST_P(LosslessCompression, FloatRgbaAndDepthRoundTripBitExact) {
-  const auto path = freshTestDir() / "f.exr";
+  const auto path = testDir() / "f.exr";
   const Image image = makeTestImage(5, 3);
   writeExr(path, image, floatOptions(GetParam()));
 
@@ -61,7 +61,7 @@ INSTANTIATE_TEST_SUITE_P(ExrWriter, LosslessCompression,
                          [](const auto& p) { return std::string(compressionName(p.param)); });
 
 TEST(ExrWriter, PixelAtXYLandsAtXYWithRowZeroAtTop) {
-  const auto path = freshTestDir() / "o.exr";
+  const auto path = testDir() / "o.exr";
   Image image(3, 2);
   image.at(2, 0).r = 7.0f;  // top right
   image.at(0, 1).g = 9.0f;  // bottom left
@@ -74,7 +74,7 @@ TEST(ExrWriter, PixelAtXYLandsAtXYWithRowZeroAtTop) {
 }
 
 TEST(ExrWriter, HalfRgbaRoundsToNearestHalfAndDepthStaysExactFloat) {
-  const auto path = freshTestDir() / "h.exr";
+  const auto path = testDir() / "h.exr";
   Image image(4, 1);
   image.at(0, 0) = {0.1f, 1.0f / 3.0f, 1000.7f, 0.999f};
   image.at(1, 0) = {65504.0f, -2.5f, 1e-5f, 0.5f};  // max half; exact; subnormal half
@@ -114,7 +114,7 @@ TEST(ExrWriter, HalfRgbaRoundsToNearestHalfAndDepthStaysExactFloat) {
 }
 
 TEST(ExrWriter, WriteDepthFalseOmitsZ) {
-  const auto path = freshTestDir() / "nz.exr";
+  const auto path = testDir() / "nz.exr";
   Image image = makeTestImage(2, 2);
   image.depth.clear();  // not needed without depth
   ExrOptions o;
@@ -126,7 +126,7 @@ TEST(ExrWriter, WriteDepthFalseOmitsZ) {
 
 // Measured in this OpenEXR version and documented on ExrOptions::compression.
 TEST(ExrWriter, EveryCompressionIsRecordedAndKeepsDepthExactExceptPxr24) {
-  const auto dir = freshTestDir();
+  const auto dir = testDir();
   Image image = makeTestImage(16, 16);
   image.depth[1] = 1.0f / 3.0f;  // needs all 24 mantissa bits, so PXR24's rounding shows
   for (ExrCompression c :
@@ -150,7 +150,7 @@ TEST(ExrWriter, EveryCompressionIsRecordedAndKeepsDepthExactExceptPxr24) {
 // --- multi-view ---------------------------------------------------------------------------
 
 TEST(ExrWriter, SingleViewIsAPlainFileWithoutMultiView) {
-  const auto path = freshTestDir() / "one.exr";
+  const auto path = testDir() / "one.exr";
   const Image image = makeTestImage(2, 2);
   writeExr(path, ExrFrame{{{"left", &image}}, {}, {}, {}, {}}, floatOptions());
   Imf::InputFile file(path.c_str());
@@ -159,7 +159,7 @@ TEST(ExrWriter, SingleViewIsAPlainFileWithoutMultiView) {
 }
 
 TEST(ExrWriter, TwoViewsShareOnePartDefaultViewUnprefixed) {
-  const auto path = freshTestDir() / "stereo.exr";
+  const auto path = testDir() / "stereo.exr";
   const Image left = makeTestImage(4, 3, 0.0f);
   const Image right = makeTestImage(4, 3, 50.0f);
   ExrFrame frame;
@@ -185,7 +185,7 @@ TEST(ExrWriter, TwoViewsShareOnePartDefaultViewUnprefixed) {
 }
 
 TEST(ExrWriter, ThirdViewIsPrefixedToo) {
-  const auto path = freshTestDir() / "three.exr";
+  const auto path = testDir() / "three.exr";
   const Image a = makeTestImage(2, 1, 0), b = makeTestImage(2, 1, 1), c = makeTestImage(2, 1, 2);
   ExrFrame frame;
   frame.views = {{"centre", &a}, {"left", &b}, {"right", &c}};
@@ -203,7 +203,7 @@ TEST(ExrWriter, ThirdViewIsPrefixedToo) {
 // --- attributes ---------------------------------------------------------------------------
 
 TEST(ExrWriter, AttributesReadBackThroughOpenExrHeader) {
-  const auto path = freshTestDir() / "attr.exr";
+  const auto path = testDir() / "attr.exr";
   const Image image = makeTestImage(2, 2);
   ExrFrame frame;
   frame.views = {{"", &image}};
@@ -238,7 +238,7 @@ TEST(ExrWriter, AttributesReadBackThroughOpenExrHeader) {
 }
 
 TEST(ExrWriter, NoOptionalAttributesUnlessGiven) {
-  const auto path = freshTestDir() / "bare.exr";
+  const auto path = testDir() / "bare.exr";
   writeExr(path, makeTestImage(1, 1));
   Imf::InputFile file(path.c_str());
   EXPECT_FALSE(Imf::hasWorldToCamera(file.header()));
@@ -290,7 +290,7 @@ TEST(ExrWriter, UnknownCompressionNameListsValidNames) {
 // --- atomic output and errors -------------------------------------------------------------
 
 TEST(ExrWriter, WriteLeavesOnlyTheTargetAndCreatesParents) {
-  const auto dir = freshTestDir();
+  const auto dir = testDir();
   const auto path = dir / "a" / "b" / "frame.0001.exr";
   writeExr(path, makeTestImage(3, 3));
   EXPECT_EQ(filesIn(dir / "a" / "b"), (std::set<std::string>{"frame.0001.exr"}));
@@ -299,7 +299,7 @@ TEST(ExrWriter, WriteLeavesOnlyTheTargetAndCreatesParents) {
 }
 
 TEST(ExrWriter, OverwritesAnExistingFile) {
-  const auto path = freshTestDir() / "f.exr";
+  const auto path = testDir() / "f.exr";
   writeExr(path, makeTestImage(3, 3, 0.0f), floatOptions());
   const Image second = makeTestImage(2, 1, 9.0f);
   writeExr(path, second, floatOptions());
@@ -308,7 +308,7 @@ TEST(ExrWriter, OverwritesAnExistingFile) {
 }
 
 TEST(ExrWriter, PathUnderARegularFileThrowsRenderErrorAndLeavesNothing) {
-  const auto dir = freshTestDir();
+  const auto dir = testDir();
   std::ofstream(dir / "blocker") << "not a directory";
   const auto path = dir / "blocker" / "sub" / "f.exr";
   try {
@@ -321,7 +321,7 @@ TEST(ExrWriter, PathUnderARegularFileThrowsRenderErrorAndLeavesNothing) {
 }
 
 TEST(ExrWriter, TargetThatIsADirectoryFailsAfterWritingAndRemovesTheTemporary) {
-  const auto dir = freshTestDir();
+  const auto dir = testDir();
   std::filesystem::create_directories(dir / "f.exr" / "keep");
   EXPECT_THROW(writeExr(dir / "f.exr", makeTestImage(2, 2)), RenderError);
   EXPECT_EQ(filesIn(dir), (std::set<std::string>{"f.exr"}));
@@ -329,7 +329,7 @@ TEST(ExrWriter, TargetThatIsADirectoryFailsAfterWritingAndRemovesTheTemporary) {
 }
 
 TEST(ExrWriter, InvalidFramesThrowRenderErrorBeforeTouchingTheDisk) {
-  const auto dir = freshTestDir();
+  const auto dir = testDir();
   const auto path = dir / "sub" / "bad.exr";
   const Image a = makeTestImage(2, 2), b = makeTestImage(3, 2);
   const Image empty;

@@ -5,7 +5,6 @@
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
-#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <limits>
@@ -14,20 +13,9 @@
 #include <vector>
 
 #include "base/Image.h"
+#include "support/TestSupport.h"
 
 namespace voxsurf::test {
-
-/// An empty directory for the running test: VOXSURF_TEST_TMPDIR/imageio/<Suite>.<Test>.
-inline std::filesystem::path freshTestDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string name = std::string(info->test_suite_name()) + "." + info->name();
-  for (char& c : name)
-    if (c == '/') c = '_';
-  const std::filesystem::path dir = std::filesystem::path(VOXSURF_TEST_TMPDIR) / "imageio" / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 /// File names in `dir` (not recursive), to check that no temporary was left behind.
 inline std::set<std::string> filesIn(const std::filesystem::path& dir) {

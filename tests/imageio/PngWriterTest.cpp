@@ -15,7 +15,7 @@ namespace voxsurf {
 namespace {
 
 using test::filesIn;
-using test::freshTestDir;
+using test::testDir;
 
 struct Decoded {
   int width = 0, height = 0;
@@ -66,7 +66,7 @@ TEST(PngWriter, SrgbEncodingUsesThePiecewiseCurve) {
 }
 
 TEST(PngWriter, CompositesPremultipliedOverBackgroundAndEncodesSrgb) {
-  const auto path = freshTestDir() / "preview.png";
+  const auto path = testDir() / "preview.png";
   Image image(4, 2);
   image.at(0, 0) = {0.5f, 0.5f, 0.5f, 1.0f};   // opaque: background ignored
   image.at(1, 0) = {0.0f, 0.0f, 0.0f, 0.0f};   // empty: pure background
@@ -93,7 +93,7 @@ TEST(PngWriter, CompositesPremultipliedOverBackgroundAndEncodesSrgb) {
 }
 
 TEST(PngWriter, RowZeroIsTheTopRowAndFileIs8BitRgbTaggedSrgb) {
-  const auto path = freshTestDir() / "rows.png";
+  const auto path = testDir() / "rows.png";
   Image image(1, 2);
   image.at(0, 0) = {1, 0, 0, 1};
   image.at(0, 1) = {0, 0, 1, 1};
@@ -111,13 +111,13 @@ TEST(PngWriter, RowZeroIsTheTopRowAndFileIs8BitRgbTaggedSrgb) {
 }
 
 TEST(PngWriter, WriteLeavesOnlyTheTargetAndCreatesParents) {
-  const auto dir = freshTestDir();
+  const auto dir = testDir();
   writePngPreview(dir / "p" / "x.png", Image(2, 2), Rgb{});
   EXPECT_EQ(filesIn(dir / "p"), (std::set<std::string>{"x.png"}));
 }
 
 TEST(PngWriter, PathUnderARegularFileThrowsRenderErrorAndLeavesNothing) {
-  const auto dir = freshTestDir();
+  const auto dir = testDir();
   std::ofstream(dir / "blocker") << "x";
   const auto path = dir / "blocker" / "x.png";
   try {
@@ -130,14 +130,14 @@ TEST(PngWriter, PathUnderARegularFileThrowsRenderErrorAndLeavesNothing) {
 }
 
 TEST(PngWriter, TargetThatIsADirectoryRemovesTheTemporary) {
-  const auto dir = freshTestDir();
+  const auto dir = testDir();
   std::filesystem::create_directories(dir / "x.png" / "keep");
   EXPECT_THROW(writePngPreview(dir / "x.png", Image(2, 2), Rgb{}), RenderError);
   EXPECT_EQ(filesIn(dir), (std::set<std::string>{"x.png"}));
 }
 
 TEST(PngWriter, EmptyOrInconsistentImageIsARenderError) {
-  const auto dir = freshTestDir();
+  const auto dir = testDir();
   EXPECT_THROW(writePngPreview(dir / "e.png", Image{}, Rgb{}), RenderError);
   Image bad(2, 2);
   bad.pixels.pop_back();

@@ -1,7 +1,4 @@
 #pragma once
-#include <unistd.h>
-
-#include <gtest/gtest.h>
 // Mesh fixture files written in code with exactly known geometry, shared by the meshio tests.
 #include <array>
 #include <cstdint>
@@ -13,30 +10,20 @@
 #include <vector>
 
 #include "base/Vec3.h"
+#include "support/TestSupport.h"
 #include "surface/TriangleMesh.h"
 
 namespace voxsurf::test {
 
-/// A file in a directory of this test's own (ctest runs tests in parallel processes).
-inline std::filesystem::path tmpPath(const std::string& name) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string test = info ? std::string(info->test_suite_name()) + "." + info->name() : "global";
-  const std::filesystem::path dir =
-      std::filesystem::path(VOXSURF_TEST_TMPDIR) / "meshio" / (test + "-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir / name;
-}
+/// `name` in the running test's own directory (test::testDir()).
+inline std::filesystem::path tmpPath(const std::string& name) { return testDir() / name; }
 
 inline std::filesystem::path writeText(const std::string& name, const std::string& text) {
-  const auto path = tmpPath(name);
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
+  return writeFile(tmpPath(name), text);
 }
 
 inline std::filesystem::path writeBytes(const std::string& name, const std::string& bytes) {
-  const auto path = tmpPath(name);
-  std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
-  return path;
+  return writeFile(tmpPath(name), bytes);
 }
 
 /// Unit cube [0,1]^3: vertex i sits at (i&1, (i>>1)&1, (i>>2)&1).

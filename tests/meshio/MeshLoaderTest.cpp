@@ -14,8 +14,6 @@ namespace {
 
 using namespace voxsurf::test;
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-
 bool anyWarningContains(const MeshLoadInfo& info, const std::string& part) {
   for (const auto& w : info.warnings) {
     if (contains(w, part)) return true;
@@ -24,12 +22,7 @@ bool anyWarningContains(const MeshLoadInfo& info, const std::string& part) {
 }
 
 std::string errorOf(const std::filesystem::path& file, const MeshLoadOptions& options = {}) {
-  try {
-    loadMesh(file, options);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
+  return inputErrorOf([&] { loadMesh(file, options); });
 }
 
 /// Every corner normal finite and of unit length, every position finite.

@@ -14,15 +14,8 @@ namespace {
 using namespace voxsurf::test;
 
 std::string errorOf(const std::filesystem::path& file) {
-  try {
-    readPolygonMesh(file);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
+  return inputErrorOf([&] { readPolygonMesh(file); });
 }
-
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 std::vector<std::uint32_t> corners(const PolygonSoup& s, std::size_t p) {
   return {s.cornerVertex.begin() + s.polygonStart[p], s.cornerVertex.begin() + s.polygonStart[p + 1]};

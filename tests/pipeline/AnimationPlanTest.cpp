@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <set>
@@ -23,6 +22,7 @@
 #include "render/Renderer.h"
 #include "scene/PreparedScene.h"
 #include "scene/SceneLoader.h"
+#include "support/TestSupport.h"
 #include "volumeio/PvdReader.h"
 #include "volumeio/VtkRectilinear.h"
 #include "volumeio/VtrWriter.h"
@@ -32,22 +32,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Steps = std::vector<std::pair<int, double>>;
-
-/// A fresh directory per test: <VOXSURF_TEST_TMPDIR>/AnimationPlan/<Test>.
-fs::path freshDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(VOXSURF_TEST_TMPDIR) / "AnimationPlan" / info->name();
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-void writeText(const fs::path& file, const std::string& text) {
-  fs::create_directories(file.parent_path());
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << text;
-  ASSERT_TRUE(out.good()) << file;
-}
 
 /// The 3x3x3 non-uniform lattice every step shares: x {0, 0.5, 2}, y {0, 1, 2}, z {0, 1, 1.5}.
 Lattice gridLattice() { return Lattice({0, 0.5, 2}, {0, 1, 2}, {0, 1, 1.5}); }
@@ -97,7 +81,7 @@ const char* const kLook =
 const char* const kStaticCamera = "camera: {position: [1, -5, 0.75], look_at: [1, 1, 0.75]}\n";
 
 Scene sceneFrom(const fs::path& dir, const std::string& yaml) {
-  writeText(dir / "scene.yaml", yaml + kLook);
+  test::writeFile(dir / "scene.yaml", yaml + kLook);
   return loadScene(dir / "scene.yaml");
 }
 
@@ -166,9 +150,9 @@ PlanOptions framesOption(const std::string& spec) {
 // hold they show steps 1, 1 and 2. The eight other step files are not VTK at all: reading any
 // of them would throw.
 TEST(AnimationPlan, ModelOnlyWhatASceneNeeds) {
-  const fs::path dir = freshDir();
+  const fs::path dir = test::testDir();
   writeConstantSequence(dir, 10);
-  for (int s : {0, 3, 4, 5, 6, 7, 8, 9}) writeText(stepFile(dir, s), "not a VTK file\n");
+  for (int s : {0, 3, 4, 5, 6, 7, 8, 9}) test::writeFile(stepFile(dir, s), "not a VTK file\n");
   const Scene scene =
       sceneFrom(dir,
                 "animation: {fps: 4}\n"
@@ -210,7 +194,7 @@ TEST(AnimationPlan, ModelOnlyWhatASceneNeeds) {
 // three quarters. Each must match a single-frame render of the blended field written as one
 // .vtk (the independent reference) within 1e-6.
 TEST(AnimationPlan, LinearInterpolationMatchesARenderOfTheBlendedField) {
-  const fs::path dir = freshDir();
+  const fs::path dir = test::testDir();
   const ScalarField a = gridField([](std::size_t n) { return double(n) / 26.0; });
   const ScalarField b = gridField([](std::size_t n) { return 0.9 - 0.8 * double((n * 7) % 27) / 26.0; });
   fs::create_directories(dir / "seq");
@@ -252,7 +236,7 @@ TEST(AnimationPlan, LinearInterpolationMatchesARenderOfTheBlendedField) {
 // Ten steps, step s at frame s + 1 (fps 1, one file per frame). Frames before the first and
 // after the last step resolve per mode; "-" is a clipped frame (no volume).
 TEST(AnimationPlan, SequenceEndModesResolveFramesOutsideTheSteps) {
-  const fs::path dir = freshDir();
+  const fs::path dir = test::testDir();
   writeConstantSequence(dir, 10);
   const std::vector<int> frames = {0, 1, 10, 11, 15, 19, 20};
   const std::map<std::string, std::vector<int>> expected = {
@@ -281,9 +265,9 @@ TEST(AnimationPlan, SequenceEndModesResolveFramesOutsideTheSteps) {
 // A clipped frame is rendered without the volume: exactly what a mesh-only scene gives, and
 // nothing is loaded for it.
 TEST(AnimationPlan, ClippedFramesRenderWithoutTheVolume) {
-  const fs::path dir = freshDir();
+  const fs::path dir = test::testDir();
   writeConstantSequence(dir, 3);
-  writeText(dir / "cube.obj", kClosedCubeObj);
+  test::writeFile(dir / "cube.obj", kClosedCubeObj);
   const Scene scene = sceneFrom(dir,
                                 "animation: {fps: 1}\n"
                                 "volume: {sequence: seq/d.####.vtk, sequence_end: clip}\n"
@@ -301,7 +285,7 @@ TEST(AnimationPlan, ClippedFramesRenderWithoutTheVolume) {
   ASSERT_EQ(source.frames.size(), 2u);
 
   const fs::path refDir = dir / "meshonly";
-  writeText(refDir / "cube.obj", kClosedCubeObj);
+  test::writeFile(refDir / "cube.obj", kClosedCubeObj);
   const Scene meshOnly = sceneFrom(
       refDir, "meshes:\n  - {file: cube.obj}\noutput: {exr: out/r.exr}\n" + std::string(kStaticCamera));
   const Image reference = renderAlone(meshOnly);
@@ -320,9 +304,9 @@ const char* const kCameraPath =
     "      - {frame: 10, position: [3, -4, 1.5], look_at: [1, 1, 0.75]}\n";
 
 TEST(AnimationPlan, StaticSceneBuildsItsIndexOnce) {
-  const fs::path dir = freshDir();
+  const fs::path dir = test::testDir();
   writeVtkRectilinear(dir / "grid.vtk", gridField([](std::size_t n) { return double(n) / 26.0; }));
-  writeText(dir / "cube.obj", kClosedCubeObj);
+  test::writeFile(dir / "cube.obj", kClosedCubeObj);
   const Scene scene = sceneFrom(dir,
                                 "volume: {file: grid.vtk}\n"
                                 "meshes:\n  - {file: cube.obj}\n"
@@ -344,9 +328,9 @@ TEST(AnimationPlan, StaticSceneBuildsItsIndexOnce) {
 // Keyframes at frames 1 and 4: frames 1, 2, 3, 4 have four distinct placements, 5..10 hold the
 // last one, so four index builds for ten frames.
 TEST(AnimationPlan, MeshKeyframesRebuildTheIndexOncePerDistinctTransform) {
-  const fs::path dir = freshDir();
+  const fs::path dir = test::testDir();
   writeVtkRectilinear(dir / "grid.vtk", gridField([](std::size_t n) { return double(n) / 26.0; }));
-  writeText(dir / "cube.obj", kClosedCubeObj);
+  test::writeFile(dir / "cube.obj", kClosedCubeObj);
   const Scene scene = sceneFrom(dir,
                                 "volume: {file: grid.vtk}\n"
                                 "meshes:\n"
@@ -370,9 +354,9 @@ TEST(AnimationPlan, MeshKeyframesRebuildTheIndexOncePerDistinctTransform) {
 // A sequence whose steps share one lattice, with a static mesh: new values every frame, but one
 // index build.
 TEST(AnimationPlan, SequenceOnOneLatticeBuildsTheIndexOnce) {
-  const fs::path dir = freshDir();
+  const fs::path dir = test::testDir();
   writeConstantSequence(dir, 6);
-  writeText(dir / "cube.obj", kClosedCubeObj);
+  test::writeFile(dir / "cube.obj", kClosedCubeObj);
   const Scene scene = sceneFrom(dir,
                                 "animation: {fps: 1}\n"
                                 "volume: {sequence: seq/d.####.vtk}\n"
@@ -392,7 +376,7 @@ TEST(AnimationPlan, SequenceOnOneLatticeBuildsTheIndexOnce) {
 // --- stereo ----------------------------------------------------------------------------------
 
 TEST(AnimationPlan, StereoMultiviewHasLeftAndRightViewsInOneFile) {
-  const fs::path dir = freshDir();
+  const fs::path dir = test::testDir();
   writeVtkRectilinear(dir / "grid.vtk", constantField(0.5));
   const Scene scene = sceneFrom(dir,
                                 "volume: {file: grid.vtk}\n"
@@ -415,7 +399,7 @@ TEST(AnimationPlan, StereoMultiviewHasLeftAndRightViewsInOneFile) {
 }
 
 TEST(AnimationPlan, StereoSeparateLayoutWritesOneFilePerView) {
-  const fs::path dir = freshDir();
+  const fs::path dir = test::testDir();
   writeVtkRectilinear(dir / "grid.vtk", constantField(0.5));
   const Scene scene = sceneFrom(dir,
                                 "volume: {file: grid.vtk}\n"
@@ -441,7 +425,7 @@ TEST(AnimationPlan, StereoSeparateLayoutWritesOneFilePerView) {
 // --- chunks ----------------------------------------------------------------------------------
 
 TEST(AnimationPlan, ChunksCoverEachFrameExactlyOnce) {
-  const fs::path dir = freshDir();
+  const fs::path dir = test::testDir();
   writeVtkRectilinear(dir / "grid.vtk", constantField(0.5));
   const Scene scene = sceneFrom(dir,
                                 "animation: {frames: \"1-10\"}\n"
@@ -465,7 +449,7 @@ TEST(AnimationPlan, ChunksCoverEachFrameExactlyOnce) {
 // FrameRange.h: "With more chunks than frames some chunks are empty." Such a chunk plans no
 // job (an array task with nothing to do), it does not fail.
 TEST(AnimationPlan, EmptyChunkPlansNoFrames) {
-  const fs::path dir = freshDir();
+  const fs::path dir = test::testDir();
   writeVtkRectilinear(dir / "grid.vtk", constantField(0.5));
   const Scene scene = sceneFrom(
       dir, "volume: {file: grid.vtk}\noutput: {exr: out/c.####.exr}\n" + std::string(kStaticCamera));
@@ -486,7 +470,7 @@ namespace {
 // sequence: the steps the frames need are loaded (and only those), each frame shows the step
 // its time maps to, and every distinct mesh file is a new surface state (index build).
 TEST(AnimationPlan, PvdOfVtrStepsAndAMeshSequence) {
-  const fs::path dir = freshDir();
+  const fs::path dir = test::testDir();
   std::vector<PvdEntry> entries;
   const double times[4] = {0.0, 0.5, 1.5, 3.0};  // uneven on purpose
   for (int s = 0; s < 4; ++s) {
@@ -496,7 +480,7 @@ TEST(AnimationPlan, PvdOfVtrStepsAndAMeshSequence) {
     entries.push_back({times[s], fs::path("d_" + std::to_string(s) + ".vtr"), 0});
   }
   writePvd(dir / "xml" / "series.pvd", entries);
-  for (int f = 1; f <= 3; ++f) writeText(dir / ("m" + std::to_string(f) + ".obj"), kClosedCubeObj);
+  for (int f = 1; f <= 3; ++f) test::writeFile(dir / ("m" + std::to_string(f) + ".obj"), kClosedCubeObj);
   // At 1 fps: frame f shows time f - 1 -> steps 0 (t=0), 1 (t=1 holds 0.5), 2 (t=2 holds 1.5).
   const Scene scene = sceneFrom(dir,
                                 "animation: {fps: 1, frames: \"1-3\"}\n"

@@ -13,25 +13,11 @@
 
 #include "base/Error.h"
 #include "field/ScalarField.h"
+#include "render/TestScene.h"
 #include "surface/TriangleMesh.h"
 
 namespace voxsurf {
 namespace {
-
-TriangleMesh box(const Vec3& lo, const Vec3& hi) {
-  TriangleMesh m;
-  for (int i = 0; i < 8; ++i)
-    m.positions.push_back({i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z});
-  const std::uint32_t q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                                 {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& f : q) {
-    m.triangles.push_back({f[0], f[1], f[2]});
-    m.triangles.push_back({f[0], f[2], f[3]});
-  }
-  setFlatNormals(m);
-  m.closed = true;
-  return m;
-}
 
 class MemorySource : public FrameSource {
  public:
@@ -61,7 +47,7 @@ class MemorySource : public FrameSource {
     Material m;
     m.color = {0.9f, 0.8f, 0.2f};
     const double dx = job.meshStateKey == "moved" ? 0.3 : 0.0;
-    out.addObject(box({0.8 + dx, 0.8, 0.5}, {1.2 + dx, 1.2, 0.9}), m, true, "box", map);
+    out.addObject(test::boxMesh({0.8 + dx, 0.8, 0.5}, {1.2 + dx, 1.2, 0.9}), m, true, "box", map);
   }
   const RenderScene& sceneTemplate() const override { return m_template; }
   const RenderSettings& settings() const override { return m_settings; }

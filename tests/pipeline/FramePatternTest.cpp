@@ -7,6 +7,7 @@
 
 #include "base/Error.h"
 #include "pipeline/FramePattern.h"
+#include "support/TestSupport.h"
 
 namespace voxsurf {
 namespace {
@@ -92,12 +93,7 @@ TEST(FramePattern, OutputPatternValidation) {
 
 class FindSequence : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir = fs::path(VOXSURF_TEST_TMPDIR) / "pipeline" /
-          ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
+  void SetUp() override { dir = test::testDir(); }
   void touch(const std::string& name) { std::ofstream(dir / name) << "x"; }
   fs::path dir;
 };

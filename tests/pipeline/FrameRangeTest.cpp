@@ -7,17 +7,13 @@
 
 #include "base/Error.h"
 #include "pipeline/FrameRange.h"
+#include "support/TestSupport.h"
 
 namespace voxsurf {
 namespace {
 
 std::string errorOf(std::string_view spec) {
-  try {
-    parseFrameRange(spec);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::inputErrorOf([&] { parseFrameRange(spec); });
 }
 
 TEST(FrameRange, SingleFrame) { EXPECT_EQ(parseFrameRange("7"), std::vector<int>{7}); }

@@ -12,6 +12,7 @@
 
 #include "imageio/ExrReader.h"
 #include "render/Camera.h"
+#include "support/TestSupport.h"
 
 namespace voxsurf {
 namespace {
@@ -66,8 +67,7 @@ Image solid(float r, float g) {
 }
 
 TEST(FrameWriter, MultiViewAndSeparateFilesReadBackWithViewsAndAttributes) {
-  const std::filesystem::path dir = std::filesystem::path(VOXSURF_TEST_TMPDIR) / "framewriter";
-  std::filesystem::remove_all(dir);
+  const std::filesystem::path dir = test::testDir();
   FrameJob job;
   job.frame = 17;
   job.time = 0.7;

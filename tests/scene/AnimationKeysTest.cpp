@@ -28,8 +28,7 @@ void expectLoc(const SceneFileLocation& loc, const std::string& file, int line, 
 class AnimationKeys : public ::testing::Test {
  protected:
   void SetUp() override {
-    m_dir = test::sceneTestDir(std::string("anim-") +
-                               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    m_dir = test::testDir();
     test::writeAnimationSceneFiles(m_dir);
     test::writeTinyVtk(m_dir / "grid.vtk");
   }
@@ -199,8 +198,8 @@ TEST_F(AnimationKeys, VdbFileIsAOneStepSeriesAndStaticCameraStays) {
 }
 
 TEST_F(AnimationKeys, VtrFileAndUppercaseExtensionsAreDescribed) {
-  test::writeText(m_dir / "grid.vtr", "not read\n");
-  test::writeText(m_dir / "GRID.VDB", "not read\n");
+  test::writeFile(m_dir / "grid.vtr", "not read\n");
+  test::writeFile(m_dir / "GRID.VDB", "not read\n");
   const Scene vtr = parse(std::string("volume: {file: grid.vtr, array: rho}\n") + kCamera);
   EXPECT_FALSE(vtr.volume.has_value());
   ASSERT_TRUE(vtr.animation.volume.has_value());
@@ -277,7 +276,7 @@ TEST_F(AnimationKeys, OrbitOnlySceneNeedsNoStaticPosition) {
 }
 
 TEST_F(AnimationKeys, LoadSceneResolvesPatternsAgainstTheSceneDirectoryAndChecksNoSequenceFile) {
-  test::writeText(m_dir / "shots/booth.yaml",
+  test::writeFile(m_dir / "shots/booth.yaml",
                   "volume: {sequence: ../sim/d.%04d.vtr}\n"
                   "meshes: [{sequence: /abs/m.####.obj}, {file: ../tetra.obj}]\n"
                   "camera: {position: [0, -5, 0], look_at: [0, 0, 0]}\n"

@@ -85,8 +85,8 @@ inline constexpr std::array<const char*, 3> kAnimationScenes{kSequenceScene, kPv
 /// The files the animation scenes name directly (the loader reads none of them but the mesh).
 inline void writeAnimationSceneFiles(const std::filesystem::path& dir) {
   writeTetraObj(dir / "tetra.obj");
-  writeText(dir / "series/run.pvd", "<VTKFile type=\"Collection\"/>\n");
-  writeText(dir / "grids/smoke.vdb", "not read by the scene loader\n");
+  writeFile(dir / "series/run.pvd", "<VTKFile type=\"Collection\"/>\n");
+  writeFile(dir / "grids/smoke.vdb", "not read by the scene loader\n");
 }
 
 }  // namespace voxsurf::test

@@ -17,7 +17,7 @@ const char* const kCamera = "camera: {position: [0, -5, 0], look_at: [0, 0, 0]}\
 class SceneErrors : public ::testing::Test {
  protected:
   void SetUp() override {
-    m_dir = test::sceneTestDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    m_dir = test::testDir();
     test::writeTetraObj(m_dir / "tetra.obj");
     test::writeTinyVtk(m_dir / "grid.vtk");
   }
@@ -243,7 +243,7 @@ TEST_F(SceneErrors, SyntaxAndShapeErrors) {
 }
 
 TEST_F(SceneErrors, LoaderErrorsAreWrappedWithTheKeyLocation) {
-  test::writeText(m_dir / "bad.vtk", "# vtk DataFile Version 3.0\nnot a grid\nASCII\nDATASET POLYDATA\n");
+  test::writeFile(m_dir / "bad.vtk", "# vtk DataFile Version 3.0\nnot a grid\nASCII\nDATASET POLYDATA\n");
   EXPECT_STARTS_WITH(errorOf(std::string("volume:\n  file: bad.vtk\n") + kCamera),
                      "scene.yaml:2:9: volume.file: ");
   EXPECT_STARTS_WITH(errorOf(std::string("volume:\n  file: grid.vtk\n  array: nope\n") + kCamera),
@@ -251,7 +251,7 @@ TEST_F(SceneErrors, LoaderErrorsAreWrappedWithTheKeyLocation) {
 }
 
 TEST(SceneLoadErrors, MissingSceneFile) {
-  const fs::path missing = fs::path(VOXSURF_TEST_TMPDIR) / "scene" / "does-not-exist.yaml";
+  const fs::path missing = test::testDir() / "does-not-exist.yaml";
   EXPECT_CONTAINS(test::inputErrorOf([&] { loadScene(missing); }),
                   "cannot open scene file '" + missing.string() + "'");
 }

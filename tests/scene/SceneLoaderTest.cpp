@@ -13,7 +13,7 @@ namespace voxsurf {
 namespace {
 
 namespace fs = std::filesystem;
-using test::sceneTestDir;
+using test::testDir;
 
 // Every key the loader knows appears here with a non-default value where it has one
 // (FullSceneUsesEveryKnownKey checks the coverage).
@@ -110,7 +110,7 @@ TEST(SceneLoader, FullSceneUsesEveryKnownKey) {
 }
 
 TEST(SceneLoader, FullSceneRoundTripsEveryValue) {
-  const fs::path dir = sceneTestDir("full");
+  const fs::path dir = testDir();
   test::writeTinyVtk(dir / "data/booth.vtk", "dust");
   test::writeTetraObj(dir / "tetra.obj");
   const Scene s = parseScene(kFullScene, dir, "full.yaml");
@@ -210,7 +210,7 @@ TEST(SceneLoader, FullSceneRoundTripsEveryValue) {
 }
 
 TEST(SceneLoader, MinimalSceneGetsTheDocumentedDefaults) {
-  const fs::path dir = sceneTestDir("defaults");
+  const fs::path dir = testDir();
   test::writeTetraObj(dir / "tetra.obj");
   const Scene s =
       parseScene("meshes:\n  - file: tetra.obj\ncamera: {position: [0, -5, 0], look_at: [0, 0, 0]}\n", dir,
@@ -269,7 +269,7 @@ TEST(SceneLoader, MinimalSceneGetsTheDocumentedDefaults) {
 }
 
 TEST(SceneLoader, LightingWithoutLightsKeepsTheDefaultLightAndEmptyListMeansNone) {
-  const fs::path dir = sceneTestDir("lights");
+  const fs::path dir = testDir();
   test::writeTetraObj(dir / "tetra.obj");
   const std::string base =
       "meshes: [{file: tetra.obj}]\ncamera: {position: [0, -5, 0], look_at: [0, 0, 0]}\n";
@@ -282,7 +282,7 @@ TEST(SceneLoader, LightingWithoutLightsKeepsTheDefaultLightAndEmptyListMeansNone
 }
 
 TEST(SceneLoader, OpenMeshIsASheetAndInlineMaterialIsRead) {
-  const fs::path dir = sceneTestDir("sheet");
+  const fs::path dir = testDir();
   test::writeTriangleObj(dir / "tri.obj");
   const Scene s = parseScene(
       "meshes:\n  - file: tri.obj\n    material: {color: 0.5, kt0: 0.9}\n"
@@ -296,9 +296,9 @@ TEST(SceneLoader, OpenMeshIsASheetAndInlineMaterialIsRead) {
 }
 
 TEST(SceneLoader, LoadSceneResolvesPathsAgainstTheSceneFileDirectory) {
-  const fs::path dir = sceneTestDir("load");
+  const fs::path dir = testDir();
   test::writeTinyVtk(dir / "vol/grid.vtk");
-  test::writeText(dir / "scenes/booth.yaml",
+  test::writeFile(dir / "scenes/booth.yaml",
                   "volume: {file: ../vol/grid.vtk}\n"
                   "camera: {position: [0.5, -5, 0.25], look_at: [0.5, 1, 0.25]}\n"
                   "output: {png: preview.png}\n");

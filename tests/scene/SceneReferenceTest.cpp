@@ -111,7 +111,7 @@ TEST(SceneReference, DocumentsTheIndexBuildersByTheirNames) {
 TEST(SceneReference, FullExampleIsAValidScene) {
   const std::string example = firstYamlBlock(referenceLines());
   ASSERT_FALSE(example.empty()) << "no ```yaml block in " << referencePage();
-  const fs::path dir = test::sceneTestDir("reference");
+  const fs::path dir = test::testDir();
   test::writeTinyVtk(dir / "booth.vtk", "dust");
   test::writeTetraObj(dir / "table.obj");
   const Scene s = parseScene(example, dir, "booth.yaml");
@@ -123,7 +123,7 @@ TEST(SceneReference, FullExampleIsAValidScene) {
 TEST(SceneReference, AnimationExampleIsAValidScene) {
   const std::vector<std::string> blocks = yamlBlocks(referenceLines());
   ASSERT_GE(blocks.size(), 2u) << "no animation example (second ```yaml block) in " << referencePage();
-  const fs::path dir = test::sceneTestDir("reference-animation");
+  const fs::path dir = test::testDir();
   test::writeTetraObj(dir / "table.obj");  // the sequences are not read by the loader
   const Scene s = parseScene(blocks[1], dir, "plume.yaml");
   EXPECT_FALSE(s.volume.has_value());

@@ -1,7 +1,4 @@
 #pragma once
-#include <unistd.h>
-
-#include <gtest/gtest.h>
 // OpenVDB grids and transforms built in code with exactly known values, for the vdb tests.
 #include <cmath>
 #include <filesystem>
@@ -11,6 +8,7 @@
 #include <openvdb/openvdb.h>
 
 #include "render/TestScene.h"
+#include "support/TestSupport.h"
 #include "vdb/VdbIo.h"
 #include "vdb/VdbVolume.h"
 
@@ -66,17 +64,9 @@ inline void rayToIndex(const Transform& xf, const Vec3& o, const Vec3& d, Vec3& 
   di = toVec3(xf.worldToIndex(toVdb(o + d))) - oi;
 }
 
-/// A file in a directory of this test's own (test name + process id): ctest runs tests of one
-/// executable in parallel processes, and a shared file name let one test read another's
-/// half-written grid.
-inline std::filesystem::path tmpPath(const std::string& name) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string test = info ? std::string(info->test_suite_name()) + "." + info->name() : "global";
-  const std::filesystem::path dir =
-      std::filesystem::path(VOXSURF_TEST_TMPDIR) / "vdb" / (test + "-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir / name;
-}
+/// `name` in the running test's own directory (test::testDir(): test name + process id; a shared
+/// file name once let one test read another's half-written grid).
+inline std::filesystem::path tmpPath(const std::string& name) { return testDir() / name; }
 
 /// A fixture whose volume is a VdbVolume: surfaces added in its index space.
 struct VdbScene {

@@ -10,18 +10,6 @@
 namespace voxsurf::test {
 namespace {
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "in: " << (haystack)
-
 // Written as vel (vec3s), temperature (float), mask (bool), density (float).
 std::filesystem::path mixedFile() {
   const auto path = tmpPath("mixed.vdb");
@@ -72,17 +60,16 @@ TEST(VdbIo, NamedGrid) {
 }
 
 TEST(VdbIo, MissingFile) {
-  const std::string e = errorOf([] { loadVdbVolume(tmpPath("nope.vdb")); });
+  const std::string e = inputErrorOf([] { loadVdbVolume(tmpPath("nope.vdb")); });
   EXPECT_CONTAINS(e, "nope.vdb' does not exist");
-  EXPECT_CONTAINS(errorOf([] { listFloatGrids(tmpPath("nope.vdb")); }), "does not exist");
+  EXPECT_CONTAINS(inputErrorOf([] { listFloatGrids(tmpPath("nope.vdb")); }), "does not exist");
 }
 
 TEST(VdbIo, NotAVdbFile) {
   const auto path = tmpPath("text.vdb");
   std::ofstream(path) << "this is not a VDB file\n";
-  EXPECT_CONTAINS(errorOf([&] { loadVdbVolume(path); }), "text.vdb' is not a readable OpenVDB file");
-  EXPECT_CONTAINS(errorOf([] { loadVdbVolume(std::filesystem::path(VOXSURF_TEST_TMPDIR)); }),
-                  "is not a regular file");
+  EXPECT_CONTAINS(inputErrorOf([&] { loadVdbVolume(path); }), "text.vdb' is not a readable OpenVDB file");
+  EXPECT_CONTAINS(inputErrorOf([] { loadVdbVolume(testDir()); }), "is not a regular file");
 }
 
 TEST(VdbIo, NoFloatGridListsTheGridsAndTheirTypes) {
@@ -92,7 +79,7 @@ TEST(VdbIo, NoFloatGridListsTheGridsAndTheirTypes) {
   auto mask = openvdb::BoolGrid::create();
   mask->setName("mask");
   writeVdb(path, {vel, mask});
-  const std::string e = errorOf([&] { loadVdbVolume(path); });
+  const std::string e = inputErrorOf([&] { loadVdbVolume(path); });
   EXPECT_CONTAINS(e, "nofloat.vdb' has no float grid");
   EXPECT_CONTAINS(e, "'mask' (bool), 'vel' (vec3s)");
   EXPECT_TRUE(listFloatGrids(path).empty());
@@ -100,12 +87,12 @@ TEST(VdbIo, NoFloatGridListsTheGridsAndTheirTypes) {
 
 TEST(VdbIo, MissingNamedGridSuggestsTheClosestFloatGrid) {
   const auto path = mixedFile();
-  const std::string e = errorOf([&] { loadVdbVolume(path, "temprature"); });
+  const std::string e = inputErrorOf([&] { loadVdbVolume(path, "temprature"); });
   EXPECT_CONTAINS(e, "has no grid named 'temprature'; did you mean 'temperature'?");
   EXPECT_CONTAINS(e, "Float grids in the file: 'density', 'temperature'");
-  const std::string far = errorOf([&] { loadVdbVolume(path, "xyzzy"); });
+  const std::string far = inputErrorOf([&] { loadVdbVolume(path, "xyzzy"); });
   EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;
-  EXPECT_CONTAINS(errorOf([&] { loadVdbVolume(path, "vel"); }),
+  EXPECT_CONTAINS(inputErrorOf([&] { loadVdbVolume(path, "vel"); }),
                   "grid 'vel' in '" + path.string() + "' holds vec3s values, not float");
 }
 
@@ -114,7 +101,7 @@ TEST(VdbIo, EmptyGridIsAnErrorUnlessAnEmptyVolumeIsAsked) {
   FloatGrid::Ptr g = FloatGrid::create(0.0f);
   g->setName("density");
   writeVdb(path, {g});
-  EXPECT_CONTAINS(errorOf([&] { loadVdbVolume(path); }),
+  EXPECT_CONTAINS(inputErrorOf([&] { loadVdbVolume(path); }),
                   "grid 'density' in '" + path.string() + "' has no active voxels");
   const auto v = loadVdbVolume(path, "", EmptyGridPolicy::EmptyVolume);
   ASSERT_TRUE(v);

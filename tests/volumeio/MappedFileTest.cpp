@@ -12,14 +12,14 @@ namespace {
 using detail::MappedFile;
 using test::expectInputError;
 using test::testDir;
-using test::writeBytes;
+using test::writeFile;
 
 TEST(MappedFile, HoldsTheBytesOfAFile) {
   std::string bytes = "first line\n";
   for (int c = 0; c < 256; ++c) bytes.push_back(char(c));
-  const auto file = writeBytes(testDir() / "any.bin", bytes);
+  const auto file = writeFile(testDir() / "any.bin", bytes);
   EXPECT_EQ(MappedFile(file).bytes(), bytes);
-  EXPECT_EQ(MappedFile(writeBytes(testDir() / "empty.txt", "")).bytes(), "");
+  EXPECT_EQ(MappedFile(writeFile(testDir() / "empty.txt", "")).bytes(), "");
 }
 
 TEST(MappedFile, MissingFile) {

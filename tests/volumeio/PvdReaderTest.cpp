@@ -13,7 +13,7 @@ namespace {
 
 using test::expectInputError;
 using test::testDir;
-using test::writeBytes;
+using test::writeFile;
 
 std::string collection(const std::string& dataSets) {
   return "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
@@ -23,18 +23,9 @@ std::string collection(const std::string& dataSets) {
 }
 
 void expectPvdError(const std::string& text, std::initializer_list<std::string> parts) {
-  const auto file = writeBytes(testDir() / "bad.pvd", text);
-  std::vector<std::string> all{file.string()};
-  all.insert(all.end(), parts.begin(), parts.end());
-  try {
-    readPvd(file);
-    ADD_FAILURE() << "expected InputError containing '" << *parts.begin() << "', nothing was thrown";
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.rfind(file.string() + ": ", 0), 0u) << msg;
-    for (const auto& p : all)
-      EXPECT_NE(msg.find(p), std::string::npos) << "missing '" << p << "' in: " << msg;
-  }
+  const auto file = writeFile(testDir() / "bad.pvd", text);
+  test::expectFileError(
+      file, [&] { readPvd(file); }, parts);
 }
 
 // In the style ParaView writes (group and part attributes, files next to the .pvd), listed out
@@ -47,7 +38,7 @@ TEST(PvdReader, ParsesSortsAndResolvesPaths) {
       "    <DataSet timestep=\"0\" group=\"\" part=\"0\" file=\"f_0.vtr\"/>\n"
       "    <DataSet timestep=\"1e-3\" group=\"\" part=\"0\" file=\"./f_1.vtr\"/>\n"
       "    <DataSet timestep=\"-1\" group=\"\" part=\"0\" file=\"/abs/olddata.vtr\"/>\n");
-  const auto file = writeBytes(dir / "series.pvd", text);
+  const auto file = writeFile(dir / "series.pvd", text);
   const std::vector<PvdEntry> e = readPvd(file);
   ASSERT_EQ(e.size(), 4u);
   EXPECT_EQ(e[0].time, -1.0);
@@ -62,11 +53,11 @@ TEST(PvdReader, ParsesSortsAndResolvesPaths) {
 }
 
 TEST(PvdReader, PartsAtOneTimeSortByPartAndPartDefaultsToZero) {
-  const auto file = writeBytes(testDir() / "parts.pvd",
-                               collection("    <DataSet timestep=\"1\" part=\"2\" file=\"b2.vtr\"/>\n"
-                                          "    <DataSet timestep=\"1\" part=\"1\" file=\"b1.vtr\"/>\n"
-                                          "    <DataSet timestep=\"0.5\" file=\"a.vtr\"/>\n"
-                                          "    <DataSet timestep=\"1\" file=\"b0.vtr\"/>\n"));
+  const auto file = writeFile(testDir() / "parts.pvd",
+                              collection("    <DataSet timestep=\"1\" part=\"2\" file=\"b2.vtr\"/>\n"
+                                         "    <DataSet timestep=\"1\" part=\"1\" file=\"b1.vtr\"/>\n"
+                                         "    <DataSet timestep=\"0.5\" file=\"a.vtr\"/>\n"
+                                         "    <DataSet timestep=\"1\" file=\"b0.vtr\"/>\n"));
   const std::vector<PvdEntry> e = readPvd(file);
   ASSERT_EQ(e.size(), 4u);
   EXPECT_EQ(e[0].file.filename(), "a.vtr");
@@ -79,7 +70,7 @@ TEST(PvdReader, PartsAtOneTimeSortByPartAndPartDefaultsToZero) {
 
 TEST(PvdReader, RelativePvdPathResolvesFilesRelativeToItsDirectory) {
   const auto dir = testDir();
-  writeBytes(dir / "rel.pvd", collection("    <DataSet timestep=\"0\" file=\"f.vtr\"/>\n"));
+  writeFile(dir / "rel.pvd", collection("    <DataSet timestep=\"0\" file=\"f.vtr\"/>\n"));
   const auto rel = std::filesystem::relative(dir / "rel.pvd");
   EXPECT_EQ(readPvd(rel)[0].file, (rel.parent_path() / "f.vtr").lexically_normal());
 }

@@ -10,62 +10,25 @@
 namespace voxsurf {
 namespace {
 
+using test::analytic;
+using test::analyticField;
+using test::axisX;
+using test::axisY;
+using test::axisZ;
 using test::bigEndian;
+using test::expectAnalytic;
 using test::expectInputError;
-using test::readBytes;
+using test::readFile;
 using test::sequence;
 using test::testDir;
 using test::VtkBuilder;
-using test::writeBytes;
-
-// --- Analytic field on a non-uniform grid ---------------------------------------------------
-
-std::vector<double> axisX(int n) {
-  std::vector<double> c;
-  for (int i = 0; i < n; ++i) c.push_back(0.1 * i + 0.07 * i * i);
-  return c;
-}
-std::vector<double> axisY(int n) {
-  std::vector<double> c;
-  for (int j = 0; j < n; ++j) c.push_back(-2.0 + 0.5 * j + 0.01 * j * j * j);
-  return c;
-}
-std::vector<double> axisZ(int n) {
-  std::vector<double> c;
-  for (int k = 0; k < n; ++k) c.push_back(std::exp(0.3 * k));
-  return c;
-}
-float analytic(double x, double y, double z) { return float(std::sin(x) * std::cos(y) + 0.5 * z); }
-
-ScalarField analyticField(int nx, int ny, int nz) {
-  const auto x = axisX(nx), y = axisY(ny), z = axisZ(nz);
-  std::vector<float> v;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) v.push_back(analytic(x[i], y[j], z[k]));
-  return ScalarField(Lattice(x, y, z), v, "analytic");
-}
-
-void expectAnalytic(const ScalarField& f, int nx, int ny, int nz) {
-  const auto x = axisX(nx), y = axisY(ny), z = axisZ(nz);
-  ASSERT_EQ(f.lattice().nodeCount(0), nx);
-  ASSERT_EQ(f.lattice().nodeCount(1), ny);
-  ASSERT_EQ(f.lattice().nodeCount(2), nz);
-  EXPECT_EQ(f.lattice().coords(0), x);  // exact: doubles must survive bit for bit
-  EXPECT_EQ(f.lattice().coords(1), y);
-  EXPECT_EQ(f.lattice().coords(2), z);
-  int bad = 0;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) bad += f.value(i, j, k) != analytic(x[i], y[j], z[k]);
-  EXPECT_EQ(bad, 0);
-}
+using test::writeFile;
 
 TEST(VtkRectilinear, AsciiRoundTripOfAnalyticField) {
   const auto file = testDir() / "analytic_ascii.vtk";
   writeVtkRectilinear(file, analyticField(7, 5, 4), VtkEncoding::Ascii);
-  EXPECT_EQ(readBytes(file).substr(0, 26), "# vtk DataFile Version 3.0");
-  EXPECT_NE(readBytes(file).find("\nASCII\n"), std::string::npos);
+  EXPECT_EQ(readFile(file).substr(0, 26), "# vtk DataFile Version 3.0");
+  EXPECT_NE(readFile(file).find("\nASCII\n"), std::string::npos);
   const ScalarField f = readVtkRectilinear(file);
   EXPECT_EQ(f.name(), "analytic");
   expectAnalytic(f, 7, 5, 4);
@@ -82,7 +45,7 @@ TEST(VtkRectilinear, BinaryRoundTripOfAnalyticField) {
 TEST(VtkRectilinear, BinaryWriterEmitsBigEndianDoublesAndFloats) {
   const auto file = testDir() / "layout.vtk";
   writeVtkRectilinear(file, analyticField(7, 5, 4), VtkEncoding::Binary);
-  const std::string bytes = readBytes(file);
+  const std::string bytes = readFile(file);
   const std::string xKey = "X_COORDINATES 7 double\n";
   const std::size_t xAt = bytes.find(xKey);
   ASSERT_NE(xAt, std::string::npos);
@@ -105,7 +68,7 @@ TEST(VtkRectilinear, NaNAndNameWithSpacesRoundTrip) {
   for (const auto enc : {VtkEncoding::Ascii, VtkEncoding::Binary}) {
     const auto file = dir / (enc == VtkEncoding::Ascii ? "nan_a.vtk" : "nan_b.vtk");
     writeVtkRectilinear(file, field, enc);
-    EXPECT_NE(readBytes(file).find("SCALARS my%20field float 1"), std::string::npos);
+    EXPECT_NE(readFile(file).find("SCALARS my%20field float 1"), std::string::npos);
     const ScalarField f = readVtkRectilinear(file, "my field");
     EXPECT_EQ(f.name(), "my field");
     EXPECT_TRUE(std::isnan(f.value(1, 0, 1)));
@@ -155,7 +118,7 @@ void expectHandValues(const ScalarField& f) {
 }
 
 TEST(VtkRectilinear, ReadsHandWrittenAsciiFile) {
-  expectHandValues(readVtkRectilinear(writeBytes(testDir() / "hand.vtk", kHand)));
+  expectHandValues(readVtkRectilinear(writeFile(testDir() / "hand.vtk", kHand)));
 }
 
 TEST(VtkRectilinear, ReadsCrLfLineEndingsAndLowerCaseKeywords) {
@@ -164,13 +127,13 @@ TEST(VtkRectilinear, ReadsCrLfLineEndingsAndLowerCaseKeywords) {
     if (c == '\n') crlf += '\r';
     crlf += c;
   }
-  expectHandValues(readVtkRectilinear(writeBytes(testDir() / "crlf.vtk", crlf)));
+  expectHandValues(readVtkRectilinear(writeFile(testDir() / "crlf.vtk", crlf)));
 }
 
 TEST(VtkRectilinear, ReadsAsciiDoubleScalarsWithNaNAndInf) {
   const std::string text = replaced(replaced(kHand, "SCALARS density float", "SCALARS density double 1"),
                                     "8 9 10 11.5", "0.1 +inf -nan 1e400");
-  const ScalarField f = readVtkRectilinear(writeBytes(testDir() / "double.vtk", text));
+  const ScalarField f = readVtkRectilinear(writeFile(testDir() / "double.vtk", text));
   EXPECT_EQ(f.value(2, 0, 1), float(0.1));
   EXPECT_TRUE(std::isnan(f.value(0, 1, 1)));  // +inf: stored as NaN by ScalarField's policy
   EXPECT_TRUE(std::isnan(f.value(1, 1, 1)));
@@ -195,7 +158,7 @@ TEST(VtkRectilinear, ReadsBinaryDoubleScalarsAndMixedCoordinateTypes) {
   b.line("POINT_DATA 12");
   b.line("VECTORS wind float").values(std::vector<float>(36, std::bit_cast<float>(0x0A200A0Au)));
   b.line("SCALARS rho double 1").line("LOOKUP_TABLE default").values(s);
-  const ScalarField f = readVtkRectilinear(writeBytes(testDir() / "double.vtk", b.text));
+  const ScalarField f = readVtkRectilinear(writeFile(testDir() / "double.vtk", b.text));
   EXPECT_EQ(f.name(), "rho");
   EXPECT_EQ(f.lattice().coords(0), (std::vector<double>{0, 0.25, 1}));
   EXPECT_EQ(f.lattice().coords(2), (std::vector<double>{-3, 4}));
@@ -215,7 +178,7 @@ TEST(VtkRectilinear, ReadsBinaryUnsignedCharScalarsWhoseBytesLookLikeWhitespace)
     b.line(std::string(axis) + "_COORDINATES 2 int").values(std::vector<int>{0, 1});
   b.line("POINT_DATA 8").line("SCALARS mask unsigned_char").line("LOOKUP_TABLE default");
   b.text += std::string("\x0a\x20\x00\x0d\x09\xff\xc8\x01", 8) + "\n";
-  const ScalarField f = readVtkRectilinear(writeBytes(testDir() / "uchar.vtk", b.text));
+  const ScalarField f = readVtkRectilinear(writeFile(testDir() / "uchar.vtk", b.text));
   const std::vector<float> expected{10, 32, 0, 13, 9, 255, 200, 1};
   EXPECT_EQ(f.values(), expected);
 }
@@ -280,8 +243,8 @@ std::string fileWithManyArrays(bool binary) {
 class ManyArrays : public ::testing::TestWithParam<bool> {
  protected:
   std::filesystem::path write() {
-    return writeBytes(testDir() / (GetParam() ? "many_binary.vtk" : "many_ascii.vtk"),
-                      fileWithManyArrays(GetParam()));
+    return writeFile(testDir() / (GetParam() ? "many_binary.vtk" : "many_ascii.vtk"),
+                     fileWithManyArrays(GetParam()));
   }
 };
 
@@ -326,7 +289,7 @@ INSTANTIATE_TEST_SUITE_P(Encodings, ManyArrays, ::testing::Values(false, true),
 
 void expectHandError(const std::string& fileName, const std::string& text,
                      std::initializer_list<std::string> parts) {
-  const auto file = writeBytes(testDir() / fileName, text);
+  const auto file = writeFile(testDir() / fileName, text);
   SCOPED_TRACE(fileName);
   expectInputError([&] { readVtkRectilinear(file); }, parts);
   expectInputError([&] { readVtkRectilinear(file); }, {file.string()});
@@ -439,7 +402,7 @@ TEST(VtkRectilinearErrors, MissingPointData) {
   expectHandError("novalues.vtk",
                   replaced(kHand, "SCALARS density float\nLOOKUP_TABLE default", "FIELD f 1\nv 1 12 float"),
                   {"POINT_DATA has no SCALARS array (point arrays found: FIELD array 'v')"});
-  const auto file = writeBytes(testDir() / "named.vtk", kHand);
+  const auto file = writeFile(testDir() / "named.vtk", kHand);
   expectInputError([&] { readVtkRectilinear(file, "nope"); },
                    {file.string(), "no POINT_DATA array named 'nope'; available: SCALARS 'density'"});
 }

@@ -1,44 +1,21 @@
 #pragma once
 // Test helpers for the volumeio tests: writing hand-made legacy VTK files byte by byte, with
-// big-endian binary blocks produced independently of the reader and writer under test.
-#include <gtest/gtest.h>
-
+// big-endian binary blocks produced independently of the reader and writer under test, and an
+// analytic field on a non-uniform grid for round trips of every format.
 #include <bit>
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <functional>
-#include <initializer_list>
 #include <string>
 #include <vector>
 
-#include "base/Error.h"
+#include "field/ScalarField.h"
+#include "support/TestSupport.h"
 
 namespace voxsurf::test {
-
-/// A fresh directory for the running test: <VOXSURF_TEST_TMPDIR>/volumeio/<Suite>.<Test>.
-inline std::filesystem::path testDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir = std::filesystem::path(VOXSURF_TEST_TMPDIR) / "volumeio" /
-                                    (std::string(info->test_suite_name()) + "." + info->name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-inline std::filesystem::path writeBytes(const std::filesystem::path& file, const std::string& bytes) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), std::streamsize(bytes.size()));
-  EXPECT_TRUE(out.good()) << file;
-  return file;
-}
-
-inline std::string readBytes(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 /// Big-endian bytes of `v`, assembled from its bit pattern with shifts (no byteswap helpers).
 template <class T>
@@ -95,18 +72,58 @@ std::vector<T> sequence(std::size_t n, T start, T step) {
   return v;
 }
 
-/// Expects `call` to throw InputError whose message contains every one of `parts`.
-inline void expectInputError(const std::function<void()>& call, std::initializer_list<std::string> parts) {
-  try {
-    call();
-    ADD_FAILURE() << "expected InputError containing '" << *parts.begin() << "', nothing was thrown";
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    for (const auto& p : parts)
-      EXPECT_NE(msg.find(p), std::string::npos) << "missing '" << p << "' in: " << msg;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected InputError, got another exception: " << e.what();
+/// Expects `read` to throw InputError starting with "<file>: " and containing every one of `parts`.
+inline void expectFileError(const std::filesystem::path& file, const std::function<void()>& read,
+                            std::vector<std::string> parts) {
+  parts.insert(parts.begin(), file.string());
+  const std::string msg = expectInputError(read, parts);
+  if (!msg.empty()) {
+    EXPECT_EQ(msg.rfind(file.string() + ": ", 0), 0u) << "message must start with the path: " << msg;
   }
+}
+
+// --- Analytic field on a non-uniform grid ---------------------------------------------------
+
+inline std::vector<double> axisX(int n) {
+  std::vector<double> c;
+  for (int i = 0; i < n; ++i) c.push_back(0.1 * i + 0.07 * i * i);
+  return c;
+}
+inline std::vector<double> axisY(int n) {
+  std::vector<double> c;
+  for (int j = 0; j < n; ++j) c.push_back(-2.0 + 0.5 * j + 0.01 * j * j * j);
+  return c;
+}
+inline std::vector<double> axisZ(int n) {
+  std::vector<double> c;
+  for (int k = 0; k < n; ++k) c.push_back(std::exp(0.3 * k));
+  return c;
+}
+inline float analytic(double x, double y, double z) { return float(std::sin(x) * std::cos(y) + 0.5 * z); }
+
+inline ScalarField analyticField(int nx, int ny, int nz) {
+  const auto x = axisX(nx), y = axisY(ny), z = axisZ(nz);
+  std::vector<float> v;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) v.push_back(analytic(x[i], y[j], z[k]));
+  return ScalarField(Lattice(x, y, z), v, "analytic");
+}
+
+/// `f` is analyticField(nx, ny, nz) bit for bit.
+inline void expectAnalytic(const ScalarField& f, int nx, int ny, int nz) {
+  const auto x = axisX(nx), y = axisY(ny), z = axisZ(nz);
+  ASSERT_EQ(f.lattice().nodeCount(0), nx);
+  ASSERT_EQ(f.lattice().nodeCount(1), ny);
+  ASSERT_EQ(f.lattice().nodeCount(2), nz);
+  EXPECT_EQ(f.lattice().coords(0), x);  // exact: doubles must survive bit for bit
+  EXPECT_EQ(f.lattice().coords(1), y);
+  EXPECT_EQ(f.lattice().coords(2), z);
+  int bad = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) bad += f.value(i, j, k) != analytic(x[i], y[j], z[k]);
+  EXPECT_EQ(bad, 0);
 }
 
 }  // namespace voxsurf::test

@@ -89,8 +89,8 @@ TEST(VtkText, BothReadersSeparateValuesAlike) {
       "<DataArray type=\"Float32\" format=\"ascii\">0 \t0.5</DataArray>\n"
       "</Coordinates>\n</Piece>\n</RectilinearGrid>\n</VTKFile>\n";
   const std::filesystem::path dir = test::testDir();
-  for (const ScalarField& f : {readVtkRectilinear(test::writeBytes(dir / "separators.vtk", legacy)),
-                               readVtr(test::writeBytes(dir / "separators.vtr", xml))}) {
+  for (const ScalarField& f : {readVtkRectilinear(test::writeFile(dir / "separators.vtk", legacy)),
+                               readVtr(test::writeFile(dir / "separators.vtr", xml))}) {
     EXPECT_EQ(f.lattice().coords(0), (std::vector<double>{0, 1}));
     EXPECT_EQ(f.lattice().coords(1), (std::vector<double>{0, 2}));
     EXPECT_EQ(f.lattice().coords(2), (std::vector<double>{0, 0.5}));

@@ -13,7 +13,7 @@ using test::handVtr;
 using test::Payload;
 using test::testDir;
 using test::TestLayout;
-using test::writeBytes;
+using test::writeFile;
 
 std::string replaced(std::string s, const std::string& from, const std::string& to) {
   const std::size_t at = s.find(from);
@@ -24,18 +24,9 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
 /// Writes `text` and expects readVtr to throw an InputError with the path and every part.
 void expectVtrError(const std::string& text, std::initializer_list<std::string> parts,
                     const std::string& array = "") {
-  const auto file = writeBytes(testDir() / "bad.vtr", text);
-  std::vector<std::string> all{file.string()};
-  all.insert(all.end(), parts.begin(), parts.end());
-  try {
-    readVtr(file, array);
-    ADD_FAILURE() << "expected InputError containing '" << *parts.begin() << "', nothing was thrown";
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.rfind(file.string() + ": ", 0), 0u) << "message must start with the path: " << msg;
-    for (const auto& p : all)
-      EXPECT_NE(msg.find(p), std::string::npos) << "missing '" << p << "' in: " << msg;
-  }
+  const auto file = writeFile(testDir() / "bad.vtr", text);
+  test::expectFileError(
+      file, [&] { readVtr(file, array); }, parts);
 }
 
 /// Offset of the first byte after the '_' of <AppendedData>.

@@ -13,57 +13,16 @@
 namespace voxsurf {
 namespace {
 
+using test::analyticField;
 using test::buildVtr;
+using test::expectAnalytic;
 using test::expectInputError;
 using test::handVtr;
-using test::readBytes;
+using test::readFile;
 using test::testArray;
 using test::testDir;
 using test::TestLayout;
-using test::writeBytes;
-
-// --- Analytic field on a non-uniform grid ---------------------------------------------------
-
-std::vector<double> axisX(int n) {
-  std::vector<double> c;
-  for (int i = 0; i < n; ++i) c.push_back(0.1 * i + 0.07 * i * i);
-  return c;
-}
-std::vector<double> axisY(int n) {
-  std::vector<double> c;
-  for (int j = 0; j < n; ++j) c.push_back(-2.0 + 0.5 * j + 0.01 * j * j * j);
-  return c;
-}
-std::vector<double> axisZ(int n) {
-  std::vector<double> c;
-  for (int k = 0; k < n; ++k) c.push_back(std::exp(0.3 * k));
-  return c;
-}
-float analytic(double x, double y, double z) { return float(std::sin(x) * std::cos(y) + 0.5 * z); }
-
-ScalarField analyticField(int nx, int ny, int nz) {
-  const auto x = axisX(nx), y = axisY(ny), z = axisZ(nz);
-  std::vector<float> v;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) v.push_back(analytic(x[i], y[j], z[k]));
-  return ScalarField(Lattice(x, y, z), v, "analytic");
-}
-
-void expectAnalytic(const ScalarField& f, int nx, int ny, int nz) {
-  const auto x = axisX(nx), y = axisY(ny), z = axisZ(nz);
-  ASSERT_EQ(f.lattice().nodeCount(0), nx);
-  ASSERT_EQ(f.lattice().nodeCount(1), ny);
-  ASSERT_EQ(f.lattice().nodeCount(2), nz);
-  EXPECT_EQ(f.lattice().coords(0), x);  // exact: doubles must survive bit for bit
-  EXPECT_EQ(f.lattice().coords(1), y);
-  EXPECT_EQ(f.lattice().coords(2), z);
-  int bad = 0;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) bad += f.value(i, j, k) != analytic(x[i], y[j], z[k]);
-  EXPECT_EQ(bad, 0);
-}
+using test::writeFile;
 
 const char* encodingName(VtrEncoding e) {
   switch (e) {
@@ -97,7 +56,7 @@ TEST(VtrReader, EveryEncodingRoundTripsAnalyticFieldExactly) {
           SCOPED_TRACE(name);
           const auto file = dir / name;
           writeVtr(file, field, enc, zlib, header, type);
-          const std::string text = readBytes(file);
+          const std::string text = readFile(file);
           EXPECT_NE(text.find(header == VtrHeaderType::UInt64 ? "header_type=\"UInt64\""
                                                               : "header_type=\"UInt32\""),
                     std::string::npos);
@@ -123,7 +82,7 @@ TEST(VtrReader, EveryEncodingRoundTripsAnalyticFieldExactly) {
 TEST(VtrReader, AsciiIgnoresZlibAsVtkDoes) {
   const auto file = testDir() / "ascii_zlib.vtr";
   writeVtr(file, analyticField(5, 4, 3), VtrEncoding::Ascii, true);
-  EXPECT_EQ(readBytes(file).find("compressor"), std::string::npos);
+  EXPECT_EQ(readFile(file).find("compressor"), std::string::npos);
   expectAnalytic(readVtr(file), 5, 4, 3);
 }
 
@@ -131,7 +90,7 @@ TEST(VtrReader, WriterLaysOutZlibBlocksLikeVtk) {
   // 32 x 16 x 32 floats = 65536 bytes: exactly two full blocks, so lastBlockSize is 0.
   const auto file = testDir() / "blocks.vtr";
   writeVtr(file, analyticField(32, 16, 32), VtrEncoding::AppendedRaw, true, VtrHeaderType::UInt64);
-  const std::string text = readBytes(file);
+  const std::string text = readFile(file);
   const std::size_t data = text.find('_', text.find("<AppendedData")) + 1;
   auto word = [&](int i) {
     std::uint64_t w = 0;
@@ -191,7 +150,7 @@ TEST(VtrReaderHandMade, EveryLayoutHeaderTypeAndByteOrder) {
             SCOPED_TRACE(std::string(encodingName(enc)) + (zlib ? " zlib" : "") +
                          (header64 ? " UInt64" : " UInt32") + (big ? " BigEndian" : " LittleEndian") +
                          " block " + std::to_string(blockSize));
-            expectHand(readVtr(writeBytes(dir / name, handVtr(layout))));
+            expectHand(readVtr(writeFile(dir / name, handVtr(layout))));
           }
 }
 
@@ -211,7 +170,7 @@ TEST(VtrReaderHandMade, IntegerAndFloat64ArraysConvertToFloat) {
                     testArray("UInt32", "u32", u32, big)},
                    test::handCoords(big));
       const auto file =
-          writeBytes(dir / (std::string(big ? "be_" : "le_") + encodingName(enc) + ".vtr"), text);
+          writeFile(dir / (std::string(big ? "be_" : "le_") + encodingName(enc) + ".vtr"), text);
       const ScalarField a = readVtr(file);  // no Scalars attribute: the first single-component array
       EXPECT_EQ(a.name(), "f64");
       for (std::size_t i = 0; i < 12; ++i) EXPECT_EQ(a.values()[i], float(f64[i])) << i;
@@ -280,7 +239,7 @@ const std::string kParaViewAscii = R"(<?xml version="1.0"?>
 )";
 
 TEST(VtrReaderParaView, AsciiFileWithFieldDataVectorsAndInformationKeys) {
-  const auto file = writeBytes(testDir() / "paraview_ascii.vtr", kParaViewAscii);
+  const auto file = writeFile(testDir() / "paraview_ascii.vtr", kParaViewAscii);
   const ScalarField f = readVtr(file);
   EXPECT_EQ(f.name(), "density");
   expectHand(f);
@@ -333,7 +292,7 @@ const std::string kParaViewZlib = R"(<?xml version="1.0"?>
 )";
 
 TEST(VtrReaderParaView, InlineZlibFileFromAnIndependentEncoder) {
-  const auto file = writeBytes(testDir() / "paraview_zlib.vtr", kParaViewZlib);
+  const auto file = writeFile(testDir() / "paraview_zlib.vtr", kParaViewZlib);
   const ScalarField f = readVtr(file);
   EXPECT_EQ(f.name(), "temperature");
   EXPECT_EQ(f.lattice().coords(0), (std::vector<double>{-1.5, -0.5, 0.75, 2}));
@@ -352,7 +311,7 @@ TEST(VtrReaderParaView, ScalarsAttributeWinsOverArrayOrderAndNameOverridesIt) {
                                     {testArray("Float32", "other", other, false),
                                      testArray("Float32", "density", test::handValues(), false)},
                                     test::handCoords(false), "density");
-  const auto file = writeBytes(dir / "scalars.vtr", text);
+  const auto file = writeFile(dir / "scalars.vtr", text);
   expectHand(readVtr(file));
   EXPECT_EQ(readVtr(file, "other").value(2, 1, 1), 7.0f);
 }

@@ -11,6 +11,7 @@
 #include "booth/BoothGeometry.h"
 #include "booth/BoothGrid.h"
 #include "booth/DustPlume.h"
+#include "support/TestSupport.h"
 #include "volumeio/VtkRectilinear.h"
 
 #if __has_include("meshio/MeshLoader.h")
@@ -210,10 +211,7 @@ TEST(BoothMeshes, LieInsideTheBoothAndTheTableTopIsAtItsHeight) {
 class BoothFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    // A directory of this test's own: ctest runs the tests in parallel processes.
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    m_dir = std::filesystem::path(VOXSURF_TEST_TMPDIR) / "booth" / info->name();
-    std::filesystem::create_directories(m_dir);
+    m_dir = test::testDir();  // a directory of this test's own: ctest runs tests in parallel processes
   }
   std::filesystem::path m_dir;
 };

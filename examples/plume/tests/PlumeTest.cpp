@@ -6,6 +6,7 @@
 #include <random>
 
 #include "plume/Plume.h"
+#include "support/TestSupport.h"
 #include "vdb/VdbIo.h"
 
 namespace voxsurf::plume {
@@ -73,8 +74,7 @@ TEST(Plume, FrontRisesAndStaysUnderTheCeiling) {
 
 TEST(Plume, LoadsAsAVdbVolumeInBoothCoordinates) {
   const PlumeParams p;
-  const auto path = std::filesystem::path(VOXSURF_TEST_TMPDIR) / "plume.vdb";
-  std::filesystem::create_directories(path.parent_path());
+  const auto path = test::testDir() / "plume.vdb";
   const openvdb::FloatGrid::Ptr g = makePlumeGrid(PlumeState(2.0, p, layout()), p);
   writeVdb(path, {g});
   const auto v = loadVdbVolume(path);
