@@ -14,18 +14,28 @@ option(VOXSURF_SANITIZE "Build with ASan + UBSan" OFF)
 
 include(cmake/VoxsurfModule.cmake)
 
-find_package(TBB REQUIRED)
-find_package(OpenEXR REQUIRED)
-find_package(Imath REQUIRED)
+# Minimum versions: what Debian 12 ships (.ci/install-deps.sh), the oldest the code is built with.
+find_package(TBB 2021.8 REQUIRED)
+find_package(OpenEXR 3.1 REQUIRED)
+find_package(Imath 3.1 REQUIRED)
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(PNG 1.6 REQUIRED)
+find_package(ZLIB 1.2 REQUIRED)
+# OpenMesh installs no version file, so find_package cannot check one; its header can.
 find_package(OpenMesh REQUIRED)
-find_package(yaml-cpp REQUIRED)
-find_package(PNG REQUIRED)
-find_package(ZLIB REQUIRED)
-list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
-find_package(OpenVDB REQUIRED)
+voxsurf_require_openmesh(9.0)
+# OpenVDB installs a find module (FindOpenVDB.cmake), not a config package, under its library
+# directory: <prefix>/lib/<multiarch>/cmake/OpenVDB on Debian, lib64/ or lib/ elsewhere.
+find_path(VOXSURF_OPENVDB_MODULE_DIR FindOpenVDB.cmake
+  PATH_SUFFIXES lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB lib64/cmake/OpenVDB lib/cmake/OpenVDB
+  DOC "Directory holding OpenVDB's FindOpenVDB.cmake")
+if(VOXSURF_OPENVDB_MODULE_DIR)
+  list(APPEND CMAKE_MODULE_PATH ${VOXSURF_OPENVDB_MODULE_DIR})
+endif()
+find_package(OpenVDB 10.0 REQUIRED)
 if(VOXSURF_BUILD_TESTS)
   # Found once, before any directory that adds tests (pipeline/, examples/).
-  find_package(GTest REQUIRED)
+  find_package(GTest 1.12 REQUIRED)
   include(GoogleTest)
   enable_testing()
 endif()
@@ -40,21 +50,26 @@ endif()
 
 # Modules in data-flow order. Each is src/<name>/ (one static library) with its tests in
 # tests/<name>/ (one GoogleTest executable), so a module builds and tests on its own.
-voxsurf_module(base      DEPS Imath::Imath)
+# Each module lists the modules and libraries its own sources include (surface stores
+# shading's Material per object; imageio's ExrWriter.h uses Imath matrices).
+voxsurf_module(base)
 voxsurf_module(lattice   DEPS voxsurf::base)
 voxsurf_module(field     DEPS voxsurf::lattice)
-voxsurf_module(surface   DEPS voxsurf::lattice)
 voxsurf_module(shading   DEPS voxsurf::base)
+voxsurf_module(surface   DEPS voxsurf::lattice voxsurf::shading)
 voxsurf_module(render    DEPS voxsurf::field voxsurf::surface voxsurf::shading TBB::tbb)
 voxsurf_module(volumeio  DEPS voxsurf::field ZLIB::ZLIB)
 voxsurf_module(vdb       DEPS voxsurf::field OpenVDB::openvdb)
 voxsurf_module(meshio    DEPS voxsurf::surface OpenMeshCore)
-voxsurf_module(imageio   DEPS voxsurf::base OpenEXR::OpenEXR PNG::PNG)
-voxsurf_module(scene     DEPS voxsurf::render voxsurf::volumeio voxsurf::vdb voxsurf::meshio voxsurf::imageio yaml-cpp)
+voxsurf_module(imageio   DEPS voxsurf::base OpenEXR::OpenEXR Imath::Imath PNG::PNG)
+voxsurf_module(scene     DEPS voxsurf::render voxsurf::volumeio voxsurf::meshio voxsurf::imageio yaml-cpp)
+
+# The version `voxsurf --version` prints, from project(VERSION).
+configure_file(cmake/Version.h.in ${CMAKE_BINARY_DIR}/generated/cli/Version.h @ONLY)
 
 file(GLOB voxsurf_cli_sources CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(voxsurf ${voxsurf_cli_sources})
-target_include_directories(voxsurf PRIVATE src)
+target_include_directories(voxsurf PRIVATE src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(voxsurf PRIVATE voxsurf::scene voxsurf::pipeline voxsurf_warnings)
 set_target_properties(voxsurf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
@@ -81,7 +96,7 @@ if(VOXSURF_BUILD_TESTS)
 endif()
 
 if(VOXSURF_BUILD_BENCHMARKS)
-  find_package(benchmark QUIET)
+  find_package(benchmark 1.7 QUIET)
   if(benchmark_FOUND)
     add_subdirectory(bench)
   endif()

@@ -5,5 +5,5 @@
 file(GLOB voxsurf_pipeline_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(voxsurf_pipeline STATIC ${voxsurf_pipeline_sources})
 target_include_directories(voxsurf_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(voxsurf_pipeline PUBLIC voxsurf::scene TBB::tbb PRIVATE voxsurf_warnings)
+target_link_libraries(voxsurf_pipeline PUBLIC voxsurf::scene voxsurf::vdb TBB::tbb PRIVATE voxsurf_warnings)
 add_library(voxsurf::pipeline ALIAS voxsurf_pipeline)

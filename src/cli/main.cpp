@@ -8,6 +8,7 @@
 #include "cli/CommandLine.h"
 #include "cli/AnimationCommand.h"
 #include "cli/RenderCommand.h"
+#include "cli/Version.h"
 
 int main(int argc, char** argv) {
   using namespace voxsurf;
@@ -19,7 +20,7 @@ int main(int argc, char** argv) {
         std::fputs(cli::usageText(), stdout);
         return 0;
       case cli::Command::Kind::Version:
-        std::puts("voxsurf 0.1.0");
+        std::puts("voxsurf " VOXSURF_VERSION);
         return 0;
       case cli::Command::Kind::Render:
         cli::runRender(cmd.render);
