@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "surface/IndexBuilder.h"
+
 namespace voxsurf::cli {
 
 const char* usageText() {
@@ -121,9 +123,9 @@ RenderArgs convert(const RawArgs& raw, const std::string& command) {
       throw UsageError("--step must be a finite number >= 0, got '" + raw.step + "'");
   }
   if (!raw.index.empty()) {
-    r.index = parseIndexBuilderName(raw.index);
+    r.index = parseIndexBuilder(raw.index);
     if (!r.index)
-      throw UsageError("--index must be " + std::string(kIndexBuilderNames) + ", got '" + raw.index + "'");
+      throw UsageError("--index must be " + indexBuilderChoices() + ", got '" + raw.index + "'");
   }
   if (!raw.size.empty()) {
     const auto x = raw.size.find('x');

@@ -20,6 +20,7 @@
 #include "pipeline/FrameRange.h"
 #include "pipeline/SceneFrameSource.h"
 #include "scene/SceneLoader.h"
+#include "surface/IndexBuilder.h"
 
 namespace voxsurf::cli {
 

@@ -20,6 +20,7 @@
 #include <openvdb/openvdb.h>
 
 #include "cli/CliRunner.h"
+#include "support/TestSupport.h"
 #include "imageio/ExrReader.h"
 #include "vdb/VdbIo.h"
 
@@ -29,7 +30,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::CliRun;
 using test::listTree;
-using test::writeText;
+
 
 // The 3x3x3 grid x {0, 0.5, 2}, y {0, 1, 2}, z {0, 1, 1.5}; node n (x fastest) holds n / 26.
 std::string values27() {
@@ -88,25 +89,16 @@ struct Kind {
 class OneRoute : public ::testing::TestWithParam<Kind> {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->name());
-    for (char& c : name)
-      if (c == '/') c = '_';
-    m_dir = fs::path(VOXSURF_CLI_TMPDIR) / ("OneRoute-" + name + "-" + std::to_string(::getpid()));
-    fs::remove_all(m_dir);
-    fs::create_directories(m_dir);
-    writeText(m_dir / "grid.vtk", legacyVtk());
-    writeText(m_dir / "grid.vtr", asciiVtr());
-    writeText(m_dir / "one.pvd",
+    m_dir = test::testDir();
+    test::writeFile(m_dir / "grid.vtk", legacyVtk());
+    test::writeFile(m_dir / "grid.vtr", asciiVtr());
+    test::writeFile(m_dir / "one.pvd",
               "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\"><Collection>\n"
               "<DataSet timestep=\"0\" file=\"grid.vtr\"/>\n</Collection></VTKFile>\n");
     writeVdbVolume(m_dir / "grid.vdb");
-    writeText(m_dir / "still.yaml", std::string(GetParam().volumeKey) + "\n" + kLook +
+    test::writeFile(m_dir / "still.yaml", std::string(GetParam().volumeKey) + "\n" + kLook +
                                         "output: {exr: out/still.exr, png: out/still.png}\n");
     m_inputs = listTree(m_dir);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(m_dir);
   }
   CliRun run(std::vector<std::string> args) const { return test::runVoxsurf(m_dir, args); }
   std::set<std::string> added() const {
@@ -137,7 +129,7 @@ TEST_P(OneRoute, TheScenesOwnOutputPathsAreHonouredExactly) {
 }
 
 TEST_P(OneRoute, DefaultOutputOfAStillHasNoFrameNumber) {
-  writeText(m_dir / "plain.yaml", std::string(GetParam().volumeKey) + "\n" + kLook);
+  test::writeFile(m_dir / "plain.yaml", std::string(GetParam().volumeKey) + "\n" + kLook);
   m_inputs = listTree(m_dir);
   const CliRun r = run({"render", "plain.yaml"});
   ASSERT_EQ(r.exitCode, 0) << summary(r);
@@ -212,14 +204,14 @@ TEST_P(OneRoute, InfoHonoursTheRenderFlags) {
 }
 
 TEST_P(OneRoute, AVolumeErrorNamesTheKeyAndNoTimeStep) {
-  writeText(m_dir / "bad.yaml", std::string(GetParam().volumeKey) + "\n" + kLook);
+  test::writeFile(m_dir / "bad.yaml", std::string(GetParam().volumeKey) + "\n" + kLook);
   // Break the data file the scene names, keeping its name.
   const std::string file = std::string(GetParam().volumeKey).find("vdb") != std::string::npos ? "grid.vdb"
                            : std::string(GetParam().volumeKey).find("vtr") != std::string::npos ||
                                    std::string(GetParam().volumeKey).find("pvd") != std::string::npos
                                ? "grid.vtr"
                                : "grid.vtk";
-  writeText(m_dir / file, "garbage\n");
+  test::writeFile(m_dir / file, "garbage\n");
   m_inputs = listTree(m_dir);
   const CliRun r = run({"render", "bad.yaml"});
   EXPECT_EQ(r.exitCode, 2) << summary(r);
@@ -237,11 +229,9 @@ INSTANTIATE_TEST_SUITE_P(EveryVolumeKind, OneRoute,
 // Multi-view stereo: the default (left) view's matrices as the standard attributes, and each
 // view's own as <view>.worldToCamera / <view>.worldToNDC.
 TEST(OneRouteStereo, AStereoFileCarriesBothEyesMatrices) {
-  const fs::path dir = fs::path(VOXSURF_CLI_TMPDIR) / ("OneRouteStereo-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  writeText(dir / "grid.vtk", legacyVtk());
-  writeText(dir / "stereo.yaml", std::string("volume: {file: grid.vtk}\n") + kLook +
+  const fs::path dir = test::testDir();
+  test::writeFile(dir / "grid.vtk", legacyVtk());
+  test::writeFile(dir / "stereo.yaml", std::string("volume: {file: grid.vtk}\n") + kLook +
                                      "stereo: {interaxial: 0.2, convergence: 5}\n");
   const CliRun r = test::runVoxsurf(dir, {"render", "stereo.yaml", "--quiet"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -261,7 +251,6 @@ TEST(OneRouteStereo, AStereoFileCarriesBothEyesMatrices) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 4; ++j) EXPECT_FLOAT_EQ(L[i][j], R[i][j]) << i << "," << j;
   EXPECT_NEAR(std::fabs(L[3][0] - R[3][0]), 0.2, 1e-5);
-  fs::remove_all(dir);
 }
 
 }  // namespace

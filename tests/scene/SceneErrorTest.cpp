@@ -17,7 +17,7 @@ const char* const kCamera = "camera: {position: [0, -5, 0], look_at: [0, 0, 0]}\
 class SceneErrors : public ::testing::Test {
  protected:
   void SetUp() override {
-    m_dir = test::sceneTestDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    m_dir = test::testDir();
     test::writeTetraObj(m_dir / "tetra.obj");
     test::writeTinyVtk(m_dir / "grid.vtk");
   }
@@ -246,7 +246,7 @@ TEST_F(SceneErrors, SyntaxAndShapeErrors) {
 // volume): AnimationPlan's VolumeLoadErrorsNameTheKeyAndItsLocation.
 
 TEST(SceneLoadErrors, MissingSceneFile) {
-  const fs::path missing = fs::path(VOXSURF_TEST_TMPDIR) / "scene" / "does-not-exist.yaml";
+  const fs::path missing = test::testDir() / "does-not-exist.yaml";
   EXPECT_CONTAINS(test::inputErrorOf([&] { loadScene(missing); }),
                   "cannot open scene file '" + missing.string() + "'");
 }

@@ -28,7 +28,7 @@ openvdb::FloatGrid::Ptr sampleGrid() {
 }
 
 TEST(VolumeFile, LoadsEachKindByItsExtension) {
-  const fs::path dir = test::sceneTestDir("volume-file");
+  const fs::path dir = test::testDir();
   test::writeTinyVtk(dir / "a.vtk", "dust");
   writeVdb(dir / "b.VDB", {sampleGrid()});
   EXPECT_NE(dynamic_cast<const ScalarField*>(loadVolumeFile(dir / "a.vtk", "", "").get()), nullptr);
@@ -38,7 +38,7 @@ TEST(VolumeFile, LoadsEachKindByItsExtension) {
 // `voxsurf info` once said 143 MiB for a 51.7 MiB VDB step (file size x 4): the estimate now
 // comes from the grid's own metadata and must be close to what loading really takes.
 TEST(VolumeFile, VdbMemoryEstimateMatchesTheLoadedGrid) {
-  const fs::path dir = test::sceneTestDir("volume-file-vdb");
+  const fs::path dir = test::testDir();
   writeVdb(dir / "g.vdb", {sampleGrid()});
   const std::size_t estimate = estimateVolumeBytes(dir / "g.vdb", "");
   const std::size_t grid = std::size_t(sampleGrid()->memUsage());
