@@ -138,7 +138,7 @@ void addWarnings(const fs::path& file, const detail::PolygonSoup& soup, MeshLoad
     if (count > 0) info.warnings.push_back(quoted(file) + ": " + std::to_string(count) + " " + what);
   };
   warn(info.rejectedFaces,
-       "face(s) refused by OpenMesh (invalid or repeated vertex index); mesh treated as open");
+       "face(s) refused by OpenMesh (a repeated vertex index or fewer than 3 corners); mesh treated as open");
   warn(info.nonManifoldFaces,
        "face(s) are non-manifold or wound against their neighbours (OpenMesh 'complex edge/vertex'); kept "
        "detached, "
@@ -148,6 +148,7 @@ void addWarnings(const fs::path& file, const detail::PolygonSoup& soup, MeshLoad
   warn(info.zeroAreaPolygons, "zero-area polygon(s) (collinear or coincident corners) dropped");
   warn(info.degenerateTriangles, "zero-area triangle(s) from triangulating polygons dropped");
   warn(soup.uncoloredPolygons, "face(s) without a colour in a file that colours other faces; shown white");
+  for (const std::string& said : soup.readerMessages) info.warnings.push_back(quoted(file) + ": " + said);
   if (info.flippedInsideOut) {
     info.warnings.push_back(
         quoted(file) + ": closed mesh is wound inside-out (negative signed volume); every triangle reversed");

@@ -28,7 +28,7 @@ struct MeshLoadInfo {
   std::size_t faceRecords = 0;          ///< faces in the file
   std::size_t polygons = 0;             ///< faces OpenMesh built (including detached non-manifold ones)
   std::size_t readerSkippedFaces = 0;   ///< < 3 distinct vertices, skipped by OpenMesh's reader
-  std::size_t rejectedFaces = 0;        ///< invalid/repeated vertex index, refused by OpenMesh
+  std::size_t rejectedFaces = 0;        ///< repeated vertex index or < 3 corners, refused by OpenMesh
   std::size_t nonManifoldFaces = 0;     ///< "complex edge/vertex": kept, but detached
   std::size_t nonFinitePolygons = 0;    ///< dropped: a NaN or infinite coordinate
   std::size_t zeroAreaPolygons = 0;     ///< dropped: collinear or coincident corners

@@ -1,6 +1,8 @@
 #pragma once
 // Internal to meshio: reads a mesh file through OpenMesh into plain polygon arrays plus what
-// OpenMesh's topology says about it, so nothing past this file sees OpenMesh types.
+// OpenMesh's topology says about it, so nothing past this file sees OpenMesh types. The file
+// is pre-checked first (MeshFileChecks.h), OpenMesh's callbacks are range-checked
+// (RecordingImporter.h) and its console output is captured (OpenMeshLog.h).
 // loadMesh (MeshLoader.h) is the public entry point.
 #include <cstddef>
 #include <cstdint>
@@ -36,7 +38,8 @@ struct PolygonSoup {
   /// Records the reader skipped before building a face: fewer than 3 distinct vertices
   /// (OBJ collapses repeated indices, STL drops facets whose corners merged), so zero area.
   std::size_t readerSkippedFaces = 0;
-  /// Faces OpenMesh refused outright: an invalid or repeated vertex index.
+  /// Faces OpenMesh refused outright: a repeated vertex index or fewer than 3 corners (an
+  /// index past the vertices is an InputError).
   std::size_t rejectedFaces = 0;
   /// Faces OpenMesh could not link to their neighbours ("complex edge"/"complex vertex":
   /// an edge with > 2 faces, inconsistent winding, a pinched vertex). OpenMesh 9 keeps them on
@@ -44,12 +47,17 @@ struct PolygonSoup {
   std::size_t nonManifoldFaces = 0;
   /// Edges of OpenMesh's polygon mesh with a face on one side only.
   std::size_t boundaryEdges = 0;
+  /// What OpenMesh printed during a successful read that the counts above do not already say
+  /// (a missing material file, ...), one "OpenMesh said: '...'" entry per distinct line.
+  std::vector<std::string> readerMessages;
 
   std::size_t polygonCount() const { return polygonStart.size() - 1; }
 };
 
-/// Throws InputError naming the file when it is missing, its extension is not supported, or
-/// OpenMesh cannot parse it. An empty mesh is returned as such (the caller decides).
+/// Throws InputError naming the file (and the line or record where known) when it is missing,
+/// its extension is not supported, it is malformed or truncated, a header count is not backed
+/// by the file's size, an index is out of range, or OpenMesh cannot parse it; never lets OpenMesh
+/// crash, hang or print. An empty mesh is returned as such (the caller decides).
 PolygonSoup readPolygonMesh(const std::filesystem::path& file);
 
 }  // namespace voxsurf::detail

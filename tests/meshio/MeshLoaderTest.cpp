@@ -137,8 +137,21 @@ TEST(MeshLoader, StlSliverFacetIsSkippedAndTheCubeStaysClosed) {
   EXPECT_TRUE(anyWarningContains(r.info, "fewer than 3 distinct vertices"));
 }
 
+/// The cube as ASCII OFF (0-based quads) plus `extraFaces` face lines.
+std::string cubeOff(const std::vector<std::string>& extraFaces = {}) {
+  std::string text = "OFF\n8 " + std::to_string(6 + extraFaces.size()) + " 0\n";
+  for (int i = 0; i < 8; ++i)
+    text += std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string((i >> 2) & 1) +
+            "\n";
+  for (const auto& q : kCubeQuads)
+    text += "4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) + " " +
+            std::to_string(q[3]) + "\n";
+  for (const std::string& f : extraFaces) text += f + "\n";
+  return text;
+}
+
 TEST(MeshLoader, RefusedFaceOpensTheMesh) {
-  const MeshLoadResult r = loadMeshWithInfo(writeText("cube_bad_index.obj", cubeObj() + "f 1 2 99\n"));
+  const MeshLoadResult r = loadMeshWithInfo(writeText("cube_bad_index.off", cubeOff({"3 0 1 1"})));
   EXPECT_EQ(r.info.rejectedFaces, 1u);
   EXPECT_EQ(r.info.boundaryEdges, 0u);
   EXPECT_FALSE(r.mesh.closed) << "a face the file meant to have is missing";
@@ -435,7 +448,8 @@ TEST(MeshLoader, EmptyOrAllDegenerateMeshIsAnInputError) {
   EXPECT_TRUE(contains(empty, "empty.obj")) << empty;
   EXPECT_TRUE(contains(empty, "contains no faces")) << empty;
 
-  const std::string refused = errorOf(writeText("all_refused.obj", "v 0 0 0\nf 1 2 3\n"));
+  const std::string refused =
+      errorOf(writeText("all_refused.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 1\n"));
   EXPECT_TRUE(contains(refused, "1 face record(s) all refused")) << refused;
 
   const std::vector<Vec3> v = {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}};

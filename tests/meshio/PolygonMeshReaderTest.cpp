@@ -69,16 +69,21 @@ TEST(PolygonMeshReader, ObjNormalsArePerCornerNotPerVertex) {
   }
 }
 
-TEST(PolygonMeshReader, ObjRepeatedAndInvalidIndicesAreCounted) {
-  const std::string text = cubeObj() +
-                           "f 1 2 2\n"    // collapses to 2 distinct vertices: the reader skips it
-                           "f 1 2 99\n";  // vertex 99 does not exist: OpenMesh refuses it
+TEST(PolygonMeshReader, ObjRepeatedIndicesAreCounted) {
+  const std::string text = cubeObj() + "f 1 2 2\n";  // collapses to 2 distinct vertices: the reader skips it
   const PolygonSoup s = readPolygonMesh(writeText("reader_bad_indices.obj", text));
-  EXPECT_EQ(s.faceRecords, 8u);
+  EXPECT_EQ(s.faceRecords, 7u);
   EXPECT_EQ(s.polygonCount(), 6u);
   EXPECT_EQ(s.readerSkippedFaces, 1u);
-  EXPECT_EQ(s.rejectedFaces, 1u);
+  EXPECT_EQ(s.rejectedFaces, 0u);
   EXPECT_EQ(s.boundaryEdges, 0u);
+}
+
+TEST(PolygonMeshReader, ObjIndexPastTheVerticesIsAnInputErrorWithItsLine) {
+  // OpenMesh would refuse the face; a face the file asks for but cannot have is an error.
+  const std::string message = errorOf(writeText("reader_past_vertices.obj", cubeObj() + "f 1 2 99\n"));
+  EXPECT_TRUE(contains(message, "reader_past_vertices.obj': line 15: face corner '99'")) << message;
+  EXPECT_TRUE(contains(message, "vertex index 99 is past the file's 8 'v' line(s)")) << message;
 }
 
 TEST(PolygonMeshReader, ThirdFaceOnAnEdgeIsDetachedAsNonManifold) {
@@ -145,12 +150,12 @@ TEST(PolygonMeshReader, CoffFaceColoursAreReadAsSrgbFractions) {
 }
 
 TEST(PolygonMeshReader, RefusedColouredOffFaceDoesNotWritePastTheColours) {
-  // OpenMesh's OFF reader colours the invalid handle of a refused face; unguarded, that writes
-  // outside the colour property (an assertion or heap corruption).
+  // OpenMesh's OFF reader colours the invalid handle of a refused face (here: a repeated
+  // vertex); unguarded, that writes outside the colour property (an assertion or heap corruption).
   const std::string text =
       "COFF\n4 3 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
       "3 0 1 2 255 0 0\n"
-      "3 0 2 9 1 2 3\n"
+      "3 0 2 2 1 2 3\n"
       "3 0 2 3 0 0 255\n";
   const PolygonSoup s = readPolygonMesh(writeText("reader_refused_colored.off", text));
   EXPECT_EQ(s.polygonCount(), 2u);
