@@ -1,5 +1,6 @@
 #include "meshio/PlyHeader.h"
 
+#include <fstream>
 #include <limits>
 #include <string_view>
 
@@ -43,16 +44,15 @@ class HeaderParser {
  public:
   HeaderParser(TokenReader& t, const fs::path& file) : m_t(t), m_file(file) {}
 
-  [[noreturn]] void fail(const std::string& what) const {
-    throw InputError(quotedMeshFile(m_file) + ": line " + std::to_string(m_t.line()) + ": " + what);
+  [[noreturn]] void fail(const std::string& what) {
+    const bool cut = m_t.lastLine() && !m_t.lineHasMore();
+    throw InputError(quotedMeshFile(m_file) + ": line " + std::to_string(m_t.line()) + ": " + what +
+                     (cut ? "; the file ends there, before 'end_header' (truncated?)" : ""));
   }
 
   std::string_view word(const char* what) {
     std::string_view w;
-    if (!m_t.nextOnLine(w)) {
-      fail("the header line ends before its " + std::string(what) +
-           (m_t.lastLine() ? "; the file ends there, before 'end_header' (truncated?)" : ""));
-    }
+    if (!m_t.nextOnLine(w)) fail("the header line ends before its " + std::string(what));
     return w;
   }
   void endOfLine() {
@@ -185,11 +185,15 @@ class HeaderParser {
   /// OpenMesh seeks to the binary data at 12 bytes ("\nend_header\n", 14 with "\r\n") past where
   /// it stood before reading the end_header keyword: right after the previous header token.
   void checkBinaryStart(std::uint64_t keywordStart, std::uint64_t bodyOffset) const {
-    const std::uint64_t lf = keywordStart + 12, crlf = keywordStart + 14;
-    if (bodyOffset == lf || bodyOffset == crlf) return;
+    std::ifstream in(m_file, std::ios::binary);
+    in.seekg(std::streamoff(keywordStart));
+    char c[2] = {0, 0};
+    in.read(c, 2);
+    const std::uint64_t expected = keywordStart + (c[0] == '\r' && c[1] == '\n' ? 14 : 12);
+    if (bodyOffset == expected) return;
     throw InputError(
         quotedMeshFile(m_file) + ": OpenMesh's PLY reader would start reading the binary data " +
-        std::to_string((long long)(lf) - (long long)(bodyOffset)) +
+        std::to_string((long long)(expected) - (long long)(bodyOffset)) +
         " byte(s) off: it expects the line before 'end_header' to be an element or property line "
         "with no trailing blanks, and 'end_header' alone on its line; move comments above the "
         "element lines and remove trailing spaces");

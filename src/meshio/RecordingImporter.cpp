@@ -212,6 +212,7 @@ Vec3 RecordingImporter::cornerNormal(int f, int v) const {
 
 void RecordingImporter::set_next(HalfedgeHandle heh, HalfedgeHandle next) {
   requireHalfedge(heh, "a next halfedge");
+  requireHalfedge(next, "a next halfedge");  // OpenMesh also sets next's previous halfedge
   ImporterT::set_next(heh, next);
 }
 void RecordingImporter::set_face(HalfedgeHandle heh, FaceHandle fh) {

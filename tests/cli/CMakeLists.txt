@@ -1,6 +1,6 @@
 # CLI end-to-end tests: voxsurf_cli_tests runs the real `voxsurf` binary on scenes and data it
 # writes itself, each test in a fresh directory under ${CMAKE_BINARY_DIR}/test-tmp/cli.
-add_executable(voxsurf_cli_tests CliTest.cpp PipelineCliTest.cpp)
+add_executable(voxsurf_cli_tests CliTest.cpp PipelineCliTest.cpp BadMeshCliTest.cpp)
 target_include_directories(voxsurf_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(voxsurf_cli_tests PRIVATE voxsurf::imageio OpenEXR::OpenEXR voxsurf_warnings GTest::gtest_main)
 target_compile_definitions(voxsurf_cli_tests PRIVATE

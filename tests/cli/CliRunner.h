@@ -41,11 +41,15 @@ inline std::string shellQuote(const std::string& s) {
 
 /// Runs `voxsurf args...` with `cwd` as working directory and stdin from /dev/null. Its stdout
 /// and stderr are captured in files beside `cwd` (not inside it), so listings of `cwd` show
-/// only what the command itself wrote.
-inline CliRun runVoxsurf(const std::filesystem::path& cwd, const std::vector<std::string>& args) {
+/// only what the command itself wrote. With timeoutSeconds > 0 a run still going then is
+/// killed (exit code 137).
+inline CliRun runVoxsurf(const std::filesystem::path& cwd, const std::vector<std::string>& args,
+                         int timeoutSeconds = 0) {
   const std::filesystem::path outFile = cwd.parent_path() / (cwd.filename().string() + ".stdout");
   const std::filesystem::path errFile = cwd.parent_path() / (cwd.filename().string() + ".stderr");
-  std::string command = "cd " + shellQuote(cwd.string()) + " && exec " + shellQuote(VOXSURF_BINARY);
+  std::string command = "cd " + shellQuote(cwd.string()) + " && exec ";
+  if (timeoutSeconds > 0) command += "timeout -s KILL " + std::to_string(timeoutSeconds) + " ";
+  command += shellQuote(VOXSURF_BINARY);
   for (const std::string& a : args) command += " " + shellQuote(a);
   command += " </dev/null >" + shellQuote(outFile.string()) + " 2>" + shellQuote(errFile.string());
   const int status = std::system(command.c_str());
