@@ -5,6 +5,8 @@
 // property of the same name. So the counts are bounded by the file size, and a chunk the
 // reader would assert on, that runs past the end of the file or that names one of the mesh's
 // own properties is an InputError. Chunks the reader refuses itself are left to it.
+#include "meshio/RecordingImporter.h"  // first: OmMesh and its warning pragma
+
 #include <OpenMesh/Core/IO/OMFormat.hh>
 #include <OpenMesh/Core/IO/writer/OMWriter.hh>
 #include <fstream>
@@ -12,7 +14,6 @@
 
 #include "base/Error.h"
 #include "meshio/MeshFileChecks.h"
-#include "meshio/RecordingImporter.h"
 
 namespace voxsurf::detail {
 namespace {

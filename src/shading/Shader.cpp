@@ -37,10 +37,14 @@ Rgb Shader::lightSumTwoSided(const Vec3f& n, const Vec3f& v, float kd, float ks,
 Rgb Shader::shadeVolume(const Rgb& c, const Vec3f& gradient, const Vec3f& viewDir, double t,
                         const VolumeShading& vs) const {
   if (!vs.enabled) return c;
-  const float g = length(gradient);
   Rgb C = c * vs.emission;
-  if (g > 0 && std::isfinite(g)) {
-    const Vec3f n = gradient * (1.0f / g);
+  // Normalised in double: in float, |g|^2 of a gradient near 1e-22 is a denormal with few bits
+  // (a "unit" normal of length 1.2, whose specular power overflows) and 1/|g| can overflow.
+  // No direction (zero, or a non-finite component): emission only, the documented fallback.
+  const Vec3 g(gradient);
+  const double len = length(g);
+  if (len > 0 && std::isfinite(len)) {
+    const Vec3f n(g / len);
     C += c * lightSumTwoSided(n, viewDir, vs.diffuse, vs.specular, vs.shininess) * depthCue(t);
   }
   return C;

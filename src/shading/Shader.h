@@ -11,6 +11,8 @@
 //    changes sign, and the volume integral then converges only at first order in the step.
 //  - The specular term is multiplied by the colour as eq. (1)/(4) are written in the paper.
 //  - t in 1 / (k1 + k2 t) is the world distance from the eye.
+#include <algorithm>
+
 #include "base/Color.h"
 #include "base/Vec3.h"
 #include "shading/Lighting.h"
@@ -26,13 +28,15 @@ class Shader {
   Rgb lightSum(const Vec3f& n, const Vec3f& v, float kd, float ks, float shininess) const;
   /// The two-sided, sign-free form used for volume samples: |N . L| and R = 2 (N . L) N - L.
   Rgb lightSumTwoSided(const Vec3f& n, const Vec3f& v, float kd, float ks, float shininess) const;
+  /// 1 / (k1 + k2 t), at most 1e30: with k1 = 0 a point at t ~ 1e-39 from the eye would
+  /// otherwise get an infinite factor (and 0 * inf = NaN in an unlit channel).
   float depthCue(double t) const {
     const double d = m_lighting.depthCueK1 + m_lighting.depthCueK2 * (t > 0 ? t : 0.0);
-    return d > 0 ? float(1.0 / d) : 1.0f;
+    return d > 0 ? float(std::min(1.0 / d, 1e30)) : 1.0f;
   }
 
   /// Eq. (1): C = c Ke + c / (k1 + k2 t) * lightSum. `gradient` need not be normalised; a zero
-  /// gradient gives emission only.
+  /// or non-finite gradient (flat data, no direction) gives emission only, C = c Ke.
   Rgb shadeVolume(const Rgb& c, const Vec3f& gradient, const Vec3f& viewDir, double t,
                   const VolumeShading& vs) const;
   /// Eq. (4) with the surface colour c (material, face or colour-mapped).

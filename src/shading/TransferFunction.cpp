@@ -103,45 +103,61 @@ bool TransferFunction::mayBeVisible(float lo, float hi, float maxGradient) const
   return false;
 }
 
+double TransferFunction::isoAlpha(const IsoContour& iso, float value, float gradientMagnitude) {
+  // Levoy 1988: alpha = alpha_v (1 - |f_v - f| / (r |grad f|)) within the shell, alpha_v
+  // where the gradient vanishes and f = f_v, 0 elsewhere. A NaN gradient counts as zero.
+  const double diff = std::abs(iso.value - double(value));
+  if (gradientMagnitude > 0) {
+    const double w = iso.thickness * double(gradientMagnitude);
+    return diff <= w ? clampOpacity(iso.opacity) * (1.0 - diff / w) : 0.0;
+  }
+  return diff == 0 ? clampOpacity(iso.opacity) : 0.0;
+}
+
 TfSample TransferFunction::evaluate(float value, float gradientMagnitude) const {
   const TfSample table = lookup(value);
   if (m_iso.empty() || std::isnan(value)) return table;
-  // Mix contributions: finite ones by sigma weight; if any is infinite (alpha 1), the result
-  // is opaque with the mean colour of the infinite contributors.
-  double sigma = 0;
-  Rgb weighted, opaque;
-  int opaqueCount = 0;
-  auto add = [&](double si, const Rgb& c) {
-    if (std::isinf(si)) {
-      opaque += c;
-      ++opaqueCount;
-    } else if (si > 0) {
-      sigma += si;
-      weighted += c * float(si);
-    }
-  };
-  add(table.sigma, table.color);
+  // Mix contributions by extinction. If any is infinite (alpha 1), the result is opaque with
+  // the mean colour of the infinite contributors. Otherwise the weights are taken relative to
+  // the largest extinction: sigma can be as small as 1e-46 (a denormal field value times the
+  // table's slope), and dividing by it in float overflowed to an infinite colour.
+  double largest = table.sigma, total = 0;
+  Rgb opaque;
+  int opaqueCount = std::isinf(table.sigma) ? 1 : 0;
+  if (opaqueCount) opaque = table.color;
   for (const auto& iso : m_iso) {
-    // Levoy 1988: alpha = alpha_v (1 - |f_v - f| / (r |grad f|)) within the shell, alpha_v
-    // where the gradient vanishes and f = f_v, 0 elsewhere.
-    const double diff = std::abs(iso.value - double(value));
-    double a = 0;
-    if (gradientMagnitude > 0) {
-      const double w = iso.thickness * double(gradientMagnitude);
-      if (diff <= w) a = clampOpacity(iso.opacity) * (1.0 - diff / w);
-    } else if (diff == 0) {
-      a = clampOpacity(iso.opacity);
+    const double a = isoAlpha(iso, value, gradientMagnitude);
+    if (!(a > 0)) continue;
+    const double si = sigmaFromOpacity(a, m_unitLength);
+    largest = std::max(largest, si);
+    if (std::isinf(si)) {
+      opaque += iso.color;
+      ++opaqueCount;
     }
-    if (a > 0) add(sigmaFromOpacity(a, m_unitLength), iso.color);
   }
   TfSample s;
   if (opaqueCount > 0) {
     s.sigma = std::numeric_limits<double>::infinity();
     s.color = opaque * (1.0f / float(opaqueCount));
-  } else {
-    s.sigma = sigma;
-    s.color = sigma > 0 ? weighted * float(1.0 / sigma) : table.color;
+    return s;
   }
+  if (!(largest > 0)) return table;  // nothing visible: sigma 0 and the table's colour
+  double r = 0, g = 0, b = 0, weights = 0;
+  auto add = [&](double si, const Rgb& c) {
+    const double w = si / largest;  // in [0, 1], 1 for the largest
+    r += w * c.r;
+    g += w * c.g;
+    b += w * c.b;
+    weights += w;
+    total += si;
+  };
+  if (table.sigma > 0) add(table.sigma, table.color);
+  for (const auto& iso : m_iso) {
+    const double a = isoAlpha(iso, value, gradientMagnitude);
+    if (a > 0) add(sigmaFromOpacity(a, m_unitLength), iso.color);
+  }
+  s.sigma = total;
+  s.color = Rgb{float(r / weights), float(g / weights), float(b / weights)};  // weights >= 1
   return s;
 }
 

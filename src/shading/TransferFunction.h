@@ -11,7 +11,8 @@
 // [first value, last value]; between entries colour and sigma are interpolated linearly;
 // values outside the range clamp to the end entries; NaN maps to nothing (sigma 0).
 // Levoy iso-contours add sigma_iso = -ln(1 - alpha_levoy) / unitLength at each sample and the
-// colour is the sigma-weighted mix.
+// colour is the sigma-weighted mix (weights relative to the largest sigma, so tiny sigmas from
+// denormal values never overflow; a zero or NaN gradient makes the shell the exact iso value).
 #include <vector>
 
 #include "base/Color.h"
@@ -40,6 +41,8 @@ class TransferFunction {
   bool anyOpacity() const { return m_anyOpacity; }
 
   static double sigmaFromOpacity(double opacity, double unitLength);
+  /// Levoy's iso-contour opacity of `iso` at a sample (0 outside its shell).
+  static double isoAlpha(const IsoContour& iso, float value, float gradientMagnitude);
 
   /// Conservative: false only if every value in [lo, hi] with a gradient magnitude at most
   /// `maxGradient` has sigma == 0 (used for exact empty-space skipping).

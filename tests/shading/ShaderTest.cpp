@@ -257,6 +257,36 @@ TEST(Shader, ZeroGradientGivesEmissionOnly) {
   EXPECT_EQ(sh.shadeVolume(rgb(kC), toF(kN), toF(kV), kT, off), rgb(kC));
 }
 
+TEST(Shader, TinyAndHugeGradientsShadeLikeTheirDirection) {
+  // In float, |g|^2 of a gradient near 1e-22 is a denormal with few significant bits: the
+  // "unit" normal came out ~7% long and a shininess of 1000 turned (R.V)^n into inf. Near 1e20,
+  // |g|^2 overflowed and the sample lost its lighting. The direction is what matters.
+  const Shader sh(oneLight());
+  VolumeShading vs = volumeShading();
+  vs.shininess = 1000.0f;
+  const Vec3f view = toF(kL);  // R = L = V for N = L: the specular peak
+  const Rgb unit = sh.shadeVolume(rgb(kC), toF(kL), view, kT, vs);
+  for (const float scale : {1e-22f, 3e-23f, 1e-30f, 1e20f, 1e30f}) {
+    const Rgb c = sh.shadeVolume(rgb(kC), toF(kL) * scale, view, kT, vs);
+    ASSERT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b)) << scale;
+    expectRgbRel(c, DRgb{unit.r, unit.g, unit.b}, 1e-5);
+  }
+}
+
+TEST(Shader, DepthCueNearTheEyeStaysFinite) {
+  // k1 = 0: 1 / (k2 t) for a point next to the eye would overflow float.
+  Lighting lit = oneLight();
+  lit.depthCueK1 = 0.0;
+  lit.depthCueK2 = 1.0;
+  const Shader sh(lit);
+  for (const double t : {1e-300, 1e-40, 0.0}) {
+    EXPECT_TRUE(std::isfinite(sh.depthCue(t))) << t;
+    const Rgb c = sh.shadeSurface(rgb(kC), toF(kN), toF(kV), t, material());
+    EXPECT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b)) << t;
+  }
+  EXPECT_FLOAT_EQ(sh.depthCue(4.0), 0.25f);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Eq. (5): alpha = 1 - Kt, Kt = Kt0 - (Kt0 - Kt1) (1 - N.V)^p
 

@@ -474,5 +474,35 @@ TEST(TransferFunctionIso, IsoOpacityIsClampedBeforeFalloff) {
   EXPECT_DOUBLE_EQ(tf.evaluate(0.5625f, 0.5f).sigma, sigmaOf(0.5, 2.0));
 }
 
+TEST(TransferFunctionIso, DenormalValuesGiveTheTableColourNotInfinity) {
+  // The booth scene of issue 9: its dust field decays to float denormals (down to 1.4e-45), so
+  // the table's sigma there is ~1e-46, and the extinction-weighted mix divided by it in float
+  // (1 / 1e-46 overflows) gave RGB = inf with A = 0; an iso contour of opacity 0 is enough.
+  TransferFunctionDesc d;
+  d.points = {point(0, Rgb{0.9f, 0.8f, 0.7f}, 0.0f), point(1, Rgb{0.9f, 0.8f, 0.7f}, 0.3f)};
+  for (const float isoOpacity : {0.0f, 0.5f}) {
+    d.isoContours = {iso(0.4, kBlue, isoOpacity, 1.0)};
+    const TransferFunction tf(d);
+    for (const float v : {std::numeric_limits<float>::denorm_min(), 8.4e-45f, 1e-40f, 1e-38f, 1e-30f}) {
+      for (const float g : {0.0f, 1e-30f, 1.0f}) {
+        if (isoOpacity > 0 && g == 1.0f) continue;  // inside the shell: the iso colour mixes in
+        const TfSample s = tf.evaluate(v, g);
+        EXPECT_GT(s.sigma, 0.0) << v;
+        EXPECT_TRUE(std::isfinite(s.sigma)) << v;
+        ASSERT_TRUE(finiteRgb(s.color)) << "value " << v << " gradient " << g;
+        expectRgbNear(s.color, Rgb{0.9f, 0.8f, 0.7f});
+      }
+    }
+  }
+  // Two contributions both tiny: still their sigma-weighted mix.
+  d.points = {point(0, kRed, 0.0f), point(1, kRed, 0.3f)};
+  d.isoContours = {iso(0.0, kBlue, 1e-30f, 1.0)};
+  const TfSample mix = TransferFunction(d).evaluate(1e-44f, 1.0f);
+  const double sTable = double(TransferFunction(d).lookup(1e-44f).sigma);
+  const double sIso = -std::log1p(-double(1e-30f) * (1 - double(1e-44f)));  // unit length 1
+  ASSERT_TRUE(finiteRgb(mix.color));
+  expectRgbNear(mix.color, Rgb{float(sTable / (sTable + sIso)), 0, float(sIso / (sTable + sIso))}, 1e-5f);
+}
+
 }  // namespace
 }  // namespace voxsurf
