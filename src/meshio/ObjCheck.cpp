@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 }
 
 /// The keyword and the values of a line as OpenMesh's OBJ reader splits it: the line trimmed
-/// of " \t\r\n", empty and '#' lines skipped; false for those.
+/// of " \t\r\n", empty and '#' lines skipped (false for those), values up to a '#'.
 bool splitLine(const std::string& line, std::string_view& keyword, std::vector<std::string_view>& values) {
   values.clear();
   std::string_view rest(line);
@@ -33,6 +33,7 @@ bool splitLine(const std::string& line, std::string_view& keyword, std::vector<s
   while (i < rest.size()) {
     std::size_t j = i;
     while (j < rest.size() && !isBlank(rest[j])) ++j;
+    if (!first && rest[i] == '#') break;  // a trailing comment: OpenMesh skips such tokens too
     (first ? keyword : values.emplace_back()) = rest.substr(i, j - i);
     first = false;
     i = j;

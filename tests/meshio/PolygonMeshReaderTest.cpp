@@ -86,6 +86,15 @@ TEST(PolygonMeshReader, ObjIndexPastTheVerticesIsAnInputErrorWithItsLine) {
   EXPECT_TRUE(contains(message, "vertex index 99 is past the file's 8 'v' line(s)")) << message;
 }
 
+TEST(PolygonMeshReader, ObjTrailingCommentsAndCrLfAreAccepted) {
+  const std::string text =
+      "v 0 0 0 # origin\r\nv 1 0 0\r\nv 0 1 0\r\nvn 0 0 1\r\nf 1//1 2//1 3//1 # the face\r\n";
+  const PolygonSoup s = readPolygonMesh(writeText("reader_comments.obj", text));
+  ASSERT_EQ(s.polygonCount(), 1u);
+  EXPECT_EQ(corners(s, 0), (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_EQ(s.cornerNormals[2], Vec3(0, 0, 1));
+}
+
 TEST(PolygonMeshReader, ThirdFaceOnAnEdgeIsDetachedAsNonManifold) {
   const std::vector<Vec3> v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}};
   const PolygonSoup s =
