@@ -23,8 +23,8 @@ std::optional<std::size_t> checkObjFile(const std::filesystem::path& file);
 std::optional<std::size_t> checkOffFile(const std::filesystem::path& file);
 std::optional<std::size_t> checkPlyFile(const std::filesystem::path& file);
 std::optional<std::size_t> checkStlFile(const std::filesystem::path& file);
-/// OM: only the header counts against the file size (OpenMesh's own binary format; its
-/// connectivity is checked after the read).
+/// OM: the header counts against the file size and every chunk as OpenMesh's reader will
+/// consume it (OmCheck.cpp); the connectivity it stores is checked after the read.
 void checkOmFile(const std::filesystem::path& file);
 
 }  // namespace voxsurf::detail
