@@ -1,6 +1,8 @@
 # Benchmarks (docs/benchmarks.md). Added by the top level when Google Benchmark is found.
 #  voxsurf_bench SCENE.yaml ...  speed against error on a scene (plain executable, markdown out)
 #  voxsurf_microbench            Google Benchmark kernels (ray/triangle, CellWalker, sampling, TF)
+#  voxsurf_peer_bench            voxsurf against vdb_render and a bare-kernel floor on generated
+#                                fog files (docs/benchmarks-peer.md); bench/peer/ holds its parts
 add_executable(voxsurf_bench BoothBench.cpp)
 target_link_libraries(voxsurf_bench PRIVATE voxsurf::pipeline CLI11::CLI11 voxsurf_warnings)
 set_target_properties(voxsurf_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -9,6 +11,17 @@ add_executable(voxsurf_microbench MicroBench.cpp)
 target_link_libraries(voxsurf_microbench PRIVATE voxsurf::render voxsurf::scene benchmark::benchmark voxsurf_warnings)
 set_target_properties(voxsurf_microbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+file(GLOB voxsurf_peer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/peer/*.cpp)
+add_executable(voxsurf_peer_bench PeerBench.cpp ${voxsurf_peer_sources})
+target_include_directories(voxsurf_peer_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(voxsurf_peer_bench PRIVATE voxsurf::pipeline voxsurf::imageio voxsurf::vdb voxsurf::volumeio
+                      CLI11::CLI11 TBB::tbb voxsurf_warnings)
+target_compile_definitions(voxsurf_peer_bench PRIVATE
+  VOXSURF_BINARY="$<TARGET_FILE:voxsurf>"
+  VOXSURF_PEER_WORK="${CMAKE_BINARY_DIR}/bench-peer")
+add_dependencies(voxsurf_peer_bench voxsurf)
+set_target_properties(voxsurf_peer_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
 # Smoke tests: the bench loads scenes through the same route as `voxsurf render`, so it takes
 # every volume kind (here a sparse .vdb sequence and a legacy .vtk still). Exit 1 on a MISMATCH.
 if(VOXSURF_BUILD_TESTS)
@@ -16,5 +29,10 @@ if(VOXSURF_BUILD_TESTS)
            COMMAND voxsurf_bench ${CMAKE_BINARY_DIR}/examples/plume/plume.yaml --size 32x18 --repeat 1 --skip-ladder)
   add_test(NAME bench.legacyVtkScene
            COMMAND voxsurf_bench ${CMAKE_BINARY_DIR}/examples/booth/fig6.yaml --size 32x18 --repeat 1 --skip-ladder)
-  set_tests_properties(bench.vdbSequenceScene bench.legacyVtkScene PROPERTIES LABELS bench TIMEOUT 120)
+  # The peer bench at 1/8 scale: generates, renders with every renderer, checks; never fails for
+  # speed (nothing is timed against a threshold) and skips vdb_render with a message if missing.
+  add_test(NAME bench.peerSmoke
+           COMMAND voxsurf_peer_bench --scale 0.125 --sizes 64x48 --repeat 1
+                   --work ${CMAKE_BINARY_DIR}/test-tmp/peer-bench)
+  set_tests_properties(bench.vdbSequenceScene bench.legacyVtkScene bench.peerSmoke PROPERTIES LABELS bench TIMEOUT 120)
 endif()
