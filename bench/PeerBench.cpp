@@ -70,6 +70,7 @@ struct Options {
   int threads = 0;
   std::uint32_t seed = 1;
   double termination = 0.999;
+  double extinctionScale = 1.0;
   double fogDistance = 450, shellDistance = 900;
   std::vector<std::string> files{"fog.vdb", "fog.vtk", "shell.vdb"};
   std::string voxsurf = VOXSURF_BINARY;
@@ -109,6 +110,11 @@ Options parseArgs(int argc, char** argv) {
                  "voxsurf and bare-kernel early termination opacity (vdb_render stops at its own "
                  "1 - sqrt(cutoff / 3) = 0.959)")
       ->check(CLI::Range(0.5, 1.0))
+      ->capture_default_str();
+  app.add_option("--extinction-scale", o.extinctionScale,
+                 "scale vdb_render's absorb 0.1 and scatter 1.5 (and the voxsurf transfer function) by F; "
+                 "< 1 makes the fog translucent")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--fog-distance", o.fogDistance, "camera distance from the fog's centre on +z (x scale)")
       ->check(CLI::PositiveNumber)
@@ -203,7 +209,10 @@ int main(int argc, char** argv) try {
   std::cout << "machine: " << cpuModel() << ", " << std::thread::hardware_concurrency()
             << " hardware threads; load average at start " << loadAverage() << "\n\n";
   std::cout << "threads " << opt.threads << " for every renderer; step " << opt.step
-            << " voxels; scale " << opt.scale << "; seed " << opt.seed << "; every time is the median of "
+            << " voxels; extinction " << opt.extinctionScale * kExtinctionPerDensity
+            << " per unit density per voxel (vdb_render -absorb " << kVdbAbsorb * opt.extinctionScale << " -scatter "
+            << kVdbScatter * opt.extinctionScale << "); termination opacity " << opt.termination
+            << " (voxsurf, bare kernel); scale " << opt.scale << "; seed " << opt.seed << "; every time is the median of "
             << opt.repeat << " runs, the renderers alternating within each round\n\n";
 
   // ---- volumes ---------------------------------------------------------------------------------
@@ -246,8 +255,8 @@ int main(int argc, char** argv) try {
   // ---- cameras and scenes ------------------------------------------------------------------
   const VdbRenderCamera fogCam = cameraOnPlusZ(fog.vdb.activeCentre(), opt.fogDistance * opt.scale);
   const VdbRenderCamera shellCam = cameraOnPlusZ(shell.activeCentre(), opt.shellDistance * opt.scale);
-  const TransferFunctionDesc fogTf = vdbRenderLook(fog.vdb.maxValue);
-  const TransferFunctionDesc shellTf = vdbRenderLook(shell.maxValue);
+  const TransferFunctionDesc fogTf = vdbRenderLook(fog.vdb.maxValue, opt.extinctionScale);
+  const TransferFunctionDesc shellTf = vdbRenderLook(shell.maxValue, opt.extinctionScale);
   auto sceneFor = [&](const std::string& file, const Size& size, bool shading) {
     const fs::path path = work / (file + "." + size.str() + (shading ? ".shaded" : ".unshaded") + ".yaml");
     SceneSpec spec;
@@ -260,6 +269,7 @@ int main(int argc, char** argv) try {
     spec.height = size.h;
     spec.step = opt.step;
     spec.terminationOpacity = opt.termination;
+    spec.extinctionScale = opt.extinctionScale;
     writeScene(path, spec);
     return path;
   };
@@ -311,6 +321,8 @@ int main(int argc, char** argv) try {
       vj.height = size.h;
       vj.step = opt.step;
       vj.threads = opt.threads;
+      vj.absorb = kVdbAbsorb * opt.extinctionScale;
+      vj.scatter = kVdbScatter * opt.extinctionScale;
       vj.camera = file == "shell.vdb" ? shellCam : fogCam;
       const bool runVdb = isVdb && !vdbRender.empty();
       const auto vdbArgs = vdbRenderArgs(vj);

@@ -71,7 +71,7 @@ DenseFog makeDenseFog(double scale, std::uint32_t seed) {
     bl.cx = rng.uniform(0.3, 0.7) * (n - 1);
     bl.cy = rng.uniform(0.3, 0.7) * (n - 1);
     bl.cz = rng.uniform(0.3, 0.7) * (n - 1);
-    bl.sigma = rng.uniform(0.10, 0.14) * n;
+    bl.sigma = rng.uniform(0.115, 0.155) * n;
     bl.amplitude = rng.uniform(0.25, 1.0);
     blobs.push_back(bl);
   }

@@ -21,7 +21,7 @@ std::string vec(double x, double y, double z) { return "[" + num(x) + ", " + num
 std::string vec(const openvdb::Vec3d& v) { return vec(v.x(), v.y(), v.z()); }
 }  // namespace
 
-TransferFunctionDesc vdbRenderLook(float maxValue) {
+TransferFunctionDesc vdbRenderLook(float maxValue, double extinctionScale) {
   TransferFunctionDesc tf;
   tf.unitLength = 1.0;  // one voxel
   tf.tableSize = 1024;
@@ -42,7 +42,7 @@ TransferFunctionDesc vdbRenderLook(float maxValue) {
   const int segments = 64;
   for (int i = 0; i <= segments; ++i) {
     const double v = cutoff + (top - cutoff) * double(i) / segments;
-    point(v, -std::expm1(-kExtinctionPerDensity * v));
+    point(v, -std::expm1(-extinctionScale * kExtinctionPerDensity * v));
   }
   return tf;
 }
@@ -53,7 +53,7 @@ std::string sceneYaml(const SceneSpec& s) {
        "# default fog integrator without shadows and its default camera.\n";
   y << "volume: {file: " << s.volumeFile.generic_string() << "}\n\n";
   y << "transfer_function:\n  unit_length: " << num(s.transfer.unitLength)
-    << "   # opacity = 1 - exp(-" << num(kExtinctionPerDensity) << " density) per voxel\n"
+    << "   # opacity = 1 - exp(-" << num(s.extinctionScale * kExtinctionPerDensity) << " density) per voxel\n"
     << "  table_size: " << s.transfer.tableSize << "\n  points:\n";
   for (const TfControlPoint& p : s.transfer.points)
     y << "    - {value: " << num(p.value) << ", color: " << vec(p.color.r, p.color.g, p.color.b)

@@ -8,7 +8,8 @@
 // and a grey premultiplied colour of albedo 0.65625. The voxsurf transfer function below is
 // that: opacity 1 - exp(-1.6 d) per unit length 1, zero below the cutoff, colour 0.65625, and
 // with volume shading off the two integrals are the same (up to sample placement and the
-// termination rule, see docs/benchmarks-peer.md).
+// termination rule, see docs/benchmarks-peer.md). `extinctionScale` scales absorb and scatter
+// together (the albedo stays), for both renderers: vdb_render gets -absorb / -scatter.
 #include <filesystem>
 #include <string>
 
@@ -21,8 +22,9 @@ inline constexpr double kVdbAbsorb = 0.1, kVdbScatter = 1.5, kVdbLightColour = 0
 inline constexpr double kExtinctionPerDensity = kVdbAbsorb + kVdbScatter;
 inline constexpr double kAlbedo = kVdbLightColour * kVdbScatter / (kVdbScatter + kVdbAbsorb);
 
-/// The transfer function above over [0, maxValue] (constant beyond, as voxsurf clamps).
-TransferFunctionDesc vdbRenderLook(float maxValue);
+/// The transfer function above over [0, maxValue] (constant beyond, as voxsurf clamps), with
+/// extinction extinctionScale * kExtinctionPerDensity per unit density per voxel.
+TransferFunctionDesc vdbRenderLook(float maxValue, double extinctionScale = 1.0);
 
 struct SceneSpec {
   std::filesystem::path volumeFile;  ///< written relative to the scene's directory when beside it
@@ -32,6 +34,7 @@ struct SceneSpec {
   int width = 640, height = 480;
   double step = 0.5;
   double terminationOpacity = 0.999;
+  double extinctionScale = 1.0;  ///< for the comment only (the transfer function has it)
 };
 
 /// The scene as YAML text (docs/scene-reference.md).

@@ -31,6 +31,10 @@ std::vector<std::string> vdbRenderArgs(const VdbRenderJob& j) {
           VdbRenderCamera::arg(j.camera.lookAt),
           "-up",
           VdbRenderCamera::arg(j.camera.up),
+          "-absorb",
+          num(j.absorb) + "," + num(j.absorb) + "," + num(j.absorb),
+          "-scatter",
+          num(j.scatter) + "," + num(j.scatter) + "," + num(j.scatter),
           "-v"};
 }
 

@@ -16,11 +16,12 @@ struct VdbRenderJob {
   int width = 640, height = 480;
   double step = 0.5;  ///< primary step in voxels
   int threads = 0;    ///< -cpus
+  double absorb = 0.1, scatter = 1.5;  ///< -absorb / -scatter (grey); vdb_render's defaults
   VdbRenderCamera camera;
 };
 
 /// vdb_render FILE OUT.exr -res WxH -step S -shadowstep 1e9 -cpus N -translate X,Y,Z
-///            -lookat X,Y,Z -up X,Y,Z -v
+///            -lookat X,Y,Z -up X,Y,Z -absorb A,A,A -scatter S,S,S -v
 /// A shadow step of 1e9 voxels puts the first shadow sample (at ceil(t0 / step) * step, t0 > 0)
 /// beyond every volume, so no shadow ray is marched: shadows are off. -v makes it report
 /// its own read / ray-trace / write times.
