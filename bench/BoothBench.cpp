@@ -38,6 +38,7 @@
 #include <thread>
 #include <vector>
 
+#include "EqualError.h"
 #include "base/Error.h"
 #include "render/ActiveCells.h"
 #include "render/Renderer.h"
@@ -64,6 +65,8 @@ struct Options {
   double refStep = 0;
   bool skipLadder = false;
   bool diag = false;
+  bool schemes = false;
+  std::string svg;
 };
 
 std::pair<int, int> parseSize(const std::string& s) {
@@ -92,6 +95,8 @@ Options parseArgs(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_flag("--skip-ladder", o.skipLadder, "no step ladder");
   app.add_flag("--diag", o.diag, "self-convergence diagnostics");
+  app.add_flag("--schemes", o.schemes, "sampling schemes (lattice, cell_pieces) at equal error");
+  app.add_option("--svg", o.svg, "with --schemes: write the time-against-error plot here");
   app.add_option("--diag-size", diagSize, "image size of the diagnostics");
   app.add_option("--diag-levels", o.diagLevels, "levels of the diagnostics")->check(CLI::Range(2, 30));
   try {
@@ -560,6 +565,60 @@ int main(int argc, char** argv) try {
     }
     std::cout << "\nRMSE and max abs over the premultiplied float RGBA of every pixel (depth excluded); "
                  "order = log(e_prev / e) / log 2 between successive rungs (2 = second order).\n\n";
+
+    // ---- e. sampling schemes at equal error ----------------------------------------------------
+    if (opt.schemes) {
+      progress("sampling schemes at equal error");
+      const double sf[7] = {4, 2, 1, 0.5, 0.25, 0.125, 0.0625};
+      const Sampling kinds[2] = {Sampling::Lattice, Sampling::CellPieces};
+      const char* names[2] = {"lattice (0.2)", "cell_pieces (0.1)"};
+      std::vector<std::function<Image(RenderStats&)>> configs;
+      for (int k = 0; k < 2; ++k)
+        for (double f : sf) {
+          RenderSettings s = ls;
+          s.step = h * f;
+          s.sampling = kinds[k];
+          configs.push_back([&, s](RenderStats& st) { return renderOnce(rsSkip, cam, s, st); });
+        }
+      const std::string load0 = readLoad();
+      const std::vector<Timed> runs = renderInterleaved(configs, N);
+      const std::string load1 = readLoad();
+      // The old scheme's own converged image, to show both converge to one reference.
+      RenderSettings oldRef = rsRef;
+      oldRef.sampling = Sampling::CellPieces;
+      RenderStats ost;
+      const Diff refAgree = compare(renderImage(rsSkip, cam, oldRef, &ost), ref);
+      std::vector<bench::SchemeCurve> curves(2);
+      std::cout << "## e. Sampling schemes at equal error (" << ls.width << "x" << ls.height
+                << "); load average " << load0 << " before, " << load1 << " after\n\n"
+                << "| scheme | step | render ms (median) | volume samples | RMSE vs ref | max abs vs ref |\n"
+                   "|---|---:|---:|---:|---:|---:|\n";
+      for (int k = 0; k < 2; ++k) {
+        curves[std::size_t(k)].name = names[k];
+        for (int i = 0; i < 7; ++i) {
+          const Timed& t = runs[std::size_t(k * 7 + i)];
+          const Diff d = compare(t.image, ref);
+          curves[std::size_t(k)].points.push_back({d.rmse, t.med()});
+          std::cout << "| " << names[k] << " | " << fmt("%.6g", t.stats.step) << " | " << ms(t.med()) << " | "
+                    << t.stats.samples << " | " << sci(d.rmse) << " | " << sci(d.maxAbs) << " |\n";
+        }
+      }
+      std::cout << "\nBoth schemes' references at step " << fmt("%.6g", rsRef.step) << " differ by RMSE "
+                << sci(refAgree.rmse) << " (max " << sci(refAgree.maxAbs) << ").\n\n"
+                << "| RMSE target | lattice ms | cell_pieces ms | speed-up |\n|---:|---:|---:|---:|\n";
+      for (double target : {1e-2, 1e-3, 1e-4}) {
+        const auto a = bench::timeToError(curves[0].points, target);
+        const auto b = bench::timeToError(curves[1].points, target);
+        std::cout << "| " << sci(target) << " | " << (a ? ms(*a) : "not reached") << " | "
+                  << (b ? ms(*b) : "not reached") << " | " << (a && b ? fmt("%.2f", *b / *a) + "x" : "-")
+                  << " |\n";
+      }
+      std::cout << "\nTime to a target: log-log interpolation between the two rungs around it.\n\n";
+      if (!opt.svg.empty()) {
+        bench::writeErrorPlotSvg(opt.svg, opt.scene + ": time against error", curves);
+        std::cout << "Plot: " << opt.svg << "\n\n";
+      }
+    }
   }
 
   // ---- diagnostics: which feature limits the convergence order --------------------------------

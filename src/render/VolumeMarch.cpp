@@ -29,9 +29,15 @@ void RayIntegrator::march(RayState& s, double a, double b, bool close) const {
     s.pend = std::numeric_limits<double>::quiet_NaN();
     return;
   }
-  a = std::max(a, s.tStart);
-  if (!(b > a)) return;
-  if (std::isnan(s.pend)) s.pend = a;
+  if (std::isnan(s.pend)) {
+    a = std::max(a, s.tStart);
+    if (!(b > a)) return;
+    s.pend = a;
+  }
+  // With a piece open, `a` does not matter: a hit the history held back to merge it with
+  // duplicates across a cell face arrives with b < a, and its partial piece [pend, b] must
+  // still be closed (dropping it costs the second order).
+  if (!(b > s.pend)) return;
   if (s.zero) {  // an Empty brick or no volume data: every piece here contributes nothing
     s.pend = std::max(s.pend, b);
     return;

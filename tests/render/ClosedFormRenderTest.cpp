@@ -84,6 +84,31 @@ TEST(ClosedFormRender, OpaqueBoxOccludesExactly) {
   }
 }
 
+// Regression: an opaque face lying exactly on a cell face is held back by the hit history (to
+// merge duplicates across the face) and arrives in the next cell. The Lattice sampler once
+// dropped the partial piece from the last step-lattice point to that face: first-order error.
+TEST(ClosedFormRender, OpaqueFaceOnACellFaceEndsTheVolumeExactlyThere) {
+  for (const Sampling sampling : {Sampling::Lattice, Sampling::CellPieces}) {
+    for (const double step : {0.4, 0.3, 0.07}) {
+      SceneFixture f;
+      f.setField(Lattice(stretched(0, 4, 8, 1.0), stretched(0, 3, 6, 1.0), stretched(0, 2, 4, 1.0)),
+                 [](const Vec3&) { return 0.5; });
+      f.setTransfer(0.0, 1.0, {0.2f, 0.6f, 1.0f}, {0.2f, 0.6f, 1.0f}, float(kSigmaOpacity),
+                    float(kSigmaOpacity));
+      const Rgb boxColor{0.9f, 0.5f, 0.1f};
+      f.surfaces.addObject(boxMesh({1.5, 1.0, 0.5}, {2.5, 2.0, 1.5}), flatMaterial(boxColor), true, "box");
+      f.settings.step = step;
+      f.settings.sampling = sampling;
+      f.finish();
+      const RayResult r = f.trace({-5, 1.25, 0.75}, {1, 0, 0});  // the face x = 1.5 is a grid plane
+      const double T = std::exp(-sigma() * 1.5);
+      EXPECT_NEAR(r.color.a, 1.0, 1e-12);
+      EXPECT_NEAR(r.color.r, 0.2 * (1 - T) + T * boxColor.r, 2e-6) << "step " << step;
+      EXPECT_NEAR(r.color.b, 1.0 * (1 - T) + T * boxColor.b, 2e-6) << "step " << step;
+    }
+  }
+}
+
 TEST(ClosedFormRender, TranslucentPlaneFollowsEquation5) {
   SceneFixture f = constantVolume();
   Material m = flatMaterial({1.0f, 1.0f, 0.0f}, true);
