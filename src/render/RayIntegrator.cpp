@@ -273,13 +273,13 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
     const BrickTable::Brick* brick = inVolume ? &m_bricks->at(brickId) : nullptr;
     if (!brick || brick->triangles) testTriangles(span.cell);
     const bool cutFaces = !inVolume || brick->state == BrickTable::State::Partial || thinCell(vc);
-    std::swap(s.prev, s.cur);
-    s.cur.t0 = span.t0;
-    s.cur.t1 = span.t1;
-    s.cur.vc = vc;
-    s.cur.volumeCell = inVolume && brick->state != BrickTable::State::Empty;
-    s.cur.loaded = false;
-    s.zero = !s.cur.volumeCell;
+    std::swap(s.prev, s.cur);  // the pointers: the cell data stays where it is
+    s.cur->t0 = span.t0;
+    s.cur->t1 = span.t1;
+    s.cur->vc = vc;
+    s.cur->volumeCell = inVolume && brick->state != BrickTable::State::Empty;
+    s.cur->loaded = false;
+    s.zero = !s.cur->volumeCell;
     if (cutFaces || brickId != lastBrick) closeAt(s, span.t0);
     lastBrick = brickId;
     double cursor = span.t0;

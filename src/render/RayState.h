@@ -3,7 +3,9 @@
 // VolumeMarch.cpp: the Lattice sampler). Internal to the render module.
 #include <cmath>
 #include <limits>
+#include <optional>
 
+#include "field/CellRaySampler.h"
 #include "render/RayIntegrator.h"
 
 namespace voxsurf {
@@ -16,7 +18,9 @@ struct RayIntegrator::MarchCell {
   bool volumeCell = false;  ///< a volume cell whose brick may be visible (else samples are 0)
   bool loaded = false, active = false;
   CellData data;
-  double lo[3], invWidth[3];  ///< the cell's low corner and 1 / widths, volume space
+  /// The field along the ray in this cell (cubic in t), built at load: cheaper than a
+  /// trilinear blend per sample once a cell holds more than about one sample.
+  std::optional<CellRaySampler> field;
 
   bool covers(double t) const { return t >= t0 && t <= t1; }
 };
@@ -37,7 +41,9 @@ struct RayIntegrator::RayState {
   // of them, except after a corner clip: then the volume is sampled directly).
   double pend = std::numeric_limits<double>::quiet_NaN();
   bool zero = false;  // the walked cell is in an Empty brick: pieces there contribute nothing
-  MarchCell cur, prev;
+  MarchCell cells[2];
+  MarchCell* cur = &cells[0];
+  MarchCell* prev = &cells[1];
 
   void composite(const Rgb& c, double alpha, double t) {
     const double w = transmittance * alpha;

@@ -80,12 +80,7 @@ void RayIntegrator::loadMarchCell(RayState& s, MarchCell& c) const {
       for (int n = 0; n < 8; ++n) gmax = std::max(gmax, length(c.data.gradient[n]));
     if (!m_scene.transferFunction.mayBeVisible(lo, hi, gmax)) return;
   }
-  const Lattice& L = volume.lattice();
-  for (int a = 0; a < 3; ++a) {
-    const int i = c.vc[std::size_t(a)];
-    c.lo[a] = L.coord(a, i);
-    c.invWidth[a] = 1.0 / (L.coord(a, i + 1) - c.lo[a]);
-  }
+  c.field.emplace(volume.lattice(), c.vc, c.data, s.origin, s.dir, c.t0, m_needGradient);
   c.active = true;
 }
 
@@ -93,34 +88,20 @@ void RayIntegrator::samplePiece(RayState& s, double p0, double p1) const {
   const double len = p1 - p0;
   if (!(len > 0)) return;
   const double mid = 0.5 * (p0 + p1);
-  MarchCell* c = s.cur.covers(mid) ? &s.cur : s.prev.covers(mid) ? &s.prev : nullptr;
+  MarchCell* c = s.cur->covers(mid) ? s.cur : s.prev->covers(mid) ? s.prev : nullptr;
   if (c && !c->volumeCell) return;  // outside the data, or an Empty brick
-  const Vec3 p = s.origin + s.dir * mid;
   float value;
   Vec3f grad{};
   if (c) {
     if (!c->loaded) loadMarchCell(s, *c);
     if (!c->active) return;  // skipped exactly: no value in the cell has opacity
     ++s.scratch->samples;
-    double u[3];
-    for (int a = 0; a < 3; ++a) u[a] = std::clamp((p[std::size_t(a)] - c->lo[a]) * c->invWidth[a], 0.0, 1.0);
-    const float* v = c->data.value;
-    const double x00 = v[0] + (v[1] - v[0]) * u[0], x10 = v[2] + (v[3] - v[2]) * u[0];
-    const double x01 = v[4] + (v[5] - v[4]) * u[0], x11 = v[6] + (v[7] - v[6]) * u[0];
-    const double y0 = x00 + (x10 - x00) * u[1], y1 = x01 + (x11 - x01) * u[1];
-    value = float(y0 + (y1 - y0) * u[2]);
-    if (m_needGradient) {
-      const float fu = float(u[0]), fv = float(u[1]), fw = float(u[2]);
-      const Vec3f* g = c->data.gradient;
-      const Vec3f g00 = g[0] + (g[1] - g[0]) * fu, g10 = g[2] + (g[3] - g[2]) * fu;
-      const Vec3f g01 = g[4] + (g[5] - g[4]) * fu, g11 = g[6] + (g[7] - g[6]) * fu;
-      const Vec3f h0 = g00 + (g10 - g00) * fv, h1 = g01 + (g11 - g01) * fv;
-      grad = h0 + (h1 - h0) * fw;
-    }
+    value = c->field->value(mid);
+    if (m_needGradient) grad = c->field->gradient(mid);
   } else {
     // A corner-clipped cell behind the previous one: sampled directly.
     ++s.scratch->samples;
-    if (!sampleVolumeAt(*m_scene.volume, p, m_needGradient, value, grad, s.scratch->accessor.get())) return;
+    if (!sampleVolumeAt(*m_scene.volume, s.origin + s.dir * mid, m_needGradient, value, grad, s.scratch->accessor.get())) return;
   }
   const TransferFunction& tf = m_scene.transferFunction;
   const TfSample ts = m_needGradient ? tf.evaluate(value, length(grad)) : tf.lookup(value);
