@@ -15,10 +15,27 @@ namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
+// A node's value and world gradient, as loadCell computes them (cached per thread).
+struct NodeEntry {
+  openvdb::Coord ijk{std::numeric_limits<openvdb::Int32>::min()};
+  float value = 0;
+  Vec3f gradient{};
+  bool data = false;
+};
+
 class VdbAccessor : public VolumeAccessor {
  public:
-  explicit VdbAccessor(const openvdb::FloatGrid& grid) : acc(grid.getConstAccessor()) {}
+  explicit VdbAccessor(const openvdb::FloatGrid& grid) : acc(grid.getConstAccessor()), nodes(kNodeCache) {}
   openvdb::FloatGrid::ConstAccessor acc;
+  // Direct-mapped cache of node gradients: neighbouring cells share corners, along a ray and
+  // between the rays of a tile, so most corners' 6-probe gradients are computed once.
+  static constexpr std::size_t kNodeCache = 4096;
+  std::vector<NodeEntry> nodes;
+  NodeEntry& slot(const openvdb::Coord& c) {
+    const std::uint32_t h = std::uint32_t(c.x()) * 73856093u ^ std::uint32_t(c.y()) * 19349663u ^
+                            std::uint32_t(c.z()) * 83492791u;
+    return nodes[h & (kNodeCache - 1)];
+  }
 };
 
 // Registration-free accessor for calls without a per-thread one (the tree is not modified).
@@ -91,6 +108,27 @@ std::unique_ptr<VolumeAccessor> VdbVolume::makeAccessor() const {
 }
 
 template <typename Acc>
+Vec3f VdbVolume::nodeGradient(Acc& acc, const openvdb::Coord& ijk, float f) const {
+  Vec3 g;
+  for (int a = 0; a < 3; ++a) {
+    openvdb::Coord lo = ijk, hi = ijk;
+    lo[a] -= 1;
+    hi[a] += 1;
+    float vlo = 0, vhi = 0;
+    const bool hasLo = probe(acc, lo, vlo), hasHi = probe(acc, hi, vhi);
+    double d = 0;
+    if (hasLo && hasHi)
+      d = 0.5 * (double(vhi) - double(vlo));
+    else if (hasHi)
+      d = double(vhi) - double(f);
+    else if (hasLo)
+      d = double(f) - double(vlo);
+    g[std::size_t(a)] = d;
+  }
+  return Vec3f(m_worldToIndex.linearTransposed(g));
+}
+
+template <typename Acc>
 bool VdbVolume::loadCellWith(const CellIndex& c, CellData& out, Acc& acc) const {
   const openvdb::Coord base = m_origin + openvdb::Coord(c[0], c[1], c[2]);
   for (int n = 0; n < 8; ++n) {
@@ -135,7 +173,21 @@ bool VdbVolume::loadCell(const CellIndex& c, CellData& out, VolumeAccessor* acce
   if (accessor) {
     auto* a = static_cast<VdbAccessor*>(accessor);
     assert(&a->acc.tree() == &m_grid->tree() && "accessor from another volume");
-    return loadCellWith(c, out, a->acc);
+    // The same values and gradients as loadCellWith, node by node through the cache.
+    const openvdb::Coord base = m_origin + openvdb::Coord(c[0], c[1], c[2]);
+    for (int n = 0; n < 8; ++n) {
+      const openvdb::Coord ijk = base.offsetBy(n & 1, (n >> 1) & 1, (n >> 2) & 1);
+      NodeEntry& e = a->slot(ijk);
+      if (e.ijk != ijk) {
+        e.ijk = ijk;
+        e.data = probe(a->acc, ijk, e.value);
+        if (e.data) e.gradient = nodeGradient(a->acc, ijk, e.value);
+      }
+      if (!e.data) return false;
+      out.value[n] = e.value;
+      out.gradient[n] = e.gradient;
+    }
+    return true;
   }
   TemporaryAccessor acc(m_grid->constTree());
   return loadCellWith(c, out, acc);

@@ -78,6 +78,8 @@ class VdbVolume : public Volume {
   template <typename Acc>
   float valueAtWith(const Vec3& p, Acc& acc) const;
   template <typename Acc>
+  Vec3f nodeGradient(Acc& acc, const openvdb::Coord& ijk, float value) const;
+  template <typename Acc>
   BlockRange blockRangeWith(const CellIndex& first, const CellIndex& end, bool withGradient, Acc& acc) const;
 
   openvdb::FloatGrid::ConstPtr m_grid;
