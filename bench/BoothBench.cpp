@@ -91,8 +91,7 @@ Options parseArgs(int argc, char** argv) {
   app.add_option("--threads", o.threads, "worker threads, 0 = all")->check(CLI::Range(0, 4096));
   app.add_option("--ref-div", o.refDiv, "reference step h/D")->check(CLI::Range(2, 1 << 20));
   app.add_option("--ref-div-max", o.refDivMax, "finest reference h/M")->check(CLI::Range(2, 1 << 20));
-  app.add_option("--ref-step", o.refStep, "reference step (overrides --ref-div)")
-      ->check(CLI::PositiveNumber);
+  app.add_option("--ref-step", o.refStep, "reference step (overrides --ref-div)")->check(CLI::PositiveNumber);
   app.add_flag("--skip-ladder", o.skipLadder, "no step ladder");
   app.add_flag("--diag", o.diag, "self-convergence diagnostics");
   app.add_flag("--schemes", o.schemes, "sampling schemes (lattice, cell_pieces) at equal error");
@@ -327,7 +326,8 @@ int main(int argc, char** argv) try {
     std::vector<double> wall, stat;
     for (int r = 0; r < N; ++r) {
       const auto t0 = std::chrono::steady_clock::now();
-      SurfaceAccel a = SurfaceAccel::build(volLattice, prepared->surfaces->surfaces, builders[std::size_t(b)]);
+      SurfaceAccel a =
+          SurfaceAccel::build(volLattice, prepared->surfaces->surfaces, builders[std::size_t(b)]);
       wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       stat.push_back(a.index.stats().buildSeconds);
       accels[std::size_t(b)] = std::move(a);
@@ -348,10 +348,10 @@ int main(int argc, char** argv) try {
   const std::vector<Timed> indexRuns = renderInterleaved(indexConfigs, N);
   const std::string indexLoad1 = readLoad();
   const Lattice& il = accels[0].grid.lattice;
-  std::cout << "## a. Voxel-polygon index (" << prepared->surfaces->surfaces.size() << " triangles, index lattice "
-            << il.cellCount(0) << "x" << il.cellCount(1) << "x" << il.cellCount(2) << " = " << il.totalCells()
-            << " cells); load average " << indexLoad0 << " before the renders, " << indexLoad1
-            << " after\n\n";
+  std::cout << "## a. Voxel-polygon index (" << prepared->surfaces->surfaces.size()
+            << " triangles, index lattice " << il.cellCount(0) << "x" << il.cellCount(1) << "x"
+            << il.cellCount(2) << " = " << il.totalCells() << " cells); load average " << indexLoad0
+            << " before the renders, " << indexLoad1 << " after\n\n";
   std::cout
       << "| builder | occupied cells | entries | max list | bytes | build ms (median) | render ms (median) | "
          "min ms | CPU ms (median) | triangle tests | image vs "

@@ -25,7 +25,8 @@ struct SchemeCurve {
 /// Time to reach `target` by log-log interpolation between the two rungs around it; nullopt
 /// when no rung reaches it (extrapolation is not trusted).
 inline std::optional<double> timeToError(std::vector<ErrorPoint> pts, double target) {
-  std::sort(pts.begin(), pts.end(), [](const ErrorPoint& a, const ErrorPoint& b) { return a.error > b.error; });
+  std::sort(pts.begin(), pts.end(),
+            [](const ErrorPoint& a, const ErrorPoint& b) { return a.error > b.error; });
   for (std::size_t i = 0; i < pts.size(); ++i) {
     if (pts[i].error > target) continue;
     if (i == 0 || pts[i].error <= 0) return pts[i].seconds;
@@ -72,15 +73,16 @@ inline void writeErrorPlotSvg(const std::string& path, const std::string& title,
   const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
   for (std::size_t c = 0; c < curves.size(); ++c) {
     std::vector<ErrorPoint> pts = curves[c].points;
-    std::sort(pts.begin(), pts.end(), [](const ErrorPoint& a, const ErrorPoint& b) { return a.error > b.error; });
+    std::sort(pts.begin(), pts.end(),
+              [](const ErrorPoint& a, const ErrorPoint& b) { return a.error > b.error; });
     out << "<polyline fill='none' stroke-width='2' stroke='" << colours[c % 4] << "' points='";
     for (const auto& p : pts)
       if (p.error > 0) out << px(p.error) << "," << py(p.seconds) << " ";
     out << "'/>\n";
     for (const auto& p : pts)
       if (p.error > 0)
-        out << "<circle r='3' fill='" << colours[c % 4] << "' cx='" << px(p.error) << "' cy='" << py(p.seconds)
-            << "'/>\n";
+        out << "<circle r='3' fill='" << colours[c % 4] << "' cx='" << px(p.error) << "' cy='"
+            << py(p.seconds) << "'/>\n";
     out << "<text x='" << W - R - 150 << "' y='" << T + 16 + 16 * double(c) << "' fill='" << colours[c % 4]
         << "'>" << curves[c].name << "</text>\n";
   }

@@ -88,7 +88,8 @@ Size parseSize(const std::string& s) {
 
 Options parseArgs(int argc, char** argv) {
   Options o;
-  CLI::App app{"voxsurf_peer_bench: voxsurf against vdb_render and a bare-kernel floor (docs/benchmarks-peer.md)"};
+  CLI::App app{
+      "voxsurf_peer_bench: voxsurf against vdb_render and a bare-kernel floor (docs/benchmarks-peer.md)"};
   std::vector<std::string> sizes{"640x480", "1920x1080"};
   std::string work = o.work.string();
   app.add_option("--work", work, "work directory for the generated files, scenes, images and logs")
@@ -100,7 +101,8 @@ Options parseArgs(int argc, char** argv) {
   app.add_option("--repeat", o.repeat, "runs per timed figure (median), alternating A B A B")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
-  app.add_option("--step", o.step, "sampling step in voxels (= world units: voxel size 1), for every renderer")
+  app.add_option("--step", o.step,
+                 "sampling step in voxels (= world units: voxel size 1), for every renderer")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--threads", o.threads, "threads for every renderer (default: hardware threads)")
@@ -119,7 +121,8 @@ Options parseArgs(int argc, char** argv) {
   app.add_option("--fog-distance", o.fogDistance, "camera distance from the fog's centre on +z (x scale)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--shell-distance", o.shellDistance, "camera distance from the shell's centre on +z (x scale)")
+  app.add_option("--shell-distance", o.shellDistance,
+                 "camera distance from the shell's centre on +z (x scale)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--files", o.files, "which files to bench")
@@ -208,12 +211,13 @@ int main(int argc, char** argv) try {
   std::cout << "# voxsurf_peer_bench\n\n";
   std::cout << "machine: " << cpuModel() << ", " << std::thread::hardware_concurrency()
             << " hardware threads; load average at start " << loadAverage() << "\n\n";
-  std::cout << "threads " << opt.threads << " for every renderer; step " << opt.step
-            << " voxels; extinction " << opt.extinctionScale * kExtinctionPerDensity
-            << " per unit density per voxel (vdb_render -absorb " << kVdbAbsorb * opt.extinctionScale << " -scatter "
-            << kVdbScatter * opt.extinctionScale << "); termination opacity " << opt.termination
-            << " (voxsurf, bare kernel); scale " << opt.scale << "; seed " << opt.seed << "; every time is the median of "
-            << opt.repeat << " runs, the renderers alternating within each round\n\n";
+  std::cout << "threads " << opt.threads << " for every renderer; step " << opt.step << " voxels; extinction "
+            << opt.extinctionScale * kExtinctionPerDensity
+            << " per unit density per voxel (vdb_render -absorb " << kVdbAbsorb * opt.extinctionScale
+            << " -scatter " << kVdbScatter * opt.extinctionScale << "); termination opacity "
+            << opt.termination << " (voxsurf, bare kernel); scale " << opt.scale << "; seed " << opt.seed
+            << "; every time is the median of " << opt.repeat
+            << " runs, the renderers alternating within each round\n\n";
 
   // ---- volumes ---------------------------------------------------------------------------------
   progress("generating volumes in " + work.string());
@@ -230,10 +234,11 @@ int main(int argc, char** argv) try {
   const bool wantVtk = std::find(opt.files.begin(), opt.files.end(), "fog.vtk") != opt.files.end();
   if (wantVtk) writeVtkRectilinear(work / "fog.vtk", rectilinearCopy(fog.dense), VtkEncoding::Binary);
   const double writeSeconds = since(t0);
-  std::cout << "## Volumes (in " << work.string() << "); load average " << load0 << " before, " << loadAverage()
-            << " after\n\n";
-  std::cout << "| file | index box | active voxels | active bbox | active / bbox | max density | generated in s |\n"
-               "|---|---|---:|---|---:|---:|---:|\n";
+  std::cout << "## Volumes (in " << work.string() << "); load average " << load0 << " before, "
+            << loadAverage() << " after\n\n";
+  std::cout
+      << "| file | index box | active voxels | active bbox | active / bbox | max density | generated in s |\n"
+         "|---|---|---:|---|---:|---:|---:|\n";
   auto volRow = [](const std::string& file, const PeerVolume& v, double seconds) {
     const openvdb::Coord d = v.activeBox.dim();
     std::cout << "| " << file << " | " << v.boxSize << "^3 | " << v.activeVoxels << " | " << v.activeBox.min()
@@ -247,10 +252,11 @@ int main(int argc, char** argv) try {
               << fog.dense.values.size() << " (all) | the whole box | - | " << fmt("%.3f", fog.vdb.maxValue)
               << " | (copy) |\n";
   volRow("shell.vdb", shell, shellGen);
-  std::cout << "\nfiles written in " << fmt("%.2f", writeSeconds)
-            << " s. Voxel size 1: index space = world space, so one step unit is one voxel for both renderers. "
-               "Densities below "
-            << kThreshold << " are clipped to 0 (inactive).\n\n";
+  std::cout
+      << "\nfiles written in " << fmt("%.2f", writeSeconds)
+      << " s. Voxel size 1: index space = world space, so one step unit is one voxel for both renderers. "
+         "Densities below "
+      << kThreshold << " are clipped to 0 (inactive).\n\n";
 
   // ---- cameras and scenes ------------------------------------------------------------------
   const VdbRenderCamera fogCam = cameraOnPlusZ(fog.vdb.activeCentre(), opt.fogDistance * opt.scale);
@@ -276,7 +282,8 @@ int main(int argc, char** argv) try {
   std::cout << "## Camera\n\nvdb_render's default perspective camera: focal 50 mm, aperture 41.2136 mm = "
             << fmt("%.4f", fogCam.horizontalFovDegrees())
             << " degrees horizontal field of view; voxsurf fov_y = 2 atan(0.412136 H / W):";
-  for (const Size& s : opt.sizes) std::cout << " " << s.str() << " -> " << fmt("%.4f", fogCam.fovYDegrees(s.w, s.h));
+  for (const Size& s : opt.sizes)
+    std::cout << " " << s.str() << " -> " << fmt("%.4f", fogCam.fovYDegrees(s.w, s.h));
   std::cout << " degrees. Up +y, looking at the active bbox centre from +z: fog eye "
             << VdbRenderCamera::arg(fogCam.translate) << " -> " << VdbRenderCamera::arg(fogCam.lookAt)
             << ", shell eye " << VdbRenderCamera::arg(shellCam.translate) << " -> "
@@ -412,64 +419,79 @@ int main(int argc, char** argv) try {
 
   // ---- report --------------------------------------------------------------------------------
   std::cout << "## Load average per (file, resolution): before the processes / between processes and "
-               "in-process renders / after\n\n| file | resolution | load before | between | after | in-process load + "
+               "in-process renders / after\n\n| file | resolution | load before | between | after | "
+               "in-process load + "
                "prepare s (unshaded, shaded) |\n|---|---|---|---|---|---|\n";
   for (const Row& r : rows)
-    std::cout << "| " << r.file << " | " << r.size.str() << " | " << r.loadBefore << " | " << r.loadBetween << " | "
-              << r.loadAfter << " | " << fmt("%.2f", r.inLoadUn) << ", " << fmt("%.2f", r.inLoadSh) << " |\n";
+    std::cout << "| " << r.file << " | " << r.size.str() << " | " << r.loadBefore << " | " << r.loadBetween
+              << " | " << r.loadAfter << " | " << fmt("%.2f", r.inLoadUn) << ", " << fmt("%.2f", r.inLoadSh)
+              << " |\n";
 
-  std::cout << "\n## Times (seconds, median of " << opt.repeat << ")\n\n"
-               "Process wall time, spawn to exit, load included (vdb_render also writes its EXR; voxsurf runs with "
-               "--no-write). voxsurf samples/s: volume samples (RenderStats) over the in-process render time.\n\n"
-               "| file | resolution | vdb_render s | voxsurf s (unshaded) | voxsurf s (gradient shading on) | "
-               "unshaded / vdb_render | shaded / vdb_render | vdb_render ray-trace s (its -v) | voxsurf render s "
-               "(unshaded, in process) | voxsurf render s (shaded, in process) | voxsurf Msamples/s (unshaded) | "
-               "voxsurf Msamples/s (shaded) |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::cout
+      << "\n## Times (seconds, median of " << opt.repeat
+      << ")\n\n"
+         "Process wall time, spawn to exit, load included (vdb_render also writes its EXR; voxsurf runs with "
+         "--no-write). voxsurf samples/s: volume samples (RenderStats) over the in-process render time.\n\n"
+         "| file | resolution | vdb_render s | voxsurf s (unshaded) | voxsurf s (gradient shading on) | "
+         "unshaded / vdb_render | shaded / vdb_render | vdb_render ray-trace s (its -v) | voxsurf render s "
+         "(unshaded, in process) | voxsurf render s (shaded, in process) | voxsurf Msamples/s (unshaded) | "
+         "voxsurf Msamples/s (shaded) |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const Row& r : rows) {
     const double vw = median(r.vdbWall), un = median(r.voxUnWall), sh = median(r.voxShWall);
     const std::string na = r.file.ends_with(".vtk") ? "n/a (no VTK reader)" : "skipped";
     std::cout << "| " << r.file << " | " << r.size.str() << " | " << (r.vdbRan ? secs(vw) : na) << " | "
               << secs(un) << " | " << secs(sh) << " | " << (r.vdbRan ? ratio(un, vw) : "-") << " | "
               << (r.vdbRan ? ratio(sh, vw) : "-") << " | "
-              << (r.vdbRender.empty() ? std::string("-") : secs(median(r.vdbRender))) << " | " << secs(median(r.inUn))
-              << " | " << secs(median(r.inSh)) << " | " << msps(double(r.samplesUn), median(r.inUn)) << " | "
+              << (r.vdbRender.empty() ? std::string("-") : secs(median(r.vdbRender))) << " | "
+              << secs(median(r.inUn)) << " | " << secs(median(r.inSh)) << " | "
+              << msps(double(r.samplesUn), median(r.inUn)) << " | "
               << msps(double(r.samplesSh), median(r.inSh)) << " |\n";
   }
 
   std::cout << "\n## Floor: the bare kernel (bench/peer/BareKernel.h) on the fog's dense array\n\n"
-               "Fraction = the full integrator's samples/s over the bare kernel's (in process, render only). The bare "
-               "kernel samples every step inside the box; voxsurf skips cells that cannot be visible, so its sample "
+               "Fraction = the full integrator's samples/s over the bare kernel's (in process, render only). "
+               "The bare "
+               "kernel samples every step inside the box; voxsurf skips cells that cannot be visible, so its "
+               "sample "
                "counts are lower.\n\n"
                "| file | resolution | bare samples | bare s | bare Msamples/s | voxsurf samples (unshaded) | "
-               "unshaded Msamples/s | fraction of bare | voxsurf samples (shaded) | shaded Msamples/s | fraction of "
-               "bare | voxsurf unshaded s / bare s |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+               "unshaded Msamples/s | fraction of bare | voxsurf samples (shaded) | shaded Msamples/s | "
+               "fraction of "
+               "bare | voxsurf unshaded s / bare s "
+               "|\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const Row& r : rows) {
     if (!r.hasBare) continue;
     const double b = median(r.bare), un = median(r.inUn), sh = median(r.inSh);
     const double bRate = b > 0 ? double(r.bareSamples) / b : 0;
     const double uRate = un > 0 ? double(r.samplesUn) / un : 0, sRate = sh > 0 ? double(r.samplesSh) / sh : 0;
-    std::cout << "| " << r.file << " | " << r.size.str() << " | " << r.bareSamples << " | " << secs(b) << " | "
-              << msps(double(r.bareSamples), b) << " | " << r.samplesUn << " | " << msps(double(r.samplesUn), un)
-              << " | " << ratio(uRate, bRate) << " | " << r.samplesSh << " | " << msps(double(r.samplesSh), sh)
-              << " | " << ratio(sRate, bRate) << " | " << ratio(un, b) << " |\n";
+    std::cout << "| " << r.file << " | " << r.size.str() << " | " << r.bareSamples << " | " << secs(b)
+              << " | " << msps(double(r.bareSamples), b) << " | " << r.samplesUn << " | "
+              << msps(double(r.samplesUn), un) << " | " << ratio(uRate, bRate) << " | " << r.samplesSh
+              << " | " << msps(double(r.samplesSh), sh) << " | " << ratio(sRate, bRate) << " | "
+              << ratio(un, b) << " |\n";
   }
 
   std::cout << "\n## MATCH: bare kernel vs voxsurf unshaded (premultiplied float RGBA, same camera, transfer "
-               "function and step)\n\n| file | resolution | RMSE | max abs | at (x,y) | alpha RMSE |\n|---|---|---:|---:|---|---:|\n";
+               "function and step)\n\n| file | resolution | RMSE | max abs | at (x,y) | alpha RMSE "
+               "|\n|---|---|---:|---:|---|---:|\n";
   for (const Row& r : rows)
     if (r.bareMatch)
       std::cout << "| " << r.file << " | " << r.size.str() << " | " << fmt("%.3e", r.bareMatch->rmse) << " | "
                 << fmt("%.3e", r.bareMatch->maxAbs) << " | (" << r.bareMatch->maxX << "," << r.bareMatch->maxY
                 << ") | " << fmt("%.3e", r.bareMatch->alphaRmse) << " |\n";
 
-  std::cout << "\n## vdb_render vs voxsurf unshaded (camera and look check)\n\n"
-               "RGBA RMSE against voxsurf as rendered and mirrored (a wrong up vector or row order would make a "
-               "mirrored image match better); silhouette = alpha > 0.05; centroid = alpha-weighted, pixels from the "
-               "top-left corner. Expected differences: vdb_render stops a ray at alpha 0.959, voxsurf at --termination; "
-               "the sample positions differ (vdb_render t = k step, voxsurf midpoints split at cell faces).\n\n"
-               "| file | resolution | RMSE | alpha RMSE | max abs | RMSE vs voxsurf flipped vertically | flipped "
-               "horizontally | silhouette IoU | coverage vdb_render / voxsurf | centroid vdb_render | centroid voxsurf "
-               "|\n|---|---|---:|---:|---:|---:|---:|---:|---|---|---|\n";
+  std::cout
+      << "\n## vdb_render vs voxsurf unshaded (camera and look check)\n\n"
+         "RGBA RMSE against voxsurf as rendered and mirrored (a wrong up vector or row order would make a "
+         "mirrored image match better); silhouette = alpha > 0.05; centroid = alpha-weighted, pixels from "
+         "the "
+         "top-left corner. Expected differences: vdb_render stops a ray at alpha 0.959, voxsurf at "
+         "--termination; "
+         "the sample positions differ (vdb_render t = k step, voxsurf midpoints split at cell faces).\n\n"
+         "| file | resolution | RMSE | alpha RMSE | max abs | RMSE vs voxsurf flipped vertically | flipped "
+         "horizontally | silhouette IoU | coverage vdb_render / voxsurf | centroid vdb_render | centroid "
+         "voxsurf "
+         "|\n|---|---|---:|---:|---:|---:|---:|---:|---|---|---|\n";
   for (const Row& r : rows)
     if (r.peerDiff)
       std::cout << "| " << r.file << " | " << r.size.str() << " | " << fmt("%.3e", r.peerDiff->rmse) << " | "
@@ -481,11 +503,13 @@ int main(int argc, char** argv) try {
                 << fmt("%.2f", r.silVox.centroidY) << ") |\n";
   if (vdbRender.empty()) std::cout << "(vdb_render not found: no comparison)\n";
 
-  std::cout << "\nImages (PNG over black, sRGB) in " << (work / "images").string() << ".\n\n## Commands run\n\n";
+  std::cout << "\nImages (PNG over black, sRGB) in " << (work / "images").string()
+            << ".\n\n## Commands run\n\n";
   for (const std::string& c : commands.lines)
-    std::cout << "    " << c << (commands.runs[c] > 1 ? "    # x" + std::to_string(commands.runs[c]) : "") << "\n";
-  std::cout << "\nload average at end " << loadAverage() << "; bench wall time " << fmt("%.1f", since(benchStart))
-            << " s\n";
+    std::cout << "    " << c << (commands.runs[c] > 1 ? "    # x" + std::to_string(commands.runs[c]) : "")
+              << "\n";
+  std::cout << "\nload average at end " << loadAverage() << "; bench wall time "
+            << fmt("%.1f", since(benchStart)) << " s\n";
   return failed ? 1 : 0;
 } catch (const std::exception& e) {
   std::cerr << "voxsurf_peer_bench: " << e.what() << "\n";

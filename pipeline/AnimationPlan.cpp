@@ -113,7 +113,6 @@ struct CameraTrack {
   }
 };
 
-
 }  // namespace
 
 AnimationPlan makePlan(const Scene& scene, const PlanOptions& options) {
@@ -241,15 +240,14 @@ std::string describePlan(const Scene& scene, const AnimationPlan& plan) {
   const bool linear = scene.animation.volume &&
                       scene.animation.volume->interpolation == AnimatedVolumeDesc::Interpolation::Linear;
   const std::size_t inFlight = std::min<std::size_t>(std::size_t(plan.residentSteps), plan.jobs.size());
-  const std::size_t residentSteps =
-      std::min(inFlight + (linear ? 1 : 0), plan.neededSteps.size());
+  const std::size_t residentSteps = std::min(inFlight + (linear ? 1 : 0), plan.neededSteps.size());
   const std::size_t resident = plan.bytesPerStep * residentSteps;
   const std::size_t image = std::size_t(scene.settings.width) * std::size_t(scene.settings.height) * 20 *
                             (plan.stereo ? 2 : 1) * inFlight;
   const auto mib = [](std::size_t b) { return double(b) / (1024.0 * 1024.0); };
   os.precision(3);
-  os << "memory estimate: " << mib(resident + image) << " MiB (" << residentSteps
-     << " resident step(s) of ~" << mib(plan.bytesPerStep) << " MiB + " << mib(image) << " MiB of images)\n";
+  os << "memory estimate: " << mib(resident + image) << " MiB (" << residentSteps << " resident step(s) of ~"
+     << mib(plan.bytesPerStep) << " MiB + " << mib(image) << " MiB of images)\n";
   os << "outputs:";
   std::size_t shown = 0;
   for (const auto& j : plan.jobs)

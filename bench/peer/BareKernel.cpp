@@ -45,8 +45,8 @@ Table buildTable(const TransferFunctionDesc& desc, double step) {
 
 }  // namespace
 
-Image renderBareKernel(const DenseGrid& grid, const TransferFunctionDesc& transfer, const CameraDesc& cameraDesc,
-                       const BareKernelSettings& s, BareKernelStats* stats) {
+Image renderBareKernel(const DenseGrid& grid, const TransferFunctionDesc& transfer,
+                       const CameraDesc& cameraDesc, const BareKernelSettings& s, BareKernelStats* stats) {
   const Table table = buildTable(transfer, s.step);
   const Camera camera(cameraDesc, s.width, s.height);
   Image img(s.width, s.height);

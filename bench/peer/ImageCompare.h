@@ -19,7 +19,7 @@ enum class Flip { None, Vertical, Horizontal };
 Image flipped(const Image& img, Flip flip);
 
 struct Silhouette {
-  double coverage = 0;            ///< fraction of pixels with alpha > threshold
+  double coverage = 0;                  ///< fraction of pixels with alpha > threshold
   double centroidX = 0, centroidY = 0;  ///< alpha-weighted, in pixels (0,0 top-left corner)
 };
 Silhouette silhouette(const Image& img, float threshold = 0.05f);

@@ -52,8 +52,8 @@ std::string sceneYaml(const SceneSpec& s) {
   y << "# Written by voxsurf_peer_bench (docs/benchmarks-peer.md): the look of vdb_render's\n"
        "# default fog integrator without shadows and its default camera.\n";
   y << "volume: {file: " << s.volumeFile.generic_string() << "}\n\n";
-  y << "transfer_function:\n  unit_length: " << num(s.transfer.unitLength)
-    << "   # opacity = 1 - exp(-" << num(s.extinctionScale * kExtinctionPerDensity) << " density) per voxel\n"
+  y << "transfer_function:\n  unit_length: " << num(s.transfer.unitLength) << "   # opacity = 1 - exp(-"
+    << num(s.extinctionScale * kExtinctionPerDensity) << " density) per voxel\n"
     << "  table_size: " << s.transfer.tableSize << "\n  points:\n";
   for (const TfControlPoint& p : s.transfer.points)
     y << "    - {value: " << num(p.value) << ", color: " << vec(p.color.r, p.color.g, p.color.b)
@@ -67,14 +67,13 @@ std::string sceneYaml(const SceneSpec& s) {
   y << "# vdb_render: -translate " << VdbRenderCamera::arg(s.camera.translate) << " -lookat "
     << VdbRenderCamera::arg(s.camera.lookAt) << " -up " << VdbRenderCamera::arg(s.camera.up) << ", focal "
     << num(s.camera.focalMm) << " mm, aperture " << num(s.camera.apertureMm) << " mm = " << num(fovX)
-    << " degrees horizontal;\n# fov_y = 2 atan(tan(" << num(fovX) << " / 2) * " << s.height << " / " << s.width
-    << ")\n";
+    << " degrees horizontal;\n# fov_y = 2 atan(tan(" << num(fovX) << " / 2) * " << s.height << " / "
+    << s.width << ")\n";
   y << "camera: {projection: perspective, position: " << vec(s.camera.translate)
     << ", look_at: " << vec(s.camera.lookAt) << ", up: " << vec(s.camera.up)
     << ", fov_y: " << num(s.camera.fovYDegrees(s.width, s.height)) << "}\n\n";
   y << "image: {width: " << s.width << ", height: " << s.height << ", background: [0, 0, 0]}\n";
-  y << "render: {step: " << num(s.step) << ", termination_opacity: " << num(s.terminationOpacity)
-    << "}\n";
+  y << "render: {step: " << num(s.step) << ", termination_opacity: " << num(s.terminationOpacity) << "}\n";
   return y.str();
 }
 

@@ -7,7 +7,7 @@
 namespace voxsurf::peer {
 
 struct ProcessResult {
-  int exitCode = -1;     ///< -1: could not start; 128 + n: killed by signal n
+  int exitCode = -1;  ///< -1: could not start; 128 + n: killed by signal n
   double wallSeconds = 0;
   double cpuSeconds = 0;  ///< user + system time of the child (all its threads)
   std::string output;     ///< stdout and stderr, interleaved

@@ -44,9 +44,12 @@ VdbRenderTimes parseVdbRenderTimes(const std::string& output) {
   std::string line;
   std::optional<double>* phase = nullptr;
   while (std::getline(in, line)) {
-    if (line.find(": reading") != std::string::npos) phase = &t.read;
-    else if (line.find(": ray-tracing") != std::string::npos) phase = &t.render;
-    else if (line.find(": writing") != std::string::npos) phase = &t.write;
+    if (line.find(": reading") != std::string::npos)
+      phase = &t.read;
+    else if (line.find(": ray-tracing") != std::string::npos)
+      phase = &t.render;
+    else if (line.find(": writing") != std::string::npos)
+      phase = &t.write;
     const auto p = line.find("completed in ");
     if (p != std::string::npos && phase) {
       double v = 0;

@@ -14,8 +14,8 @@ struct VdbRenderJob {
   std::string binary;  ///< path of vdb_render
   std::filesystem::path vdbFile, outExr;
   int width = 640, height = 480;
-  double step = 0.5;  ///< primary step in voxels
-  int threads = 0;    ///< -cpus
+  double step = 0.5;                   ///< primary step in voxels
+  int threads = 0;                     ///< -cpus
   double absorb = 0.1, scatter = 1.5;  ///< -absorb / -scatter (grey); vdb_render's defaults
   VdbRenderCamera camera;
 };

@@ -15,8 +15,16 @@ std::vector<std::string> voxsurfArgs(const std::string& binary, const std::files
                                      int height, double step, int threads) {
   char s[64];
   std::snprintf(s, sizeof s, "%.9g", step);
-  return {binary,   "render", scene.string(), "--no-write", "--quiet", "--size",
-          std::to_string(width) + "x" + std::to_string(height), "--step", s, "--threads",
+  return {binary,
+          "render",
+          scene.string(),
+          "--no-write",
+          "--quiet",
+          "--size",
+          std::to_string(width) + "x" + std::to_string(height),
+          "--step",
+          s,
+          "--threads",
           std::to_string(threads)};
 }
 
@@ -27,7 +35,8 @@ struct VoxsurfInProcess::State {
   std::unique_ptr<PreparedFrame> prepared;
 };
 
-VoxsurfInProcess::VoxsurfInProcess(const std::filesystem::path& scenePath) : m_state(std::make_unique<State>()) {
+VoxsurfInProcess::VoxsurfInProcess(const std::filesystem::path& scenePath)
+    : m_state(std::make_unique<State>()) {
   const auto t0 = std::chrono::steady_clock::now();
   State& s = *m_state;
   s.scene = loadScene(scenePath);

@@ -93,7 +93,8 @@ void addOptions(CLI::App& app, RawArgs& raw) {
   const std::string what = e.what();
   if (dynamic_cast<const CLI::ExtrasError*>(&e)) {
     for (const std::string& extra : sub.remaining()) {
-      if (!extra.empty() && extra[0] == '-') throw UsageError("unknown option '" + extra + "' (see voxsurf --help)");
+      if (!extra.empty() && extra[0] == '-')
+        throw UsageError("unknown option '" + extra + "' (see voxsurf --help)");
       throw UsageError("unexpected argument '" + extra + "': only one scene file is rendered per call");
     }
   }
@@ -124,8 +125,7 @@ RenderArgs convert(const RawArgs& raw, const std::string& command) {
   }
   if (!raw.index.empty()) {
     r.index = parseIndexBuilder(raw.index);
-    if (!r.index)
-      throw UsageError("--index must be " + indexBuilderChoices() + ", got '" + raw.index + "'");
+    if (!r.index) throw UsageError("--index must be " + indexBuilderChoices() + ", got '" + raw.index + "'");
   }
   if (!raw.size.empty()) {
     const auto x = raw.size.find('x');

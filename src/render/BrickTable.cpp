@@ -8,8 +8,8 @@
 
 namespace voxsurf {
 
-BrickTable::BrickTable(const Volume& volume, const TransferFunction& tf, bool skipEmpty, const IndexGrid& grid,
-                       const SurfaceIndex& index) {
+BrickTable::BrickTable(const Volume& volume, const TransferFunction& tf, bool skipEmpty,
+                       const IndexGrid& grid, const SurfaceIndex& index) {
   const Lattice& L = volume.lattice();
   for (int a = 0; a < 3; ++a) m_count[a] = (L.cellCount(a) + kSize - 1) / kSize;
   m_bricks.assign(std::size_t(m_count[0]) * std::size_t(m_count[1]) * std::size_t(m_count[2]), Brick{});
@@ -24,7 +24,8 @@ BrickTable::BrickTable(const Volume& volume, const TransferFunction& tf, bool sk
       const int by = int((b / std::size_t(m_count[0])) % std::size_t(m_count[1]));
       const int bz = int(b / (std::size_t(m_count[0]) * std::size_t(m_count[1])));
       const CellIndex first{bx * kSize, by * kSize, bz * kSize};
-      const CellIndex end{std::min(first[0] + kSize, L.cellCount(0)), std::min(first[1] + kSize, L.cellCount(1)),
+      const CellIndex end{std::min(first[0] + kSize, L.cellCount(0)),
+                          std::min(first[1] + kSize, L.cellCount(1)),
                           std::min(first[2] + kSize, L.cellCount(2))};
       const BlockRange range = volume.blockRange(first, end, withGradient, acc);
       Brick& brick = m_bricks[b];
@@ -59,8 +60,8 @@ std::size_t BrickTable::bricksFor(const Lattice& L) {
 }
 
 std::size_t BrickTable::emptyCount() const {
-  return std::size_t(
-      std::count_if(m_bricks.begin(), m_bricks.end(), [](const Brick& b) { return b.state == State::Empty; }));
+  return std::size_t(std::count_if(m_bricks.begin(), m_bricks.end(),
+                                   [](const Brick& b) { return b.state == State::Empty; }));
 }
 
 }  // namespace voxsurf

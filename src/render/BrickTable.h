@@ -42,7 +42,8 @@ class BrickTable {
   }
   std::size_t id(const CellIndex& brick) const {
     return std::size_t(brick[0]) +
-           std::size_t(m_count[0]) * (std::size_t(brick[1]) + std::size_t(m_count[1]) * std::size_t(brick[2]));
+           std::size_t(m_count[0]) *
+               (std::size_t(brick[1]) + std::size_t(m_count[1]) * std::size_t(brick[2]));
   }
   const Brick& at(std::size_t brickId) const { return m_bricks[brickId]; }
   int count(int axis) const { return m_count[axis]; }

@@ -57,10 +57,10 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
   }
   if (scene.volume && m_volumeVisible && settings.sampling == Sampling::Lattice &&
       BrickTable::bricksFor(scene.volume->lattice()) <= BrickTable::kMaxBricks) {
-    m_bricks = scene.bricks ? scene.bricks
-                            : std::make_shared<BrickTable>(*scene.volume, scene.transferFunction,
-                                                           settings.skipEmpty, scene.accel->grid,
-                                                           scene.accel->index);
+    m_bricks = scene.bricks
+                   ? scene.bricks
+                   : std::make_shared<BrickTable>(*scene.volume, scene.transferFunction, settings.skipEmpty,
+                                                  scene.accel->grid, scene.accel->index);
     // Cells narrower than the step along an axis (world units) get their faces cut.
     const Lattice& L = scene.volume->lattice();
     const Affine3 toWorld = scene.volume->worldToVolume().inverse();

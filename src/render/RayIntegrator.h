@@ -93,8 +93,8 @@ class RayIntegrator {
   Box3 m_solidBounds;
   bool m_anySolid = false;
   bool m_needGradient = false;
-  std::shared_ptr<const BrickTable> m_bricks;    ///< Lattice sampling with a volume
-  std::vector<std::uint8_t> m_thin[3];            ///< per axis and cell: narrower than the step
+  std::shared_ptr<const BrickTable> m_bricks;  ///< Lattice sampling with a volume
+  std::vector<std::uint8_t> m_thin[3];         ///< per axis and cell: narrower than the step
 };
 
 /// The default step for `step == 0`: half the smallest per-axis median cell width, in world units.

@@ -13,8 +13,8 @@ namespace voxsurf {
 /// One walked cell as the Lattice sampler sees it; corner data loaded only when a piece's
 /// midpoint falls in it.
 struct RayIntegrator::MarchCell {
-  double t0 = 0, t1 = -1;  ///< the cell's span on the ray
-  CellIndex vc{};          ///< volume cell
+  double t0 = 0, t1 = -1;   ///< the cell's span on the ray
+  CellIndex vc{};           ///< volume cell
   bool volumeCell = false;  ///< a volume cell whose brick may be visible (else samples are 0)
   bool loaded = false, active = false;
   CellData data;

@@ -67,7 +67,8 @@ void RayIntegrator::loadMarchCell(RayState& s, MarchCell& c) const {
   const Volume& volume = *m_scene.volume;
   if (m_settings.skipEmpty && !m_scene.activeCells.active(c.vc, volume.lattice())) return;
   VolumeAccessor* acc = s.scratch->accessor.get();
-  const bool ok = m_needGradient ? volume.loadCell(c.vc, c.data, acc) : volume.loadCellValues(c.vc, c.data.value, acc);
+  const bool ok =
+      m_needGradient ? volume.loadCell(c.vc, c.data, acc) : volume.loadCellValues(c.vc, c.data.value, acc);
   if (!ok) return;  // no data here
   if (m_settings.skipEmpty) {
     // Exact per-cell skip from the corners, as ActiveCells precomputes it.
@@ -101,7 +102,9 @@ void RayIntegrator::samplePiece(RayState& s, double p0, double p1) const {
   } else {
     // A corner-clipped cell behind the previous one: sampled directly.
     ++s.scratch->samples;
-    if (!sampleVolumeAt(*m_scene.volume, s.origin + s.dir * mid, m_needGradient, value, grad, s.scratch->accessor.get())) return;
+    if (!sampleVolumeAt(*m_scene.volume, s.origin + s.dir * mid, m_needGradient, value, grad,
+                        s.scratch->accessor.get()))
+      return;
   }
   const TransferFunction& tf = m_scene.transferFunction;
   const TfSample ts = m_needGradient ? tf.evaluate(value, length(grad)) : tf.lookup(value);

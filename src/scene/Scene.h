@@ -32,7 +32,7 @@ struct Scene {
   /// animation; projection, ortho height and near clip always come from here.
   CameraDesc camera;
   RenderSettings settings;
-  OutputSettings output;    ///< exr / png may hold frame and view placeholders, not expanded
+  OutputSettings output;  ///< exr / png may hold frame and view placeholders, not expanded
   /// Parsed and validated only; the pipeline expands it. animation.volume describes the volume
   /// (one file, a sequence or a .pvd) for still images too: the scene never loads volume data,
   /// the frame pipeline loads the steps its frames need (scene/VolumeFile.h).

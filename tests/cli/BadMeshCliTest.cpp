@@ -20,7 +20,6 @@ namespace fs = std::filesystem;
 using test::CliRun;
 using test::listTree;
 
-
 std::string summary(const CliRun& r) {
   return "exit code " + std::to_string(r.exitCode) + "\n--- stdout:\n" + r.out + "--- stderr:\n" + r.err;
 }
@@ -37,10 +36,10 @@ class BadMesh : public ::testing::Test {
   CliRun render(const std::string& name, const std::string& mesh) const {
     test::writeFile(m_dir / name, mesh);
     test::writeFile(m_dir / "scene.yaml", "meshes: [{file: " + name +
-                                        "}]\n"
-                                        "camera: {position: [0.3, -3, 1], look_at: [0.3, 0.3, 0]}\n"
-                                        "image: {width: 16, height: 16}\n"
-                                        "output: {exr: out.exr}\n");
+                                              "}]\n"
+                                              "camera: {position: [0.3, -3, 1], look_at: [0.3, 0.3, 0]}\n"
+                                              "image: {width: 16, height: 16}\n"
+                                              "output: {exr: out.exr}\n");
     return test::runVoxsurf(m_dir, {"render", "scene.yaml"}, 60);
   }
 

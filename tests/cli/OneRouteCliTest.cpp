@@ -31,7 +31,6 @@ namespace fs = std::filesystem;
 using test::CliRun;
 using test::listTree;
 
-
 // The 3x3x3 grid x {0, 0.5, 2}, y {0, 1, 2}, z {0, 1, 1.5}; node n (x fastest) holds n / 26.
 std::string values27() {
   std::string v;
@@ -93,11 +92,11 @@ class OneRoute : public ::testing::TestWithParam<Kind> {
     test::writeFile(m_dir / "grid.vtk", legacyVtk());
     test::writeFile(m_dir / "grid.vtr", asciiVtr());
     test::writeFile(m_dir / "one.pvd",
-              "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\"><Collection>\n"
-              "<DataSet timestep=\"0\" file=\"grid.vtr\"/>\n</Collection></VTKFile>\n");
+                    "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\"><Collection>\n"
+                    "<DataSet timestep=\"0\" file=\"grid.vtr\"/>\n</Collection></VTKFile>\n");
     writeVdbVolume(m_dir / "grid.vdb");
     test::writeFile(m_dir / "still.yaml", std::string(GetParam().volumeKey) + "\n" + kLook +
-                                        "output: {exr: out/still.exr, png: out/still.png}\n");
+                                              "output: {exr: out/still.exr, png: out/still.png}\n");
     m_inputs = listTree(m_dir);
   }
   CliRun run(std::vector<std::string> args) const { return test::runVoxsurf(m_dir, args); }
@@ -232,7 +231,7 @@ TEST(OneRouteStereo, AStereoFileCarriesBothEyesMatrices) {
   const fs::path dir = test::testDir();
   test::writeFile(dir / "grid.vtk", legacyVtk());
   test::writeFile(dir / "stereo.yaml", std::string("volume: {file: grid.vtk}\n") + kLook +
-                                     "stereo: {interaxial: 0.2, convergence: 5}\n");
+                                           "stereo: {interaxial: 0.2, convergence: 5}\n");
   const CliRun r = test::runVoxsurf(dir, {"render", "stereo.yaml", "--quiet"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   Imf::InputFile in((dir / "out/stereo.exr").c_str());

@@ -116,7 +116,8 @@ Image renderAlone(const Scene& scene) {
                             scene.animation.volume->arrayName);
   const Affine3 toVolume = volume ? volume->worldToVolume() : Affine3::identity();
   SurfaceSet surfaces;
-  for (const SceneObject& o : scene.objects) surfaces.addObject(o.mesh, o.material, o.solid, o.name, toVolume);
+  for (const SceneObject& o : scene.objects)
+    surfaces.addObject(o.mesh, o.material, o.solid, o.name, toVolume);
   const SurfaceAccel accel =
       SurfaceAccel::build(volume ? &volume->lattice() : nullptr, surfaces, scene.settings.indexBuilder);
   RenderScene rs;
@@ -178,7 +179,8 @@ std::string inputErrorText(Fn&& fn) {
 TEST(AnimationPlan, VolumeLoadErrorsNameTheKeyAndItsLocation) {
   const fs::path dir = test::testDir();
   writeVtkRectilinear(dir / "grid.vtk", constantField(0.5));
-  const Scene still = sceneFrom(dir, std::string("volume:\n  file: grid.vtk\n  array: nope\n") + kStaticCamera);
+  const Scene still =
+      sceneFrom(dir, std::string("volume:\n  file: grid.vtk\n  array: nope\n") + kStaticCamera);
   const AnimationPlan plan = makePlan(still, {});
   ASSERT_EQ(plan.jobs.size(), 1u);
   EXPECT_FALSE(plan.animated);
@@ -195,13 +197,14 @@ TEST(AnimationPlan, VolumeLoadErrorsNameTheKeyAndItsLocation) {
   EXPECT_EQ(badMessage.rfind((dir / "scene.yaml").string() + ":2:9: volume.file: ", 0), 0u) << badMessage;
 
   writeConstantSequence(dir, 2);
-  const Scene series = sceneFrom(dir, std::string("volume:\n  sequence: seq/d.####.vtk\n  array: nope\n") +
-                                          kStaticCamera);
+  const Scene series =
+      sceneFrom(dir, std::string("volume:\n  sequence: seq/d.####.vtk\n  array: nope\n") + kStaticCamera);
   const AnimationPlan seriesPlan = makePlan(series, framesOption("1-2"));
   SceneFrameSource seriesSource(series, seriesPlan, FrameSink::Discard);
   const std::string seriesMessage =
       inputErrorText([&] { runFramesSequentially(seriesPlan.jobs, seriesSource); });
-  EXPECT_EQ(seriesMessage.rfind((dir / "scene.yaml").string() + ":2:13: volume.sequence: time step 0: ", 0), 0u)
+  EXPECT_EQ(seriesMessage.rfind((dir / "scene.yaml").string() + ":2:13: volume.sequence: time step 0: ", 0),
+            0u)
       << seriesMessage;
 }
 

@@ -121,8 +121,8 @@ TEST(SceneLoader, FullSceneRoundTripsEveryValue) {
   EXPECT_EQ(s.sourceFile, dir / "full.yaml");
   ASSERT_TRUE(s.animation.volume.has_value());
   EXPECT_EQ(s.animation.volume->path, dir / "data/booth.vtk");
-  const auto loaded = loadVolumeFile(s.animation.volume->path, s.animation.volume->grid,
-                                     s.animation.volume->arrayName);
+  const auto loaded =
+      loadVolumeFile(s.animation.volume->path, s.animation.volume->grid, s.animation.volume->arrayName);
   const auto* volume = dynamic_cast<const ScalarField*>(loaded.get());
   ASSERT_NE(volume, nullptr);
   EXPECT_EQ(volume->name(), "dust");
