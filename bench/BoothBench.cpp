@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "EqualError.h"
+#include "peer/Machine.h"
 #include "base/Error.h"
 #include "render/ActiveCells.h"
 #include "render/Renderer.h"
@@ -236,24 +237,6 @@ std::vector<Timed> renderInterleaved(const std::vector<std::function<Image(Rende
   return out;
 }
 
-std::string readCpuModel() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("model name", 0) == 0) {
-      const auto p = line.find(':');
-      return p == std::string::npos ? line : line.substr(p + 2);
-    }
-  return "unknown";
-}
-
-std::string readLoad() {
-  std::ifstream in("/proc/loadavg");
-  std::string a, b, c;
-  in >> a >> b >> c;
-  return a + " " + b + " " + c;
-}
-
 void progress(const std::string& what) { std::cerr << "voxsurf_bench: " << what << std::endl; }
 
 }  // namespace
@@ -307,8 +290,8 @@ int main(int argc, char** argv) try {
   }
 
   std::cout << "# voxsurf_bench " << opt.scene << "\n\n";
-  std::cout << "machine: " << readCpuModel() << ", " << hwThreads
-            << " hardware threads; load average at start " << readLoad() << "\n\n";
+  std::cout << "machine: " << peer::cpuModel() << ", " << hwThreads
+            << " hardware threads; load average at start " << peer::loadAverage() << "\n\n";
   std::cout << "image " << base.width << "x" << base.height << ", threads "
             << (opt.threads > 0 ? std::to_string(opt.threads) : "all (" + std::to_string(hwThreads) + ")")
             << ", every time is the median of " << N << " runs\n\n";
@@ -344,9 +327,9 @@ int main(int argc, char** argv) try {
     indexConfigs.push_back(
         [&, b, s](RenderStats& st) { return renderOnce(rsIndex[std::size_t(b)], cam, s, st); });
   }
-  const std::string indexLoad0 = readLoad();
+  const std::string indexLoad0 = peer::loadAverage();
   const std::vector<Timed> indexRuns = renderInterleaved(indexConfigs, N);
-  const std::string indexLoad1 = readLoad();
+  const std::string indexLoad1 = peer::loadAverage();
   const Lattice& il = accels[0].grid.lattice;
   std::cout << "## a. Voxel-polygon index (" << prepared->surfaces->surfaces.size()
             << " triangles, index lattice " << il.cellCount(0) << "x" << il.cellCount(1) << "x"
@@ -390,9 +373,9 @@ int main(int argc, char** argv) try {
           s.skipEmpty = false;
           return renderOnce(rsNoSkip, cam, s, st);
         }};
-    const std::string load0 = readLoad();
+    const std::string load0 = peer::loadAverage();
     const std::vector<Timed> skipRuns = renderInterleaved(skipConfigs, N);
-    const std::string load1 = readLoad();
+    const std::string load1 = peer::loadAverage();
     const Diff d = compare(skipRuns[0].image, skipRuns[1].image);
     allOk = allOk && d.identical();
     headlineMed = skipRuns[0].med();
@@ -442,9 +425,9 @@ int main(int argc, char** argv) try {
         return renderOnce(rsSkip, cam, s, st);
       };
     };
-    const std::string load0 = readLoad();
+    const std::string load0 = peer::loadAverage();
     const std::vector<Timed> runs = renderInterleaved({withThreads(1), withThreads(2)}, N);
-    const std::string load1 = readLoad();
+    const std::string load1 = peer::loadAverage();
     const Diff d = compare(runs[0].image, runs[1].image);
     allOk = allOk && d.identical();
     std::cout << "## d. Threads; load average " << load0 << " before, " << load1 << " after\n\n"
@@ -479,9 +462,9 @@ int main(int argc, char** argv) try {
       rungConfigs.push_back([&, s](RenderStats& st) { return renderOnce(rsSkip, cam, s, st); });
     }
     progress("ladder " + fmt("%.6g", h * factors[0]) + " .. " + fmt("%.6g", h * factors[4]));
-    const std::string ladderLoad0 = readLoad();
+    const std::string ladderLoad0 = peer::loadAverage();
     const std::vector<Timed> rungs = renderInterleaved(rungConfigs, N);
-    const std::string ladderLoad1 = readLoad();
+    const std::string ladderLoad1 = peer::loadAverage();
 
     // Reference: halve the step from h/D until successive references differ by less than a
     // tenth of the finest rung's RMSE error and a quarter of its max error. The reference is the
@@ -580,9 +563,9 @@ int main(int argc, char** argv) try {
           s.sampling = kinds[k];
           configs.push_back([&, s](RenderStats& st) { return renderOnce(rsSkip, cam, s, st); });
         }
-      const std::string load0 = readLoad();
+      const std::string load0 = peer::loadAverage();
       const std::vector<Timed> runs = renderInterleaved(configs, N);
-      const std::string load1 = readLoad();
+      const std::string load1 = peer::loadAverage();
       // The old scheme's own converged image, to show both converge to one reference.
       RenderSettings oldRef = rsRef;
       oldRef.sampling = Sampling::CellPieces;
@@ -692,7 +675,7 @@ int main(int argc, char** argv) try {
               << ladderWH.second << "): RMSE " << sci(headlineErr->rmse) << ", max abs "
               << sci(headlineErr->maxAbs);
   std::cout << "\n\n";
-  std::cout << "load average at end " << readLoad() << "; bench wall time "
+  std::cout << "load average at end " << peer::loadAverage() << "; bench wall time "
             << fmt("%.0f",
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - benchStart).count())
             << " s\n";

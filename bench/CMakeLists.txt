@@ -3,7 +3,8 @@
 #  voxsurf_microbench            Google Benchmark kernels (ray/triangle, CellWalker, sampling, TF)
 #  voxsurf_peer_bench            voxsurf against vdb_render and a bare-kernel floor on generated
 #                                fog files (docs/benchmarks-peer.md); bench/peer/ holds its parts
-add_executable(voxsurf_bench BoothBench.cpp)
+add_executable(voxsurf_bench BoothBench.cpp peer/Machine.cpp)
+target_include_directories(voxsurf_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(voxsurf_bench PRIVATE voxsurf::pipeline CLI11::CLI11 voxsurf_warnings)
 set_target_properties(voxsurf_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

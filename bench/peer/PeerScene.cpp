@@ -8,15 +8,12 @@
 
 #include "peer/FogGenerator.h"
 #include "base/Error.h"
+#include "base/FormatNumber.h"
 
 namespace voxsurf::peer {
 
 namespace {
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+std::string num(double v) { return formatNumber(v); }  // reads back exactly
 std::string vec(double x, double y, double z) { return "[" + num(x) + ", " + num(y) + ", " + num(z) + "]"; }
 std::string vec(const openvdb::Vec3d& v) { return vec(v.x(), v.y(), v.z()); }
 }  // namespace

@@ -2,15 +2,12 @@
 
 #include <cstdio>
 #include <sstream>
+#include "base/FormatNumber.h"
 
 namespace voxsurf::peer {
 
 namespace {
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+std::string num(double v) { return formatNumber(v); }  // reads back exactly
 }  // namespace
 
 std::vector<std::string> vdbRenderArgs(const VdbRenderJob& j) {
