@@ -1,7 +1,7 @@
 #pragma once
 // Volume files by kind: the one place that maps a file to its reader (.vdb -> OpenVDB grid,
 // .vtr -> VTK XML rectilinear grid, anything else -> legacy VTK rectilinear grid). The scene
-// describes its volume (Scene::volume); the frame pipeline loads it through this, for still
+// describes its volume (Scene::animation.volume); the frame pipeline loads it through this, for still
 // images and animations alike.
 #include <cstddef>
 #include <filesystem>
