@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "pipeline/InterpolatedVolume.h"
+#include "render/RayIntegrator.h"
 
 namespace voxsurf {
 
@@ -34,7 +35,8 @@ RenderScene frameRenderScene(const FrameSource& source, const Volume* volume, co
   scene.volume = volume;
   scene.surfaces = &p.surfaces;
   scene.accel = &p.accel;
-  scene.activeCells = ActiveCells();  // per-visit exact skipping (RayIntegrator)
+  scene.activeCells = ActiveCells();                        // per-visit exact skipping (RayIntegrator)
+  scene.bricks = makeBrickTable(scene, source.settings());  // once per frame, for every view
   return scene;
 }
 

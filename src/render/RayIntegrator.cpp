@@ -48,6 +48,14 @@ double defaultStep(const Volume& volume) {
   return 0.5 * best;
 }
 
+std::shared_ptr<const BrickTable> makeBrickTable(const RenderScene& scene, const RenderSettings& settings) {
+  if (!scene.volume || !scene.transferFunction.anyOpacity() || settings.sampling != Sampling::Lattice ||
+      BrickTable::bricksFor(scene.volume->lattice()) > BrickTable::kMaxBricks)
+    return nullptr;
+  return std::make_shared<BrickTable>(*scene.volume, scene.transferFunction, settings.skipEmpty,
+                                      scene.accel->grid, scene.accel->index);
+}
+
 RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& settings)
     : m_scene(scene), m_settings(settings), m_shader(scene.lighting) {
   if (scene.volume) {
@@ -55,12 +63,9 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
     m_volumeVisible = scene.transferFunction.anyOpacity();
     m_needGradient = scene.transferFunction.hasIsoContours() || scene.volumeShading.enabled;
   }
-  if (scene.volume && m_volumeVisible && settings.sampling == Sampling::Lattice &&
-      BrickTable::bricksFor(scene.volume->lattice()) <= BrickTable::kMaxBricks) {
-    m_bricks = scene.bricks
-                   ? scene.bricks
-                   : std::make_shared<BrickTable>(*scene.volume, scene.transferFunction, settings.skipEmpty,
-                                                  scene.accel->grid, scene.accel->index);
+  if (settings.sampling == Sampling::Lattice && m_volumeVisible)
+    m_bricks = scene.bricks ? scene.bricks : makeBrickTable(scene, settings);
+  if (m_bricks) {
     // Cells narrower than the step along an axis (world units) get their faces cut.
     const Lattice& L = scene.volume->lattice();
     const Affine3 toWorld = scene.volume->worldToVolume().inverse();

@@ -97,6 +97,11 @@ class RayIntegrator {
   std::vector<std::uint8_t> m_thin[3];         ///< per axis and cell: narrower than the step
 };
 
+/// The brick table the Lattice sampler uses for `scene` under `settings` (null where it uses
+/// none: no visible volume, CellPieces sampling, or a lattice over BrickTable::kMaxBricks).
+/// Build it once per frame into RenderScene::bricks so every view shares it.
+std::shared_ptr<const BrickTable> makeBrickTable(const RenderScene& scene, const RenderSettings& settings);
+
 /// The default step for `step == 0`: half the smallest per-axis median cell width, in world units.
 double defaultStep(const Volume& volume);
 

@@ -209,14 +209,19 @@ TEST(VdbRender, SparseBallSamplesOnlyCellsWithAllCornersActive) {
 
 // A ray through empty space costs O(bricks crossed), not O(cells): along x at index (y, z) =
 // (100, 10), far from the ball and the marker voxels, 256 cells make 32 bricks.
+// A volume-only scene (the blue ramp, no surfaces) over `v`; `f` must not move afterwards.
+void volumeOnly(SceneFixture& f, const Volume& v) {
+  blueRamp(f);
+  f.scene.volume = &v;
+  f.scene.surfaces = &f.surfaces;
+  f.accel = SurfaceAccel::build(&v.lattice(), f.surfaces, IndexBuilder::Exact);
+  f.scene.accel = &f.accel;
+}
+
 TEST(VdbRender, ARayThroughEmptySpaceCostsOneStepPerBrick) {
   const VdbVolume vdb(BallScene::grid());
   SceneFixture f;
-  blueRamp(f);
-  f.scene.volume = &vdb;
-  f.scene.surfaces = &f.surfaces;
-  f.accel = SurfaceAccel::build(&vdb.lattice(), f.surfaces, IndexBuilder::Exact);
-  f.scene.accel = &f.accel;
+  volumeOnly(f, vdb);
   const RayIntegrator integ(f.scene, f.settings);
   const Transform& xf = vdb.grid().transform();
   const Vec3 o = toVec3(xf.indexToWorld(Vec3d(-3, 100.5, 10.5)));
@@ -232,11 +237,7 @@ TEST(VdbRender, ARayThroughEmptySpaceCostsOneStepPerBrick) {
 TEST(VdbRender, ImageOfInactiveSpaceTakesNoSamples) {
   const VdbVolume vdb(BallScene::grid());
   SceneFixture f;
-  blueRamp(f);
-  f.scene.volume = &vdb;
-  f.scene.surfaces = &f.surfaces;
-  f.accel = SurfaceAccel::build(&vdb.lattice(), f.surfaces, IndexBuilder::Exact);
-  f.scene.accel = &f.accel;
+  volumeOnly(f, vdb);
   f.settings.width = 24;
   f.settings.height = 16;
   const Transform& xf = vdb.grid().transform();
