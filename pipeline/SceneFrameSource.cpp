@@ -1,6 +1,7 @@
 #include "pipeline/SceneFrameSource.h"
 
 #include "base/Error.h"
+#include "render/WorkEstimate.h"
 #include "scene/VolumeFile.h"
 
 namespace voxsurf {
@@ -47,6 +48,11 @@ std::shared_ptr<const Volume> SceneFrameSource::loadStep(int step) {
     const std::string which = m_plan.steps.size() > 1 ? "time step " + std::to_string(step) + ": " : "";
     throw InputError(v.pathLoc.where() + ": " + volumeKey(v.source) + ": " + which + e.what());
   }
+  // The work bound, before the frames of this step are rendered (a step cannot be rendered at
+  // all if it cannot be rendered once).
+  const std::string tooMuch =
+      workBoundViolation(estimateWork(*volume, m_scene.settings, m_plan.stereo ? 2 : 1), m_scene.settings);
+  if (!tooMuch.empty()) throw InputError(m_scene.sourceFile.string() + ": " + tooMuch);
   if (m_store) m_store->emplace(step, volume);
   return volume;
 }

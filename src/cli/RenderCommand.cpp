@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -19,7 +20,9 @@
 #include "pipeline/FrameGraph.h"
 #include "pipeline/FrameRange.h"
 #include "pipeline/SceneFrameSource.h"
+#include "render/WorkEstimate.h"
 #include "scene/SceneLoader.h"
+#include "scene/VolumeFile.h"
 #include "surface/IndexBuilder.h"
 
 namespace voxsurf::cli {
@@ -100,6 +103,55 @@ void checkOutputsWritable(const std::vector<FrameJob>& jobs) {
   }
 }
 
+/// How long a stop signal waits for the frames in flight before abandoning them.
+constexpr double kStopGraceSeconds = 1.0;
+
+/// The watchdog's last words (StopSignals): this process's temporaries go, the report stays the
+/// same as for a graceful stop. Runs on the watchdog thread; throws nothing.
+void abandonFramesInFlight(const std::vector<FrameJob>& jobs, int written, int total,
+                           bool terminated) noexcept {
+  try {
+    std::set<fs::path> dirs;
+    for (const FrameJob& j : jobs) {
+      for (const fs::path& f : j.outputs()) dirs.insert(f.parent_path());
+      if (!j.png.empty()) dirs.insert(j.png.parent_path());
+    }
+    const std::string mine = ".tmp-" + std::to_string(::getpid()) + "-";
+    for (const fs::path& d : dirs) {
+      std::error_code ec;
+      for (const auto& e : fs::directory_iterator(d.empty() ? fs::path(".") : d, ec))
+        if (e.path().filename().string().find(mine) != std::string::npos) fs::remove(e.path(), ec);
+    }
+  } catch (...) {
+    // Removing temporaries is a courtesy; they never carry a final name.
+  }
+  std::fprintf(stderr,
+               "%svoxsurf: the frames in flight did not finish within %g s of the signal; abandoned them\n"
+               "voxsurf: %s: %d of %d frames written; rerun with --resume to finish\n",
+               isatty(STDERR_FILENO) ? "\n" : "", kStopGraceSeconds,
+               terminated ? "terminated" : "interrupted", written, total);
+}
+
+/// The work bound for `info`: reads the first step the plan needs (the only volume data info
+/// reads), prints its estimate and warns on stderr where `render` would refuse the frames.
+void describeWorkOfFirstStep(const Scene& scene, const AnimationPlan& plan) {
+  if (plan.neededSteps.empty() || !scene.animation.volume) return;
+  const StepFile& f = plan.steps.at(std::size_t(plan.neededSteps.front()));
+  std::shared_ptr<const Volume> volume;
+  try {
+    volume = loadVolumeFile(f.file, scene.animation.volume->grid, scene.animation.volume->arrayName);
+  } catch (const InputError& e) {
+    std::printf("work: unknown, the first step does not load (%s)\n", e.what());
+    return;
+  }
+  const WorkEstimate w = estimateWork(*volume, scene.settings, plan.stereo ? 2 : 1);
+  std::printf("work (step [%d]): %s\n", plan.neededSteps.front(), describeWork(w, scene.settings).c_str());
+  const std::string tooMuch = workBoundViolation(w, scene.settings);
+  if (!tooMuch.empty())
+    std::fprintf(stderr, "voxsurf: warning: %s: render would refuse these frames: %s\n",
+                 scene.sourceFile.string().c_str(), tooMuch.c_str());
+}
+
 /// Drops the frames whose files all exist (each was renamed into place whole).
 void dropCompleteFrames(AnimationPlan& plan) {
   std::vector<FrameJob> todo;
@@ -135,7 +187,12 @@ void runRender(const RenderArgs& args) {
 
   const int total = int(plan.jobs.size());
   SceneFrameSource source(scene, plan, args.noWrite ? FrameSink::Discard : FrameSink::Write);
-  StopSignals stop;
+  std::atomic<int> framesWritten{0};
+  StopSignals* signals = nullptr;
+  StopSignals stop(kStopGraceSeconds, [&] {
+    abandonFramesInFlight(plan.jobs, framesWritten.load(), total, signals && signals->exitCode() == 143);
+  });
+  signals = &stop;
   RenderLog log(args.scene.string(), total, args.quiet, isatty(STDERR_FILENO) != 0);
   FrameReport single;
   FrameGraphOptions opt;
@@ -144,6 +201,7 @@ void runRender(const RenderArgs& args) {
   opt.repeat = args.repeat;
   opt.renderProgress = log.tileProgress();
   opt.onFrameWritten = [&](const FrameJob& job, const FrameReport& report) {
+    ++framesWritten;
     log.frameWritten(job, report);
     if (total == 1) single = report;
   };
@@ -175,6 +233,7 @@ void runInfo(const RenderArgs& args) {
   applyOverrides(args, scene);
   const AnimationPlan plan = makePlan(scene, planOptions(args));
   std::fputs(describePlan(scene, plan).c_str(), stdout);
+  describeWorkOfFirstStep(scene, plan);
 }
 
 }  // namespace voxsurf::cli

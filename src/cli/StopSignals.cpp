@@ -1,5 +1,9 @@
 #include "cli/StopSignals.h"
 
+#include <unistd.h>
+
+#include <chrono>
+
 namespace voxsurf::cli {
 
 namespace {
@@ -12,7 +16,8 @@ extern "C" void onStopSignal(int sig) {
 }
 }  // namespace
 
-StopSignals::StopSignals() {
+StopSignals::StopSignals(double graceSeconds, std::function<void()> onGiveUp)
+    : m_graceSeconds(graceSeconds), m_onGiveUp(std::move(onGiveUp)) {
   g_requested = false;
   g_signal = 0;
   struct sigaction sa {};
@@ -20,11 +25,32 @@ StopSignals::StopSignals() {
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, &m_oldInt);
   sigaction(SIGTERM, &sa, &m_oldTerm);
+  m_watchdog = std::thread([this] { watch(); });
 }
 
 StopSignals::~StopSignals() {
+  {
+    std::lock_guard lock(m_mutex);
+    m_finished = true;
+  }
+  m_done.notify_all();
+  m_watchdog.join();
   sigaction(SIGINT, &m_oldInt, nullptr);
   sigaction(SIGTERM, &m_oldTerm, nullptr);
+}
+
+// A signal handler can only set a flag, so a thread watches it: polling every 20 ms costs
+// nothing measurable and bounds the reaction time.
+void StopSignals::watch() {
+  using namespace std::chrono;
+  std::unique_lock lock(m_mutex);
+  while (!m_done.wait_for(lock, milliseconds(20), [&] { return m_finished || g_requested.load(); })) {
+  }
+  if (m_finished) return;
+  const auto grace = duration<double>(m_graceSeconds);
+  if (m_done.wait_for(lock, grace, [&] { return m_finished; })) return;
+  if (m_onGiveUp) m_onGiveUp();
+  ::_exit(exitCode() != 0 ? exitCode() : 130);
 }
 
 const std::atomic<bool>& StopSignals::requested() const { return g_requested; }

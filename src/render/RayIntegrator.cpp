@@ -8,6 +8,7 @@
 
 #include "field/CellRaySampler.h"
 #include "lattice/CellWalker.h"
+#include "render/WorkEstimate.h"
 #include "surface/RayTriangle.h"
 
 namespace voxsurf {
@@ -32,21 +33,7 @@ double boxEntry(const Box3& b, const Vec3& o, const Vec3& d) {
 }
 }  // namespace
 
-double defaultStep(const Volume& volume) {
-  const Lattice& lattice = volume.lattice();
-  const Affine3 toWorld = volume.worldToVolume().inverse();
-  double best = kInf;
-  for (int a = 0; a < 3; ++a) {
-    Vec3 axis;
-    axis[std::size_t(a)] = 1.0;
-    const double worldPerUnit = length(toWorld.linear(axis));
-    std::vector<double> w;
-    for (int i = 0; i < lattice.cellCount(a); ++i) w.push_back(lattice.coord(a, i + 1) - lattice.coord(a, i));
-    std::nth_element(w.begin(), w.begin() + std::ptrdiff_t(w.size() / 2), w.end());
-    best = std::min(best, w[w.size() / 2] * worldPerUnit);
-  }
-  return 0.5 * best;
-}
+double defaultStep(const Volume& volume) { return chooseDefaultStep(volume).step; }
 
 std::shared_ptr<const BrickTable> makeBrickTable(const RenderScene& scene, const RenderSettings& settings) {
   if (!scene.volume || !scene.transferFunction.anyOpacity() || settings.sampling != Sampling::Lattice ||

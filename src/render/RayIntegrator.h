@@ -102,7 +102,7 @@ class RayIntegrator {
 /// Build it once per frame into RenderScene::bricks so every view shares it.
 std::shared_ptr<const BrickTable> makeBrickTable(const RenderScene& scene, const RenderSettings& settings);
 
-/// The default step for `step == 0`: half the smallest per-axis median cell width, in world units.
+/// The default step for `step == 0`, in world units: chooseDefaultStep() (render/WorkEstimate.h).
 double defaultStep(const Volume& volume);
 
 }  // namespace voxsurf

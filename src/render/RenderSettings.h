@@ -16,7 +16,7 @@ enum class Sampling {
 struct RenderSettings {
   int width = 640;
   int height = 360;
-  double step = 0.0;                  ///< volume sampling distance, world units; 0 = half the smallest cell
+  double step = 0.0;                  ///< volume sampling distance, world units; 0 = defaultStep()
   bool showVolumeInside = false;      ///< sample the volume inside solids too (paper's INflag variation)
   Rgb background{0, 0, 0};            ///< composited under the image only for previews; EXR alpha stays
   float terminationOpacity = 0.999f;  ///< early ray termination threshold
@@ -28,6 +28,9 @@ struct RenderSettings {
   bool skipEmpty = true;
   int threads = 0;  ///< 0 = all hardware threads
   Sampling sampling = Sampling::Lattice;
+  /// The work bound (render/WorkEstimate.h): a frame whose estimated volume samples exceed it
+  /// is refused before rendering; 0 = no bound.
+  double maxSamples = 1e11;
 };
 
 }  // namespace voxsurf

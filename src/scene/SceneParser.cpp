@@ -1,5 +1,7 @@
 #include "scene/SceneParser.h"
 
+#include <yaml-cpp/depthguard.h>
+
 #include "base/Error.h"
 #include "scene/AnimationParser.h"
 
@@ -226,6 +228,7 @@ struct Parser {
     s.threads = r.get<int>("threads", s.threads, Range::atLeast(0));
     s.sampling = r.getEnum("sampling", s.sampling,
                            {{"lattice", Sampling::Lattice}, {"cell_pieces", Sampling::CellPieces}});
+    s.maxSamples = r.get<double>("max_samples", s.maxSamples, Range::atLeast(0));
     r.finish();
   }
 
@@ -263,9 +266,34 @@ struct Parser {
   }
 };
 
+/// Line and column (1-based) of byte `offset` of `text`.
+SourceLoc locationOf(const std::string& text, std::size_t offset) {
+  SourceLoc loc;
+  loc.line = 1;
+  loc.column = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++loc.line;
+      loc.column = 1;
+    } else {
+      ++loc.column;
+    }
+  }
+  return loc;
+}
+
 YAML::Node loadYaml(const ParseContext& ctx, const std::string& text) {
+  // yaml-cpp reads a NUL as the end of a quoted escape and reports "unknown escape character".
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
+    ctx.fail(locationOf(text, nul),
+             "the scene file contains a NUL byte (0x00); a scene is YAML text: is this a binary file, or "
+             "one cut off or padded while it was written?");
   try {
     return YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    ctx.fail(toSourceLoc(e.mark), "YAML nesting deeper than " + std::to_string(e.depth() - 1) +
+                                      " levels; a scene is a few levels deep: look for unclosed '[' or "
+                                      "'{' brackets before this point");
   } catch (const YAML::ParserException& e) {
     ctx.fail(toSourceLoc(e.mark), "YAML syntax error: " + e.msg);
   }

@@ -40,7 +40,7 @@ K kCameraOrbit[] = {"center", "radius", "height", "target_height", "start_degree
 K kStereo[] = {"interaxial", "convergence", "layout"};
 K kImage[] = {"width", "height", "background"};
 K kRender[] = {"step",    "show_volume_inside", "termination_opacity", "tile_size", "index", "threads",
-               "sampling"};
+               "sampling", "max_samples"};
 K kOutput[] = {"exr", "pixel_type", "compression", "depth", "png"};
 }  // namespace
 

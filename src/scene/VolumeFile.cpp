@@ -7,6 +7,7 @@
 #include <openvdb/io/File.h>
 
 #include "vdb/VdbIo.h"
+#include "base/Error.h"
 #include "volumeio/VtkRectilinear.h"
 #include "volumeio/VtrReader.h"
 
@@ -41,6 +42,10 @@ std::shared_ptr<const Volume> loadVolumeFile(const std::filesystem::path& file, 
   const std::string ext = lowerExtension(file);
   if (ext == ".vdb") return loadVdbVolume(file, grid);
   if (ext == ".vtr") return std::make_shared<ScalarField>(readVtr(file, array));
+  if (ext == ".pvd")
+    throw InputError(file.string() +
+                     ": is a ParaView collection (.pvd) of time steps, not one volume; give it as "
+                     "volume.pvd, or give one of its data files here");
   return std::make_shared<ScalarField>(readVtkRectilinear(file, array));
 }
 

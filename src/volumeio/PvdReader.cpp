@@ -1,5 +1,7 @@
 #include "volumeio/PvdReader.h"
 
+#include <cctype>
+
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -8,7 +10,7 @@
 
 #include "base/Error.h"
 #include "base/FormatNumber.h"
-#include "volumeio/MappedFile.h"
+#include "volumeio/FileBytes.h"
 #include "volumeio/VtkText.h"
 #include "volumeio/VtrXml.h"
 
@@ -44,6 +46,12 @@ Located parseDataSet(const detail::XmlSource& src, const detail::XmlElement& e,
     src.fail(e.offset, "<DataSet> has an empty file attribute; give the data set's file name");
   const std::filesystem::path p(std::string(detail::trimmed(f)));
   out.entry.file = p.is_absolute() ? p : (baseDir / p).lexically_normal();
+  std::string ext = p.extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".pvd")
+    src.fail(e.offset, "<DataSet> file " + detail::quoteForMessage(f) +
+                           " is another ParaView collection (.pvd); collections do not nest: list the "
+                           "data file of each time step (.vtr, .vtk or .vdb) here");
   if (const std::string* part = e.attribute("part")) {
     long long v = 0;
     if (!detail::parseInteger(detail::trimmed(*part), v) || v < 0 || v > INT_MAX)
@@ -57,7 +65,7 @@ Located parseDataSet(const detail::XmlSource& src, const detail::XmlElement& e,
 }  // namespace
 
 std::vector<PvdEntry> readPvd(const std::filesystem::path& file) {
-  const detail::MappedFile bytes(file, "a .pvd file");
+  const detail::FileBytes bytes(file, "a .pvd file");
   const detail::XmlSource src(bytes.bytes(), file);
   if (detail::trimmed(bytes.bytes()).empty())
     src.fail("the file is empty; expected a ParaView collection (.pvd)");

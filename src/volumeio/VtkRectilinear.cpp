@@ -5,7 +5,7 @@
 #include <climits>
 
 #include "base/Error.h"
-#include "volumeio/MappedFile.h"
+#include "volumeio/FileBytes.h"
 #include "volumeio/NodeCoordinates.h"
 #include "volumeio/VtkRectilinearParser.h"
 #include "volumeio/VtkText.h"
@@ -212,7 +212,7 @@ void RectilinearParser::expectTokens(const Tokens& t, std::size_t n, const char*
 }  // namespace detail
 
 ScalarField readVtkRectilinear(const std::filesystem::path& file, const std::string& arrayName) {
-  const detail::MappedFile bytes(file, "a .vtk file");
+  const detail::FileBytes bytes(file, "a .vtk file");
   return detail::RectilinearParser(file, bytes.bytes(), arrayName).parse();
 }
 

@@ -6,7 +6,7 @@
 #include <climits>
 
 #include "base/Error.h"
-#include "volumeio/MappedFile.h"
+#include "volumeio/FileBytes.h"
 #include "volumeio/NodeCoordinates.h"
 #include "volumeio/VtkText.h"
 #include "volumeio/VtrDataArray.h"
@@ -291,7 +291,7 @@ class VtrParser {
 }  // namespace detail
 
 ScalarField readVtr(const std::filesystem::path& file, const std::string& arrayName) {
-  const detail::MappedFile bytes(file, "a .vtr file");
+  const detail::FileBytes bytes(file, "a .vtr file");
   return detail::VtrParser(file, bytes.bytes(), arrayName).parse();
 }
 
