@@ -33,7 +33,12 @@ std::vector<StepFile> listSteps(const AnimatedVolumeDesc& v, double fps) {
       break;
     }
     case AnimatedVolumeDesc::Source::Pvd: {
-      const auto entries = readPvd(v.path);
+      std::vector<PvdEntry> entries;
+      try {
+        entries = readPvd(v.path);
+      } catch (const InputError& e) {
+        throw InputError(v.pathLoc.where() + ": volume.pvd: " + e.what());
+      }
       if (entries.empty())
         throw InputError(v.pathLoc.where() + ": volume.pvd: the collection lists no data sets");
       int n = 0;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "base/Error.h"
 #include "meshio/MeshFileChecks.h"
 #include "meshio/TextTokens.h"
 
@@ -22,6 +23,18 @@ std::optional<std::size_t> checkStlFile(const fs::path& file) {
     const std::size_t n = std::size_t(header[80]) | std::size_t(header[81]) << 8 |
                           std::size_t(header[82]) << 16 | std::size_t(header[83]) << 24;
     if (fileSize == 84 + 50 * std::uintmax_t(n)) return n;  // binary STL
+    // Not "solid ...": OpenMesh would read it as ASCII STL and find no facets, a misleading
+    // "contains no faces" for what is a binary STL cut short (or with a wrong count).
+    std::size_t first = 0;
+    while (first < 80 &&
+           (header[first] == ' ' || header[first] == '\t' || header[first] == '\r' || header[first] == '\n'))
+      ++first;
+    if (first + 5 > 84 || std::string(reinterpret_cast<const char*>(header.data()) + first, 5) != "solid")
+      throw InputError(quotedMeshFile(file) +
+                       ": a binary STL (it does not start with 'solid') whose header counts " +
+                       std::to_string(n) + " triangle(s), " + std::to_string(84 + 50 * std::uintmax_t(n)) +
+                       " bytes, but the file has " + std::to_string(fileSize) +
+                       " bytes; the file is truncated or its count is wrong");
   }
   in.clear();
   in.seekg(0);

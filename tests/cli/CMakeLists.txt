@@ -4,5 +4,6 @@ voxsurf_tests(cli DIR ${CMAKE_CURRENT_SOURCE_DIR} LIBS voxsurf::imageio voxsurf:
 target_compile_definitions(voxsurf_cli_tests PRIVATE
   VOXSURF_BINARY="$<TARGET_FILE:voxsurf>"
   VOXSURF_VERSION="${PROJECT_VERSION}"
+  VOXSURF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VOXSURF_BOOTH_DIR="${CMAKE_BINARY_DIR}/examples/booth")
 add_dependencies(voxsurf_cli_tests voxsurf booth_data)
