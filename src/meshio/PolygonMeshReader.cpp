@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <optional>
 
 #include "base/Error.h"
+#include "meshio/FilePositions.h"
 #include "meshio/MeshFileChecks.h"
 #include "meshio/OpenMeshLog.h"
 #include "meshio/RecordingImporter.h"
@@ -44,6 +46,20 @@ std::string formatForExtension(std::string ext) {
   if (ext == ".stl") return "STL";
   if (ext == ".om") return "OM";
   return {};
+}
+
+/// OpenMesh's points are the file's coordinates rounded to float: replaces them with the
+/// file's own doubles (FilePositions.h) when those are one per vertex and each rounds to the
+/// point OpenMesh made, so a vertex order the parser got wrong can never move a vertex.
+void useFilePositions(const fs::path& file, PolygonSoup& soup) {
+  const auto exact = readFilePositions(file, soup.format);
+  if (!exact || exact->size() != soup.positions.size()) return;
+  for (std::size_t i = 0; i < exact->size(); ++i)
+    for (std::size_t a = 0; a < 3; ++a) {
+      const double e = (*exact)[i][a], p = soup.positions[i][a];
+      if (!(std::abs(e - p) <= 1e-6 * std::max(1.0, std::abs(p)))) return;
+    }
+  soup.positions = *exact;
 }
 
 }  // namespace
@@ -106,6 +122,7 @@ PolygonSoup readPolygonMesh(const fs::path& file) {
     const auto& p = mesh.point(v);
     soup.positions.push_back({p[0], p[1], p[2]});
   }
+  useFilePositions(file, soup);
   const bool hasNormals = importer.anyNormal();
   const bool hasColors = !importer.faceHasColor.empty();
   for (const auto f : mesh.faces()) {
