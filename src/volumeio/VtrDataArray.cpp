@@ -1,7 +1,5 @@
 #include "volumeio/VtrDataArray.h"
 
-#include <zlib.h>
-
 #include <algorithm>
 #include <bit>
 #include <cstdint>
@@ -16,7 +14,6 @@ namespace {
 
 // Deflate cannot expand data more than about 1032:1; a header that claims more is corrupt
 // (the check also keeps a lying header from triggering a huge allocation).
-constexpr std::uint64_t kMaxInflateRatio = 1032;
 
 /// The array being decoded, for messages.
 class ArrayContext {
@@ -77,7 +74,8 @@ class BinaryDecoder {
     std::size_t expected = 0;
     if (__builtin_mul_overflow(req.count, vtkBinarySize(m_type), &expected))
       m_ctx.fail("the value count " + std::to_string(req.count) + " is too large");
-    std::vector<T> out = m_enc.zlib ? inflate(in, expected) : plain(in, expected);
+    std::vector<T> out =
+        m_enc.compressor != VtrCompressor::None ? inflate(in, expected) : plain(in, expected);
     if (checkEnd && !in.atEnd()) {
       m_ctx.fail("more data follows the " + bytesText(expected) +
                  " its header gives; the header is wrong (a lying header); re-export the file");
@@ -136,38 +134,36 @@ class BinaryDecoder {
     std::uint64_t compressed = 0;
     for (const std::uint64_t s : sizes)
       if (__builtin_add_overflow(compressed, s, &compressed)) compressed = UINT64_MAX;
-    if (compressed < UINT64_MAX / kMaxInflateRatio && compressed * kMaxInflateRatio < expected) {
-      m_ctx.fail(
-          "its compression header gives " + bytesText(compressed) + " of zlib data for " +
-          bytesText(expected) +
-          ", more than zlib can ever inflate to; the header is corrupt (a lying header); re-export the file");
+    const std::string codec = vtrCodecName(m_enc.compressor);
+    const std::uint64_t ratio = vtrMaxRatio(m_enc.compressor);
+    if (ratio > 0 && compressed < UINT64_MAX / ratio && compressed * ratio < expected) {
+      m_ctx.fail("its compression header gives " + bytesText(compressed) + " of " + codec + " data for " +
+                 bytesText(expected) + ", more than " + codec +
+                 " can ever inflate to; the header is corrupt (a lying header); re-export the file");
     }
     std::vector<T> out(m_ctx.request().count);
     const bool direct = !swap() && sizeof(T) == vtkBinarySize(m_type) &&
                         (m_type == (std::is_same_v<T, float> ? VtkType::Float : VtkType::Double));
     std::string scratch(direct ? 0 : expected, '\0');
-    auto* dst = reinterpret_cast<Bytef*>(direct ? static_cast<void*>(out.data()) : scratch.data());
+    auto* dst = reinterpret_cast<unsigned char*>(direct ? static_cast<void*>(out.data()) : scratch.data());
     for (std::size_t i = 0; i < sizes.size(); ++i) {
-      const std::string block = "zlib block " + std::to_string(i + 1) + " of " + std::to_string(blocks);
+      const std::string block = codec + " block " + std::to_string(i + 1) + " of " + std::to_string(blocks);
       const std::uint64_t want = i + 1 == sizes.size() && last != 0 ? last : blockSize;
       const std::string_view z = in.read(std::size_t(sizes[i]));
       if (z.size() < sizes[i]) {
         truncated(block + " has " + bytesText(sizes[i]) + " by the header but only " + bytesText(z.size()) +
                   " follow before the end of " + m_where);
       }
-      uLongf got = uLongf(want);
-      const int rc =
-          ::uncompress(dst + i * blockSize, &got, reinterpret_cast<const Bytef*>(z.data()), uLong(z.size()));
-      if (rc == Z_BUF_ERROR) {
+      const BlockResult r = decompressVtrBlock(m_enc.compressor, z, dst + i * blockSize, std::size_t(want));
+      if (r.status == BlockResult::Status::TooLarge) {
         m_ctx.fail(block + " inflates to more than the " + bytesText(want) +
                    " the compression header gives (a lying header); re-export the file");
       }
-      if (rc != Z_OK) {
-        m_ctx.fail(
-            "decompression failed: " + block + " is not valid zlib data (" +
-            (rc == Z_DATA_ERROR ? std::string("corrupt or cut short") : "zlib error " + std::to_string(rc)) +
-            "); the file is damaged; re-export it");
+      if (r.status == BlockResult::Status::Corrupt) {
+        m_ctx.fail("decompression failed: " + block + " is not valid " + codec + " data (" + r.detail +
+                   "); the file is damaged; re-export it");
       }
+      const std::uint64_t got = r.bytes;
       if (got != want) {
         m_ctx.fail(block + " inflates to " + bytesText(got) + ", but the compression header gives " +
                    bytesText(want) + " (a lying header); re-export the file");

@@ -10,6 +10,7 @@
 // and data are one base64 stream, compressed header and blocks are two (the header stream
 // ends in '=' padding). format="appended" starts at `offset` bytes (raw) or characters
 // (base64) after the '_' of <AppendedData>, in the same layouts.
+#include "volumeio/VtrCodecs.h"
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -23,8 +24,8 @@ namespace voxsurf::detail {
 /// How binary data is stored, from the <VTKFile> and <AppendedData> attributes.
 struct VtrEncodingInfo {
   bool bigEndian = false;
-  bool header64 = false;  ///< header_type="UInt64"
-  bool zlib = false;      ///< compressor="vtkZLibDataCompressor"
+  bool header64 = false;                           ///< header_type="UInt64"
+  VtrCompressor compressor = VtrCompressor::None;  ///< compressor="vtk...DataCompressor"
   bool hasAppended = false;
   bool appendedBase64 = false;
   std::string_view appended;  ///< bytes after the '_' marker

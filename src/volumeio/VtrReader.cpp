@@ -95,13 +95,16 @@ class VtrParser {
     }
     m_enc.header64 = header && *header == "UInt64";
     const std::string* compressor = root.attribute("compressor");
-    if (compressor && !compressor->empty() && *compressor != "vtkZLibDataCompressor") {
-      m_src.fail(root.offset,
-                 "compressor " + quoteForMessage(*compressor) +
-                     " is not supported; only vtkZLibDataCompressor (zlib) is; re-save the "
-                     "file with zlib compression or none (ParaView: Save Data > Compressor Type)");
+    const std::optional<VtrCompressor> codec = vtrCompressorNamed(compressor ? *compressor : std::string());
+    if (!codec) {
+      m_src.fail(
+          root.offset,
+          "compressor " + quoteForMessage(*compressor) +
+              " is not supported; voxsurf reads vtkZLibDataCompressor, vtkLZ4DataCompressor and "
+              "vtkLZMADataCompressor; re-save the file with one of those or none (ParaView: Save Data > "
+              "Compressor Type)");
     }
-    m_enc.zlib = compressor && !compressor->empty();
+    m_enc.compressor = *codec;
     if (m_doc.hasAppended) {
       const std::string& enc = m_doc.appendedEncoding;
       if (enc != "raw" && enc != "base64") {

@@ -2,7 +2,9 @@
 // layouts are described in VtrDataArray.h.
 #include "volumeio/VtrWriter.h"
 
-#include <zlib.h>
+#include <stdexcept>
+
+#include "volumeio/VtrCodecs.h"
 
 #include <bit>
 #include <cerrno>
@@ -51,24 +53,24 @@ struct Blob {
 
 class BlobMaker {
  public:
-  BlobMaker(const std::filesystem::path& file, bool zlib, bool header64)
-      : m_file(file), m_zlib(zlib), m_header64(header64) {}
+  BlobMaker(const std::filesystem::path& file, detail::VtrCompressor compressor, bool header64)
+      : m_file(file), m_compressor(compressor), m_header64(header64) {}
 
   Blob make(const char* data, std::size_t bytes) const {
-    if (!m_zlib) return {words({bytes}), std::string(data, bytes)};
+    if (m_compressor == detail::VtrCompressor::None) return {words({bytes}), std::string(data, bytes)};
     std::vector<std::uint64_t> header{(bytes + kVtrZlibBlockBytes - 1) / kVtrZlibBlockBytes,
                                       kVtrZlibBlockBytes, bytes % kVtrZlibBlockBytes};
     Blob blob;
     for (std::size_t at = 0; at < bytes; at += kVtrZlibBlockBytes) {
       const std::size_t n = std::min(kVtrZlibBlockBytes, bytes - at);
-      uLongf size = compressBound(uLong(n));
-      const std::size_t old = blob.body.size();
-      blob.body.resize(old + size);
-      if (compress2(reinterpret_cast<Bytef*>(&blob.body[old]), &size,
-                    reinterpret_cast<const Bytef*>(data + at), uLong(n), Z_DEFAULT_COMPRESSION) != Z_OK)
-        throw RenderError(m_file.string() + ": zlib compression failed");
-      blob.body.resize(old + size);
-      header.push_back(size);
+      std::string block;
+      try {
+        block = detail::compressVtrBlock(m_compressor, data + at, n);
+      } catch (const std::runtime_error& e) {
+        throw RenderError(m_file.string() + ": " + e.what());
+      }
+      blob.body += block;
+      header.push_back(block.size());
     }
     blob.header = words(header);
     return blob;
@@ -92,7 +94,8 @@ class BlobMaker {
   }
 
   const std::filesystem::path& m_file;
-  bool m_zlib, m_header64;
+  detail::VtrCompressor m_compressor;
+  bool m_header64;
 };
 
 template <class T>
@@ -129,14 +132,21 @@ void writeFile(const std::filesystem::path& file, const std::string& head,
 
 void writeVtr(const std::filesystem::path& file, const ScalarField& field, VtrEncoding encoding, bool zlib,
               VtrHeaderType headerType, VtrValueType valueType) {
+  writeVtr(file, field, encoding, zlib ? VtrCompression::ZLib : VtrCompression::None, headerType, valueType);
+}
+
+void writeVtr(const std::filesystem::path& file, const ScalarField& field, VtrEncoding encoding,
+              VtrCompression compression, VtrHeaderType headerType, VtrValueType valueType) {
   const Lattice& lattice = field.lattice();
   if (lattice.totalNodes() == 0 || field.values().size() != lattice.totalNodes())
     throw InputError(file.string() + ": cannot write an empty scalar field (it has no lattice)");
   const bool ascii = encoding == VtrEncoding::Ascii;
   const bool appended = encoding == VtrEncoding::AppendedRaw || encoding == VtrEncoding::AppendedBase64;
   const bool base64Data = encoding == VtrEncoding::Base64 || encoding == VtrEncoding::AppendedBase64;
-  zlib = zlib && !ascii;
-  const BlobMaker blobs(file, zlib, headerType == VtrHeaderType::UInt64);
+  const detail::VtrCompressor codec =
+      ascii ? detail::VtrCompressor::None : detail::VtrCompressor(int(compression));
+  const bool compressed = codec != detail::VtrCompressor::None;
+  const BlobMaker blobs(file, codec, headerType == VtrHeaderType::UInt64);
   const bool f64 = valueType == VtrValueType::Float64;
   const std::vector<double> widened =
       f64 ? std::vector<double>(field.values().begin(), field.values().end()) : std::vector<double>();
@@ -148,7 +158,7 @@ void writeVtr(const std::filesystem::path& file, const ScalarField& field, VtrEn
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"RectilinearGrid\" version=\"1.0\" byte_order=\"";
   head += std::endian::native == std::endian::big ? "BigEndian" : "LittleEndian";
   head += headerType == VtrHeaderType::UInt64 ? "\" header_type=\"UInt64\"" : "\" header_type=\"UInt32\"";
-  head += zlib ? " compressor=\"vtkZLibDataCompressor\">\n" : ">\n";
+  head += compressed ? std::string(" compressor=\"") + detail::vtrCompressorName(codec) + "\">\n" : ">\n";
   head += "  <RectilinearGrid WholeExtent=\"" + extent + "\">\n    <Piece Extent=\"" + extent + "\">\n";
 
   std::vector<std::string> appendedParts;
@@ -166,9 +176,9 @@ void writeVtr(const std::filesystem::path& file, const ScalarField& field, VtrEn
       return;
     }
     const Blob blob = blobs.make(bytes.data(), bytes.size());
-    std::string data = !base64Data ? blob.header + blob.body
-                       : zlib      ? detail::encodeBase64(blob.header) + detail::encodeBase64(blob.body)
-                                   : detail::encodeBase64(blob.header + blob.body);
+    std::string data = !base64Data  ? blob.header + blob.body
+                       : compressed ? detail::encodeBase64(blob.header) + detail::encodeBase64(blob.body)
+                                    : detail::encodeBase64(blob.header + blob.body);
     if (appended) {
       head += " offset=\"" + std::to_string(offset) + "\"/>\n";
       offset += data.size();

@@ -32,6 +32,15 @@ void writeVtr(const std::filesystem::path& file, const ScalarField& field,
               VtrHeaderType headerType = VtrHeaderType::UInt64,
               VtrValueType valueType = VtrValueType::Float32);
 
+/// The compressor of the binary encodings: VTK's vtkZLibDataCompressor, vtkLZ4DataCompressor
+/// and vtkLZMADataCompressor, each block of kVtrZlibBlockBytes compressed on its own.
+enum class VtrCompression { None, ZLib, LZ4, LZMA };
+
+/// writeVtr with any of VTK's compressors (ignored for Ascii, as VTK does).
+void writeVtr(const std::filesystem::path& file, const ScalarField& field, VtrEncoding encoding,
+              VtrCompression compression, VtrHeaderType headerType = VtrHeaderType::UInt64,
+              VtrValueType valueType = VtrValueType::Float32);
+
 /// Writes a ParaView collection listing `entries` in the given order. Each file is written as
 /// given (generic format): a relative path is relative to the .pvd's directory. Throws
 /// InputError for a non-finite time, an empty file name or a negative part, RenderError when

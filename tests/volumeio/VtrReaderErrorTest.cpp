@@ -55,8 +55,12 @@ TEST(VtrReaderErrors, FileKind) {
                  {"header_type 'Int32' is not supported"});
   expectVtrError(replaced(handVtr(kRaw), "byte_order=\"LittleEndian\"", "byte_order=\"Middle\""),
                  {"byte_order 'Middle'"});
+  expectVtrError(replaced(handVtr(kRawZlib), "vtkZLibDataCompressor", "vtkBrotliDataCompressor"),
+                 {"compressor 'vtkBrotliDataCompressor' is not supported", "vtkZLibDataCompressor",
+                  "vtkLZ4DataCompressor", "vtkLZMADataCompressor"});
+  // zlib blocks labelled LZ4: decoded as LZ4, and refused as damaged LZ4 data.
   expectVtrError(replaced(handVtr(kRawZlib), "vtkZLibDataCompressor", "vtkLZ4DataCompressor"),
-                 {"compressor 'vtkLZ4DataCompressor' is not supported", "zlib"});
+                 {"is not valid LZ4 data"});
   expectVtrError(replaced(handVtr(kRaw), "encoding=\"raw\"", "encoding=\"gzip\""),
                  {"encoding 'gzip' is not supported"});
 }
