@@ -5,6 +5,7 @@
 #include <climits>
 
 #include "base/Error.h"
+#include "volumeio/CellToNodes.h"
 #include "volumeio/FileBytes.h"
 #include "volumeio/NodeCoordinates.h"
 #include "volumeio/VtkRectilinearParser.h"
@@ -43,6 +44,12 @@ ScalarField RectilinearParser::parse() {
                 " in the RECTILINEAR_GRID data set; expected DIMENSIONS, X_COORDINATES, "
                 "Y_COORDINATES, Z_COORDINATES, FIELD, POINT_DATA or CELL_DATA");
     }
+  }
+  if (!m_selected && !m_cellValues.empty()) {
+    // Cell-centred data (finite-volume output), averaged to the nodes (CellToNodes.h).
+    m_values = cellValuesToNodes(m_dims, m_cellValues);
+    m_selected = true;
+    m_selectedName = m_cellName;
   }
   if (!m_selected) failNoArray();
   return build();
@@ -142,6 +149,16 @@ std::size_t RectilinearParser::parseSectionHeader(const Tokens& t, bool pointDat
   const std::size_t count = parseCount(t[1], kw);
   if (!pointData) {
     m_sawCellData = true;
+    requireGrid("CELL_DATA");
+    const std::size_t cells =
+        std::size_t(m_dims[0] - 1) * std::size_t(m_dims[1] - 1) * std::size_t(m_dims[2] - 1);
+    if (count != cells) {
+      m_in.fail("CELL_DATA " + std::to_string(count) + " does not match DIMENSIONS " +
+                std::to_string(m_dims[0]) + " x " + std::to_string(m_dims[1]) + " x " +
+                std::to_string(m_dims[2]) + ", which has " + std::to_string(m_dims[0] - 1) + " x " +
+                std::to_string(m_dims[1] - 1) + " x " + std::to_string(m_dims[2] - 1) + " = " +
+                std::to_string(cells) + " cells; the cell count must be (nx-1)*(ny-1)*(nz-1)");
+    }
     return count;
   }
   requireGrid("POINT_DATA");

@@ -65,6 +65,17 @@ bool RectilinearParser::parseScalars(const Tokens& t, std::size_t count, bool po
   if (pointData) {
     m_available.push_back(what + (components == 1 ? "" : " (" + std::to_string(components) + " components)"));
   }
+  if (!pointData) m_available.push_back("CELL_DATA " + what);
+  // The first (or the named) single-component cell array, used if no point array is selected.
+  const bool keepCells = !pointData && components == 1 && m_cellValues.empty() && !m_selected &&
+                         (m_wanted.empty() || name == m_wanted) && isNumericVtkType(type);
+  if (keepCells) {
+    m_in.requireRoom(type, count, what);
+    m_cellValues.resize(count);
+    m_in.readValues(type, count, m_cellValues.data(), what);
+    m_cellName = name;
+    return false;
+  }
   const bool select = pointData && !m_selected && (m_wanted.empty() || name == m_wanted);
   if (!select) {
     m_in.skipValues(type, multiply(count, components, what), what);

@@ -62,6 +62,8 @@ class RectilinearParser {
   std::string m_selectedName;
   std::string m_selectedWhat;
   std::vector<float> m_values;
+  std::vector<float> m_cellValues;  ///< the CELL_DATA array used when no point array is selected
+  std::string m_cellName;
 };
 
 }  // namespace voxsurf::detail

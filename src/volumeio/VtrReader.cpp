@@ -6,6 +6,7 @@
 #include <climits>
 
 #include "base/Error.h"
+#include "volumeio/CellToNodes.h"
 #include "volumeio/FileBytes.h"
 #include "volumeio/NodeCoordinates.h"
 #include "volumeio/VtkText.h"
@@ -32,13 +33,23 @@ class VtrParser {
     const XmlElement& piece = parsePiece(grid);
     const VtrArrayDecoder decoder(m_src, m_enc);
     // The point array first: ParaView stores it first, so a cut file is reported on it.
-    const XmlElement& array = selectArray(piece);
-    const std::size_t nodes = std::size_t(m_dims[0]) * std::size_t(m_dims[1]) * std::size_t(m_dims[2]);
-    VtrArrayRequest req{&array, "PointData array '" + arrayName(array) + "'", nodes,
-                        "the Piece Extent \"" + m_extentText + "\" has " + std::to_string(m_dims[0]) + " x " +
-                            std::to_string(m_dims[1]) + " x " + std::to_string(m_dims[2]) + " = " +
-                            std::to_string(nodes) + " points"};
+    // Point data if the piece has any, else cell data (finite-volume output) averaged to the
+    // nodes (CellToNodes.h).
+    const XmlElement* pd = piece.firstChild("PointData");
+    const XmlElement* cd = piece.firstChild("CellData");
+    const bool cells =
+        !(pd && !pd->childrenNamed("DataArray").empty()) && cd && !cd->childrenNamed("DataArray").empty();
+    const XmlElement& array = selectArray(piece, cells);
+    const std::array<int, 3> n =
+        cells ? std::array<int, 3>{m_dims[0] - 1, m_dims[1] - 1, m_dims[2] - 1} : m_dims;
+    const std::size_t count = std::size_t(n[0]) * std::size_t(n[1]) * std::size_t(n[2]);
+    VtrArrayRequest req{
+        &array, std::string(cells ? "CellData" : "PointData") + " array '" + arrayName(array) + "'", count,
+        "the Piece Extent \"" + m_extentText + "\" has " + std::to_string(n[0]) + " x " +
+            std::to_string(n[1]) + " x " + std::to_string(n[2]) + " = " + std::to_string(count) +
+            (cells ? " cells" : " points")};
     std::vector<float> values = decoder.readFloats(req);
+    if (cells) values = cellValuesToNodes(m_dims, values);
     std::array<std::vector<double>, 3> coords = readCoordinates(piece, decoder);
     try {
       Lattice lattice(std::move(coords[0]), std::move(coords[1]), std::move(coords[2]));
@@ -214,19 +225,14 @@ class VtrParser {
     return coords;
   }
 
-  const XmlElement& selectArray(const XmlElement& piece) const {
-    const XmlElement* pd = piece.firstChild("PointData");
+  const XmlElement& selectArray(const XmlElement& piece, bool cells) const {
+    const std::string section = cells ? "CellData" : "PointData";
+    const XmlElement* pd = piece.firstChild(section);
     const std::vector<const XmlElement*> arrays =
         pd ? pd->childrenNamed("DataArray") : std::vector<const XmlElement*>{};
-    if (arrays.empty()) {
-      const bool cells =
-          piece.firstChild("CellData") && !piece.firstChild("CellData")->childrenNamed("DataArray").empty();
-      m_src.fail(
-          pd ? pd->offset : piece.offset,
-          cells ? "the piece has CellData but no PointData arrays; point data (one value per grid node) is "
-                  "required (ParaView: Cell Data to Point Data)"
-                : "the piece has no PointData arrays; there is no scalar field to read");
-    }
+    if (arrays.empty())
+      m_src.fail(pd ? pd->offset : piece.offset,
+                 "the piece has no PointData or CellData arrays; there is no scalar field to read");
     const std::string* scalars = pd->attribute("Scalars");
     const std::string name = !m_wanted.empty() ? m_wanted : scalars ? *scalars : std::string();
     const XmlElement* chosen = nullptr;
@@ -234,21 +240,21 @@ class VtrParser {
       for (const XmlElement* e : arrays)
         if (arrayName(*e) == name) chosen = e;
       if (!chosen) {
-        m_src.fail(pd->offset, (m_wanted.empty() ? "PointData Scalars=\"" + name + "\" names no array"
-                                                 : "no PointData array named '" + name + "'") +
+        m_src.fail(pd->offset, (m_wanted.empty() ? section + " Scalars=\"" + name + "\" names no array"
+                                                 : "no " + section + " array named '" + name + "'") +
                                    "; available: " + describeArrays(arrays));
       }
     } else {
       for (const XmlElement* e : arrays)
         if (!chosen && components(*e) == 1) chosen = e;
       if (!chosen) {
-        m_src.fail(pd->offset, "PointData has no single-component array (found " + describeArrays(arrays) +
+        m_src.fail(pd->offset, section + " has no single-component array (found " + describeArrays(arrays) +
                                    "); only scalar fields can be read");
       }
     }
     if (components(*chosen) != 1) {
       m_src.fail(chosen->offset,
-                 "PointData array '" + name + "' has " + std::to_string(components(*chosen)) +
+                 section + " array '" + name + "' has " + std::to_string(components(*chosen)) +
                      " components, but only single-component scalars are supported; pick a scalar "
                      "array (available: " +
                      describeArrays(arrays) + ")");

@@ -154,6 +154,9 @@ std::vector<BadInput> badInputCases() {
       kRender, 2, "grid.vtk");
   add(".vtk with a scalar array name not in the file", "refuses, lists the arrays",
       {{"scene.yaml", volumeScene("volume: {file: grid.vtk, array: pressure}\n")}}, kRender, 2, "pressure");
+  add(".vtk CELL_DATA whose count is not the grid's cells", "refuses, names both counts",
+      {{"grid.vtk", gridVtk("DIMENSIONS 3 3 3\n", "0 0.5 2", "CELL_DATA 27\n")}}, kRender, 2,
+      "the cell count must be (nx-1)*(ny-1)*(nz-1)");
   // --- VTK XML .vtr -----------------------------------------------------------------------
   add(".vtr cut off in the middle", "refuses, names the file",
       {{"v.vtr", vtr("0 1 0 1 0 1", kVtrValues).substr(0, 200)},

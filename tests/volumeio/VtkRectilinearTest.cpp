@@ -269,9 +269,10 @@ TEST_P(ManyArrays, SelectsSingleComponentFieldArrayByName) {
 
 TEST_P(ManyArrays, MissingNameListsAvailableArrays) {
   const auto file = write();
-  expectInputError([&] { readVtkRectilinear(file, "cellval"); },
-                   {file.string(), "no POINT_DATA array named 'cellval'", "SCALARS 'pressure'",
-                    "SCALARS 'vec3' (3 components)", "SCALARS 'later'", "FIELD array 'temperature'"});
+  expectInputError([&] { readVtkRectilinear(file, "absent"); },
+                   {file.string(), "no POINT_DATA array named 'absent'", "CELL_DATA SCALARS 'cellval'",
+                    "SCALARS 'pressure'", "SCALARS 'vec3' (3 components)", "SCALARS 'later'",
+                    "FIELD array 'temperature'"});
 }
 
 TEST_P(ManyArrays, RejectsMultiComponentAndStringSelections) {
@@ -394,8 +395,9 @@ TEST(VtkRectilinearErrors, MultiComponentScalars) {
 
 TEST(VtkRectilinearErrors, MissingPointData) {
   const std::string grid = kHand.substr(0, kHand.find("POINT_DATA"));
-  expectHandError("cells.vtk", grid + "CELL_DATA 2\nSCALARS c float\nLOOKUP_TABLE default\n1 2\n",
-                  {"CELL_DATA but no POINT_DATA", "point data (one value per grid node) is required"});
+  // Cell data is read (CellDataTest.cpp); its count must be the grid's cells.
+  expectHandError("cells.vtk", grid + "CELL_DATA 3\nSCALARS c float\nLOOKUP_TABLE default\n1 2 3\n",
+                  {"CELL_DATA 3 does not match DIMENSIONS 3 x 2 x 2, which has 2 x 1 x 1 = 2 cells"});
   expectHandError("nodata.vtk", grid, {"no POINT_DATA section"});
   expectHandError("noz.vtk", replaced(kHand, "Z_COORDINATES 2 int\n10 20\n", ""),
                   {"Z_COORDINATES is missing; it must come before POINT_DATA"});

@@ -135,7 +135,7 @@ TEST(VtrReaderErrors, ArraySelection) {
   const std::string cells = good.substr(0, a) + good.substr(b);
   expectVtrError(replaced(replaced(cells, "<PointData Scalars=\"density\">", "<CellData>"), "</PointData>",
                           "</CellData>"),
-                 {"no PointData arrays"});
+                 {"no PointData or CellData arrays"});
   expectVtrError(replaced(good, "type=\"Float32\" Name=\"density\"", "type=\"String\" Name=\"density\""),
                  {"unsupported data type 'String'", "Float32, Float64"});
   expectVtrError(replaced(good, "format=\"ascii\"", "format=\"hex\""), {"unsupported format 'hex'"});
