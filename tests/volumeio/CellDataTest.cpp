@@ -68,7 +68,9 @@ void expectAveraged(const ScalarField& f) {
         const double got = f.values()[std::size_t(i + kNx * (j + kNy * k))];
         EXPECT_NEAR(got, expectedNode(i, j, k), 1e-5) << i << " " << j << " " << k;
         const bool interior = i > 0 && i < kNx - 1 && j > 0 && j < kNy - 1 && k > 0 && k < kNz - 1;
-        if (interior) EXPECT_NEAR(got, linear(kX0 + kH * i, kY0 + kH * j, kZ0 + kH * k), 1e-5);
+        if (interior) {
+          EXPECT_NEAR(got, linear(kX0 + kH * i, kY0 + kH * j, kZ0 + kH * k), 1e-5);
+        }
       }
 }
 
