@@ -44,7 +44,9 @@ A still image is a one-frame animation: every scene, whatever its volume kind (.
 .vdb, sequences, .pvd) and frame count, takes the same route and honours the same flags.
 
 info prints the plan: which files, grids, time steps and index builds the frames need, and a
-memory estimate; it loads no volume data. It takes the render options that change the plan.
+memory estimate, and the work estimate of the first step the frames need (the only volume
+data it reads; a warning if render would refuse it). It takes the render options that change
+the plan.
 
 The scene file format is documented in docs/scene-reference.md.
 Exit codes: 0 success, 2 bad scene, arguments or input data, 1 render or I/O failure,
