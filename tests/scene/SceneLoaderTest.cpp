@@ -65,6 +65,7 @@ render:
   index: minmax
   threads: 3
   sampling: cell_pieces
+  max_samples: 2.5e9
 output:
   exr: renders/full.exr
   pixel_type: float
@@ -209,6 +210,7 @@ TEST(SceneLoader, FullSceneRoundTripsEveryValue) {
   EXPECT_EQ(r.indexBuilder, IndexBuilder::MinMax);
   EXPECT_EQ(r.threads, 3);
   EXPECT_EQ(r.sampling, Sampling::CellPieces);
+  EXPECT_EQ(r.maxSamples, 2.5e9);
 
   EXPECT_EQ(s.output.exr, dir / "renders/full.exr");
   EXPECT_EQ(s.output.exrOptions.pixelType, ExrPixelType::Float);
@@ -269,6 +271,7 @@ TEST(SceneLoader, MinimalSceneGetsTheDocumentedDefaults) {
   EXPECT_EQ(s.settings.tileSize, 16);
   EXPECT_EQ(s.settings.indexBuilder, IndexBuilder::Exact);
   EXPECT_EQ(s.settings.sampling, Sampling::Lattice);
+  EXPECT_EQ(s.settings.maxSamples, 1e11);
   EXPECT_EQ(s.settings.threads, 0);
 
   EXPECT_EQ(s.output.exr, dir / "out/minimal.exr");
