@@ -39,8 +39,8 @@ K kCameraOrbit[] = {"center", "radius", "height", "target_height", "start_degree
                     "turns"};
 K kStereo[] = {"interaxial", "convergence", "layout"};
 K kImage[] = {"width", "height", "background"};
-K kRender[] = {"step",    "show_volume_inside", "termination_opacity", "tile_size", "index", "threads",
-               "sampling", "max_samples"};
+K kRender[] = {"step",    "show_volume_inside", "termination_opacity", "tile_size", "index",
+               "threads", "sampling",           "max_samples"};
 K kOutput[] = {"exr", "pixel_type", "compression", "depth", "png"};
 }  // namespace
 
