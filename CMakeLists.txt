@@ -55,7 +55,7 @@ endif()
 # shading's Material per object; imageio's ExrWriter.h uses Imath matrices).
 voxsurf_module(base)
 voxsurf_module(lattice   DEPS voxsurf::base)
-voxsurf_module(field     DEPS voxsurf::lattice)
+voxsurf_module(field     DEPS voxsurf::lattice TBB::tbb)
 voxsurf_module(shading   DEPS voxsurf::base)
 voxsurf_module(surface   DEPS voxsurf::lattice voxsurf::shading)
 voxsurf_module(render    DEPS voxsurf::field voxsurf::surface voxsurf::shading TBB::tbb)

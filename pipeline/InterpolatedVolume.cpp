@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <vector>
 
 #include "base/Error.h"
 
@@ -57,6 +58,26 @@ bool InterpolatedVolume::loadCellValues(const CellIndex& c, float value[8], Volu
   if (!okA || !okB) return false;
   const float w = float(m_w), u = 1.0f - w;
   for (int n = 0; n < 8; ++n) value[n] = u * value[n] + w * b[n];
+  return true;
+}
+
+bool InterpolatedVolume::loadNodes(const CellIndex& first, const CellIndex& count, float* values,
+                                   Vec3f* gradients, VolumeAccessor* accessor) const {
+  auto* pa = static_cast<PairAccessor*>(accessor);
+  const std::size_t n = std::size_t(count[0]) * std::size_t(count[1]) * std::size_t(count[2]);
+  thread_local std::vector<float> valuesB;
+  thread_local std::vector<Vec3f> gradientsB;
+  valuesB.resize(n);
+  if (gradients) gradientsB.resize(n);
+  if (!m_a->loadNodes(first, count, values, gradients, pa ? pa->a.get() : nullptr) ||
+      !m_b->loadNodes(first, count, valuesB.data(), gradients ? gradientsB.data() : nullptr,
+                      pa ? pa->b.get() : nullptr))
+    return false;
+  const float w = float(m_w), u = 1.0f - w;  // the blend loadCell uses
+  for (std::size_t i = 0; i < n; ++i) {
+    values[i] = u * values[i] + w * valuesB[i];
+    if (gradients) gradients[i] = gradients[i] * u + gradientsB[i] * w;
+  }
   return true;
 }
 

@@ -19,6 +19,8 @@ class InterpolatedVolume : public Volume {
   std::unique_ptr<VolumeAccessor> makeAccessor() const override;
   bool loadCell(const CellIndex& c, CellData& out, VolumeAccessor* accessor) const override;
   bool loadCellValues(const CellIndex& c, float value[8], VolumeAccessor* accessor) const override;
+  bool loadNodes(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,
+                 VolumeAccessor* accessor) const override;
   /// The union of both steps' ranges (a blend lies between them; its gradient is at most the
   /// larger bound); data only where both have it.
   BlockRange blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,

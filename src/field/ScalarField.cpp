@@ -5,6 +5,9 @@
 #include <limits>
 #include <sstream>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "base/Error.h"
 
 namespace voxsurf {
@@ -32,14 +35,13 @@ ScalarField::ScalarField(Lattice lattice, std::vector<float> values, std::string
     m_min = std::min(m_min, v);
     m_max = std::max(m_max, v);
   }
-  computeGradients();
 }
 
 // Non-uniform central differences: for nodes x_{i-1} < x_i < x_{i+1} with spacings h0, h1 the
 // second-order estimate is  f' = (h0^2 f_{i+1} - h1^2 f_{i-1} + (h1^2 - h0^2) f_i) / (h0 h1 (h0 + h1)),
 // exact for quadratics. One-sided first-order differences at the border and next to NaN nodes.
 // Weights are precomputed per axis and index; the loop walks memory with fixed strides.
-void ScalarField::computeGradients() {
+void ScalarField::computeGradients() const {
   const int n[3] = {m_lattice.nodeCount(0), m_lattice.nodeCount(1), m_lattice.nodeCount(2)};
   // Central: h0^2, h1^2 and the denominator (one division, as in the formula above, so exact
   // cases stay exact); one-sided: 1/h.
@@ -63,31 +65,35 @@ void ScalarField::computeGradients() {
   const std::ptrdiff_t stride[3] = {1, std::ptrdiff_t(n[0]), std::ptrdiff_t(n[0]) * std::ptrdiff_t(n[1])};
   m_gradients.assign(m_values.size(), Vec3f{});
   const float* v = m_values.data();
-  std::size_t id = 0;
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i, ++id) {
-        const double f = v[id];
-        if (std::isnan(f)) continue;
-        const int idx[3] = {i, j, k};
-        Vec3f g;
-        for (int a = 0; a < 3; ++a) {
-          const Weights3& c = w[a][std::size_t(idx[a])];
-          const bool hasLo = idx[a] > 0 && !std::isnan(v[std::ptrdiff_t(id) - stride[a]]);
-          const bool hasHi = idx[a] + 1 < n[a] && !std::isnan(v[std::ptrdiff_t(id) + stride[a]]);
-          double d = 0;
-          if (hasLo && hasHi)
-            d = (c.h0sq * v[std::ptrdiff_t(id) + stride[a]] - c.h1sq * v[std::ptrdiff_t(id) - stride[a]] +
-                 (c.h1sq - c.h0sq) * f) /
-                c.den;
-          else if (hasHi)
-            d = (v[std::ptrdiff_t(id) + stride[a]] - f) * c.invHi;
-          else if (hasLo)
-            d = (f - v[std::ptrdiff_t(id) - stride[a]]) * c.invLo;
-          g[std::size_t(a)] = float(d);
+  // Slabs of k in parallel: each node's gradient depends only on the values.
+  tbb::parallel_for(tbb::blocked_range<int>(0, n[2]), [&](const tbb::blocked_range<int>& ks) {
+    for (int k = ks.begin(); k < ks.end(); ++k)
+      for (int j = 0; j < n[1]; ++j) {
+        std::size_t id = m_lattice.nodeId(0, j, k);
+        for (int i = 0; i < n[0]; ++i, ++id) {
+          const double f = v[id];
+          if (std::isnan(f)) continue;
+          const int idx[3] = {i, j, k};
+          Vec3f g;
+          for (int a = 0; a < 3; ++a) {
+            const Weights3& c = w[a][std::size_t(idx[a])];
+            const bool hasLo = idx[a] > 0 && !std::isnan(v[std::ptrdiff_t(id) - stride[a]]);
+            const bool hasHi = idx[a] + 1 < n[a] && !std::isnan(v[std::ptrdiff_t(id) + stride[a]]);
+            double d = 0;
+            if (hasLo && hasHi)
+              d = (c.h0sq * v[std::ptrdiff_t(id) + stride[a]] - c.h1sq * v[std::ptrdiff_t(id) - stride[a]] +
+                   (c.h1sq - c.h0sq) * f) /
+                  c.den;
+            else if (hasHi)
+              d = (v[std::ptrdiff_t(id) + stride[a]] - f) * c.invHi;
+            else if (hasLo)
+              d = (f - v[std::ptrdiff_t(id) - stride[a]]) * c.invLo;
+            g[std::size_t(a)] = float(d);
+          }
+          m_gradients[id] = g;
         }
-        m_gradients[id] = g;
       }
+  });
 }
 
 namespace {
@@ -120,6 +126,7 @@ FieldSample ScalarField::sample(const CellIndex& c, const Vec3& p) const {
   const Weights W = cellWeights(m_lattice, c, p);
   const double u = W.w[0], v = W.w[1], w = W.w[2];
   FieldSample s;
+  const std::vector<Vec3f>& grads = gradients();
   double val = 0;
   Vec3 grad;
   for (int dk = 0; dk < 2; ++dk)
@@ -128,7 +135,7 @@ FieldSample ScalarField::sample(const CellIndex& c, const Vec3& p) const {
         const double wt = (di ? u : 1 - u) * (dj ? v : 1 - v) * (dk ? w : 1 - w);
         const std::size_t id = m_lattice.nodeId(c[0] + di, c[1] + dj, c[2] + dk);
         val += wt * m_values[id];
-        grad += Vec3(m_gradients[id]) * wt;
+        grad += Vec3(grads[id]) * wt;
       }
   s.value = float(val);
   s.gradient = Vec3f(grad);
@@ -136,11 +143,12 @@ FieldSample ScalarField::sample(const CellIndex& c, const Vec3& p) const {
 }
 
 bool ScalarField::loadCell(const CellIndex& c, CellData& out, VolumeAccessor*) const {
+  const std::vector<Vec3f>& grads = gradients();
   bool finite = true;
   for (int n = 0; n < 8; ++n) {
     const std::size_t id = m_lattice.nodeId(c[0] + (n & 1), c[1] + ((n >> 1) & 1), c[2] + ((n >> 2) & 1));
     out.value[n] = m_values[id];
-    out.gradient[n] = m_gradients[id];
+    out.gradient[n] = grads[id];
     finite = finite && !std::isnan(out.value[n]);
   }
   return finite;  // a no-data corner makes the whole cell transparent (the NaN policy)
@@ -162,6 +170,7 @@ bool ScalarField::loadCellValues(const CellIndex& c, float value[8], VolumeAcces
 BlockRange ScalarField::blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,
                                    VolumeAccessor*) const {
   BlockRange r;
+  const Vec3f* grads = withGradient ? gradients().data() : nullptr;
   for (int k = first[2]; k <= end[2]; ++k)
     for (int j = first[1]; j <= end[1]; ++j) {
       const std::size_t row = m_lattice.nodeId(0, j, k);
@@ -174,10 +183,35 @@ BlockRange ScalarField::blockRange(const CellIndex& first, const CellIndex& end,
         r.anyData = true;
         r.lo = std::min(r.lo, v);
         r.hi = std::max(r.hi, v);
-        if (withGradient) r.maxGradient = std::max(r.maxGradient, length(m_gradients[row + std::size_t(i)]));
+        if (withGradient) r.maxGradient = std::max(r.maxGradient, length(grads[row + std::size_t(i)]));
       }
     }
   return r;
+}
+
+bool ScalarField::loadNodes(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,
+                            VolumeAccessor*) const {
+  const Vec3f* grads = gradients ? this->gradients().data() : nullptr;
+  std::size_t out = 0;
+  bool finite = true;
+  for (int k = 0; k < count[2]; ++k)
+    for (int j = 0; j < count[1]; ++j) {
+      const std::size_t row = m_lattice.nodeId(first[0], first[1] + j, first[2] + k);
+      for (int i = 0; i < count[0]; ++i, ++out) {
+        values[out] = m_values[row + std::size_t(i)];
+        finite = finite && !std::isnan(values[out]);
+        if (grads) gradients[out] = grads[row + std::size_t(i)];
+      }
+    }
+  return finite;
+}
+
+bool ScalarField::denseNodes(bool withGradient, DenseNodes& out) const {
+  out.values = m_values.data();
+  out.gradients = withGradient ? gradients().data() : nullptr;
+  out.strideY = std::ptrdiff_t(m_lattice.nodeCount(0));
+  out.strideZ = out.strideY * std::ptrdiff_t(m_lattice.nodeCount(1));
+  return true;
 }
 
 float ScalarField::valueAt(const Vec3& p, VolumeAccessor*) const {

@@ -7,6 +7,8 @@
 // transparent; node gradients skip NaN neighbours (one-sided, or zero if both are missing), so
 // finite neighbours keep finite gradients.
 #include <cstddef>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -38,11 +40,20 @@ class ScalarField : public Volume {
   BlockRange blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,
                         VolumeAccessor*) const override;
   float valueAt(const Vec3& p, VolumeAccessor*) const override;
-  std::size_t memoryBytes() const override {
-    return m_values.size() * sizeof(float) + m_gradients.size() * sizeof(Vec3f);
-  }
+  bool loadNodes(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,
+                 VolumeAccessor*) const override;
+  bool denseNodes(bool withGradient, DenseNodes& out) const override;
+  /// Values and node gradients (counted even before they are computed: the bound a resident
+  /// limit needs, and no read of a vector another thread may be filling).
+  std::size_t memoryBytes() const override { return m_values.size() * (sizeof(float) + sizeof(Vec3f)); }
   float value(int i, int j, int k) const { return m_values[m_lattice.nodeId(i, j, k)]; }
-  const Vec3f& nodeGradient(int i, int j, int k) const { return m_gradients[m_lattice.nodeId(i, j, k)]; }
+  const Vec3f& nodeGradient(int i, int j, int k) const { return gradients()[m_lattice.nodeId(i, j, k)]; }
+  /// All node gradients, x fastest. Computed on first use (thread-safe, in parallel): a scene
+  /// that shades nothing by gradient never pays for them (3 floats per node).
+  const std::vector<Vec3f>& gradients() const {
+    std::call_once(*m_gradientsOnce, [this] { computeGradients(); });
+    return m_gradients;
+  }
   const std::vector<float>& values() const { return m_values; }
   std::size_t nonFiniteCount() const { return m_nonFinite; }
   float minValue() const { return m_min; }  ///< over finite nodes
@@ -56,12 +67,14 @@ class ScalarField : public Volume {
   bool locate(const Vec3& p, CellIndex& c) const;
 
  private:
-  void computeGradients();
+  void computeGradients() const;
 
   Lattice m_lattice;
   Affine3 m_identity;
   std::vector<float> m_values;
-  std::vector<Vec3f> m_gradients;
+  // Lazy (see gradients()); the flag lives on the heap so the field stays movable.
+  std::unique_ptr<std::once_flag> m_gradientsOnce = std::make_unique<std::once_flag>();
+  mutable std::vector<Vec3f> m_gradients;
   std::string m_name;
   std::size_t m_nonFinite = 0;
   float m_min = 0, m_max = 0;

@@ -12,6 +12,31 @@ bool Volume::loadCellValues(const CellIndex& c, float value[8], VolumeAccessor* 
   return ok;
 }
 
+bool Volume::loadNodes(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,
+                       VolumeAccessor* accessor) const {
+  // Each node through the cell that holds it as its lowest corner (or the cell below at the
+  // lattice's upper faces).
+  const Lattice& L = lattice();
+  CellData d;
+  std::size_t id = 0;
+  for (int k = 0; k < count[2]; ++k)
+    for (int j = 0; j < count[1]; ++j)
+      for (int i = 0; i < count[0]; ++i, ++id) {
+        const int node[3] = {first[0] + i, first[1] + j, first[2] + k};
+        CellIndex c{};
+        int corner = 0;
+        for (int a = 0; a < 3; ++a) {
+          const bool top = node[a] >= L.cellCount(a);
+          c[std::size_t(a)] = top ? node[a] - 1 : node[a];
+          if (top) corner |= 1 << a;
+        }
+        if (!loadCell(c, d, accessor)) return false;
+        values[id] = d.value[corner];
+        if (gradients) gradients[id] = d.gradient[corner];
+      }
+  return true;
+}
+
 BlockRange Volume::blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,
                               VolumeAccessor* accessor) const {
   BlockRange r;

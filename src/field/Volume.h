@@ -4,6 +4,7 @@
 //  - ScalarField (rectilinear, dense, lattice in world units, identity map);
 //  - VdbVolume (OpenVDB, sparse, index-space lattice, the grid's affine transform).
 // Cells are the boxes between 8 neighbouring lattice nodes; corner order is di + 2 dj + 4 dk.
+#include <cstddef>
 #include <limits>
 #include <memory>
 #include <string>
@@ -37,6 +38,14 @@ class VolumeAccessor {
   virtual ~VolumeAccessor() = default;
 };
 
+/// The node arrays of a dense volume, for samplers that index them directly: node (i, j, k) is
+/// at i + strideY j + strideZ k. `gradients` is null unless asked for.
+struct DenseNodes {
+  const float* values = nullptr;
+  const Vec3f* gradients = nullptr;
+  std::ptrdiff_t strideY = 0, strideZ = 0;
+};
+
 class Volume {
  public:
   virtual ~Volume() = default;
@@ -50,6 +59,16 @@ class Volume {
   virtual bool loadCell(const CellIndex& c, CellData& out, VolumeAccessor* accessor) const = 0;
   /// The corner values only: cheaper where no gradient is needed. Same data rule as loadCell.
   virtual bool loadCellValues(const CellIndex& c, float value[8], VolumeAccessor* accessor) const;
+  /// The values (and, when `gradients` is not null, the node gradients loadCell gives) of the
+  /// nodes [first, first + count) per axis, x fastest, into count[0] count[1] count[2] entries;
+  /// false when one of them has no data (the arrays are then unspecified). The default goes
+  /// through loadCell (so it also says false where a cell it reads a node through has none); volumes override
+  /// it with something faster. Thread-safe with per-thread accessors.
+  virtual bool loadNodes(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,
+                         VolumeAccessor* accessor) const;
+  /// Dense volumes: their node arrays (gradients when `withGradient`), valid while the volume
+  /// lives; false for the others (which are read through loadNodes). Thread-safe.
+  virtual bool denseNodes(bool /*withGradient*/, DenseNodes& /*out*/) const { return false; }
   /// The range of the cells [first, end) (per axis, end exclusive). The default loads every
   /// cell; volumes override it with something faster. Thread-safe with per-thread accessors.
   virtual BlockRange blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,

@@ -74,9 +74,13 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
       axis[std::size_t(a)] = 1.0;
       const double worldPerUnit = length(toWorld.linear(axis));
       m_thin[a].resize(std::size_t(L.cellCount(a)));
-      for (int i = 0; i < L.cellCount(a); ++i)
+      m_thinBrick[a].assign(std::size_t(m_bricks->count(a)), 0);
+      for (int i = 0; i < L.cellCount(a); ++i) {
         m_thin[a][std::size_t(i)] = (L.coord(a, i + 1) - L.coord(a, i)) * worldPerUnit < m_step ? 1 : 0;
+        m_thinBrick[a][std::size_t(i / BrickTable::kSize)] |= m_thin[a][std::size_t(i)];
+      }
     }
+    if (!scene.volume->denseNodes(m_needGradient, m_dense)) m_dense = DenseNodes{};
   }
   for (const auto& o : scene.surfaces->objects()) m_anySolid = m_anySolid || o.solid;
   m_solidBounds = scene.surfaces->solidBounds();
@@ -274,8 +278,33 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
       if (volumeCell && !s.done) integrateVolume(s, cursor, span.t1, vc);
       continue;
     }
-    const std::size_t brickId = inVolume ? m_bricks->id(BrickTable::brickOf(vc)) : SIZE_MAX;
+    const CellIndex brickCoord = BrickTable::brickOf(vc);
+    const std::size_t brickId = inVolume ? m_bricks->id(brickCoord) : SIZE_MAX;
     const BrickTable::Brick* brick = inVolume ? &m_bricks->at(brickId) : nullptr;
+    // A Full brick with nothing to hit and no thin cell: sampled from its nodes, crossed in one step.
+    if (brick && brick->state == BrickTable::State::Full && !brick->triangles &&
+        scratch.history.pending() == 0 && (s.solidsInside == 0 || m_settings.showVolumeInside) &&
+        !(m_thinBrick[0][std::size_t(brickCoord[0])] | m_thinBrick[1][std::size_t(brickCoord[1])] |
+          m_thinBrick[2][std::size_t(brickCoord[2])])) {
+      CellIndex first{}, end{}, cells{};
+      for (std::size_t a = 0; a < 3; ++a) {
+        first[a] = brickCoord[a] * BrickTable::kSize;
+        end[a] = std::min(first[a] + BrickTable::kSize, grid.volumeCells[a]);
+        cells[a] = end[a] - first[a];
+      }
+      BrickNodes nodes;
+      if (brickNodes(scratch, brickId, first, cells, nodes)) {
+        if (brickId != lastBrick) closeAt(s, span.t0);  // the cut at the brick face
+        lastBrick = brickId;
+        const double tExit = brickExit(vc);
+        if (std::isnan(s.pend) && tExit > std::max(span.t0, s.tStart)) s.pend = std::max(span.t0, s.tStart);
+        if (!std::isnan(s.pend)) marchBrick(s, nodes, first, end, vc, tExit);
+        s.cur->t1 = s.prev->t1 = -1;  // the cells the Lattice sampler held are behind the ray now
+        walkEnd = std::max(span.t1, tExit);
+        if (!s.done && tExit > span.t1) walker = CellWalker(grid.lattice, s.origin, s.dir, tExit, kInf);
+        continue;
+      }
+    }
     if (!brick || brick->triangles) testTriangles(span.cell);
     const bool cutFaces = !inVolume || brick->state == BrickTable::State::Partial || thinCell(vc);
     std::swap(s.prev, s.cur);  // the pointers: the cell data stays where it is

@@ -12,7 +12,10 @@
 // in the data, and thin cells are still sampled. CellPieces: also at every cell face. Partial
 // pieces before a hit or the grid exit are integrated, not dropped (2nd-order convergence).
 // Bricks that are Empty under the transfer function and hold no triangles are crossed in one
-// step of the walk.
+// step of the walk. A Full brick without triangles or thin cells, met with no hit pending, is
+// also crossed in one step: its pieces (the same cuts) are sampled straight from the brick's
+// nodes (BrickNodeCache.h), trilinearly as ScalarField::sampleValue blends, with no per-cell
+// set-up; the hit history cannot hold a hit inside it, as no triangle overlaps it.
 //
 // Inside state: one depth counter per solid object. Rays whose start lies inside the solids'
 // bounding box are extended backwards to outside it; crossings on that unseen prefix only
@@ -23,6 +26,7 @@
 #include <vector>
 
 #include "base/Color.h"
+#include "render/BrickNodeCache.h"
 #include "render/RenderScene.h"
 #include "render/RenderSettings.h"
 #include "shading/Shader.h"
@@ -42,7 +46,8 @@ struct RayScratch {
   const Volume* accessorOwner = nullptr;
   std::uint64_t samples = 0;  ///< volume samples taken (statistics)
   std::uint64_t triangleTests = 0;
-  std::uint64_t cellsVisited = 0;  ///< walk steps (a crossed empty brick counts once)
+  std::uint64_t cellsVisited = 0;  ///< walk steps (a crossed empty or sampled brick counts once)
+  BrickNodeCache brickNodes;       ///< for sparse volumes' Full bricks
 
   void prepare(std::size_t triangles, std::size_t objects, const Volume* volume) {
     if (volume != accessorOwner) {
@@ -81,6 +86,13 @@ class RayIntegrator {
   void march(RayState& s, double a, double b, bool close) const;
   void closeAt(RayState& s, double t) const;
   void samplePiece(RayState& s, double p0, double p1) const;
+  /// Brick sampler: the pieces of [pend, b] (closed at b) inside the brick of cells [lo, hi).
+  void marchBrick(RayState& s, const BrickNodes& nodes, const CellIndex& lo, const CellIndex& hi,
+                  CellIndex cell, double b) const;
+  /// Transfer function, shading and compositing of one sample (midpoint `mid`, length `len`).
+  void addSample(RayState& s, float value, const Vec3f& grad, double len, double mid) const;
+  bool brickNodes(RayScratch& scratch, std::size_t brickId, const CellIndex& first, const CellIndex& cells,
+                  BrickNodes& out) const;
   void loadMarchCell(RayState& s, MarchCell& c) const;
   bool thinCell(const CellIndex& volumeCell) const;
   void shadeHit(RayState& s, const SurfaceHit& h) const;
@@ -95,6 +107,8 @@ class RayIntegrator {
   bool m_needGradient = false;
   std::shared_ptr<const BrickTable> m_bricks;  ///< Lattice sampling with a volume
   std::vector<std::uint8_t> m_thin[3];         ///< per axis and cell: narrower than the step
+  std::vector<std::uint8_t> m_thinBrick[3];    ///< per axis and brick: holds a thin cell
+  DenseNodes m_dense;                          ///< a dense volume's arrays (values null: sparse)
 };
 
 /// The brick table the Lattice sampler uses for `scene` under `settings` (null where it uses

@@ -106,6 +106,10 @@ void RayIntegrator::samplePiece(RayState& s, double p0, double p1) const {
                         s.scratch->accessor.get()))
       return;
   }
+  addSample(s, value, grad, len, mid);
+}
+
+void RayIntegrator::addSample(RayState& s, float value, const Vec3f& grad, double len, double mid) const {
   const TransferFunction& tf = m_scene.transferFunction;
   const TfSample ts = m_needGradient ? tf.evaluate(value, length(grad)) : tf.lookup(value);
   if (!(ts.sigma > 0)) return;
@@ -113,6 +117,81 @@ void RayIntegrator::samplePiece(RayState& s, double p0, double p1) const {
   const Rgb color = m_shader.shadeVolume(ts.color, grad, s.viewDir, mid, m_scene.volumeShading);
   s.composite(color, alpha, mid);
   if (s.transmittance <= 1.0 - double(m_settings.terminationOpacity) || s.transmittance <= 0.0) s.done = true;
+}
+
+bool RayIntegrator::brickNodes(RayScratch& scratch, std::size_t brickId, const CellIndex& first,
+                               const CellIndex& cells, BrickNodes& out) const {
+  if (m_dense.values) {  // a dense volume's own arrays: nothing to load
+    out.values = m_dense.values;
+    out.gradients = m_dense.gradients;
+    out.strideY = m_dense.strideY;
+    out.strideZ = m_dense.strideZ;
+    out.base = CellIndex{0, 0, 0};
+    return true;
+  }
+  return scratch.brickNodes.get(*m_scene.volume, scratch.accessor.get(), brickId, first, cells,
+                                m_needGradient, out);
+}
+
+void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellIndex& lo, const CellIndex& hi,
+                               CellIndex cell, double b) const {
+  const Lattice& L = m_scene.volume->lattice();
+  const double* coord[3] = {L.coords(0).data(), L.coords(1).data(), L.coords(2).data()};
+  const float* v = nodes.values;
+  const std::ptrdiff_t sy = nodes.strideY, sz = nodes.strideZ;
+  // One piece: the cell holding its midpoint (tracked per axis; the points move monotonically
+  // along the ray), then ScalarField::sampleValue's blend on the real corner coordinates.
+  auto piece = [&](double p0, double p1) {
+    const double len = p1 - p0;
+    if (!(len > 0)) return;
+    const double mid = 0.5 * (p0 + p1);
+    const Vec3 p = s.origin + s.dir * mid;
+    double w[3];
+    for (std::size_t a = 0; a < 3; ++a) {
+      int i = cell[a];
+      const double* c = coord[a];
+      while (i + 1 < hi[a] && p[a] >= c[i + 1]) ++i;
+      while (i > lo[a] && p[a] < c[i]) --i;
+      cell[a] = i;
+      w[a] = std::clamp((p[a] - c[i]) / (c[i + 1] - c[i]), 0.0, 1.0);
+    }
+    const std::ptrdiff_t n0 =
+        (cell[0] - nodes.base[0]) + sy * (cell[1] - nodes.base[1]) + sz * (cell[2] - nodes.base[2]);
+    const double u = w[0], vv = w[1], ww = w[2];
+    const double c00 = v[n0] * (1 - u) + v[n0 + 1] * u;
+    const double c10 = v[n0 + sy] * (1 - u) + v[n0 + sy + 1] * u;
+    const double c01 = v[n0 + sz] * (1 - u) + v[n0 + sz + 1] * u;
+    const double c11 = v[n0 + sy + sz] * (1 - u) + v[n0 + sy + sz + 1] * u;
+    const float value = float((c00 * (1 - vv) + c10 * vv) * (1 - ww) + (c01 * (1 - vv) + c11 * vv) * ww);
+    Vec3f grad{};
+    if (m_needGradient) {
+      Vec3 g;
+      for (int dk = 0; dk < 2; ++dk)
+        for (int dj = 0; dj < 2; ++dj)
+          for (int di = 0; di < 2; ++di) {
+            const double wt = (di ? u : 1 - u) * (dj ? vv : 1 - vv) * (dk ? ww : 1 - ww);
+            g += Vec3(nodes.gradients[n0 + di + sy * dj + sz * dk]) * wt;
+          }
+      grad = Vec3f(g);
+    }
+    ++s.scratch->samples;
+    addSample(s, value, grad, len, mid);
+  };
+  // The pieces of march(s, pend, b, true): at the global step lattice, closed at b.
+  const double step = m_step;
+  double k = std::floor((s.pend - s.tStart) / step);
+  while (!s.done) {
+    const double p1 = s.tStart + (k + 1) * step;
+    k += 1;
+    if (p1 <= s.pend) continue;  // rounding at a lattice point
+    if (p1 > b) break;
+    piece(s.pend, p1);
+    s.pend = p1;
+  }
+  if (!s.done && b > s.pend) {
+    piece(s.pend, b);
+    s.pend = b;
+  }
 }
 
 }  // namespace voxsurf

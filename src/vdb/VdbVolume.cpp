@@ -273,6 +273,79 @@ BlockRange VdbVolume::blockRange(const CellIndex& first, const CellIndex& end, b
 }
 
 template <typename Acc>
+bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,
+                              Acc& acc) const {
+  // The block's voxels, grown by one voxel for the gradients' neighbours, read leaf by leaf
+  // into a local box (NaN: no data), then the same differences as nodeGradient.
+  const int grow = gradients ? 1 : 0;
+  const openvdb::Coord lo = m_origin + openvdb::Coord(first[0], first[1], first[2]);
+  const openvdb::Coord glo = lo.offsetBy(-grow);
+  const int n[3] = {count[0] + 2 * grow, count[1] + 2 * grow, count[2] + 2 * grow};
+  const openvdb::Coord ghi = glo + openvdb::Coord(n[0] - 1, n[1] - 1, n[2] - 1);
+  thread_local std::vector<float> box;
+  box.assign(std::size_t(n[0]) * std::size_t(n[1]) * std::size_t(n[2]), kNaN);
+  const auto at = [&](int x, int y, int z) -> float& {
+    return box[std::size_t(x - glo.x()) +
+               std::size_t(n[0]) * (std::size_t(y - glo.y()) + std::size_t(n[1]) * std::size_t(z - glo.z()))];
+  };
+  constexpr int L = openvdb::FloatTree::LeafNodeType::DIM;
+  for (int bx = glo.x() & ~(L - 1); bx <= ghi.x(); bx += L)
+    for (int by = glo.y() & ~(L - 1); by <= ghi.y(); by += L)
+      for (int bz = glo.z() & ~(L - 1); bz <= ghi.z(); bz += L) {
+        const openvdb::Coord origin(bx, by, bz);
+        const auto* leaf = acc.probeConstLeaf(origin);
+        float tileValue = 0;
+        const bool tileOn = leaf ? false : acc.probeValue(origin, tileValue);
+        if (!leaf && !(tileOn && std::isfinite(tileValue))) continue;  // stays NaN
+        for (int z = std::max(bz, glo.z()); z <= std::min(bz + L - 1, ghi.z()); ++z)
+          for (int y = std::max(by, glo.y()); y <= std::min(by + L - 1, ghi.y()); ++y)
+            for (int x = std::max(bx, glo.x()); x <= std::min(bx + L - 1, ghi.x()); ++x) {
+              if (!leaf) {
+                at(x, y, z) = tileValue;
+                continue;
+              }
+              const auto off = leaf->coordToOffset(openvdb::Coord(x, y, z));
+              const float v = leaf->getValue(off);
+              if (leaf->isValueOn(off) && std::isfinite(v)) at(x, y, z) = v;
+            }
+      }
+  std::size_t out = 0;
+  for (int k = 0; k < count[2]; ++k)
+    for (int j = 0; j < count[1]; ++j)
+      for (int i = 0; i < count[0]; ++i, ++out) {
+        const int x = lo.x() + i, y = lo.y() + j, z = lo.z() + k;
+        const float f = at(x, y, z);
+        if (std::isnan(f)) return false;
+        values[out] = f;
+        if (!gradients) continue;
+        Vec3 g;
+        for (int a = 0; a < 3; ++a) {
+          const int dx = a == 0, dy = a == 1, dz = a == 2;
+          const float vlo = at(x - dx, y - dy, z - dz), vhi = at(x + dx, y + dy, z + dz);
+          const bool hasLo = !std::isnan(vlo), hasHi = !std::isnan(vhi);
+          double d = 0;
+          if (hasLo && hasHi)
+            d = 0.5 * (double(vhi) - double(vlo));
+          else if (hasHi)
+            d = double(vhi) - double(f);
+          else if (hasLo)
+            d = double(f) - double(vlo);
+          g[std::size_t(a)] = d;
+        }
+        gradients[out] = Vec3f(m_worldToIndex.linearTransposed(g));
+      }
+  return true;
+}
+
+bool VdbVolume::loadNodes(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,
+                          VolumeAccessor* accessor) const {
+  if (accessor)
+    return loadNodesWith(first, count, values, gradients, static_cast<VdbAccessor*>(accessor)->acc);
+  TemporaryAccessor acc(m_grid->constTree());
+  return loadNodesWith(first, count, values, gradients, acc);
+}
+
+template <typename Acc>
 float VdbVolume::valueAtWith(const Vec3& p, Acc& acc) const {
   if (!isFinite(p)) return kNaN;
   int base[3];

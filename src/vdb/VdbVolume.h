@@ -59,6 +59,10 @@ class VdbVolume : public Volume {
   /// one-sided difference is at most max - min), A the linear part of worldToVolume().
   BlockRange blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,
                         VolumeAccessor* accessor) const override;
+  /// From the leaves (and tiles) around the block, the block grown by one voxel when gradients
+  /// are asked for; the same values and gradients as loadCell.
+  bool loadNodes(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,
+                 VolumeAccessor* accessor) const override;
   /// Trilinear in the 8 voxels around the index-space point; NaN unless all are active and finite.
   float valueAt(const Vec3& indexPoint, VolumeAccessor* accessor) const override;
   const std::string& name() const override { return m_name; }
@@ -79,6 +83,9 @@ class VdbVolume : public Volume {
   float valueAtWith(const Vec3& p, Acc& acc) const;
   template <typename Acc>
   Vec3f nodeGradient(Acc& acc, const openvdb::Coord& ijk, float value) const;
+  template <typename Acc>
+  bool loadNodesWith(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,
+                     Acc& acc) const;
   template <typename Acc>
   BlockRange blockRangeWith(const CellIndex& first, const CellIndex& end, bool withGradient, Acc& acc) const;
 

@@ -41,15 +41,23 @@ class CountingVolume : public Volume {
     if (ok) ++withData;
     return ok;
   }
+  bool loadNodes(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,
+                 VolumeAccessor* a) const override {
+    ++brickLoads;
+    const bool ok = m_v.loadNodes(first, count, values, gradients, a);
+    if (!ok) ++brickLoadsWithoutData;
+    return ok;
+  }
   BlockRange blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,
                         VolumeAccessor* a) const override {
     return m_v.blockRange(first, end, withGradient, a);
   }
   float valueAt(const Vec3& p, VolumeAccessor* a) const override { return m_v.valueAt(p, a); }
   const std::string& name() const override { return m_v.name(); }
-  void reset() { calls = withData = 0; }
+  void reset() { calls = withData = brickLoads = brickLoadsWithoutData = 0; }
 
   mutable std::atomic<std::uint64_t> calls{0}, withData{0};
+  mutable std::atomic<std::uint64_t> brickLoads{0}, brickLoadsWithoutData{0};  ///< loadNodes
 
  private:
   const Volume& m_v;
@@ -184,9 +192,13 @@ TEST(VdbRender, SparseBallSamplesOnlyCellsWithAllCornersActive) {
     scratch.cellsVisited = 0;
     const RayResult r = integ.trace(o, d, 0, scratch);
     ASSERT_NEAR(r.color.a, 1 - std::exp(-rampSigma(0.5) * ref.length), 3e-6) << i;
-    // Corner data is loaded only where a sample falls, never outside the cells with data...
+    // Corner data is loaded only where a sample falls, never outside the cells with data;
+    // Full bricks (all cells with data) are loaded whole, at most once per brick crossed (each
+    // crossed brick holds a visited cell with data), and never where a node lacks data...
     EXPECT_LE(counting.withData.load(), ref.withData) << i;
     EXPECT_LE(counting.calls.load(), ref.visited) << i;
+    EXPECT_LE(counting.brickLoads.load(), ref.withData) << i;
+    EXPECT_EQ(counting.brickLoadsWithoutData.load(), 0u) << i;
     // ...and empty bricks are crossed in one walk step each: the walk costs bricks, not cells.
     EXPECT_LE(scratch.cellsVisited, ref.visited) << i;
     walkedCells += scratch.cellsVisited;
