@@ -77,6 +77,26 @@ CellWalker::CellWalker(const Lattice& lattice, const Vec3& origin, const Vec3& d
   m_done = false;
 }
 
+void CellWalker::jumpTo(double t) {
+  if (m_done || !(t > m_tCur)) return;
+  if (t >= m_tExit) {
+    m_done = true;
+    return;
+  }
+  for (int a = 0; a < 3; ++a) {
+    const std::size_t s = std::size_t(a);
+    while (m_tNext[a] <= t) {  // m_step[a] == 0 has m_tNext[a] = +inf
+      m_cell[s] += m_step[a];
+      if (m_cell[s] < 0 || m_cell[s] >= m_lattice->cellCount(a)) {
+        m_done = true;
+        return;
+      }
+      m_tNext[a] = planeT(a, m_step[a] > 0 ? m_cell[s] + 1 : m_cell[s]);
+    }
+  }
+  m_tCur = t;
+}
+
 bool CellWalker::next(CellSpan& span) {
   while (!m_done) {
     const double t1 = std::min({m_tNext[0], m_tNext[1], m_tNext[2], m_tExit});

@@ -31,6 +31,12 @@ class CellWalker {
   /// Next cell along the ray; false once the ray has left the lattice or passed tMax.
   bool next(CellSpan& span);
 
+  /// Moves the walk forward to `t` without reporting the cells in between: the next cell
+  /// reported starts at t (or the walk ends, if t is at or past the exit). The cells and plane
+  /// times are those a walker started at t would have (each axis steps while its next plane
+  /// time is <= t), for the cost of the planes crossed. t before the current position: no-op.
+  void jumpTo(double t);
+
   /// t at which the ray enters / leaves the lattice box (clipped to [tMin, tMax]);
   /// entry > exit when the ray misses.
   double entryT() const { return m_tEnter; }

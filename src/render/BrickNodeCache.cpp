@@ -11,8 +11,8 @@ bool BrickNodeCache::get(const Volume& volume, VolumeAccessor* accessor, std::si
   if (withGradient && m_gradients.empty()) m_gradients.resize(std::size_t(kSlots) * kNodes);
   // Fibonacci hashing: brick ids of a ray's neighbours differ by powers of two (the brick
   // counts), which a plain modulo would send to one slot.
-  const std::size_t s = std::size_t((std::uint64_t(brickId) * 0x9E3779B97F4A7C15ull) >> (64 - 8));
-  static_assert(kSlots == 256, "the hash takes 8 bits");
+  const std::size_t s = std::size_t((std::uint64_t(brickId) * 0x9E3779B97F4A7C15ull) >> (64 - 10));
+  static_assert(kSlots == 1024, "the hash takes 10 bits");
   Slot& slot = m_slots[s];
   float* values = m_values.data() + s * kNodes;
   Vec3f* gradients = withGradient ? m_gradients.data() + s * kNodes : nullptr;

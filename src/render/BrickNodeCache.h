@@ -22,7 +22,9 @@ struct BrickNodes {
 
 class BrickNodeCache {
  public:
-  static constexpr int kSlots = 256;       ///< a tile's rays cross ~50-150 bricks of a dense volume
+  /// A tile's rays cross ~50-150 bricks of a dense volume, and the next tile most of them again:
+  /// 1024 slots (2.9 KB of values each, 8.7 KB more with gradients) keep them.
+  static constexpr int kSlots = 1024;
   static constexpr int kNodesPerAxis = 9;  // BrickTable::kSize + 1
   static constexpr int kNodes = kNodesPerAxis * kNodesPerAxis * kNodesPerAxis;
 

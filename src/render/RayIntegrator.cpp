@@ -75,7 +75,9 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
       const double worldPerUnit = length(toWorld.linear(axis));
       m_thin[a].resize(std::size_t(L.cellCount(a)));
       m_thinBrick[a].assign(std::size_t(m_bricks->count(a)), 0);
+      m_invWidth[a].resize(std::size_t(L.cellCount(a)));
       for (int i = 0; i < L.cellCount(a); ++i) {
+        m_invWidth[a][std::size_t(i)] = 1.0 / (L.coord(a, i + 1) - L.coord(a, i));
         m_thin[a][std::size_t(i)] = (L.coord(a, i + 1) - L.coord(a, i)) * worldPerUnit < m_step ? 1 : 0;
         m_thinBrick[a][std::size_t(i / BrickTable::kSize)] |= m_thin[a][std::size_t(i)];
       }
@@ -240,7 +242,7 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
     }
   };
   // The t at which the ray leaves brick `b` (volume cells), from the index lattice's planes as
-  // the walker computes them, so a walker restarted there starts in the next cell.
+  // the walker computes them, so the walker moved there (jumpTo) is in the next cell.
   auto brickExit = [&](const CellIndex& vc) {
     double t = kInf;
     for (int a = 0; a < 3; ++a) {
@@ -301,7 +303,7 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
         if (!std::isnan(s.pend)) marchBrick(s, nodes, first, end, vc, tExit);
         s.cur->t1 = s.prev->t1 = -1;  // the cells the Lattice sampler held are behind the ray now
         walkEnd = std::max(span.t1, tExit);
-        if (!s.done && tExit > span.t1) walker = CellWalker(grid.lattice, s.origin, s.dir, tExit, kInf);
+        if (!s.done && tExit > span.t1) walker.jumpTo(tExit);
         continue;
       }
     }
@@ -328,7 +330,7 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
     if (!s.done && brick && brick->state == BrickTable::State::Empty && !brick->triangles) {
       const double tExit = brickExit(vc);
       if (tExit > span.t1) {
-        walker = CellWalker(grid.lattice, s.origin, s.dir, tExit, kInf);
+        walker.jumpTo(tExit);
         s.pend = std::numeric_limits<double>::quiet_NaN();  // the next piece starts at tExit
         walkEnd = tExit;
       }

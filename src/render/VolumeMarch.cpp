@@ -9,6 +9,16 @@
 
 namespace voxsurf {
 
+namespace {
+// 1 - exp(-x) for x > 0 (+inf: 1): exp is several times cheaper than expm1, and its
+// cancellation for small x costs at most ~1e-16 absolute, far below a float pixel's resolution;
+// below 1e-5 a Taylor polynomial keeps the relative accuracy (error < x^4 / 24).
+inline double opacityOf(double x) {
+  if (x < 1e-5) return x * (1.0 - x * (0.5 - x * (1.0 / 6.0)));
+  return 1.0 - std::exp(-x);
+}
+}  // namespace
+
 bool RayIntegrator::thinCell(const CellIndex& vc) const {
   return m_thin[0][std::size_t(vc[0])] | m_thin[1][std::size_t(vc[1])] | m_thin[2][std::size_t(vc[2])];
 }
@@ -113,7 +123,7 @@ void RayIntegrator::addSample(RayState& s, float value, const Vec3f& grad, doubl
   const TransferFunction& tf = m_scene.transferFunction;
   const TfSample ts = m_needGradient ? tf.evaluate(value, length(grad)) : tf.lookup(value);
   if (!(ts.sigma > 0)) return;
-  const double alpha = std::isinf(ts.sigma) ? 1.0 : -std::expm1(-ts.sigma * len);
+  const double alpha = opacityOf(ts.sigma * len);
   const Rgb color = m_shader.shadeVolume(ts.color, grad, s.viewDir, mid, m_scene.volumeShading);
   s.composite(color, alpha, mid);
   if (s.transmittance <= 1.0 - double(m_settings.terminationOpacity) || s.transmittance <= 0.0) s.done = true;
@@ -137,10 +147,12 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
                                CellIndex cell, double b) const {
   const Lattice& L = m_scene.volume->lattice();
   const double* coord[3] = {L.coords(0).data(), L.coords(1).data(), L.coords(2).data()};
+  const double* inv[3] = {m_invWidth[0].data(), m_invWidth[1].data(), m_invWidth[2].data()};
   const float* v = nodes.values;
   const std::ptrdiff_t sy = nodes.strideY, sz = nodes.strideZ;
   // One piece: the cell holding its midpoint (tracked per axis; the points move monotonically
-  // along the ray), then ScalarField::sampleValue's blend on the real corner coordinates.
+  // along the ray), then ScalarField::sampleValue's blend on the real corner coordinates
+  // (with the cell widths' reciprocals precomputed).
   auto piece = [&](double p0, double p1) {
     const double len = p1 - p0;
     if (!(len > 0)) return;
@@ -153,7 +165,7 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
       while (i + 1 < hi[a] && p[a] >= c[i + 1]) ++i;
       while (i > lo[a] && p[a] < c[i]) --i;
       cell[a] = i;
-      w[a] = std::clamp((p[a] - c[i]) / (c[i + 1] - c[i]), 0.0, 1.0);
+      w[a] = std::clamp((p[a] - c[i]) * inv[a][i], 0.0, 1.0);
     }
     const std::ptrdiff_t n0 =
         (cell[0] - nodes.base[0]) + sy * (cell[1] - nodes.base[1]) + sz * (cell[2] - nodes.base[2]);

@@ -65,24 +65,6 @@ TransferFunction::TransferFunction(const TransferFunctionDesc& desc)
   for (const auto& iso : m_iso) m_anyOpacity = m_anyOpacity || iso.opacity > 0;
 }
 
-TfSample TransferFunction::lookup(float value) const {
-  if (std::isnan(value)) return {};
-  // m_scale == 0 (no or one control point): constant table; avoids +-inf * 0 = NaN.
-  const double x =
-      m_scale > 0 ? std::clamp((double(value) - m_v0) * m_scale, 0.0, double(m_sigma.size() - 1)) : 0.0;
-  const std::size_t i = std::min(std::size_t(x), m_sigma.size() - 2);
-  const double u = x - double(i);
-  TfSample s;
-  s.color = m_color[i] * float(1 - u) + m_color[i + 1] * float(u);
-  const double s0 = m_sigma[i], s1 = m_sigma[i + 1];
-  // Keep +inf exact at an opacity-1 entry instead of inf*0 = NaN.
-  if (std::isinf(s0) || std::isinf(s1))
-    s.sigma = (u == 0 ? s0 : (u == 1 ? s1 : std::numeric_limits<double>::infinity()));
-  else
-    s.sigma = s0 * (1 - u) + s1 * u;
-  return s;
-}
-
 bool TransferFunction::mayBeVisible(float lo, float hi, float maxGradient) const {
   if (std::isnan(lo) || std::isnan(hi)) return false;
   // Table: entries that lookup() can blend for values in [lo, hi].

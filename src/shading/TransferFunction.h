@@ -13,6 +13,10 @@
 // Levoy iso-contours add sigma_iso = -ln(1 - alpha_levoy) / unitLength at each sample and the
 // colour is the sigma-weighted mix (weights relative to the largest sigma, so tiny sigmas from
 // denormal values never overflow; a zero or NaN gradient makes the shell the exact iso value).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "base/Color.h"
@@ -32,8 +36,24 @@ class TransferFunction {
   /// Throws InputError on unsorted points, a non-positive unit length or a bad table size.
   explicit TransferFunction(const TransferFunctionDesc& desc);
 
-  /// Table look-up only (colour and sigma from the value).
-  TfSample lookup(float value) const;
+  /// Table look-up only (colour and sigma from the value). Inline: once per volume sample.
+  TfSample lookup(float value) const {
+    if (std::isnan(value)) return {};
+    // m_scale == 0 (no or one control point): constant table; avoids +-inf * 0 = NaN.
+    const double x =
+        m_scale > 0 ? std::clamp((double(value) - m_v0) * m_scale, 0.0, double(m_sigma.size() - 1)) : 0.0;
+    const std::size_t i = std::min(std::size_t(x), m_sigma.size() - 2);
+    const double u = x - double(i);
+    TfSample s;
+    s.color = m_color[i] * float(1 - u) + m_color[i + 1] * float(u);
+    const double s0 = m_sigma[i], s1 = m_sigma[i + 1];
+    // Keep +inf exact at an opacity-1 entry instead of inf*0 = NaN.
+    if (std::isinf(s0) || std::isinf(s1))
+      s.sigma = (u == 0 ? s0 : (u == 1 ? s1 : std::numeric_limits<double>::infinity()));
+    else
+      s.sigma = s0 * (1 - u) + s1 * u;
+    return s;
+  }
   /// Table plus iso-contours (needs the gradient magnitude at the sample).
   TfSample evaluate(float value, float gradientMagnitude) const;
   bool hasIsoContours() const { return !m_iso.empty(); }

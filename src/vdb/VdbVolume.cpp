@@ -297,9 +297,10 @@ bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, fl
         float tileValue = 0;
         const bool tileOn = leaf ? false : acc.probeValue(origin, tileValue);
         if (!leaf && !(tileOn && std::isfinite(tileValue))) continue;  // stays NaN
-        for (int z = std::max(bz, glo.z()); z <= std::min(bz + L - 1, ghi.z()); ++z)
+        // x, y, z: a leaf's own memory order (z fastest), so each leaf is read in one sweep.
+        for (int x = std::max(bx, glo.x()); x <= std::min(bx + L - 1, ghi.x()); ++x)
           for (int y = std::max(by, glo.y()); y <= std::min(by + L - 1, ghi.y()); ++y)
-            for (int x = std::max(bx, glo.x()); x <= std::min(bx + L - 1, ghi.x()); ++x) {
+            for (int z = std::max(bz, glo.z()); z <= std::min(bz + L - 1, ghi.z()); ++z) {
               if (!leaf) {
                 at(x, y, z) = tileValue;
                 continue;

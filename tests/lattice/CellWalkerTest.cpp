@@ -652,3 +652,88 @@ TEST(CellWalker, EntryAndExitTimesAreClipped) {
 
 }  // namespace
 }  // namespace voxsurf
+
+namespace voxsurf {
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// jumpTo (the brick skips of the integrator): the rest of the walk is exactly that of a walker
+// started at the jump target, for targets on planes (ties, edges, vertices) and between them.
+// ---------------------------------------------------------------------------------------------
+std::vector<CellSpan> drain(CellWalker& w) {
+  std::vector<CellSpan> out;
+  CellSpan s;
+  while (w.next(s)) out.push_back(s);
+  return out;
+}
+
+TEST(CellWalker, JumpToContinuesExactlyAsAWalkerStartedThere) {
+  std::mt19937_64 rng(77);
+  std::uniform_int_distribution<int> ncells(1, 16);
+  std::uniform_real_distribution<double> u01(0, 1);
+  std::normal_distribution<double> gauss(0, 1);
+  long jumps = 0, onPlanes = 0, compared = 0;
+  for (int g = 0; g < 150; ++g) {
+    const Lattice L(randomAxis(rng, ncells(rng)), randomAxis(rng, ncells(rng)), randomAxis(rng, ncells(rng)));
+    const Box3 b = L.bounds();
+    for (int r = 0; r < 30; ++r) {
+      Vec3 o, d;
+      for (std::size_t a = 0; a < 3; ++a) {
+        const double e = b.hi[a] - b.lo[a];
+        o[a] = b.lo[a] - e + 3 * e * u01(rng);
+        d[a] = u01(rng) < 0.1 ? 0.0 : gauss(rng);
+      }
+      if (u01(rng) < 0.3)  // through a vertex
+        for (std::size_t a = 0; a < 3; ++a)
+          d[a] = L.coord(int(a), int(u01(rng) * L.nodeCount(int(a)) * 0.999)) - o[a];
+      CellWalker full(L, o, d, 0.0, kInf);
+      const std::vector<CellSpan> cells = drain(full);
+      if (cells.empty()) continue;
+      CellWalker w(L, o, d, 0.0, kInf);
+      CellSpan s;
+      std::size_t at = 0;  // cells consumed so far
+      while (at < cells.size()) {
+        // Walk a few cells, then jump to a plane (a span end) or into a span.
+        const std::size_t walk = std::size_t(u01(rng) * 3);
+        for (std::size_t i = 0; i < walk && at < cells.size(); ++i, ++at) {
+          ASSERT_TRUE(w.next(s));
+          ASSERT_EQ(s.cell, cells[at].cell);
+        }
+        if (at >= cells.size()) break;
+        const std::size_t target = at + std::size_t(u01(rng) * double(cells.size() - at));
+        const bool plane = u01(rng) < 0.5;
+        const double t =
+            plane ? cells[target].t1 : cells[target].t0 + u01(rng) * (cells[target].t1 - cells[target].t0);
+        onPlanes += plane;
+        ++jumps;
+        w.jumpTo(t);
+        CellWalker fresh(L, o, d, t, kInf);
+        CellWalker copy = w;
+        const std::vector<CellSpan> a = drain(copy), e = drain(fresh);
+        ASSERT_EQ(a.size(), e.size()) << "jump to " << t;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+          ASSERT_EQ(a[i].cell, e[i].cell) << i;
+          ASSERT_EQ(a[i].t0, e[i].t0) << i;
+          ASSERT_EQ(a[i].t1, e[i].t1) << i;
+          ++compared;
+        }
+        // Where the remaining cells start in the full walk: the first one ending after t.
+        at = target + (plane ? 1 : 0);
+        if (!plane && a.empty()) break;
+        if (!plane) {
+          // The jump landed inside cells[target]: consume that partial span.
+          ASSERT_TRUE(w.next(s));
+          ASSERT_EQ(s.cell, cells[target].cell);
+          ASSERT_EQ(s.t0, t);
+          at = target + 1;
+        }
+      }
+    }
+  }
+  EXPECT_GT(jumps, 2000);
+  EXPECT_GT(onPlanes, 800);
+  EXPECT_GT(compared, 5000);
+}
+
+}  // namespace
+}  // namespace voxsurf
