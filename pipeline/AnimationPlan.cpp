@@ -140,8 +140,8 @@ AnimationPlan makePlan(const Scene& scene, const PlanOptions& options) {
       throw InputError(a.framesLoc.where() + ": " + e.what());
     }
   }
-  if (options.chunk) frames = chunk(frames, options.chunk->index, options.chunk->count);
-  if (frames.empty()) return plan;  // an empty chunk: nothing to do
+  plan.allFrames = frames.size();
+  if (options.chunk) frames = taskFrames(frames, *options.chunk);
 
   // Volume steps and their mapping to frames.
   std::optional<TimeMapping> mapping;
@@ -166,7 +166,7 @@ AnimationPlan makePlan(const Scene& scene, const PlanOptions& options) {
   if (plan.animated && !options.outputPattern && exrPattern.lexically_normal() == defaultExr &&
       !hasFramePlaceholder(exrPattern.string()))
     exrPattern.replace_extension(".####.exr");
-  validateOutputPattern(exrPattern.string(), frames.size(),
+  validateOutputPattern(exrPattern.string(), plan.allFrames,
                         plan.stereo && a.stereo->layout == StereoDesc::Layout::Separate,
                         options.outputPattern ? "--out" : "output.exr");
   const double firstTime = a.timeOfFrame(frames.front()), lastTime = a.timeOfFrame(frames.back());

@@ -9,6 +9,7 @@
 
 #include "pipeline/FrameJob.h"
 #include "pipeline/FrameRange.h"
+#include "pipeline/TaskSplit.h"
 #include "pipeline/TimeMapping.h"
 #include "scene/Scene.h"
 
@@ -22,11 +23,12 @@ struct StepFile {
 
 struct PlanOptions {
   std::optional<std::string> frames;                   ///< --frames, overrides animation.frames
-  std::optional<ChunkSpec> chunk;                      ///< --chunk I/N
+  std::optional<TaskSplit> chunk;                      ///< --chunk, --frames-per-task (one farm task)
   std::optional<std::filesystem::path> outputPattern;  ///< --out
 };
 
 struct AnimationPlan {
+  std::size_t allFrames = 0;  ///< frames of the whole job, before --chunk took this task's share
   std::vector<FrameJob> jobs;
   std::vector<StepFile> steps;                   ///< every step of the volume sequence (index = step)
   std::vector<int> neededSteps;                  ///< distinct steps the jobs use, ascending

@@ -122,6 +122,19 @@ std::shared_ptr<const Volume> loadVolume(StepCache& cache, std::size_t index, Fr
   return v;
 }
 
+/// Thrown from the tile callback when a stop is requested: the frame in flight is abandoned
+/// (never written), so SIGTERM/SIGINT end a long frame within one tile's time.
+struct FrameAbandoned {};
+
+/// options.renderProgress, plus the stop check after every tile.
+ProgressFn tileCallback(const FrameGraphOptions& options) {
+  if (!options.cancel) return options.renderProgress;
+  return [&options](double fraction) {
+    if (options.cancel->load()) throw FrameAbandoned{};
+    if (options.renderProgress) options.renderProgress(fraction);
+  };
+}
+
 // Renders every view `options.repeat` times; the report gets the median time and the last
 // repeat's statistics, summed over the views.
 std::vector<Image> renderViews(const FrameJob& job, InFlight& m, FrameSource& source,
@@ -129,13 +142,14 @@ std::vector<Image> renderViews(const FrameJob& job, InFlight& m, FrameSource& so
   const RenderScene scene = frameRenderScene(source, m.volume.get(), *m.prepared);
   FrameReport& r = m.report;
   std::vector<Image> images;
+  const ProgressFn progress = tileCallback(options);
   for (int rep = 0; rep < std::max(1, options.repeat); ++rep) {
     images.clear();
     r.render = RenderStats{};
     double seconds = 0;
     for (const ViewJob& v : job.views) {
       RenderStats st;
-      images.push_back(renderImage(scene, v.camera, source.settings(), &st, options.renderProgress));
+      images.push_back(renderImage(scene, v.camera, source.settings(), &st, progress));
       seconds += st.seconds;
       r.render.seconds += st.seconds;
       r.render.rays += st.rays;
@@ -211,11 +225,15 @@ FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& so
     }
     return m;
   });
+  std::atomic<bool> abandoned{false};
   function_node<Msg, Msg> render(g, serial, [&](Msg m) -> Msg {
     if (skip(m)) return m;
     try {
       m->images = renderViews(jobs[m->index], *m, source, options);
       m->prepared.reset();
+    } catch (const FrameAbandoned&) {
+      m->prepared.reset();
+      abandoned = true;
     } catch (...) {
       fail(m->index);
     }
@@ -244,6 +262,7 @@ FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& so
   make_edge(write, limiter.decrementer());
   frames.activate();
   g.wait_for_all();
+  if (abandoned) stats.cancelled = true;
   stats.seconds = since(start);
   if (error) std::rethrow_exception(error);
   return stats;
@@ -264,7 +283,12 @@ FrameGraphStats runFramesSequentially(const std::vector<FrameJob>& jobs, FrameSo
     m->index = i;
     m->volume = loadVolume(cache, i, m->report);
     m->prepared = preparer.prepare(jobs[i], m->volume, m->report);
-    m->images = renderViews(jobs[i], *m, source, options);
+    try {
+      m->images = renderViews(jobs[i], *m, source, options);
+    } catch (const FrameAbandoned&) {
+      stats.cancelled = true;
+      break;
+    }
     m->prepared.reset();
     source.writeFrame(jobs[i], m->images);
     ++stats.framesWritten;

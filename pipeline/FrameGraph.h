@@ -39,7 +39,9 @@ struct FrameReport {
 
 struct FrameGraphOptions {
   int residentFrames = 2;                     ///< >= 1
-  const std::atomic<bool>* cancel = nullptr;  ///< set (e.g. by SIGINT): no new frames start
+  /// Set (e.g. by SIGTERM): no new frame starts, and a frame being rendered is abandoned at its
+  /// next tile (not written); frames already rendered are still written.
+  const std::atomic<bool>* cancel = nullptr;
   int repeat = 1;  ///< render every view this many times (benchmarking); the median is reported
   /// Fraction of the current frame's tiles done, from worker threads (must be thread-safe).
   ProgressFn renderProgress;

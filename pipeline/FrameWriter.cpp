@@ -75,13 +75,15 @@ void writeFrameOutputs(const FrameJob& job, const std::vector<Image>& views,
     f.attributes["voxsurf:timeSteps"] = stepsAttribute(job.steps);
     return f;
   };
-  // Preview first: if it fails, no EXR under a final name claims the frame is complete.
-  if (!job.png.empty()) writePngPreview(job.png, views[0], options.previewBackground);
+  // EXR first, preview last: a preview under its final name always has its EXR beside it (a
+  // failed EXR write leaves no preview). A preview that fails after its EXR leaves the frame
+  // incomplete for --resume and `verify` (they expect the preview too), so it is redone.
   if (!job.output.empty()) {
     writeExr(job.output, frameFor(0, views.size()), options.exr);
   } else {
     for (std::size_t v = 0; v < views.size(); ++v) writeExr(job.views[v].output, frameFor(v, 1), options.exr);
   }
+  if (!job.png.empty()) writePngPreview(job.png, views[0], options.previewBackground);
 }
 
 }  // namespace voxsurf

@@ -1,23 +1,11 @@
 #include "pipeline/SceneFrameSource.h"
 
 #include "base/Error.h"
+#include "pipeline/StepFileCheck.h"
 #include "scene/VolumeFile.h"
 
 namespace voxsurf {
 
-namespace {
-const char* volumeKey(AnimatedVolumeDesc::Source source) {
-  switch (source) {
-    case AnimatedVolumeDesc::Source::File:
-      return "volume.file";
-    case AnimatedVolumeDesc::Source::Sequence:
-      return "volume.sequence";
-    case AnimatedVolumeDesc::Source::Pvd:
-      return "volume.pvd";
-  }
-  return "volume";
-}
-}  // namespace
 
 SceneFrameSource::SceneFrameSource(const Scene& scene, const AnimationPlan& plan, FrameSink sink,
                                    VolumeStepStore* store)

@@ -1,5 +1,6 @@
 #include "cli/CommandLine.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -15,6 +16,9 @@ const char* usageText() {
 Usage:
   voxsurf render SCENE.yaml [options]
   voxsurf info SCENE.yaml [--frames SPEC] [--chunk I/N] [--out PATTERN] [--size WxH]
+  voxsurf verify SCENE.yaml [--frames SPEC] [--out PATTERN] [--size WxH] ...
+  voxsurf submit slurm SCENE.yaml [--frames SPEC] [--frames-per-task K] [--script FILE]
+                       [render options] [-- sbatch options]
   voxsurf --help | --version
 
 render options:
@@ -32,10 +36,14 @@ render options:
 
 animation options (render and info):
   --frames SPEC        frames to render: 1-240x2, 1,5,10-20, 7 (overrides animation.frames)
-  --chunk I/N          render only the I-th of N contiguous chunks of the frames (render farms);
-                       I = slurm takes I from SLURM_ARRAY_TASK_ID (submit with --array=1-N)
-  --resume             skip frames whose output files already exist (outputs are written under a
-                       temporary name and renamed, so an existing file is a complete frame)
+  --chunk I/N          render only the I-th of N contiguous chunks of the frames (render farms)
+  --chunk slurm        the chunk from the Slurm job array: index SLURM_ARRAY_TASK_ID, count the
+                       array's size (slurm/N: N chunks); an array that is not exactly 1-N is an
+                       error before any frame, naming the --array to submit
+  --frames-per-task K  chunks of K frames (the last may be shorter) instead of N chunks; with
+                       --chunk slurm or --chunk I (the I-th chunk)
+  --resume             skip frames already complete on disk (readable EXR of the right size,
+                       views and frame number, preview present) and remove stale temporaries
   --resident N         volume time steps kept loaded at once (overrides animation.resident_steps)
   --sequential         render frames one after another without overlapping loads and writes
   --out PATTERN        output pattern: #### or %04d for the frame, %V / %v for the view (stereo)
@@ -43,12 +51,22 @@ animation options (render and info):
 A still image is a one-frame animation: every scene, whatever its volume kind (.vtk, .vtr,
 .vdb, sequences, .pvd) and frame count, takes the same route and honours the same flags.
 
+verify lists the frames that are missing, partial (unreadable, truncated, preview without its
+files) or foreign (another size, views or frame number) and exits 3 if there are any.
+
+submit slurm prints (or writes, --script) an sbatch script for a job array over the frames: the
+array size from --frames-per-task (default: at most 1000 tasks), per-task logs
+voxsurf-<scene>-%A_%a.log, --signal=B:TERM@60 for a clean stop before the time limit, --requeue,
+and --chunk slurm --resume on every task. Options after "--" go to sbatch as #SBATCH lines.
+
 info prints the plan: which files, grids, time steps and index builds the frames need, and a
 memory estimate; it loads no volume data. It takes the render options that change the plan.
 
 The scene file format is documented in docs/scene-reference.md.
-Exit codes: 0 success, 2 bad scene, arguments or input data, 1 render or I/O failure,
-130 interrupted (SIGINT), 143 terminated (SIGTERM); frames already written are complete.
+Exit codes (docs/farms.md): permanent 1 internal error, 2 bad scene, arguments or input data;
+3 verify found incomplete frames; transient (retry with --resume) 74 an output could not be
+written, 75 out of memory, 130 interrupted (SIGINT), 143 terminated (SIGTERM). Frames already
+written are complete.
 )";
 }
 
@@ -65,11 +83,13 @@ T number(const std::string& flag, const std::string& text) {
 // Every option is taken as text by CLI11 (which owns the grammar: subcommands, flags, values,
 // unknown options) and converted here, so each value error names its flag the same way.
 struct RawArgs {
-  std::string scene, out, png, threads, step, index, size, repeat, frames, chunk, resident;
+  std::string scene, out, png, threads, step, index, size, repeat, frames, chunk, framesPerTask, resident;
+  std::string script;
   bool noPng = false, resume = false, sequential = false, quiet = false, noWrite = false;
 };
 
-void addOptions(CLI::App& app, RawArgs& raw) {
+void addOptions(CLI::App& app, RawArgs& raw, bool submit) {
+  if (submit) app.add_option("--script", raw.script);
   app.add_option("scene", raw.scene);
   app.add_option("--out,-o", raw.out);
   app.add_option("--png", raw.png);
@@ -81,6 +101,7 @@ void addOptions(CLI::App& app, RawArgs& raw) {
   app.add_option("--repeat", raw.repeat);
   app.add_option("--frames", raw.frames);
   app.add_option("--chunk", raw.chunk);
+  app.add_option("--frames-per-task", raw.framesPerTask);
   app.add_option("--resident", raw.resident);
   app.add_flag("--resume", raw.resume);
   app.add_flag("--sequential", raw.sequential);
@@ -141,6 +162,13 @@ RenderArgs convert(const RawArgs& raw, const std::string& command) {
   }
   if (!raw.frames.empty()) r.frames = raw.frames;
   if (!raw.chunk.empty()) r.chunk = raw.chunk;
+  if (!raw.framesPerTask.empty()) {
+    r.framesPerTask = number<int>("--frames-per-task", raw.framesPerTask);
+    if (*r.framesPerTask < 1) throw UsageError("--frames-per-task must be >= 1");
+    if (!r.chunk)
+      throw UsageError(
+          "--frames-per-task needs --chunk: --chunk slurm in a job array, or --chunk I for the I-th task");
+  }
   if (!raw.resident.empty()) {
     r.resident = number<int>("--resident", raw.resident);
     if (*r.resident < 1) throw UsageError("--resident must be >= 1");
@@ -150,6 +178,66 @@ RenderArgs convert(const RawArgs& raw, const std::string& command) {
   r.noWrite = raw.noWrite;
   r.quiet = raw.quiet;
   return r;
+}
+/// The render options of a `submit` line, as given, minus those the script sets itself.
+std::vector<std::string> renderOptionsOf(const std::vector<std::string>& tokens) {
+  static const std::vector<std::string> kOwn = {"--script", "--frames", "--frames-per-task"};
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const std::string& t = tokens[i];
+    bool own = false;
+    for (const std::string& o : kOwn) {
+      if (t == o) {
+        ++i;  // and its value
+        own = true;
+      } else if (t.rfind(o + "=", 0) == 0) {
+        own = true;
+      }
+    }
+    if (t == "--resume") own = true;  // the script always resumes
+    if (t == "--chunk" || t.rfind("--chunk=", 0) == 0)
+      throw UsageError("submit sets --chunk slurm itself; give --frames-per-task K to size the tasks");
+    if (!own) out.push_back(t);
+  }
+  return out;
+}
+
+Command parseTool(const std::vector<std::string>& args, Command::Kind kind, const std::string& name,
+                  std::size_t first) {
+  Command cmd;
+  cmd.kind = kind;
+  std::vector<std::string> tokens(args.begin() + std::ptrdiff_t(first), args.end());
+  if (kind == Command::Kind::Submit) {
+    const auto dashes = std::find(tokens.begin(), tokens.end(), "--");
+    if (dashes != tokens.end()) {
+      cmd.submit.sbatchOptions.assign(dashes + 1, tokens.end());
+      tokens.erase(dashes, tokens.end());
+    }
+  }
+  CLI::App app{"voxsurf"};
+  app.set_help_flag();  // --help is handled above, with this command's own usage text
+  app.allow_extras(false);
+  RawArgs raw;
+  addOptions(app, raw, kind == Command::Kind::Submit);
+  // CLI11 parses a reversed vector of arguments (argv without the program name).
+  std::vector<std::string> rest(tokens.rbegin(), tokens.rend());
+  try {
+    app.parse(rest);
+  } catch (const CLI::ParseError& e) {
+    rethrowParseError(e, app);
+  }
+  if (kind == Command::Kind::Submit) {
+    if (!raw.chunk.empty())
+      throw UsageError("submit sets --chunk slurm itself; give --frames-per-task K to size the tasks");
+    raw.chunk = "slurm";  // what every task runs with; --frames-per-task is then allowed
+    if (!raw.script.empty()) cmd.submit.script = raw.script;
+    std::vector<std::string> options = tokens;
+    const auto scene = std::find(options.begin(), options.end(), raw.scene);
+    if (scene != options.end()) options.erase(scene);
+    cmd.submit.renderOptions = renderOptionsOf(options);
+  }
+  cmd.render = convert(raw, name);
+  return cmd;
 }
 }  // namespace
 
@@ -162,26 +250,20 @@ Command parseCommandLine(const std::vector<std::string>& args) {
     cmd.kind = Command::Kind::Version;
     return cmd;
   }
-  if (first != "render" && first != "info")
-    throw UsageError("unknown command '" + first + "'; the commands are 'render' and 'info' (see --help)");
-  for (std::size_t i = 1; i < args.size(); ++i)
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    if (args[i] == "--") break;                               // sbatch's options (submit)
     if (args[i] == "--help" || args[i] == "-h") return cmd;  // help wins wherever it stands
-  cmd.kind = first == "info" ? Command::Kind::Info : Command::Kind::Render;
-
-  CLI::App app{"voxsurf"};
-  app.set_help_flag();  // --help is handled above, with this command's own usage text
-  app.allow_extras(false);
-  RawArgs raw;
-  addOptions(app, raw);
-  // CLI11 parses a reversed vector of arguments (argv without the program name).
-  std::vector<std::string> rest(args.rbegin(), args.rend() - 1);
-  try {
-    app.parse(rest);
-  } catch (const CLI::ParseError& e) {
-    rethrowParseError(e, app);
   }
-  cmd.render = convert(raw, first);
-  return cmd;
+  if (first == "render") return parseTool(args, Command::Kind::Render, first, 1);
+  if (first == "info") return parseTool(args, Command::Kind::Info, first, 1);
+  if (first == "verify") return parseTool(args, Command::Kind::Verify, first, 1);
+  if (first == "submit") {
+    if (args.size() < 2 || args[1] != "slurm")
+      throw UsageError("submit needs a scheduler: voxsurf submit slurm SCENE.yaml (other farms: docs/farms.md)");
+    return parseTool(args, Command::Kind::Submit, first, 2);
+  }
+  throw UsageError("unknown command '" + first +
+                   "'; the commands are 'render', 'info', 'verify' and 'submit' (see --help)");
 }
 
 }  // namespace voxsurf::cli

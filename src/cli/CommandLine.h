@@ -32,7 +32,8 @@ struct RenderArgs {
   std::optional<IndexBuilder> index;         ///< overrides render.index
   std::optional<int> width, height;          ///< override image size
   std::optional<std::string> frames;         ///< --frames spec (animation)
-  std::optional<std::string> chunk;          ///< --chunk I/N (I may be 'slurm': SLURM_ARRAY_TASK_ID)
+  std::optional<std::string> chunk;          ///< --chunk I/N, I, slurm or slurm/N
+  std::optional<int> framesPerTask;          ///< --frames-per-task K (chunks of K frames)
   bool resume = false;                       ///< skip frames whose outputs exist
   std::optional<int> resident;               ///< overrides animation.resident_steps
   bool sequential = false;                   ///< no overlap between frames (reference for the graph)
@@ -41,9 +42,17 @@ struct RenderArgs {
   int repeat = 1;        ///< render this many times, report the median time
 };
 
+/// `voxsurf submit slurm SCENE [render options] [-- sbatch options]`.
+struct SubmitArgs {
+  std::optional<std::filesystem::path> script;  ///< --script PATH: write it here (default: stdout)
+  std::vector<std::string> renderOptions;       ///< the render options as given, for the task line
+  std::vector<std::string> sbatchOptions;       ///< everything after "--"
+};
+
 struct Command {
-  enum class Kind { Help, Version, Render, Info } kind = Kind::Help;
+  enum class Kind { Help, Version, Render, Info, Verify, Submit } kind = Kind::Help;
   RenderArgs render;
+  SubmitArgs submit;
 };
 
 Command parseCommandLine(const std::vector<std::string>& args);

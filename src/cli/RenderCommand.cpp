@@ -7,18 +7,23 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <string>
 #include <system_error>
 #include <vector>
 
 #include "base/Error.h"
+#include "base/OutputError.h"
 #include "cli/RenderLog.h"
 #include "cli/StopSignals.h"
+#include "cli/TaskSplitArgs.h"
 #include "pipeline/AnimationPlan.h"
+#include "pipeline/FrameCheck.h"
 #include "pipeline/FrameGraph.h"
 #include "pipeline/FrameRange.h"
 #include "pipeline/SceneFrameSource.h"
+#include "pipeline/StepFileCheck.h"
 #include "scene/SceneLoader.h"
 #include "surface/IndexBuilder.h"
 
@@ -53,29 +58,17 @@ PlanOptions planOptions(const RenderArgs& args) {
   PlanOptions o;
   o.frames = args.frames;
   o.outputPattern = args.out;
-  if (args.chunk) {
-    std::string spec = *args.chunk;
-    if (spec.rfind("slurm/", 0) == 0) {
-      const int index = chunkIndexFromEnv("SLURM_ARRAY_TASK_ID");
-      const ChunkSpec count = parseChunk("1" + spec.substr(5), "--chunk");
-      if (index < 1 || index > count.count)
-        throw InputError("--chunk " + spec + ": SLURM_ARRAY_TASK_ID is " + std::to_string(index) +
-                         ", but chunk indices are 1-based: submit with --array=1-" +
-                         std::to_string(count.count));
-      spec = std::to_string(index) + spec.substr(5);
-    }
-    o.chunk = parseChunk(spec, "--chunk");
-  }
+  o.chunk = taskSplitFromArgs(args);
   return o;
 }
 
-/// Throws RenderError before anything is rendered when `target` obviously cannot be written: it
+/// Throws OutputError before anything is rendered when `target` obviously cannot be written: it
 /// is a directory, or the nearest existing ancestor of its directory is not a writable
 /// directory. Without this check a late failure would cost the render, and a PNG failing after
 /// its EXR was written would leave half a frame behind.
 void checkWritable(const fs::path& target) {
   const auto fail = [&](const std::string& cause) {
-    throw RenderError("cannot write '" + target.string() + "': " + cause);
+    throw OutputError("cannot write '" + target.string() + "': " + cause);
   };
   std::error_code ec;
   if (fs::is_directory(target, ec)) fail("it is a directory");
@@ -100,37 +93,67 @@ void checkOutputsWritable(const std::vector<FrameJob>& jobs) {
   }
 }
 
-/// Drops the frames whose files all exist (each was renamed into place whole).
-void dropCompleteFrames(AnimationPlan& plan) {
+/// Drops the frames whose files are complete (checkFrame: readable, right size, views and frame
+/// number) and removes the temporaries a killed run left beside this task's outputs.
+void dropCompleteFrames(AnimationPlan& plan, int width, int height, bool quiet) {
+  const std::size_t requested = plan.jobs.size();
+  std::size_t removed = 0;
+  for (const fs::path& stale : staleTemporaries(plan.jobs)) {
+    std::error_code ec;
+    if (fs::remove(stale, ec)) ++removed;
+  }
   std::vector<FrameJob> todo;
+  std::size_t redone = 0;
   for (auto& j : plan.jobs) {
-    bool done = true;
-    for (const auto& o : j.outputs()) done = done && fs::is_regular_file(o);
-    if (!j.png.empty()) done = done && fs::is_regular_file(j.png);
-    if (!done) todo.push_back(std::move(j));
+    const FrameCheck check = checkFrame(j, width, height);
+    if (check.state == FrameState::Complete) continue;
+    if (check.state != FrameState::Missing) {
+      ++redone;
+      if (!quiet)
+        std::fprintf(stderr, "voxsurf: --resume: frame %d is %s, rendering it again: %s\n", j.frame,
+                     frameStateName(check.state), check.detail.c_str());
+    }
+    todo.push_back(std::move(j));
   }
   plan.jobs = std::move(todo);
+  if (quiet) return;
+  std::fprintf(stderr, "voxsurf: --resume: %zu of %zu frames already complete\n", requested - plan.jobs.size(),
+               requested);
+  if (removed > 0)
+    std::fprintf(stderr, "voxsurf: --resume: removed %zu stale temporary file%s of an earlier run\n", removed,
+                 removed == 1 ? "" : "s");
+}
+
+/// "chunk 2 of 4: 24 of 96 frames (25..48)" for a farm task.
+void printTaskLine(const AnimationPlan& plan, const RenderArgs& args) {
+  if (!args.chunk || args.quiet || plan.jobs.empty()) return;
+  const std::optional<TaskSplit> split = taskSplitFromArgs(args);
+  const int tasks = taskCount(plan.allFrames, *split);
+  const int index = split->array ? split->array->id : split->index.value_or(0);
+  std::fprintf(stderr, "voxsurf: chunk %d of %d: %zu of %zu frames (%d..%d)\n", index, tasks, plan.jobs.size(),
+               plan.allFrames, plan.jobs.front().frame, plan.jobs.back().frame);
 }
 }  // namespace
 
+AnimationPlan planScene(const RenderArgs& args, Scene& scene) {
+  scene = loadScene(args.scene);
+  applyOverrides(args, scene);
+  return makePlan(scene, planOptions(args));
+}
+
 void runRender(const RenderArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
-  Scene scene = loadScene(args.scene);
-  applyOverrides(args, scene);
-  AnimationPlan plan = makePlan(scene, planOptions(args));
+  Scene scene;
+  AnimationPlan plan = planScene(args, scene);
   const double sceneLoadSeconds = seconds(t0);
   if (!args.quiet)
     for (const SceneObject& o : scene.objects)
       for (const std::string& w : o.warnings) std::fprintf(stderr, "voxsurf: warning: %s\n", w.c_str());
   if (!args.noWrite) checkOutputsWritable(plan.jobs);
 
-  const std::size_t requested = plan.jobs.size();
-  if (args.resume) {
-    dropCompleteFrames(plan);
-    if (!args.quiet)
-      std::fprintf(stderr, "voxsurf: --resume: %zu of %zu frames already complete\n",
-                   requested - plan.jobs.size(), requested);
-  }
+  checkStepFiles(scene, plan);
+  printTaskLine(plan, args);
+  if (args.resume) dropCompleteFrames(plan, scene.settings.width, scene.settings.height, args.quiet);
   if (plan.jobs.empty()) return;
 
   const int total = int(plan.jobs.size());
@@ -171,10 +194,12 @@ void runRender(const RenderArgs& args) {
 }
 
 void runInfo(const RenderArgs& args) {
-  Scene scene = loadScene(args.scene);
-  applyOverrides(args, scene);
-  const AnimationPlan plan = makePlan(scene, planOptions(args));
+  Scene scene;
+  const AnimationPlan plan = planScene(args, scene);
+  const std::size_t checked = checkStepFiles(scene, plan);
   std::fputs(describePlan(scene, plan).c_str(), stdout);
+  std::printf("files checked: %zu step and mesh file%s exist with readable headers\n", checked,
+              checked == 1 ? "" : "s");
 }
 
 }  // namespace voxsurf::cli

@@ -6,7 +6,7 @@
 #include <string>
 #include <system_error>
 
-#include "base/Error.h"
+#include "base/OutputError.h"
 
 namespace voxsurf::detail {
 
@@ -21,7 +21,7 @@ fs::path temporaryPathFor(const fs::path& target) {
 
 void writeFileAtomically(const fs::path& target, const std::function<void(const fs::path&)>& write) {
   const auto fail = [&](const std::string& cause) {
-    throw RenderError("cannot write '" + target.string() + "': " + cause);
+    throw OutputError("cannot write '" + target.string() + "': " + cause);
   };
   if (target.filename().empty()) fail("the path names a directory, not a file");
 

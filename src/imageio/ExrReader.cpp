@@ -1,9 +1,12 @@
 #include "imageio/ExrReader.h"
 
 #include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfDoubleAttribute.h>
+#include <OpenEXR/ImfFloatAttribute.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfIntAttribute.h>
 #include <OpenEXR/ImfMultiView.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
@@ -42,6 +45,12 @@ ExrReadResult readOpen(Imf::InputFile& file, const std::string& view) {
   for (auto it = header.begin(); it != header.end(); ++it) {
     if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
       result.stringAttributes.emplace(it.name(), s->value());
+    else if (const auto* i = dynamic_cast<const Imf::IntAttribute*>(&it.attribute()))
+      result.numberAttributes.emplace(it.name(), double(i->value()));
+    else if (const auto* f = dynamic_cast<const Imf::FloatAttribute*>(&it.attribute()))
+      result.numberAttributes.emplace(it.name(), double(f->value()));
+    else if (const auto* d = dynamic_cast<const Imf::DoubleAttribute*>(&it.attribute()))
+      result.numberAttributes.emplace(it.name(), d->value());
   }
 
   const auto channel = [&](const char* base) {

@@ -19,6 +19,7 @@ struct ExrReadResult {
   std::vector<std::string>
       views;  ///< multiView attribute in file order (default view first); empty for a plain file
   std::map<std::string, std::string> stringAttributes;  ///< every string-typed header attribute
+  std::map<std::string, double> numberAttributes;       ///< every int, float and double attribute
 };
 
 /// Reads view `view` of `path`; "" means the default view (or the only image of a plain file).
