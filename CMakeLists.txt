@@ -94,6 +94,7 @@ if(VOXSURF_BUILD_TESTS)
   voxsurf_module_tests(scene)
   voxsurf_module_tests(pipeline)
   add_subdirectory(tests/cli)
+  add_subdirectory(tests/farm)
 endif()
 
 if(VOXSURF_BUILD_BENCHMARKS)

@@ -9,4 +9,5 @@ $SUDO apt-get install -y --no-install-recommends \
   g++ cmake ninja-build pkg-config \
   libopenvdb-dev libboost1.74-dev libboost-iostreams1.74-dev libopenmesh-dev libopenexr-dev libimath-dev libtbb-dev \
   libyaml-cpp-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libpng-dev zlib1g-dev \
-  libopenvdb-tools  # vdb_render, the peer in docs/benchmarks-peer.md
+  libopenvdb-tools \
+  slurm-wlm munge  # vdb_render, the peer in docs/benchmarks-peer.md; a real Slurm for tests/farm

@@ -16,8 +16,14 @@ slurm_cluster_skip_reason() {
   done
 }
 
+# A TCP port nothing listens on (from /proc/net/tcp{,6}), in 20000-59999.
 slurm_free_port() {
-  python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'
+  local port hex
+  while :; do
+    port=$((20000 + RANDOM % 40000))
+    hex=$(printf ':%04X ' "$port")
+    grep -q "$hex" /proc/net/tcp /proc/net/tcp6 2>/dev/null || { echo "$port"; return; }
+  done
 }
 
 # slurm_cluster_start DIR: starts the cluster; exports SLURM_CONF; returns non-zero on failure.

@@ -31,15 +31,36 @@ fail() {
 }
 trap slurm_cluster_stop EXIT
 
-t0=$(date +%s.%N)
+ms() { echo $(($(date +%s%N) / 1000000)); }
+t0=$(ms)
 slurm_cluster_start "$WORK/cluster" || fail "the cluster did not start"
-echo "cluster up in $(python3 -c "print(round($(date +%s.%N) - $t0, 2))") s"
+echo "cluster up in $(($(ms) - t0)) ms"
 
 SCENE=$BOOTH/flythrough.yaml
 FRAMES=1-72x6  # 12 frames
 FAST=(--size 32x18 --no-png)
 SLOW=(--size 32x18 --no-png --threads 1 --step 0.000005)  # ~0.5 s a frame: signals land mid-frame
 
+# task_pid JOB TASK: the pid of the task's batch step, which is voxsurf itself (the script execs it).
+task_pid() {
+  local id pid
+  id=$(squeue -h -j "$1_$2" -o %A)
+  pid=$(scontrol listpids "$id" "$(hostname -s)" | awk '$3 == "batch" {print $1; exit}' || true)
+  [ -n "$pid" ] || fail "no pid for task $1_$2: $(scontrol listpids "$id" "$(hostname -s)" 2>&1)"
+  [ "$(readlink "/proc/$pid/exe")" = "$(readlink -f "$VOXSURF")" ] || fail "pid $pid of task $1_$2 is not voxsurf"
+  echo "$pid"
+}
+# exit_codes JOB: "task:code" of every finished task of JOB (from slurmctld's records).
+exit_codes() {
+  scontrol -o show job "$1" | sed -n 's/.*ArrayTaskId=\([0-9]*\) .* ExitCode=\([0-9]*\):\([0-9]*\).*/\1:\2:\3/p' | sort -n
+}
+# submit_wait SCRIPT [SBATCH OPTIONS]: submits, waits for every task, prints the job id.
+submit_wait() {
+  local job
+  job=$(sbatch --parsable "${@:2}" "$1") || fail "sbatch $*"
+  wait_job "$job"
+  echo "$job"
+}
 # wait_job JOB: until no task of JOB is pending or running (at most 120 s).
 wait_job() {
   local i
@@ -65,8 +86,8 @@ echo "== 1. job array, byte-identical to one machine"
 "$VOXSURF" submit slurm "$SCENE" --frames $FRAMES --frames-per-task 3 "${FAST[@]}" --out farm/f.####.exr \
   --script array.sbatch -- --cpus-per-task=1 --time=10 || fail "submit"
 grep -q '^#SBATCH --array=1-4$' array.sbatch || fail "array.sbatch: no --array=1-4: $(cat array.sbatch)"
-sbatch --wait array.sbatch >sbatch.out || fail "the job array failed: $(cat sbatch.out)"
-job=$(awk '{print $4}' sbatch.out)
+job=$(submit_wait array.sbatch)
+[ "$(exit_codes "$job" | tr '\n' ' ')" = "1:0:0 2:0:0 3:0:0 4:0:0 " ] || fail "task exit codes: $(exit_codes "$job")"
 same_frames farm ref
 for t in 1 2 3 4; do
   grep -q "chunk $t of 4: 3 of 12 frames" "voxsurf-flythrough-${job}_$t.log" || fail "task $t log"
@@ -88,27 +109,29 @@ for i in $(seq 1 1200); do
   sleep 0.05
 done
 [ "$one" -ge 1 ] && [ "$two" -ge 1 ] || fail "the tasks did not start writing frames"
-# The batch step's process is voxsurf itself (the script execs it).
-id1=$(squeue -h -j "${job}_1" -o %A)
-pid1=$(scontrol listpids "$id1" "$(hostname -s)" | awk '$3 == "batch" {print $1; exit}' || true)
-[ -n "$pid1" ] || fail "no pid for task 1: $(scontrol listpids "$id1" "$(hostname -s)" 2>&1)"
-[ "$(readlink "/proc/$pid1/exe")" = "$(readlink -f "$VOXSURF")" ] || fail "pid $pid1 of task 1 is not voxsurf"
+pid1=$(task_pid "$job" 1)
+pid2=$(task_pid "$job" 2)
 kill -KILL "$pid1"
-t_term=$(date +%s.%N)
-scancel "${job}_2"
+t_term=$(ms)
+scancel "${job}_2"  # SIGTERM to the task's processes (then SIGKILL after KillWait=5 s)
+while kill -0 "$pid2" 2>/dev/null; do sleep 0.01; done
+t_done=$(ms)
 wait_job "$job"
-t_done=$(date +%s.%N)
 written=$(count_exr kill)
 [ "$written" -lt 12 ] || fail "both tasks finished before the signals; the frames must be slower"
 grep -q "terminated: [0-9]* of 6 frames written; rerun with --resume" "voxsurf-flythrough-${job}_2.log" ||
   fail "task 2 did not stop cleanly on SIGTERM"
-stop=$(python3 -c "print(round($t_done - $t_term, 2))")
-python3 -c "import sys; sys.exit(0 if $t_done - $t_term < 3.0 else 1)" || fail "the cancelled task took ${stop} s to stop"
+stop=$((t_done - t_term))
+[ "$stop" -lt 2000 ] || fail "the cancelled task took $stop ms to stop"
+[ "$(exit_codes "$job" | tr '\n' ' ')" = "1:0:9 2:143:0 " ] || fail "exit codes after the signals: $(exit_codes "$job")"
 # What a SIGKILL during a write leaves: a temporary beside a frame of task 1 (the kill above
 # lands mid-render, so none is there by chance).
 touch kill/f.0031.exr.tmp-999999-0
 scontrol requeue "${job}_1,${job}_2" || fail "scontrol requeue"
+# slurmctld delays a requeued job's start by two minutes; a test need not wait for that.
+scontrol update JobId="${job}_1,${job}_2" StartTime=now || fail "scontrol update StartTime"
 wait_job "$job"
+[ "$(exit_codes "$job" | tr '\n' ' ')" = "1:0:0 2:0:0 " ] || fail "exit codes after requeue: $(exit_codes "$job")"
 same_frames kill slowref
 grep -q "removed 1 stale temporary file" "voxsurf-flythrough-${job}_1.log" || fail "task 1 did not clean up"
 grep -q -- "--resume: [1-5] of 6 frames already complete" "voxsurf-flythrough-${job}_1.log" ||
@@ -117,13 +140,13 @@ grep -q -- "--resume: [1-5] of 6 frames already complete" "voxsurf-flythrough-${
   fail "requeued task 2 did not resume"
 "$VOXSURF" verify "$SCENE" --frames $FRAMES "${SLOW[@]}" --out kill/f.####.exr >verify.out ||
   fail "verify after requeue: $(cat verify.out)"
-echo "ok: $written of 12 frames survived SIGKILL + SIGTERM (stopped in $stop s); requeue completed the set"
+echo "ok: $written of 12 frames survived SIGKILL + SIGTERM (SIGTERM stopped its task in $stop ms); requeue completed the set"
 
 echo "== 3. mismatched arrays are refused before any frame"
 for array in 1-3 0-3; do
   rm -rf farm
-  if sbatch --wait --array=$array array.sbatch >sbatch.out 2>&1; then fail "--array=$array was accepted"; fi
-  job=$(awk '{print $4}' sbatch.out)
+  job=$(submit_wait array.sbatch --array=$array)
+  exit_codes "$job" | grep -qv ':2:0$' && fail "--array=$array: a task did not exit 2: $(exit_codes "$job")"
   [ "$(count_exr farm)" -eq 0 ] || fail "--array=$array wrote frames"
   for log in voxsurf-flythrough-${job}_*.log; do
     grep -q "submit with --array=1-4" "$log" || fail "$log does not say what to submit: $(cat "$log")"
