@@ -36,10 +36,12 @@ std::string exrProblem(const fs::path& file, const std::vector<std::string>& vie
     if (view.empty() && !exr.views.empty())
       return file.string() + " is a multi-view EXR, a mono frame was expected";
     if (exr.image.width != width || exr.image.height != height)
-      return file.string() + " is " + std::to_string(exr.image.width) + "x" + std::to_string(exr.image.height) +
-             ", the frame is " + std::to_string(width) + "x" + std::to_string(height);
+      return file.string() + " is " + std::to_string(exr.image.width) + "x" +
+             std::to_string(exr.image.height) + ", the frame is " + std::to_string(width) + "x" +
+             std::to_string(height);
     const auto it = exr.numberAttributes.find("voxsurf:frame");
-    if (it == exr.numberAttributes.end()) return file.string() + " was not written by voxsurf (no voxsurf:frame)";
+    if (it == exr.numberAttributes.end())
+      return file.string() + " was not written by voxsurf (no voxsurf:frame)";
     if (it->second != double(frame))
       return file.string() + " holds frame " + std::to_string(std::lround(it->second)) + ", not frame " +
              std::to_string(frame);
@@ -108,7 +110,8 @@ std::vector<fs::path> staleTemporaries(const std::vector<FrameJob>& jobs) {
       const std::string tail = name.substr(tmp + 5);  // <pid>-<n>
       const std::size_t dash = tail.find('-');
       if (dash == std::string::npos || dash == 0 || dash + 1 == tail.size() ||
-          tail.find_first_not_of("0123456789-") != std::string::npos || tail.find('-', dash + 1) != std::string::npos)
+          tail.find_first_not_of("0123456789-") != std::string::npos ||
+          tail.find('-', dash + 1) != std::string::npos)
         continue;
       if (tail.substr(0, dash) == ownPid) continue;
       stale.push_back(dir / name);

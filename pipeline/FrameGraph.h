@@ -38,7 +38,7 @@ struct FrameReport {
 };
 
 struct FrameGraphOptions {
-  int residentFrames = 2;                     ///< >= 1
+  int residentFrames = 2;  ///< >= 1
   /// Set (e.g. by SIGTERM): no new frame starts, and a frame being rendered is abandoned at its
   /// next tile (not written); frames already rendered are still written.
   const std::atomic<bool>* cancel = nullptr;

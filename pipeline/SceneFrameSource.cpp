@@ -6,7 +6,6 @@
 
 namespace voxsurf {
 
-
 SceneFrameSource::SceneFrameSource(const Scene& scene, const AnimationPlan& plan, FrameSink sink,
                                    VolumeStepStore* store)
     : m_scene(scene), m_plan(plan), m_sink(sink), m_store(store), m_meshes(scene) {

@@ -51,7 +51,8 @@ std::string stepProblem(const fs::path& file) {
   }
   if (head.rfind("# vtk DataFile Version", 0) != 0)
     return "is not a legacy VTK file (it starts with '" + shown(head) + "', not '# vtk DataFile Version')";
-  if (head.find("DATASET") == std::string::npos) return "is not a legacy VTK file (no DATASET line in its header)";
+  if (head.find("DATASET") == std::string::npos)
+    return "is not a legacy VTK file (no DATASET line in its header)";
   return {};
 }
 
@@ -86,7 +87,8 @@ std::size_t checkStepFiles(const Scene& scene, const AnimationPlan& plan) {
     std::error_code ec;
     ++checked;
     if (!fs::is_regular_file(mesh, ec))
-      throw InputError("mesh sequence file '" + mesh.string() + "' does not exist (checked before the first frame)");
+      throw InputError("mesh sequence file '" + mesh.string() +
+                       "' does not exist (checked before the first frame)");
   }
   return checked;
 }

@@ -24,10 +24,12 @@ std::vector<int> sliceOf(const std::vector<int>& frames, int index, int tasks, i
 }
 
 /// "frames 55-70" for chunks first..last (consecutive).
-std::string framesOfChunks(const std::vector<int>& frames, int first, int last, int tasks, int framesPerTask) {
+std::string framesOfChunks(const std::vector<int>& frames, int first, int last, int tasks,
+                           int framesPerTask) {
   const int a = sliceOf(frames, first, tasks, framesPerTask).front();
   const int b = sliceOf(frames, last, tasks, framesPerTask).back();
-  std::string s = a == b ? "frame " + std::to_string(a) : "frames " + std::to_string(a) + "-" + std::to_string(b);
+  std::string s =
+      a == b ? "frame " + std::to_string(a) : "frames " + std::to_string(a) + "-" + std::to_string(b);
   s += first == last ? " (chunk " + std::to_string(first) + ")"
                      : " (chunks " + std::to_string(first) + "-" + std::to_string(last) + ")";
   return s;
@@ -58,7 +60,8 @@ void checkArrayCovers(const std::vector<int>& frames, const TaskSplit& split, in
   if (!a.min || !a.max) return;  // not told the range: only the task's own id can be checked
   const int step = std::max(1, a.step.value_or(1));
   std::set<long long> ids;
-  for (long long id = *a.min; id <= *a.max && ids.size() <= std::size_t(tasks) + 1; id += step) ids.insert(id);
+  for (long long id = *a.min; id <= *a.max && ids.size() <= std::size_t(tasks) + 1; id += step)
+    ids.insert(id);
   const long long arrayCount = a.count.value_or(int(ids.size()));
   std::set<long long> wanted;
   for (int c = 1; c <= tasks; ++c) wanted.insert(c);
@@ -70,7 +73,8 @@ void checkArrayCovers(const std::vector<int>& frames, const TaskSplit& split, in
                     ") does not match the " + plural(tasks, "chunk") + " of these " +
                     plural(static_cast<long long>(frames.size()), "frame");
   std::vector<std::string> problems;
-  if (*a.min < 1) problems.push_back("chunks are 1-based, so task " + std::to_string(*a.min) + " has no chunk");
+  if (*a.min < 1)
+    problems.push_back("chunks are 1-based, so task " + std::to_string(*a.min) + " has no chunk");
   if (*a.max > tasks)
     problems.push_back("tasks " + std::to_string(std::max<long long>(tasks + 1, *a.min)) + "-" +
                        std::to_string(*a.max) + " have no chunk");
@@ -91,10 +95,10 @@ int taskCount(std::size_t frameCount, const TaskSplit& split) {
   if (split.framesPerTask > 0) {
     tasks = ceilDiv(frameCount, split.framesPerTask);
     if (split.count && *split.count != tasks)
-      throw InputError(split.what + ": " + plural(static_cast<long long>(frameCount), "frame") + " at --frames-per-task " +
-                       std::to_string(split.framesPerTask) + " make " + plural(tasks, "task") + ", not " +
-                       std::to_string(*split.count) + "; give --chunk I/" + std::to_string(tasks) +
-                       ", or --chunk I alone");
+      throw InputError(split.what + ": " + plural(static_cast<long long>(frameCount), "frame") +
+                       " at --frames-per-task " + std::to_string(split.framesPerTask) + " make " +
+                       plural(tasks, "task") + ", not " + std::to_string(*split.count) + "; give --chunk I/" +
+                       std::to_string(tasks) + ", or --chunk I alone");
   } else if (split.count) {
     tasks = *split.count;
   } else if (split.array && (split.array->count || (split.array->min && split.array->max))) {
@@ -104,7 +108,8 @@ int taskCount(std::size_t frameCount, const TaskSplit& split) {
     throw InputError(split.what +
                      ": no chunk count: give --chunk I/N, --frames-per-task K, or run in a job array");
   }
-  if (tasks < 1) throw InputError(split.what + ": the chunk count must be >= 1, got " + std::to_string(tasks));
+  if (tasks < 1)
+    throw InputError(split.what + ": the chunk count must be >= 1, got " + std::to_string(tasks));
   if (std::size_t(tasks) > frameCount) {
     std::string msg = split.what + ": " + plural(tasks, "chunk") + " for " +
                       plural(static_cast<long long>(frameCount), "frame") + ": chunks " +
@@ -122,9 +127,11 @@ std::vector<int> taskFrames(const std::vector<int>& frames, const TaskSplit& spl
   if (split.array) checkArrayCovers(frames, split, tasks);
   const int index = split.array ? split.array->id : split.index.value_or(0);
   if (index < 1 || index > tasks) {
-    std::string msg = split.what + ": chunk index " + std::to_string(index) + " is not in 1.." +
-                      std::to_string(tasks);
-    if (split.array) msg += " (the array task id); submit with " + arrayOption(tasks);
+    std::string msg =
+        split.what + ": chunk index " + std::to_string(index) + " is not in 1.." + std::to_string(tasks);
+    if (index == 0) msg += " (chunks are 1-based)";
+    if (split.array)
+      msg += "; the array task id is " + std::to_string(index) + ": submit with " + arrayOption(tasks);
     throw InputError(msg);
   }
   return sliceOf(frames, index, tasks, split.framesPerTask);

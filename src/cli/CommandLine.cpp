@@ -251,7 +251,7 @@ Command parseCommandLine(const std::vector<std::string>& args) {
     return cmd;
   }
   for (std::size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--") break;                               // sbatch's options (submit)
+    if (args[i] == "--") break;                              // sbatch's options (submit)
     if (args[i] == "--help" || args[i] == "-h") return cmd;  // help wins wherever it stands
   }
   if (first == "render") return parseTool(args, Command::Kind::Render, first, 1);
@@ -259,7 +259,8 @@ Command parseCommandLine(const std::vector<std::string>& args) {
   if (first == "verify") return parseTool(args, Command::Kind::Verify, first, 1);
   if (first == "submit") {
     if (args.size() < 2 || args[1] != "slurm")
-      throw UsageError("submit needs a scheduler: voxsurf submit slurm SCENE.yaml (other farms: docs/farms.md)");
+      throw UsageError(
+          "submit needs a scheduler: voxsurf submit slurm SCENE.yaml (other farms: docs/farms.md)");
     return parseTool(args, Command::Kind::Submit, first, 2);
   }
   throw UsageError("unknown command '" + first +

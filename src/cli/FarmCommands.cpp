@@ -71,7 +71,8 @@ void runSubmit(const RenderArgs& args, const SubmitArgs& submit) {
   }
   fs::permissions(*submit.script, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                   fs::perm_options::add, ec);
-  const int tasks = int((job.frameCount + std::size_t(job.framesPerTask) - 1) / std::size_t(job.framesPerTask));
+  const int tasks =
+      int((job.frameCount + std::size_t(job.framesPerTask) - 1) / std::size_t(job.framesPerTask));
   std::fprintf(stderr, "voxsurf: wrote %s: %zu frames in %d tasks; submit with: sbatch %s\n",
                submit.script->c_str(), job.frameCount, tasks, submit.script->c_str());
 }

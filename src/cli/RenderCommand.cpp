@@ -117,8 +117,8 @@ void dropCompleteFrames(AnimationPlan& plan, int width, int height, bool quiet) 
   }
   plan.jobs = std::move(todo);
   if (quiet) return;
-  std::fprintf(stderr, "voxsurf: --resume: %zu of %zu frames already complete\n", requested - plan.jobs.size(),
-               requested);
+  std::fprintf(stderr, "voxsurf: --resume: %zu of %zu frames already complete\n",
+               requested - plan.jobs.size(), requested);
   if (removed > 0)
     std::fprintf(stderr, "voxsurf: --resume: removed %zu stale temporary file%s of an earlier run\n", removed,
                  removed == 1 ? "" : "s");
@@ -130,8 +130,8 @@ void printTaskLine(const AnimationPlan& plan, const RenderArgs& args) {
   const std::optional<TaskSplit> split = taskSplitFromArgs(args);
   const int tasks = taskCount(plan.allFrames, *split);
   const int index = split->array ? split->array->id : split->index.value_or(0);
-  std::fprintf(stderr, "voxsurf: chunk %d of %d: %zu of %zu frames (%d..%d)\n", index, tasks, plan.jobs.size(),
-               plan.allFrames, plan.jobs.front().frame, plan.jobs.back().frame);
+  std::fprintf(stderr, "voxsurf: chunk %d of %d: %zu of %zu frames (%d..%d)\n", index, tasks,
+               plan.jobs.size(), plan.allFrames, plan.jobs.front().frame, plan.jobs.back().frame);
 }
 }  // namespace
 

@@ -38,8 +38,9 @@ bool userSets(const std::vector<std::string>& lines, std::initializer_list<const
 int defaultFramesPerTask(std::size_t frames) { return int(std::max<std::size_t>(1, (frames + 999) / 1000)); }
 
 std::string shellWord(const std::string& s) {
-  const bool plain = !s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                                       "0123456789_-+./:=,@%") == std::string::npos;
+  const bool plain = !s.empty() && s.find_first_not_of(
+                                       "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                       "0123456789_-+./:=,@%") == std::string::npos;
   if (plain) return s;
   std::string q = "'";
   for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -53,13 +54,14 @@ std::string slurmScript(const SlurmJob& job) {
                      arrayOption(int((job.frameCount + std::size_t(job.framesPerTask) - 1) /
                                      std::size_t(job.framesPerTask))) +
                      "); size it with --frames-per-task K instead of --array");
-  const int tasks = int((job.frameCount + std::size_t(job.framesPerTask) - 1) / std::size_t(job.framesPerTask));
+  const int tasks =
+      int((job.frameCount + std::size_t(job.framesPerTask) - 1) / std::size_t(job.framesPerTask));
   const std::string stem = job.scene.stem().string();
 
   std::string s = "#!/bin/bash\n";
   s += "# Written by voxsurf submit slurm: " + std::to_string(job.frameCount) + " frames of " +
-       job.scene.string() + " in " + std::to_string(tasks) + " tasks of " + std::to_string(job.framesPerTask) +
-       " frame" + (job.framesPerTask == 1 ? "" : "s") + ".\n";
+       job.scene.string() + " in " + std::to_string(tasks) + " tasks of " +
+       std::to_string(job.framesPerTask) + " frame" + (job.framesPerTask == 1 ? "" : "s") + ".\n";
   s += "# Submit: sbatch THIS_FILE. Check the result: voxsurf verify (same scene and options).\n";
   s += "# Every task resumes, so a requeued (scontrol requeue, preemption, node failure) or\n";
   s += "# resubmitted task renders only frames not complete yet. Exit codes: docs/farms.md.\n";
@@ -68,7 +70,8 @@ std::string slurmScript(const SlurmJob& job) {
   own.push_back(arrayOption(tasks));
   if (!userSets(user, {"--output", "-o"})) own.push_back("--output=voxsurf-" + stem + "-%A_%a.log");
   if (!userSets(user, {"--open-mode"})) own.push_back("--open-mode=append");
-  if (!userSets(user, {"--signal"})) own.push_back("--signal=B:TERM@" + std::to_string(job.signalLeadSeconds));
+  if (!userSets(user, {"--signal"}))
+    own.push_back("--signal=B:TERM@" + std::to_string(job.signalLeadSeconds));
   if (!userSets(user, {"--requeue", "--no-requeue"})) own.push_back("--requeue");
   if (!userSets(user, {"--chdir", "-D"})) own.push_back("--chdir=" + shellWord(job.workDir.string()));
   for (const std::string& l : own) s += "#SBATCH " + l + "\n";

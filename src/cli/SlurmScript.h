@@ -11,12 +11,12 @@
 namespace voxsurf::cli {
 
 struct SlurmJob {
-  std::filesystem::path voxsurf;     ///< absolute path of the binary the tasks run
-  std::filesystem::path scene;       ///< absolute
-  std::filesystem::path workDir;     ///< the tasks' working directory (#SBATCH --chdir)
-  std::string frames;                ///< --frames as given; empty: the scene's animation.frames
-  std::size_t frameCount = 0;        ///< frames of the whole job
-  int framesPerTask = 1;             ///< K
+  std::filesystem::path voxsurf;           ///< absolute path of the binary the tasks run
+  std::filesystem::path scene;             ///< absolute
+  std::filesystem::path workDir;           ///< the tasks' working directory (#SBATCH --chdir)
+  std::string frames;                      ///< --frames as given; empty: the scene's animation.frames
+  std::size_t frameCount = 0;              ///< frames of the whole job
+  int framesPerTask = 1;                   ///< K
   std::vector<std::string> renderOptions;  ///< passed to every task as given
   std::vector<std::string> sbatchOptions;  ///< after "--": extra #SBATCH lines
   int signalLeadSeconds = 60;              ///< SIGTERM this long before the time limit

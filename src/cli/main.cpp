@@ -52,8 +52,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "voxsurf: error: %s (transient: rerun with --resume)\n", e.what());
     return code::kOutputFailed;
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "voxsurf: error: out of memory (transient: rerun with --resume, with fewer --resident "
-                         "steps or on a node with more memory)\n");
+    std::fprintf(stderr,
+                 "voxsurf: error: out of memory (transient: rerun with --resume, with fewer --resident "
+                 "steps or on a node with more memory)\n");
     return code::kOutOfMemory;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "voxsurf: error: %s\n", e.what());

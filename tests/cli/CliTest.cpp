@@ -134,9 +134,13 @@ TEST_F(Cli, HelpPrintsUsageOnStdout) {
     EXPECT_EQ(r.out.rfind("voxsurf - unified voxel/polygon ray caster", 0), 0u) << r.out;
     EXPECT_NE(r.out.find("Usage:\n  voxsurf render SCENE.yaml [options]\n"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("--threads N"), std::string::npos);
-    EXPECT_NE(r.out.find("Exit codes: 0 success, 2 bad scene, arguments or input data, 1 render or I/O "
-                         "failure,\n130 interrupted"),
-              std::string::npos);
+    EXPECT_NE(
+        r.out.find("Exit codes (docs/farms.md): permanent 1 internal error, 2 bad scene, arguments or input "
+                   "data;\n3 verify found incomplete frames; transient (retry with --resume) 74 an output "
+                   "could not be\nwritten, 75 out of memory, 130 interrupted (SIGINT), 143 terminated "
+                   "(SIGTERM)."),
+        std::string::npos)
+        << r.out;
     EXPECT_EQ(r.err, "");
   }
   EXPECT_EQ(listTree(m_dir), inputs());
@@ -159,7 +163,9 @@ TEST_F(Cli, NoArgumentsIsAUsageErrorWithAHint) {
 TEST_F(Cli, UnknownCommandIsAUsageErrorWithAHint) {
   const CliRun r = run({"draw", "scene.yaml"});
   EXPECT_EQ(r.exitCode, 2) << runSummary(r);
-  EXPECT_EQ(r.err, "voxsurf: unknown command 'draw'; the commands are 'render' and 'info' (see --help)\n");
+  EXPECT_EQ(r.err,
+            "voxsurf: unknown command 'draw'; the commands are 'render', 'info', 'verify' and 'submit' (see "
+            "--help)\n");
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(listTree(m_dir), inputs());
 }
@@ -383,14 +389,15 @@ TEST_F(Cli, BadFlagValues) {
   EXPECT_EQ(r.err, "voxsurf: render needs a scene file: voxsurf render SCENE.yaml\n");
 }
 
-// --- output failures: exit 1, the path in the message, nothing written ------------------------
+// --- output failures: exit 74 (transient), the path in the message, nothing written ------------------------
 
 TEST_F(Cli, ExrUnderARegularFileFailsWithThePath) {
   writeFile(m_dir / "blocker", "not a directory\n");
   for (const std::string out : {"blocker/x.exr", "blocker/sub/deeper/x.exr"}) {
     const CliRun r = run({"render", "scene.yaml", "--out", out});
-    EXPECT_EQ(r.exitCode, 1) << runSummary(r);
-    EXPECT_EQ(r.err, "voxsurf: error: cannot write '" + out + "': 'blocker' is not a directory\n");
+    EXPECT_EQ(r.exitCode, 74) << runSummary(r);
+    EXPECT_EQ(r.err, "voxsurf: error: cannot write '" + out +
+                         "': 'blocker' is not a directory (transient: rerun with --resume)\n");
     EXPECT_EQ(listTree(m_dir), inputsAnd({"blocker"}));
   }
 }
@@ -398,16 +405,20 @@ TEST_F(Cli, ExrUnderARegularFileFailsWithThePath) {
 TEST_F(Cli, ExrPathThatIsADirectoryFails) {
   fs::create_directories(m_dir / "out/scene.exr");
   const CliRun r = run({"render", "scene.yaml", "--quiet"});
-  EXPECT_EQ(r.exitCode, 1) << runSummary(r);
-  EXPECT_EQ(r.err, "voxsurf: error: cannot write 'out/scene.exr': it is a directory\n");
+  EXPECT_EQ(r.exitCode, 74) << runSummary(r);
+  EXPECT_EQ(
+      r.err,
+      "voxsurf: error: cannot write 'out/scene.exr': it is a directory (transient: rerun with --resume)\n");
   EXPECT_EQ(listTree(m_dir), inputsAnd({"out/", "out/scene.exr/"}));
 }
 
 TEST_F(Cli, UnwritablePngLeavesNoExrBehind) {
   writeFile(m_dir / "blocker", "not a directory\n");
   const CliRun r = run({"render", "scene.yaml", "--png", "blocker/p.png"});
-  EXPECT_EQ(r.exitCode, 1) << runSummary(r);
-  EXPECT_EQ(r.err, "voxsurf: error: cannot write 'blocker/p.png': 'blocker' is not a directory\n");
+  EXPECT_EQ(r.exitCode, 74) << runSummary(r);
+  EXPECT_EQ(r.err,
+            "voxsurf: error: cannot write 'blocker/p.png': 'blocker' is not a directory (transient: rerun "
+            "with --resume)\n");
   EXPECT_EQ(listTree(m_dir), inputsAnd({"blocker"}));
 }
 
@@ -416,7 +427,7 @@ TEST_F(Cli, OutputFailureLeavesAPreviousExrUntouched) {
   const std::string before = readFile(m_dir / "out/scene.exr");
   writeFile(m_dir / "blocker", "not a directory\n");
   const CliRun r = run({"render", "scene.yaml", "--size", "32x24", "--png", "blocker/p.png"});
-  EXPECT_EQ(r.exitCode, 1) << runSummary(r);
+  EXPECT_EQ(r.exitCode, 74) << runSummary(r);
   EXPECT_TRUE(readFile(m_dir / "out/scene.exr") == before) << "the previous EXR was changed";
   EXPECT_EQ(listTree(m_dir), inputsAnd({"blocker", "out/", "out/scene.exr"}));
 }
@@ -427,9 +438,10 @@ TEST_F(Cli, ReadOnlyOutputDirectoryFails) {
   fs::permissions(m_dir / "ro", fs::perms::owner_read | fs::perms::owner_exec);
   const CliRun r = run({"render", "scene.yaml", "--out", "ro/x.exr"});
   fs::permissions(m_dir / "ro", fs::perms::owner_all);
-  EXPECT_EQ(r.exitCode, 1) << runSummary(r);
+  EXPECT_EQ(r.exitCode, 74) << runSummary(r);
   EXPECT_EQ(r.err,
-            "voxsurf: error: cannot write 'ro/x.exr': directory 'ro' is not writable (Permission denied)\n");
+            "voxsurf: error: cannot write 'ro/x.exr': directory 'ro' is not writable (Permission denied) "
+            "(transient: rerun with --resume)\n");
   EXPECT_EQ(listTree(m_dir), inputsAnd({"ro/"}));
 }
 

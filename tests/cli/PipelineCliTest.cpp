@@ -31,12 +31,15 @@ namespace voxsurf {
 namespace {
 
 namespace fs = std::filesystem;
+using test::BackgroundRun;
 using test::CliRun;
 using test::contains;
+using test::finalExrs;
 using test::listTree;
 using test::readFile;
 using test::runSummary;
 using test::sameBits;
+using test::ScopedEnv;
 using test::writeFile;
 
 /// Step `step` of the sequence: the 3x3x3 grid x {0, 0.5, 2}, y {0, 1, 2}, z {0, 1, 1.5} with
@@ -100,15 +103,6 @@ const char* const kAnimatedScene =
 /// a signal can arrive while frames are still in flight.
 const std::vector<std::string> kSlow = {"--size", "64x48", "--step", "0.0003"};
 
-/// Names of the files in `dir` that end in .exr (final names; temporaries end in "-<n>").
-std::set<std::string> finalExrs(const fs::path& dir) {
-  std::set<std::string> names;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.path().extension() == ".exr") names.insert(e.path().filename().string());
-  return names;
-}
-
 std::set<std::string> frameNames(const std::string& prefix, std::initializer_list<int> frames) {
   std::set<std::string> names;
   for (int f : frames) {
@@ -124,99 +118,6 @@ std::set<std::string> frameRange(const std::string& prefix, int first, int last)
   for (int f = first; f <= last; ++f) names.merge(frameNames(prefix, {f}));
   return names;
 }
-
-/// Sets (or with nullopt unsets) an environment variable for the scope; restores it after.
-class ScopedEnv {
- public:
-  ScopedEnv(const char* name, std::optional<std::string> value) : m_name(name) {
-    if (const char* old = std::getenv(name)) m_old = old;
-    if (value)
-      ::setenv(name, value->c_str(), 1);
-    else
-      ::unsetenv(name);
-  }
-  ~ScopedEnv() {
-    if (m_old)
-      ::setenv(m_name, m_old->c_str(), 1);
-    else
-      ::unsetenv(m_name);
-  }
-
- private:
-  const char* m_name;
-  std::optional<std::string> m_old;
-};
-
-/// `voxsurf args...` started in the background (fork + exec) in `cwd`, stderr to a file beside
-/// it, so a test can watch its outputs appear and signal it. Killed if still running at the end.
-class BackgroundRun {
- public:
-  BackgroundRun(const fs::path& cwd, const std::vector<std::string>& args)
-      : m_err(cwd.parent_path() / (cwd.filename().string() + ".bg.stderr")) {
-    std::vector<std::string> words{VOXSURF_BINARY};
-    words.insert(words.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& w : words) argv.push_back(w.data());
-    argv.push_back(nullptr);
-    const std::string dir = cwd.string(), err = m_err.string();
-    m_pid = ::fork();
-    if (m_pid == 0) {
-      const int in = ::open("/dev/null", O_RDONLY);
-      const int out = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (in < 0 || out < 0 || ::chdir(dir.c_str()) != 0) ::_exit(126);
-      ::dup2(in, 0);
-      ::dup2(in, 1);  // nothing is expected on stdout
-      ::dup2(out, 2);
-      ::execv(argv[0], argv.data());
-      ::_exit(127);
-    }
-  }
-  ~BackgroundRun() {
-    if (m_pid > 0 && !m_status) {
-      ::kill(m_pid, SIGKILL);
-      ::waitpid(m_pid, nullptr, 0);
-    }
-  }
-
-  bool started() const { return m_pid > 0; }
-
-  /// Waits until `dir` holds at least `count` final .exr files; false if the process exited
-  /// first or `timeoutSeconds` passed.
-  bool waitForOutputs(const fs::path& dir, std::size_t count, double timeoutSeconds) {
-    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeoutSeconds);
-    while (std::chrono::steady_clock::now() < until) {
-      if (finalExrs(dir).size() >= count) return true;
-      int status = 0;
-      if (::waitpid(m_pid, &status, WNOHANG) == m_pid) {
-        m_status = status;
-        return false;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return false;
-  }
-
-  void signal(int sig) const { ::kill(m_pid, sig); }
-
-  /// Waits for the process to end: its exit code (128 + signal if killed) and stderr.
-  CliRun wait() {
-    if (!m_status) {
-      int status = 0;
-      ::waitpid(m_pid, &status, 0);
-      m_status = status;
-    }
-    CliRun run;
-    if (WIFEXITED(*m_status)) run.exitCode = WEXITSTATUS(*m_status);
-    if (WIFSIGNALED(*m_status)) run.exitCode = 128 + WTERMSIG(*m_status);
-    run.err = readFile(m_err);
-    return run;
-  }
-
- private:
-  fs::path m_err;
-  pid_t m_pid = -1;
-  std::optional<int> m_status;
-};
 
 /// A fresh working directory per test (test::workDir()), holding the
 /// ten steps, the cube and scene.yaml (output out/a.####.exr).
@@ -375,10 +276,14 @@ TEST_F(PipelineCli, StereoMultiviewFileHoldsLeftAndRightViews) {
 
 // --- info ------------------------------------------------------------------------------------
 
-// Every step file is corrupt: `info` reads none of them, so it succeeds, and it names exactly the
-// steps the frames need (frames 3, 4, 5 are at 0.5, 0.75, 1.0 s: steps 1 and 2).
+/// A legacy VTK file whose header is right and whose data is not: only a load finds out.
+const char* const kCorruptBody =
+    "# vtk DataFile Version 3.0\ncorrupt\nASCII\nDATASET RECTILINEAR_GRID\nDIMENSIONS 3 3\n";
+
+// Every step file is corrupt past its header: `info` reads only the headers, so it succeeds, and
+// it names exactly the steps the frames need.
 TEST_F(PipelineCli, InfoPrintsThePlanAndLoadsNothing) {
-  for (int s = 0; s < 10; ++s) writeFile(m_dir / stepName(s), "corrupt\n");
+  for (int s = 0; s < 10; ++s) writeFile(m_dir / stepName(s), kCorruptBody);
   const CliRun r = run({"info", "scene.yaml", "--frames", "3-5"});
   ASSERT_EQ(r.exitCode, 0) << runSummary(r);
   EXPECT_EQ(r.err, "");
@@ -387,6 +292,7 @@ TEST_F(PipelineCli, InfoPrintsThePlanAndLoadsNothing) {
   for (int s = 0; s < 10; ++s)
     EXPECT_EQ(contains(r.out, stepName(s)), s == 1 || s == 2) << "step " << s << "\n" << r.out;
   EXPECT_TRUE(contains(r.out, "out/a.0003.exr\n  out/a.0004.exr\n  out/a.0005.exr\n")) << r.out;
+  EXPECT_TRUE(contains(r.out, "files checked: 2 step and mesh files exist with readable headers\n")) << r.out;
   EXPECT_EQ(listTree(m_dir), inputs());
 
   // The same frames rendered do read the corrupt steps.
@@ -539,17 +445,19 @@ TEST_F(PipelineCli, SlurmTaskIdZeroExplainsThatChunksAre1Based) {
   const ScopedEnv env("SLURM_ARRAY_TASK_ID", "0");
   const CliRun r = render({"--frames", "1-10", "--chunk", "slurm/3"});
   EXPECT_EQ(r.exitCode, 2) << runSummary(r);
-  EXPECT_TRUE(contains(r.err, "SLURM_ARRAY_TASK_ID")) << r.err;
+  EXPECT_TRUE(contains(r.err, "chunks are 1-based")) << r.err;
   EXPECT_TRUE(contains(r.err, "--array=1-3")) << r.err;
 }
 
-// FrameRange.h: with more chunks than frames some chunks are empty; such an array task has
-// nothing to do.
-TEST_F(PipelineCli, EmptyChunkWritesNothingAndSucceeds) {
-  const CliRun r = render({"--frames", "1-2", "--chunk", "3/3"});
-  EXPECT_EQ(r.exitCode, 0) << runSummary(r);
-  EXPECT_EQ(listTree(m_dir), inputs());
-  EXPECT_EQ(run({"info", "scene.yaml", "--frames", "1-2", "--chunk", "3/3"}).exitCode, 0);
+// Regression: more chunks than frames exited 0 and printed nothing, so an array task (or a
+// whole array) silently rendered nothing.
+TEST_F(PipelineCli, MoreChunksThanFramesIsAnErrorBeforeAnything) {
+  expectUsageError(
+      {"--frames", "1-2", "--chunk", "3/3"},
+      "--chunk 3/3: 3 chunks for 2 frames: chunks 3-3 would have nothing to render; use at most 2 "
+      "chunks");
+  const CliRun info = run({"info", "scene.yaml", "--frames", "1-2", "--chunk", "3/3"});
+  EXPECT_EQ(info.exitCode, 2) << runSummary(info);
 }
 
 // --- argument errors -------------------------------------------------------------------------
@@ -560,6 +468,13 @@ TEST_F(PipelineCli, BadFrameSpecsAreUsageErrors) {
   expectUsageError({"--frames", "10-1"},
                    "--frames: '10-1' counts down; write the smaller frame first (1-10)");
   expectUsageError({"--chunk", "4/3"}, "--chunk: '4/3': need 1 <= I <= N in I/N");
+  expectUsageError(
+      {"--chunk", "3"},
+      "--chunk: '3' is not a chunk; use I/N (e.g. 3/8), slurm, slurm/N, or I with --frames-per-task K");
+  expectUsageError(
+      {"--frames-per-task", "3"},
+      "--frames-per-task needs --chunk: --chunk slurm in a job array, or --chunk I for the I-th task");
+  expectUsageError({"--frames-per-task", "0", "--chunk", "1"}, "--frames-per-task must be >= 1");
 }
 
 TEST_F(PipelineCli, OutputWithoutFramePlaceholderForSeveralFramesIsAnError) {

@@ -499,7 +499,9 @@ TEST(AnimationPlan, ChunksCoverEachFrameExactlyOnce) {
   std::vector<std::vector<int>> chunks;
   for (int i = 1; i <= 3; ++i) {
     PlanOptions o;
-    o.chunk = ChunkSpec{i, 3};
+    o.chunk = TaskSplit{};
+    o.chunk->index = i;
+    o.chunk->count = 3;
     chunks.push_back(framesOf(makePlan(scene, o)));
   }
   EXPECT_EQ(chunks[0], (std::vector<int>{1, 2, 3, 4}));
@@ -510,18 +512,18 @@ TEST(AnimationPlan, ChunksCoverEachFrameExactlyOnce) {
   EXPECT_EQ(all, (std::multiset<int>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10}));
 }
 
-// FrameRange.h: "With more chunks than frames some chunks are empty." Such a chunk plans no
-// job (an array task with nothing to do), it does not fail.
-TEST(AnimationPlan, EmptyChunkPlansNoFrames) {
+// Regression: a chunk beyond the frames (3 chunks of 2 frames) planned nothing and exited 0, so
+// a farm task had silently nothing to do. It is an error now, before anything is loaded.
+TEST(AnimationPlan, MoreChunksThanFramesIsAnError) {
   const fs::path dir = test::testDir();
   writeVtkRectilinear(dir / "grid.vtk", constantField(0.5));
   const Scene scene = sceneFrom(
       dir, "volume: {file: grid.vtk}\noutput: {exr: out/c.####.exr}\n" + std::string(kStaticCamera));
   PlanOptions o = framesOption("1-2");
-  o.chunk = ChunkSpec{3, 3};
-  const AnimationPlan plan = makePlan(scene, o);
-  EXPECT_TRUE(plan.jobs.empty());
-  EXPECT_TRUE(plan.neededSteps.empty());
+  o.chunk = TaskSplit{};
+  o.chunk->index = 3;
+  o.chunk->count = 3;
+  test::expectInputError([&] { makePlan(scene, o); }, {"3 chunks for 2 frames", "use at most 2 chunks"});
 }
 
 }  // namespace

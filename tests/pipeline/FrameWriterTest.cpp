@@ -10,6 +10,7 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 
+#include "base/Error.h"
 #include "imageio/ExrReader.h"
 #include "render/Camera.h"
 #include "support/TestSupport.h"
@@ -98,6 +99,24 @@ TEST(FrameWriter, MultiViewAndSeparateFilesReadBackWithViewsAndAttributes) {
   writeFrameOutputs(sep, views, opt);
   EXPECT_EQ(readExr(sep.views[1].output).image.at(1, 1).g, 0.125f);
   EXPECT_TRUE(readExr(sep.views[0].output).views.empty()) << "a single-view file has no multiView attribute";
+}
+
+// Regression: the preview was written first, so an EXR that failed (disk full) left a PNG under
+// its final name claiming a frame that does not exist.
+TEST(FrameWriter, FailedExrLeavesNoPreview) {
+  const std::filesystem::path dir = test::testDir();
+  test::writeFile(dir / "blocker", "a file where the EXR's directory should be\n");
+  FrameJob job;
+  job.frame = 3;
+  job.views = {{"", CameraDesc{}, {}}};
+  job.output = dir / "blocker/f.0003.exr";
+  job.png = dir / "f.0003.png";
+  EXPECT_THROW(writeFrameOutputs(job, {solid(0.5f, 0.5f)}, FrameOutputOptions{}), RenderError);
+  EXPECT_FALSE(std::filesystem::exists(job.png));
+  job.output = dir / "f.0003.exr";
+  writeFrameOutputs(job, {solid(0.5f, 0.5f)}, FrameOutputOptions{});
+  EXPECT_TRUE(std::filesystem::exists(job.output));
+  EXPECT_TRUE(std::filesystem::exists(job.png));
 }
 
 }  // namespace
