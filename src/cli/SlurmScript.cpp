@@ -63,8 +63,8 @@ std::string slurmScript(const SlurmJob& job) {
        job.scene.string() + " in " + std::to_string(tasks) + " tasks of " +
        std::to_string(job.framesPerTask) + " frame" + (job.framesPerTask == 1 ? "" : "s") + ".\n";
   s += "# Submit: sbatch THIS_FILE. Check the result: voxsurf verify (same scene and options).\n";
-  s += "# Every task resumes, so a requeued (scontrol requeue, preemption, node failure) or\n";
-  s += "# resubmitted task renders only frames not complete yet. Exit codes: docs/farms.md.\n";
+  s += "# Every task resumes: a requeued task (scontrol requeue, preemption, node failure) or the\n";
+  s += "# whole job submitted again renders only frames not complete yet. Exit codes: docs/farms.md.\n";
   std::vector<std::string> own;
   if (!userSets(user, {"--job-name", "-J"})) own.push_back("--job-name=voxsurf-" + stem);
   own.push_back(arrayOption(tasks));
