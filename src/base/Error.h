@@ -1,6 +1,6 @@
 #pragma once
 // Typed exceptions. The library throws and never exits; the CLI catches at the boundary and
-// maps InputError to exit code 2 (bad scene, arguments or input data) and everything else to 1.
+// maps them to exit codes (cli/ExitCodes.h): InputError 2, OutputError 74, anything else 1.
 #include <stdexcept>
 #include <string>
 
