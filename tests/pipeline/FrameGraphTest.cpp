@@ -51,6 +51,7 @@ class MemorySource : public FrameSource {
   }
   const RenderScene& sceneTemplate() const override { return m_template; }
   const RenderSettings& settings() const override { return m_settings; }
+  void setTileSize(int pixels) { m_settings.tileSize = pixels; }
   void writeFrame(const FrameJob& job, const std::vector<Image>& views) override {
     std::lock_guard lock(m_mutex);
     ASSERT_EQ(written.count(job.frame), 0u) << "frame written twice";
@@ -185,6 +186,30 @@ TEST(FrameGraph, CancelStopsStartingNewFrames) {
   EXPECT_LT(st.framesWritten, 24);
   for (int f = 1; f <= st.framesWritten; ++f)
     EXPECT_EQ(src.written.count(f), 1u) << "frames written are a prefix";
+}
+
+// Regression: a stop only kept new frames from starting, so a long frame in flight ran to its end
+// (and a time limit's SIGKILL came first). Now the frame is abandoned at its next tile.
+TEST(FrameGraph, CancelDuringARenderAbandonsThatFrame) {
+  for (const bool sequential : {false, true}) {
+    MemorySource src(4);
+    src.setTileSize(2);  // 96 tiles a frame, two threads
+    std::atomic<bool> cancel{false};
+    std::atomic<int> tilesAfterCancel{0};
+    FrameGraphOptions opt;
+    opt.cancel = &cancel;
+    opt.renderProgress = [&](double) {
+      if (cancel) ++tilesAfterCancel;
+      cancel = true;  // during frame 1's first tile
+    };
+    const auto js = jobs({1, 2, 3, 4}, 2);
+    const FrameGraphStats st = sequential ? runFramesSequentially(js, src, opt) : runFrameGraph(js, src, opt);
+    EXPECT_TRUE(st.cancelled) << sequential;
+    EXPECT_EQ(st.framesWritten, 0) << sequential;
+    EXPECT_TRUE(src.written.empty()) << "an abandoned frame was written";
+    // The other thread's tile may already be past its check when the flag is set; no more.
+    EXPECT_LE(tilesAfterCancel.load(), 1) << "tiles went on being reported after the stop";
+  }
 }
 
 TEST(FrameGraph, ALoadErrorStopsTheGraphAndIsRethrown) {
