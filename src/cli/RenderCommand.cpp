@@ -143,6 +143,9 @@ AnimationPlan planScene(const RenderArgs& args, Scene& scene) {
 
 void runRender(const RenderArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
+  // From the start: a SIGTERM while the scene loads must stop the run with its message and
+  // code, not kill it silently. The frame graph then starts no frame.
+  StopSignals stop;
   Scene scene;
   AnimationPlan plan = planScene(args, scene);
   const double sceneLoadSeconds = seconds(t0);
@@ -158,7 +161,6 @@ void runRender(const RenderArgs& args) {
 
   const int total = int(plan.jobs.size());
   SceneFrameSource source(scene, plan, args.noWrite ? FrameSink::Discard : FrameSink::Write);
-  StopSignals stop;
   RenderLog log(args.scene.string(), total, args.quiet, isatty(STDERR_FILENO) != 0);
   FrameReport single;
   FrameGraphOptions opt;

@@ -157,14 +157,14 @@ TEST_F(FarmCli, SigtermAbandonsALongFrameWithinTwoSeconds) {
   BackgroundRun slow(m_dir, {"render", "scene.yaml", "--frames", "1", "--size", "200x150", "--step", "0.0002",
                              "--threads", "1"});
   ASSERT_TRUE(slow.started());
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));  // past start-up, inside the frame
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // past start-up, inside the frame
   const auto sent = std::chrono::steady_clock::now();
   slow.signal(SIGTERM);
   const CliRun r = slow.wait();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
   EXPECT_EQ(r.exitCode, 143) << runSummary(r);
   EXPECT_TRUE(contains(r.err, "voxsurf: terminated: 0 of 1 frames written; rerun with --resume to finish\n"))
-      << r.err << "(the frame must take longer than 0.7 s for this test)";
+      << r.err << "(the frame must take longer than 1.5 s for this test)";
   EXPECT_LT(seconds, 2.0);
   EXPECT_FALSE(fs::exists(m_dir / "out") && !listTree(m_dir / "out").empty())
       << "an abandoned frame left files";
