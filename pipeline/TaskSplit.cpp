@@ -104,9 +104,13 @@ int taskCount(std::size_t frameCount, const TaskSplit& split) {
   } else if (split.array && (split.array->count || (split.array->min && split.array->max))) {
     const ArrayTask& a = *split.array;
     tasks = a.count ? *a.count : (*a.max - *a.min) / std::max(1, a.step.value_or(1)) + 1;
+  } else if (split.array) {
+    throw InputError(
+        split.what +
+        ": the job array's size is not known (SLURM_ARRAY_TASK_MIN, _MAX and _COUNT are not set); "
+        "give --chunk slurm/N or --frames-per-task K");
   } else {
-    throw InputError(split.what +
-                     ": no chunk count: give --chunk I/N, --frames-per-task K, or run in a job array");
+    throw InputError(split.what + ": no chunk count: give --chunk I/N or --frames-per-task K");
   }
   if (tasks < 1)
     throw InputError(split.what + ": the chunk count must be >= 1, got " + std::to_string(tasks));

@@ -236,7 +236,7 @@ Command parseTool(const std::vector<std::string>& args, Command::Kind kind, cons
     if (scene != options.end()) options.erase(scene);
     cmd.submit.renderOptions = renderOptionsOf(options);
   }
-  cmd.render = convert(raw, name);
+  cmd.render = convert(raw, kind == Command::Kind::Submit ? name + " slurm" : name);
   return cmd;
 }
 }  // namespace

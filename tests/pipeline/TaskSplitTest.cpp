@@ -133,6 +133,15 @@ TEST(TaskSplit, ContradictoryCountAndSizeIsAnError) {
       << errorOf(frames24(), s);
 }
 
+TEST(TaskSplit, ArrayWithoutItsSizeNeedsACount) {
+  TaskSplit s;
+  s.array = ArrayTask{1, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
+  s.what = "--chunk slurm";
+  EXPECT_EQ(errorOf(frames24(), s),
+            "--chunk slurm: the job array's size is not known (SLURM_ARRAY_TASK_MIN, _MAX and _COUNT are not "
+            "set); give --chunk slurm/N or --frames-per-task K");
+}
+
 TEST(TaskSplit, WithoutTheArrayRangeOnlyTheIdIsChecked) {
   TaskSplit s;
   s.array = ArrayTask{5, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
