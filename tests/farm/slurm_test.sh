@@ -39,7 +39,8 @@ echo "cluster up in $(($(ms) - t0)) ms"
 SCENE=$BOOTH/flythrough.yaml
 FRAMES=1-72x6  # 12 frames
 FAST=(--size 32x18 --no-png)
-SLOW=(--size 32x18 --no-png --threads 1 --step 0.000005)  # ~0.5 s a frame: signals land mid-frame
+# ~1 s a frame on one thread, so a 6-frame task runs for seconds and signals land mid-frame.
+SLOW=(--size 48x27 --no-png --step 0.000005)
 
 # task_pid JOB TASK: the pid of the task's batch step, which is voxsurf itself (the script execs it).
 task_pid() {
@@ -97,8 +98,9 @@ done
 echo "ok: 12 frames in 4 tasks, byte-identical, verify clean"
 
 echo "== 2. SIGKILL and SIGTERM mid-frame, requeued"
+# Images are bit-identical for any thread count, so the reference may use every core.
 "$VOXSURF" render "$SCENE" --frames $FRAMES "${SLOW[@]}" --out slowref/f.####.exr --quiet || fail "slow reference"
-"$VOXSURF" submit slurm "$SCENE" --frames $FRAMES --frames-per-task 6 "${SLOW[@]}" --out kill/f.####.exr \
+"$VOXSURF" submit slurm "$SCENE" --frames $FRAMES --frames-per-task 6 "${SLOW[@]}" --threads 1 --out kill/f.####.exr \
   --script kill.sbatch -- --cpus-per-task=1 --time=10 || fail "submit"
 job=$(sbatch --parsable kill.sbatch) || fail "sbatch"
 # Both tasks running, each with at least one frame written: frames 1-31 are task 1's, 37-67 task 2's.
