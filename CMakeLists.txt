@@ -34,6 +34,9 @@ if(VOXSURF_OPENVDB_MODULE_DIR)
 endif()
 find_package(OpenVDB 10.0 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
+# Cairo draws the legends, labels, path plots and contact sheets of the PNG previews (imageio).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo>=1.16)
 if(VOXSURF_BUILD_TESTS)
   # Found once, before any directory that adds tests (pipeline/, examples/).
   find_package(GTest 1.12 REQUIRED)
@@ -62,8 +65,15 @@ voxsurf_module(render    DEPS voxsurf::field voxsurf::surface voxsurf::shading T
 voxsurf_module(volumeio  DEPS voxsurf::field ZLIB::ZLIB)
 voxsurf_module(vdb       DEPS voxsurf::field OpenVDB::openvdb)
 voxsurf_module(meshio    DEPS voxsurf::surface OpenMeshCore)
-voxsurf_module(imageio   DEPS voxsurf::base OpenEXR::OpenEXR Imath::Imath PNG::PNG)
+voxsurf_module(imageio   DEPS voxsurf::base OpenEXR::OpenEXR Imath::Imath PNG::PNG PkgConfig::CAIRO)
 voxsurf_module(scene     DEPS voxsurf::render voxsurf::volumeio voxsurf::vdb voxsurf::meshio voxsurf::imageio yaml-cpp)
+# Presets: the source tree's configs/ is the last place a preset name is looked up
+# (scene/ConfigSearch.h); the build copies it beside the voxsurf binary, and install puts it in
+# share/voxsurf/configs.
+target_compile_definitions(voxsurf_scene PRIVATE VOXSURF_SOURCE_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
+add_custom_target(voxsurf_configs ALL
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/configs ${CMAKE_BINARY_DIR}/configs
+  COMMENT "Copying configs/ into the build tree")
 
 # The version `voxsurf --version` prints, from project(VERSION).
 configure_file(cmake/Version.h.in ${CMAKE_BINARY_DIR}/generated/cli/Version.h @ONLY)
@@ -73,6 +83,10 @@ add_executable(voxsurf ${voxsurf_cli_sources})
 target_include_directories(voxsurf PRIVATE src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(voxsurf PRIVATE voxsurf::scene voxsurf::pipeline CLI11::CLI11 voxsurf_warnings)
 set_target_properties(voxsurf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_dependencies(voxsurf voxsurf_configs)
+include(GNUInstallDirs)
+install(TARGETS voxsurf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/voxsurf/configs)
 
 if(VOXSURF_BUILD_TESTS)
   add_subdirectory(tests/support)

@@ -194,14 +194,14 @@ AnimationPlan makePlan(const Scene& scene, const PlanOptions& options) {
     if (rig) {
       const StereoPair pair = rig->pair(centre);
       if (a.stereo->layout == StereoDesc::Layout::Multiview) {
-        job.views = {{"left", pair.left, {}}, {"right", pair.right, {}}};
+        job.views = {{"left", pair.left, {}, {}}, {"right", pair.right, {}, {}}};
         job.output = expandPattern(pattern, f);
       } else {
-        job.views = {{"left", pair.left, expandPattern(pattern, f, "left")},
-                     {"right", pair.right, expandPattern(pattern, f, "right")}};
+        job.views = {{"left", pair.left, expandPattern(pattern, f, "left"), {}},
+                     {"right", pair.right, expandPattern(pattern, f, "right"), {}}};
       }
     } else {
-      job.views = {{"", centre, {}}};
+      job.views = {{"", centre, {}, {}}};
       job.output = expandPattern(pattern, f);
     }
     if (scene.output.png) job.png = expandPattern(scene.output.png->string(), f, rig ? "left" : "");

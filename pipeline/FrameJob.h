@@ -13,6 +13,7 @@ struct ViewJob {
   std::string name;  ///< "" for mono, "left" / "right" for stereo
   CameraDesc camera;
   std::filesystem::path output;  ///< per-view file (stereo 'separate'); empty: the frame's file
+  std::filesystem::path png;     ///< per-view preview (`voxsurf movie`); empty: none
 };
 
 struct FrameJob {
@@ -30,6 +31,8 @@ struct FrameJob {
     if (!output.empty()) out.push_back(output);
     for (const auto& v : views)
       if (!v.output.empty()) out.push_back(v.output);
+    for (const auto& v : views)
+      if (!v.png.empty()) out.push_back(v.png);
     return out;
   }
 };

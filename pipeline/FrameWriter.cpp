@@ -76,11 +76,17 @@ void writeFrameOutputs(const FrameJob& job, const std::vector<Image>& views,
     return f;
   };
   // Preview first: if it fails, no EXR under a final name claims the frame is complete.
-  if (!job.png.empty()) writePngPreview(job.png, views[0], options.previewBackground);
+  PreviewOverlay overlay;
+  overlay.colorBar = options.colorBar;
+  if (options.burnIn) overlay.lines = options.burnIn(job);
+  if (!job.png.empty()) writePngPreview(job.png, views[0], options.previewBackground, overlay);
+  for (std::size_t v = 0; v < views.size(); ++v)
+    if (!job.views[v].png.empty()) writePngPreview(job.views[v].png, views[v], options.previewBackground, overlay);
   if (!job.output.empty()) {
     writeExr(job.output, frameFor(0, views.size()), options.exr);
   } else {
-    for (std::size_t v = 0; v < views.size(); ++v) writeExr(job.views[v].output, frameFor(v, 1), options.exr);
+    for (std::size_t v = 0; v < views.size(); ++v)
+      if (!job.views[v].output.empty()) writeExr(job.views[v].output, frameFor(v, 1), options.exr);
   }
 }
 

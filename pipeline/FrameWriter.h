@@ -3,6 +3,8 @@
 // view (stereo 'separate'), with the standard attributes worldToCamera, worldToNDC and
 // framesPerSecond plus voxsurf:frame, voxsurf:time and voxsurf:timeSteps; optional PNG preview
 // of the first view. Every file is written atomically (temporary name, then rename).
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +12,7 @@
 
 #include "base/Image.h"
 #include "imageio/ExrWriter.h"
+#include "imageio/PreviewOverlay.h"
 #include "pipeline/FrameJob.h"
 
 namespace voxsurf {
@@ -18,6 +21,9 @@ struct FrameOutputOptions {
   ExrOptions exr;
   double fps = 24;
   Rgb previewBackground{0, 0, 0};
+  std::optional<ColorBar> colorBar;  ///< drawn on PNG previews only
+  /// The burn-in lines of a frame (PreviewLabels.h); empty function or lines: none.
+  std::function<std::vector<std::string>(const FrameJob&)> burnIn;
 };
 
 /// OpenEXR conventions (row vectors, p' = p M): camera space x right, y up, z along the view.

@@ -1,6 +1,7 @@
 #include "pipeline/SceneFrameSource.h"
 
 #include "base/Error.h"
+#include "pipeline/PreviewLabels.h"
 #include "scene/VolumeFile.h"
 
 namespace voxsurf {
@@ -28,6 +29,9 @@ SceneFrameSource::SceneFrameSource(const Scene& scene, const AnimationPlan& plan
   m_output.exr = scene.output.exrOptions;
   m_output.fps = plan.fps;
   m_output.previewBackground = scene.settings.background;
+  m_output.colorBar = sceneColorBar(scene);
+  if (scene.output.burnInFrame || scene.output.burnInTime)
+    m_output.burnIn = [&scene](const FrameJob& job) { return burnInLines(scene, job); };
 }
 
 std::shared_ptr<const Volume> SceneFrameSource::loadStep(int step) {

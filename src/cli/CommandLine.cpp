@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <tuple>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 
@@ -15,6 +17,8 @@ const char* usageText() {
 Usage:
   voxsurf render SCENE.yaml [options]
   voxsurf info SCENE.yaml [--frames SPEC] [--chunk I/N] [--out PATTERN] [--size WxH]
+  voxsurf preview SCENE.yaml [--frames SPEC] [--every N] [--thumb WxH] [--path-png P] [--sheet-png P]
+  voxsurf movie SCENE.yaml --out MOVIE.mp4 [--frames SPEC] [--stereo side-by-side|separate] [render options]
   voxsurf --help | --version
 
 render options:
@@ -29,6 +33,8 @@ render options:
   --repeat N           render every frame N times and report the median time (benchmarking)
   --no-write           render only, write no files (benchmarking)
   --quiet              no progress or summary on stderr
+  --preset NAME|FILE   quality preset (configs/quality/: draft, preview, final) instead of
+                       render.preset; the scene's own render keys and these flags still win
 
 animation options (render and info):
   --frames SPEC        frames to render: 1-240x2, 1,5,10-20, 7 (overrides animation.frames)
@@ -42,6 +48,18 @@ animation options (render and info):
 
 A still image is a one-frame animation: every scene, whatever its volume kind (.vtk, .vtr,
 .vdb, sequences, .pvd) and frame count, takes the same route and honours the same flags.
+
+preview draws the camera path over the scene's bounds from the top and the side (frame numbers,
+look-at points) into --path-png (default out/<stem>-path.png beside the scene), and renders every
+Nth frame at thumbnail size with the draft preset (or --preset) into a contact sheet, --sheet-png
+(default out/<stem>-sheet.png). --every N (default: about 12 thumbnails), --thumb WxH (default
+192 wide, the scene's aspect).
+
+movie renders the frames' PNG previews (no EXR) into MOVIE.frames/ and encodes them with ffmpeg
+(found on PATH, or VOXSURF_FFMPEG) at the animation's fps, H.264 in the container of the
+extension (.mp4, .mov, .mkv). Stereo: --stereo side-by-side (default, one movie, left|right) or
+separate (MOVIE-left.mp4 and MOVIE-right.mp4). It takes the render options; --resume reuses the
+previews already there.
 
 info prints the plan: which files, grids, time steps and index builds the frames need, and a
 memory estimate; it loads no volume data. It takes the render options that change the plan.
@@ -65,7 +83,8 @@ T number(const std::string& flag, const std::string& text) {
 // Every option is taken as text by CLI11 (which owns the grammar: subcommands, flags, values,
 // unknown options) and converted here, so each value error names its flag the same way.
 struct RawArgs {
-  std::string scene, out, png, threads, step, index, size, repeat, frames, chunk, resident;
+  std::string scene, out, png, threads, step, index, size, repeat, frames, chunk, resident, preset;
+  std::string every, thumb, pathPng, sheetPng, stereo;
   bool noPng = false, resume = false, sequential = false, quiet = false, noWrite = false;
 };
 
@@ -86,6 +105,33 @@ void addOptions(CLI::App& app, RawArgs& raw) {
   app.add_flag("--sequential", raw.sequential);
   app.add_flag("--no-write", raw.noWrite);
   app.add_flag("--quiet,-q", raw.quiet);
+  app.add_option("--preset", raw.preset);
+  app.add_option("--every", raw.every);
+  app.add_option("--thumb", raw.thumb);
+  app.add_option("--path-png", raw.pathPng);
+  app.add_option("--sheet-png", raw.sheetPng);
+  app.add_option("--stereo", raw.stereo);
+}
+
+std::pair<int, int> sizeArg(const std::string& flag, const std::string& text) {
+  const auto x = text.find('x');
+  if (x == std::string::npos) throw UsageError(flag + " expects WxH, e.g. 1280x720");
+  const int w = number<int>(flag, text.substr(0, x)), h = number<int>(flag, text.substr(x + 1));
+  if (w < 1 || h < 1 || w > 16384 || h > 16384) throw UsageError(flag + " must be between 1x1 and 16384x16384");
+  return {w, h};
+}
+
+/// Options that belong to one command only are errors elsewhere, naming the command.
+void checkCommandOptions(const RawArgs& raw, const std::string& command) {
+  const auto only = [&](const std::string& value, const char* flag, const char* owner) {
+    if (!value.empty() && command != owner)
+      throw UsageError(std::string(flag) + " applies to 'voxsurf " + owner + "' only");
+  };
+  only(raw.every, "--every", "preview");
+  only(raw.thumb, "--thumb", "preview");
+  only(raw.pathPng, "--path-png", "preview");
+  only(raw.sheetPng, "--sheet-png", "preview");
+  only(raw.stereo, "--stereo", "movie");
 }
 
 // CLI11's messages, in this command's words.
@@ -127,14 +173,23 @@ RenderArgs convert(const RawArgs& raw, const std::string& command) {
     r.index = parseIndexBuilder(raw.index);
     if (!r.index) throw UsageError("--index must be " + indexBuilderChoices() + ", got '" + raw.index + "'");
   }
-  if (!raw.size.empty()) {
-    const auto x = raw.size.find('x');
-    if (x == std::string::npos) throw UsageError("--size expects WxH, e.g. 1280x720");
-    r.width = number<int>("--size", raw.size.substr(0, x));
-    r.height = number<int>("--size", raw.size.substr(x + 1));
-    if (*r.width < 1 || *r.height < 1 || *r.width > 16384 || *r.height > 16384)
-      throw UsageError("--size must be between 1x1 and 16384x16384");
+  if (!raw.size.empty()) std::tie(r.width, r.height) = sizeArg("--size", raw.size);
+  checkCommandOptions(raw, command);
+  if (!raw.preset.empty()) r.preset = raw.preset;
+  if (!raw.every.empty()) {
+    r.every = number<int>("--every", raw.every);
+    if (r.every < 1) throw UsageError("--every must be >= 1");
   }
+  if (!raw.thumb.empty()) std::tie(r.thumbWidth, r.thumbHeight) = sizeArg("--thumb", raw.thumb);
+  if (!raw.pathPng.empty()) r.pathPng = raw.pathPng;
+  if (!raw.sheetPng.empty()) r.sheetPng = raw.sheetPng;
+  if (!raw.stereo.empty()) {
+    if (raw.stereo != "side-by-side" && raw.stereo != "separate")
+      throw UsageError("--stereo must be side-by-side or separate, got '" + raw.stereo + "'");
+    r.stereoMovie = raw.stereo;
+  }
+  if (command == "movie" && raw.out.empty())
+    throw UsageError("movie needs --out MOVIE.mp4 (or .mov, .mkv): voxsurf movie SCENE.yaml --out movie.mp4");
   if (!raw.repeat.empty()) {
     r.repeat = number<int>("--repeat", raw.repeat);
     if (r.repeat < 1) throw UsageError("--repeat must be >= 1");
@@ -162,11 +217,15 @@ Command parseCommandLine(const std::vector<std::string>& args) {
     cmd.kind = Command::Kind::Version;
     return cmd;
   }
-  if (first != "render" && first != "info")
-    throw UsageError("unknown command '" + first + "'; the commands are 'render' and 'info' (see --help)");
+  if (first != "render" && first != "info" && first != "preview" && first != "movie")
+    throw UsageError("unknown command '" + first +
+                     "'; the commands are 'render', 'info', 'preview' and 'movie' (see --help)");
   for (std::size_t i = 1; i < args.size(); ++i)
     if (args[i] == "--help" || args[i] == "-h") return cmd;  // help wins wherever it stands
-  cmd.kind = first == "info" ? Command::Kind::Info : Command::Kind::Render;
+  cmd.kind = first == "info"      ? Command::Kind::Info
+             : first == "preview" ? Command::Kind::Preview
+             : first == "movie"   ? Command::Kind::Movie
+                                  : Command::Kind::Render;
 
   CLI::App app{"voxsurf"};
   app.set_help_flag();  // --help is handled above, with this command's own usage text

@@ -39,10 +39,17 @@ struct RenderArgs {
   bool quiet = false;
   bool noWrite = false;  ///< render only (benchmarks)
   int repeat = 1;        ///< render this many times, report the median time
+  std::optional<std::string> preset;  ///< --preset: a quality preset instead of render.preset
+  // preview
+  int every = 0;                              ///< contact sheet: every Nth frame; 0 = about 12 thumbnails
+  std::optional<int> thumbWidth, thumbHeight;  ///< contact-sheet thumbnail size
+  std::optional<std::filesystem::path> pathPng, sheetPng;
+  // movie
+  std::string stereoMovie = "side-by-side";  ///< --stereo side-by-side | separate
 };
 
 struct Command {
-  enum class Kind { Help, Version, Render, Info } kind = Kind::Help;
+  enum class Kind { Help, Version, Render, Info, Preview, Movie } kind = Kind::Help;
   RenderArgs render;
 };
 

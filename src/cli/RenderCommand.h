@@ -3,10 +3,16 @@
 // command line, plan the frames (a still image is the one-frame plan), run the frame graph,
 // report. Throws UsageError, InputError, RenderError or Interrupted (main maps them to exit codes).
 #include "cli/CommandLine.h"
+#include "pipeline/AnimationPlan.h"
+#include "scene/Scene.h"
 
 namespace voxsurf::cli {
 
 void runRender(const RenderArgs& args);
 void runInfo(const RenderArgs& args);
+
+/// Renders `plan` of `scene` through the frame graph with the render options of `args`
+/// (--resume, --sequential, progress and summary), as `voxsurf render` does.
+void renderPlan(const RenderArgs& args, const Scene& scene, AnimationPlan& plan, double sceneLoadSeconds);
 
 }  // namespace voxsurf::cli

@@ -6,6 +6,8 @@
 
 #include "base/Error.h"
 #include "cli/CommandLine.h"
+#include "cli/MovieCommand.h"
+#include "cli/PreviewCommand.h"
 #include "cli/RenderCommand.h"
 #include "cli/Version.h"
 
@@ -26,6 +28,12 @@ int main(int argc, char** argv) {
         return 0;
       case cli::Command::Kind::Info:
         cli::runInfo(cmd.render);
+        return 0;
+      case cli::Command::Kind::Preview:
+        cli::runPreview(cmd.render);
+        return 0;
+      case cli::Command::Kind::Movie:
+        cli::runMovie(cmd.render);
         return 0;
     }
   } catch (const cli::UsageError& e) {

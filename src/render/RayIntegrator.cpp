@@ -59,7 +59,7 @@ std::shared_ptr<const BrickTable> makeBrickTable(const RenderScene& scene, const
 RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& settings)
     : m_scene(scene), m_settings(settings), m_shader(scene.lighting) {
   if (scene.volume) {
-    m_step = settings.step > 0 ? settings.step : defaultStep(*scene.volume);
+    m_step = (settings.step > 0 ? settings.step : defaultStep(*scene.volume)) * settings.stepScale;
     m_volumeVisible = scene.transferFunction.anyOpacity();
     m_needGradient = scene.transferFunction.hasIsoContours() || scene.volumeShading.enabled;
   }

@@ -17,6 +17,7 @@ struct RenderSettings {
   int width = 640;
   int height = 360;
   double step = 0.0;                  ///< volume sampling distance, world units; 0 = half the smallest cell
+  double stepScale = 1.0;             ///< multiplies the step (given or default): quality presets
   bool showVolumeInside = false;      ///< sample the volume inside solids too (paper's INflag variation)
   Rgb background{0, 0, 0};            ///< composited under the image only for previews; EXR alpha stays
   float terminationOpacity = 0.999f;  ///< early ray termination threshold

@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "scene/FilePattern.h"
+#include "scene/PresetParser.h"
 
 namespace voxsurf::detail::scene {
 namespace {
@@ -166,17 +167,31 @@ void parseAnimation(const ParseContext& ctx, const YamlValue& v, AnimationDesc& 
   r.finish();
 }
 
-StereoDesc parseStereo(const ParseContext& ctx, const YamlValue& v, SourceLoc& layoutLoc) {
+namespace {
+/// The rig keys of one stereo map (a scene's or a rig preset's) over `s`.
+void readStereoKeys(const ParseContext& ctx, MapReader& r, StereoDesc& s) {
+  s.interaxial = r.get<double>("interaxial", s.interaxial, Range::above(0));
+  s.convergence = r.get<double>("convergence", s.convergence, Range::above(0));
+  if (auto layout = r.find("layout"))
+    s.layout = StereoDesc::Layout(readEnumIndex(ctx, *layout, {"multiview", "separate"}));
+}
+}  // namespace
+
+StereoDesc parseStereo(const ParseContext& ctx, const YamlValue& v, SourceLoc& layoutLoc, const fs::path& sceneDir) {
   MapReader r(ctx, v, schema::stereo);
   StereoDesc s;
   s.loc = locate(ctx, r.loc());
-  s.interaxial = r.get<double>("interaxial", s.interaxial, Range::above(0));
-  s.convergence = r.get<double>("convergence", s.convergence, Range::above(0));
-  layoutLoc = r.loc();
-  if (auto layout = r.find("layout")) {
-    s.layout = StereoDesc::Layout(readEnumIndex(ctx, *layout, {"multiview", "separate"}));
-    layoutLoc = layout->loc;
+  if (auto preset = r.find("preset")) {
+    const LoadedPreset p = loadPreset(ctx, *preset, PresetKind::Stereo, sceneDir);
+    MapReader pr(*p.ctx, p.root, schema::stereo);
+    refuseNestedPreset(pr);
+    readStereoKeys(*p.ctx, pr, s);
+    pr.finish();
   }
+  readStereoKeys(ctx, r, s);
+  // A layout rule broken later is reported at the scene's layout, else at its stereo map.
+  layoutLoc = r.loc();
+  if (auto layout = r.find("layout")) layoutLoc = layout->loc;
   r.finish();
   return s;
 }

@@ -29,7 +29,9 @@ Transform readPlacement(MapReader& r);
 
 void parseAnimation(const ParseContext& ctx, const YamlValue& value, AnimationDesc& out);
 /// `layoutLoc` is set to the layout value's location, or the stereo map's when not given.
-StereoDesc parseStereo(const ParseContext& ctx, const YamlValue& value, SourceLoc& layoutLoc);
+/// A `preset` names a stereo rig (configs/stereo/) whose keys the section's own keys override.
+StereoDesc parseStereo(const ParseContext& ctx, const YamlValue& value, SourceLoc& layoutLoc,
+                       const std::filesystem::path& sceneDir);
 VolumeDesc parseVolume(const ParseContext& ctx, const YamlValue& value, const std::filesystem::path& baseDir);
 /// Appends the keyframes of `meshes[i].keyframes` to `mesh`.
 void parseMeshKeyframes(const ParseContext& ctx, const YamlValue& value, MeshDesc& mesh);

@@ -2,6 +2,7 @@
 // A loaded scene: everything a render needs, built from a scene file by loadScene().
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "imageio/ExrWriter.h"
@@ -15,10 +16,21 @@
 
 namespace voxsurf {
 
+/// A colour bar on the PNG preview (never the EXR): the transfer function's colours over its
+/// value range, with a title (the array name by default) and units.
+struct LegendSettings {
+  std::string title;
+  std::string units;
+  int ticks = 5;  ///< labelled values, the range's ends included
+};
+
 struct OutputSettings {
   std::filesystem::path exr;  ///< absolute, or relative to the working directory if the scene's was
   ExrOptions exrOptions;
   std::optional<std::filesystem::path> png;  ///< optional preview
+  std::optional<LegendSettings> legend;      ///< colour bar on the preview
+  bool burnInFrame = false;                  ///< frame number on the preview
+  bool burnInTime = false;                   ///< scene time on the preview
 };
 
 struct Scene {

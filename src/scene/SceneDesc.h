@@ -66,12 +66,23 @@ struct CameraSpec {
   std::optional<CameraOrbitDesc> orbit;
 };
 
+/// A quality preset (configs/quality/): applied under the scene's own keys.
+struct QualityPreset {
+  double imageScale = 1;  ///< multiplies image.width / height
+  double stepScale = 1;   ///< multiplies the step (RenderSettings::stepScale)
+  std::optional<float> terminationOpacity;
+  std::optional<bool> previews;  ///< false: no PNG preview; true: one beside the EXR if none is given
+  std::string name;              ///< as given, for messages
+};
+
 struct SceneDesc {
   std::string displayName;  ///< prefix of every message
   std::filesystem::path sourceFile;
   std::optional<VolumeDesc> volume;
   TransferFunctionDesc transferFunction;
   std::vector<SourceLoc> tfPointValueLocs;  ///< parallel to transferFunction.points
+  bool tfPointsFromPreset = false;          ///< checked when the preset was read, not by the validator
+  std::optional<QualityPreset> quality;
   VolumeShading volumeShading;
   std::vector<NamedMaterial> materials;
   std::vector<MeshDesc> meshes;

@@ -112,13 +112,15 @@ Scene buildScene(SceneDesc&& d) {
 }  // namespace
 
 Scene parseScene(const std::string& yamlText, const std::filesystem::path& baseDirForRelativePaths,
-                 const std::string& displayName) {
-  SceneDesc desc = parseSceneDesc(yamlText, baseDirForRelativePaths, displayName);
+                 const std::string& displayName, const SceneLoadOptions& options) {
+  SceneDesc desc = parseSceneDesc(yamlText, baseDirForRelativePaths, displayName, options.qualityPreset);
   validateSceneDesc(desc);
   return buildScene(std::move(desc));
 }
 
-Scene loadScene(const std::filesystem::path& yamlFile) {
+Scene loadScene(const std::filesystem::path& yamlFile) { return loadScene(yamlFile, SceneLoadOptions{}); }
+
+Scene loadScene(const std::filesystem::path& yamlFile, const SceneLoadOptions& options) {
   std::error_code ec;
   if (std::filesystem::is_directory(yamlFile, ec))
     throw InputError("'" + yamlFile.string() + "' is a directory, not a scene file");
@@ -128,7 +130,7 @@ Scene loadScene(const std::filesystem::path& yamlFile) {
   text << in.rdbuf();
   if (in.bad()) throw InputError("cannot read scene file '" + yamlFile.string() + "'");
   const std::filesystem::path baseDir = yamlFile.parent_path().empty() ? "." : yamlFile.parent_path();
-  Scene scene = parseScene(text.str(), baseDir, yamlFile.string());
+  Scene scene = parseScene(text.str(), baseDir, yamlFile.string(), options);
   scene.sourceFile = yamlFile;
   return scene;
 }

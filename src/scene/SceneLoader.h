@@ -7,6 +7,7 @@
 // docs/scene-reference.md; knownSceneKeys() (SceneSchema.h) lists them for the test that keeps
 // the page in sync.
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "scene/Scene.h"
@@ -18,9 +19,17 @@ namespace voxsurf {
 /// its directory. Throws InputError "file:line:col: what is wrong and how to fix it".
 Scene loadScene(const std::filesystem::path& yamlFile);
 
+/// What the command line changes in how a scene file is read.
+struct SceneLoadOptions {
+  /// A quality preset (name or file) used instead of the scene's render.preset; the scene's
+  /// explicit render keys still win over it.
+  std::optional<std::string> qualityPreset;
+};
+Scene loadScene(const std::filesystem::path& yamlFile, const SceneLoadOptions& options);
+
 /// As loadScene for text in memory: relative paths resolve against `baseDirForRelativePaths`,
 /// messages start with `displayName`, whose stem names the default output.
 Scene parseScene(const std::string& yamlText, const std::filesystem::path& baseDirForRelativePaths,
-                 const std::string& displayName);
+                 const std::string& displayName, const SceneLoadOptions& options = {});
 
 }  // namespace voxsurf

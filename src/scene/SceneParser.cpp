@@ -2,6 +2,7 @@
 
 #include "base/Error.h"
 #include "scene/AnimationParser.h"
+#include "scene/LookParser.h"
 
 namespace voxsurf::detail::scene {
 namespace {
@@ -15,39 +16,6 @@ struct Parser {
   fs::path resolve(const std::string& text) const { return resolveScenePath(baseDir, text); }
 
   Located<fs::path> filePath(const YamlValue& v) const { return readFilePath(ctx, v, baseDir); }
-
-  void transferFunction(const YamlValue& v, SceneDesc& d) const {
-    MapReader r(ctx, v, schema::transferFunction);
-    TransferFunctionDesc& tf = d.transferFunction;
-    tf.unitLength = r.get<double>("unit_length", tf.unitLength, Range::above(0));
-    tf.tableSize = r.get<int>("table_size", tf.tableSize, Range::closed(2, 65536));
-    if (auto points = r.find("points")) {
-      for (const YamlValue& item : readList(ctx, *points)) {
-        MapReader p(ctx, item, schema::tfPoint);
-        TfControlPoint point;
-        const YamlValue value = p.require("value");
-        point.value = readNumber(ctx, value);
-        point.color = p.getColor("color", point.color);
-        point.opacity = p.get<float>("opacity", point.opacity, Range::closed(0, 1));
-        p.finish();
-        tf.points.push_back(point);
-        d.tfPointValueLocs.push_back(value.loc);
-      }
-    }
-    if (auto contours = r.find("iso_contours")) {
-      for (const YamlValue& item : readList(ctx, *contours)) {
-        MapReader c(ctx, item, schema::isoContour);
-        IsoContour iso;
-        iso.value = readNumber(ctx, c.require("value"));
-        iso.color = c.getColor("color", iso.color);
-        iso.opacity = c.get<float>("opacity", iso.opacity, Range::closed(0, 1));
-        iso.thickness = c.get<double>("thickness", iso.thickness, Range::above(0));
-        c.finish();
-        tf.isoContours.push_back(iso);
-      }
-    }
-    r.finish();
-  }
 
   VolumeShading volumeShading(const YamlValue& v) const {
     MapReader r(ctx, v, schema::volumeShading);
@@ -215,8 +183,15 @@ struct Parser {
     r.finish();
   }
 
-  void render(const YamlValue& v, RenderSettings& s) const {
-    MapReader r(ctx, v, schema::render);
+  /// `render`, over the quality preset it (or the command line) names.
+  void render(const std::optional<YamlValue>& v, const std::optional<std::string>& cliPreset, SceneDesc& d) const {
+    RenderSettings& s = d.settings;
+    std::optional<MapReader> reader;
+    if (v) reader.emplace(ctx, *v, schema::render);
+    d.quality = readQualityPreset(ctx, reader ? reader->find("preset") : std::nullopt, cliPreset, baseDir);
+    if (d.quality && d.quality->terminationOpacity) s.terminationOpacity = *d.quality->terminationOpacity;
+    if (!reader) return;
+    MapReader& r = *reader;
     s.step = r.get<double>("step", s.step, Range::atLeast(0));
     s.showVolumeInside = r.get<bool>("show_volume_inside", s.showVolumeInside);
     s.terminationOpacity = r.get<float>("termination_opacity", s.terminationOpacity, Range::openClosed(0, 1));
@@ -251,6 +226,7 @@ struct Parser {
       }
     }
     o.exrOptions.writeDepth = r.get<bool>("depth", o.exrOptions.writeDepth);
+    parsePreviewOverlay(ctx, r, d, o);
     if (auto png = r.find("png")) {
       const std::string text = readString(ctx, *png);
       if (!text.empty()) {
@@ -273,8 +249,8 @@ YAML::Node loadYaml(const ParseContext& ctx, const std::string& text) {
 
 }  // namespace
 
-SceneDesc parseSceneDesc(const std::string& yamlText, const fs::path& baseDir,
-                         const std::string& displayName) {
+SceneDesc parseSceneDesc(const std::string& yamlText, const fs::path& baseDir, const std::string& displayName,
+                         const std::optional<std::string>& qualityPreset) {
   const ParseContext ctx(displayName);
   const YAML::Node root = loadYaml(ctx, yamlText);
   if (root.IsNull()) {
@@ -291,7 +267,7 @@ SceneDesc parseSceneDesc(const std::string& yamlText, const fs::path& baseDir,
   d.sourceFile = (baseDir / fs::path(displayName).filename()).lexically_normal();
   if (auto v = r.find("animation")) parseAnimation(ctx, *v, d.animation);
   if (auto v = r.find("volume")) d.volume = parseVolume(ctx, *v, baseDir);
-  if (auto v = r.find("transfer_function")) p.transferFunction(*v, d);
+  if (auto v = r.find("transfer_function")) parseTransferFunction(ctx, *v, baseDir, d);
   if (auto v = r.find("volume_shading")) d.volumeShading = p.volumeShading(*v);
   if (auto v = r.find("materials")) {
     for (const auto& [name, value] : readNamedEntries(ctx, *v)) {
@@ -303,10 +279,11 @@ SceneDesc parseSceneDesc(const std::string& yamlText, const fs::path& baseDir,
   }
   d.lighting = p.lighting(r.find("lighting"));
   d.camera = p.camera(r.require("camera"));
-  if (auto v = r.find("stereo")) d.animation.stereo = parseStereo(ctx, *v, d.stereoLayoutLoc);
+  if (auto v = r.find("stereo")) d.animation.stereo = parseStereo(ctx, *v, d.stereoLayoutLoc, baseDir);
   if (auto v = r.find("image")) p.image(*v, d.settings);
-  if (auto v = r.find("render")) p.render(*v, d.settings);
+  p.render(r.find("render"), qualityPreset, d);
   d.output = p.output(r.find("output"), fs::path(displayName).stem().string(), d);
+  if (d.quality) applyQualityPreset(*d.quality, d);
   r.finish();
   return d;
 }

@@ -19,7 +19,7 @@ K kRoot[] = {"animation",      "volume",    "transfer_function",
 K kAnimation[] = {"fps", "frames", "time_offset", "resident_steps"};
 K kVolume[] = {"file",          "sequence",      "pvd",         "grid", "array", "first_step_time",
                "step_interval", "interpolation", "sequence_end"};
-K kTransferFunction[] = {"unit_length", "table_size", "points", "iso_contours"};
+K kTransferFunction[] = {"preset", "colormap", "range", "unit_length", "table_size", "points", "iso_contours"};
 K kTfPoint[] = {"value", "color", "opacity"};
 K kIsoContour[] = {"value", "color", "opacity", "thickness"};
 K kVolumeShading[] = {"enabled", "emission", "diffuse", "specular", "shininess"};
@@ -37,11 +37,14 @@ K kCameraPath[] = {"constant_speed", "keys"};
 K kCameraPathKey[] = {"frame", "time", "position", "look_at", "up", "fov_y"};
 K kCameraOrbit[] = {"center", "radius", "height", "target_height", "start_degrees", "degrees_per_second",
                     "turns"};
-K kStereo[] = {"interaxial", "convergence", "layout"};
+K kStereo[] = {"preset", "interaxial", "convergence", "layout"};
 K kImage[] = {"width", "height", "background"};
-K kRender[] = {"step",    "show_volume_inside", "termination_opacity", "tile_size", "index", "threads",
+K kRender[] = {"preset", "step",    "show_volume_inside", "termination_opacity", "tile_size", "index", "threads",
                "sampling"};
-K kOutput[] = {"exr", "pixel_type", "compression", "depth", "png"};
+K kOutput[] = {"exr", "pixel_type", "compression", "depth", "png", "legend", "burn_in"};
+K kLegend[] = {"title", "units", "ticks"};
+K kBurnIn[] = {"frame", "time"};
+K kQualityPreset[] = {"image_scale", "step_scale", "termination_opacity", "previews"};
 }  // namespace
 
 const KeyTable root{"", kRoot};
@@ -67,13 +70,16 @@ const KeyTable stereo{"stereo", kStereo};
 const KeyTable image{"image", kImage};
 const KeyTable render{"render", kRender};
 const KeyTable output{"output", kOutput};
+const KeyTable legend{"output.legend", kLegend};
+const KeyTable burnIn{"output.burn_in", kBurnIn};
+const KeyTable qualityPreset{"quality preset", kQualityPreset};
 
 std::span<const KeyTable* const> allTables() {
   static const KeyTable* const tables[] = {
       &root,          &animation, &volume,   &transferFunction, &tfPoint,      &isoContour,
       &volumeShading, &material,  &mesh,     &transform,        &meshKeyframe, &lighting,
       &light,         &headlight, &depthCue, &camera,           &cameraPath,   &cameraPathKey,
-      &cameraOrbit,   &stereo,    &image,    &render,           &output};
+      &cameraOrbit,   &stereo,    &image,    &render,           &output, &legend, &burnIn};
   return tables;
 }
 }  // namespace schema

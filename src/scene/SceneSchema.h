@@ -44,6 +44,10 @@ extern const KeyTable stereo;
 extern const KeyTable image;
 extern const KeyTable render;
 extern const KeyTable output;
+extern const KeyTable legend;
+extern const KeyTable burnIn;
+/// A quality preset file (configs/quality/<name>.yaml); not a scene map, so not in allTables().
+extern const KeyTable qualityPreset;
 
 /// Every table, in the order of the reference page.
 std::span<const KeyTable* const> allTables();

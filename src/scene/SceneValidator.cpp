@@ -11,6 +11,7 @@ namespace fs = std::filesystem;
 
 void checkTransferFunction(const ParseContext& ctx, const SceneDesc& d) {
   const auto& points = d.transferFunction.points;
+  if (d.tfPointsFromPreset) return;  // checked in the preset file's own terms
   for (std::size_t i = 1; i < points.size(); ++i) {
     if (!(points[i].value > points[i - 1].value)) {
       ctx.fail(d.tfPointValueLocs[i],

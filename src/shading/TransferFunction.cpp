@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "base/Error.h"
+#include "shading/ColorMap.h"
 
 namespace voxsurf {
 
@@ -36,7 +37,16 @@ TransferFunction::TransferFunction(const TransferFunctionDesc& desc)
   for (const auto& iso : m_iso)
     if (!(iso.thickness > 0)) throw InputError("iso contour thickness must be > 0");
   const auto& P = desc.points;
-  if (P.empty()) {
+  const ColorMap* map = nullptr;
+  if (desc.colormap) {
+    map = findColorMap(desc.colormap->name);
+    if (!map) throw InputError("unknown colour map '" + desc.colormap->name + "'");
+    if (!(desc.colormap->lo < desc.colormap->hi) || !std::isfinite(desc.colormap->hi - desc.colormap->lo))
+      throw InputError("colour map range must be finite with lo < hi");
+  }
+  if (map) {
+    buildMappedTable(desc, *map);
+  } else if (P.empty()) {
     m_color = {Rgb{}, Rgb{}};
     m_sigma = {0, 0};
   } else {
@@ -63,6 +73,32 @@ TransferFunction::TransferFunction(const TransferFunctionDesc& desc)
   for (std::size_t i = 0; i < m_sigma.size(); ++i)
     m_positivePrefix[i + 1] = m_positivePrefix[i] + (m_sigma[i] > 0);
   for (const auto& iso : m_iso) m_anyOpacity = m_anyOpacity || iso.opacity > 0;
+}
+
+void TransferFunction::buildMappedTable(const TransferFunctionDesc& desc, const ColorMap& map) {
+  // The table spans the colour-map range and the opacity points; colour from the map, opacity
+  // piecewise linear through the points (constant beyond them, 0 without points).
+  const auto& P = desc.points;
+  const TfColorMap& cm = *desc.colormap;
+  m_v0 = P.empty() ? cm.lo : std::min(cm.lo, P.front().value);
+  m_v1 = P.empty() ? cm.hi : std::max(cm.hi, P.back().value);
+  const int n = desc.tableSize;
+  m_color.resize(std::size_t(n));
+  m_sigma.resize(std::size_t(n));
+  std::size_t seg = 0;
+  for (int i = 0; i < n; ++i) {
+    const double v = m_v0 + (m_v1 - m_v0) * double(i) / double(n - 1);
+    m_color[std::size_t(i)] = map.at((v - cm.lo) / (cm.hi - cm.lo));
+    double op = 0;
+    if (P.size() == 1) op = clampOpacity(P[0].opacity);
+    if (P.size() > 1) {
+      while (seg + 2 < P.size() && v > P[seg + 1].value) ++seg;
+      const double u = std::clamp((v - P[seg].value) / (P[seg + 1].value - P[seg].value), 0.0, 1.0);
+      op = clampOpacity(P[seg].opacity) * (1 - u) + clampOpacity(P[seg + 1].opacity) * u;
+    }
+    m_sigma[std::size_t(i)] = sigmaFromOpacity(op, desc.unitLength);
+  }
+  m_scale = double(n - 1) / (m_v1 - m_v0);
 }
 
 TfSample TransferFunction::lookup(float value) const {

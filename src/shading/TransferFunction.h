@@ -13,6 +13,8 @@
 // Levoy iso-contours add sigma_iso = -ln(1 - alpha_levoy) / unitLength at each sample and the
 // colour is the sigma-weighted mix (weights relative to the largest sigma, so tiny sigmas from
 // denormal values never overflow; a zero or NaN gradient makes the shell the exact iso value).
+// With a colour map (TransferFunctionDesc::colormap) the table spans the map's range and the
+// points' range, its colours come from the map and its opacities from the points.
 #include <vector>
 
 #include "base/Color.h"
@@ -20,6 +22,8 @@
 #include "shading/TransferFunctionDesc.h"
 
 namespace voxsurf {
+
+class ColorMap;
 
 struct TfSample {
   Rgb color;
@@ -49,6 +53,8 @@ class TransferFunction {
   bool mayBeVisible(float lo, float hi, float maxGradient) const;
 
  private:
+  void buildMappedTable(const TransferFunctionDesc& desc, const ColorMap& map);
+
   // Default-constructed: two transparent entries, so lookup() is valid and returns nothing.
   std::vector<Rgb> m_color{Rgb{}, Rgb{}};
   std::vector<double> m_sigma{0.0, 0.0};

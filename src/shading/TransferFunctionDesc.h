@@ -1,5 +1,7 @@
 #pragma once
 // Description of a transfer function, as given in the scene file.
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "base/Color.h"
@@ -21,8 +23,17 @@ struct IsoContour {
   double thickness = 1.0;  ///< r in Levoy's formula, world units
 };
 
+/// A named colour map (shading/ColorMap.h) spread over the values [lo, hi]: with it the table's
+/// colour comes from the map (clamped to the end colours outside [lo, hi]) and the control
+/// points give opacity only.
+struct TfColorMap {
+  std::string name;
+  double lo = 0, hi = 1;  ///< lo < hi
+};
+
 struct TransferFunctionDesc {
   std::vector<TfControlPoint> points;   ///< sorted by value; colour/opacity piecewise linear
+  std::optional<TfColorMap> colormap;   ///< replaces the points' colours
   std::vector<IsoContour> isoContours;  ///< combined with the table: 1 - prod(1 - alpha)
   double unitLength = 1.0;              ///< world length over which `opacity` is reached
   int tableSize = 1024;                 ///< look-up table resolution

@@ -73,7 +73,7 @@ TEST(FrameWriter, MultiViewAndSeparateFilesReadBackWithViewsAndAttributes) {
   job.time = 0.7;
   job.steps.steps = {{3, 0.25}, {4, 0.75}};
   CameraDesc c;
-  job.views = {{"left", c, {}}, {"right", c, {}}};
+  job.views = {{"left", c, {}, {}}, {"right", c, {}, {}}};
   job.output = dir / "mv.0017.exr";
   FrameOutputOptions opt;
   opt.fps = 24;
