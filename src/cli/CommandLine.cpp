@@ -117,7 +117,8 @@ std::pair<int, int> sizeArg(const std::string& flag, const std::string& text) {
   const auto x = text.find('x');
   if (x == std::string::npos) throw UsageError(flag + " expects WxH, e.g. 1280x720");
   const int w = number<int>(flag, text.substr(0, x)), h = number<int>(flag, text.substr(x + 1));
-  if (w < 1 || h < 1 || w > 16384 || h > 16384) throw UsageError(flag + " must be between 1x1 and 16384x16384");
+  if (w < 1 || h < 1 || w > 16384 || h > 16384)
+    throw UsageError(flag + " must be between 1x1 and 16384x16384");
   return {w, h};
 }
 

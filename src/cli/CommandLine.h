@@ -37,11 +37,11 @@ struct RenderArgs {
   std::optional<int> resident;               ///< overrides animation.resident_steps
   bool sequential = false;                   ///< no overlap between frames (reference for the graph)
   bool quiet = false;
-  bool noWrite = false;  ///< render only (benchmarks)
-  int repeat = 1;        ///< render this many times, report the median time
+  bool noWrite = false;               ///< render only (benchmarks)
+  int repeat = 1;                     ///< render this many times, report the median time
   std::optional<std::string> preset;  ///< --preset: a quality preset instead of render.preset
   // preview
-  int every = 0;                              ///< contact sheet: every Nth frame; 0 = about 12 thumbnails
+  int every = 0;                               ///< contact sheet: every Nth frame; 0 = about 12 thumbnails
   std::optional<int> thumbWidth, thumbHeight;  ///< contact-sheet thumbnail size
   std::optional<std::filesystem::path> pathPng, sheetPng;
   // movie

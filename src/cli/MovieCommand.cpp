@@ -80,8 +80,8 @@ fs::path ffmpegProgram() {
       "set VOXSURF_FFMPEG to its path. Nothing was rendered.");
 }
 
-std::vector<std::string> ffmpegArguments(const fs::path& ffmpeg, const std::vector<std::string>& inputs, double fps,
-                                         const fs::path& output, const std::string& format) {
+std::vector<std::string> ffmpegArguments(const fs::path& ffmpeg, const std::vector<std::string>& inputs,
+                                         double fps, const fs::path& output, const std::string& format) {
   std::vector<std::string> a{ffmpeg.string(), "-hide_banner", "-nostdin", "-y"};
   char rate[32];
   std::snprintf(rate, sizeof rate, "%.17g", fps);
@@ -90,8 +90,10 @@ std::vector<std::string> ffmpegArguments(const fs::path& ffmpeg, const std::vect
   }
   // H.264 in 4:2:0 needs even sizes: pad by one pixel where needed.
   const std::string pad = "pad=ceil(iw/2)*2:ceil(ih/2)*2";
-  if (inputs.size() == 2) a.insert(a.end(), {"-filter_complex", "[0:v][1:v]hstack=inputs=2," + pad});
-  else a.insert(a.end(), {"-vf", pad});
+  if (inputs.size() == 2)
+    a.insert(a.end(), {"-filter_complex", "[0:v][1:v]hstack=inputs=2," + pad});
+  else
+    a.insert(a.end(), {"-vf", pad});
   a.insert(a.end(), {"-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf", "18", "-r", rate, "-f", format,
                      output.string()});
   return a;
@@ -110,14 +112,16 @@ void runMovie(const RenderArgs& args) {
   const fs::path framesDir = fs::path(movie).replace_extension(".frames");
   redirectToPreviews(plan, framesDir);
   const AnimationPlan all = plan;  // renderPlan drops the frames --resume finds complete
-  renderPlan(renderArgs, scene, plan, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  renderPlan(renderArgs, scene, plan,
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 
   const bool stereo = all.jobs.front().views.size() == 2;
   std::vector<fs::path> written;
   if (stereo && args.stereoMovie == "separate") {
     for (std::size_t v = 0; v < 2; ++v) {
       const std::string eye = all.jobs.front().views[v].name;
-      const fs::path out = movie.parent_path() / (movie.stem().string() + "-" + eye + movie.extension().string());
+      const fs::path out =
+          movie.parent_path() / (movie.stem().string() + "-" + eye + movie.extension().string());
       encode(ffmpeg, {linkSequence(all, v, framesDir / ("sequence-" + eye))}, all.fps, out,
              framesDir / ("ffmpeg-" + eye + ".log"));
       written.push_back(out);

@@ -87,7 +87,8 @@ std::vector<Thumbnail> renderThumbnails(const RenderArgs& args, const std::vecto
   Scene scene = loadSceneFor(draft);
   const double aspect = double(scene.settings.height) / double(scene.settings.width);
   scene.settings.width = args.thumbWidth.value_or(192);
-  scene.settings.height = args.thumbHeight.value_or(std::max(1, int(std::lround(scene.settings.width * aspect))));
+  scene.settings.height =
+      args.thumbHeight.value_or(std::max(1, int(std::lround(scene.settings.width * aspect))));
   std::string spec;
   for (int f : frames) spec += (spec.empty() ? "" : ",") + std::to_string(f);
   PlanOptions options;
@@ -130,8 +131,8 @@ void runPreview(const RenderArgs& args) {
   std::vector<int> frames;
   for (int i = 0; i < count; i += every) frames.push_back(plan.jobs[std::size_t(i)].frame);
   const std::vector<Thumbnail> thumbnails = renderThumbnails(args, frames);
-  const std::string title = args.scene.filename().string() + ": one frame in " + std::to_string(every) + ", " +
-                            (args.preset ? *args.preset : "draft") + " quality";
+  const std::string title = args.scene.filename().string() + ": one frame in " + std::to_string(every) +
+                            ", " + (args.preset ? *args.preset : "draft") + " quality";
   const int columns = std::min(int(thumbnails.size()), 4);
   writePng(sheetPng, makeContactSheet(thumbnails, columns, title));
   if (!args.quiet)

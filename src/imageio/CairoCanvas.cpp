@@ -26,7 +26,8 @@ void drawWithCairo(Rgb8Image& image, const std::function<void(cairo_t*)>& draw) 
   std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()), cairo_destroy);
   draw(cr.get());
   const cairo_status_t status = cairo_status(cr.get());
-  if (status != CAIRO_STATUS_SUCCESS) throw RenderError(std::string("cairo: ") + cairo_status_to_string(status));
+  if (status != CAIRO_STATUS_SUCCESS)
+    throw RenderError(std::string("cairo: ") + cairo_status_to_string(status));
   cairo_surface_flush(surface.get());
   for (int y = 0; y < image.height; ++y) {
     const auto* row = reinterpret_cast<const std::uint32_t*>(data + std::ptrdiff_t(y) * stride);

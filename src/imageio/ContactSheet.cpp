@@ -24,8 +24,10 @@ Rgb8Image makeContactSheet(const std::vector<Thumbnail>& thumbnails, int columns
     const int x0 = gap + int(i % std::size_t(columns)) * (cellW + gap);
     const int y0 = titleHeight + int(i / std::size_t(columns)) * (cellH + label + gap) + label;
     for (int y = 0; y < p.height; ++y)
-      std::copy_n(p.rgb.begin() + std::ptrdiff_t(std::size_t(y) * std::size_t(p.width) * 3), std::size_t(p.width) * 3,
-                  sheet.rgb.begin() + std::ptrdiff_t((std::size_t(y0 + y) * std::size_t(width) + std::size_t(x0)) * 3));
+      std::copy_n(p.rgb.begin() + std::ptrdiff_t(std::size_t(y) * std::size_t(p.width) * 3),
+                  std::size_t(p.width) * 3,
+                  sheet.rgb.begin() +
+                      std::ptrdiff_t((std::size_t(y0 + y) * std::size_t(width) + std::size_t(x0)) * 3));
   }
   detail::drawWithCairo(sheet, [&](cairo_t* cr) {
     detail::setColor(cr, {1, 1, 1});

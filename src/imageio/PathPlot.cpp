@@ -10,7 +10,8 @@ namespace voxsurf {
 namespace {
 using Color = std::array<double, 3>;
 constexpr Color kInk{0.15, 0.15, 0.18}, kPath{0.1, 0.3, 0.75}, kLook{0.9, 0.45, 0.05};
-constexpr Color kVolume{0.25, 0.55, 0.95}, kMesh{0.55, 0.55, 0.55}, kStart{0.1, 0.65, 0.2}, kEnd{0.85, 0.1, 0.1};
+constexpr Color kVolume{0.25, 0.55, 0.95}, kMesh{0.55, 0.55, 0.55}, kStart{0.1, 0.65, 0.2},
+    kEnd{0.85, 0.1, 0.1};
 
 /// World (a, b) -> panel pixels, equal scale on both axes, b up.
 struct Projection {
@@ -29,7 +30,8 @@ Projection fit(const PathPlotInput& in, int a, int b, double x0, double y0, doub
   for (const Vec3& p : in.positions) all.extend(p);
   for (const Vec3& p : in.lookAts) all.extend(p);
   const auto ua = std::size_t(a), ub = std::size_t(b);
-  const double spanA = std::max(all.hi[ua] - all.lo[ua], 1e-9), spanB = std::max(all.hi[ub] - all.lo[ub], 1e-9);
+  const double spanA = std::max(all.hi[ua] - all.lo[ua], 1e-9),
+               spanB = std::max(all.hi[ub] - all.lo[ub], 1e-9);
   Projection p;
   p.a = a;
   p.b = b;
@@ -72,8 +74,10 @@ void drawPath(cairo_t* cr, const PathPlotInput& in, const Projection& pr) {
   detail::setColor(cr, kPath);
   cairo_set_line_width(cr, 2.0);
   for (std::size_t i = 0; i < n; ++i) {
-    if (i == 0) cairo_move_to(cr, pr.x(in.positions[i]), pr.y(in.positions[i]));
-    else cairo_line_to(cr, pr.x(in.positions[i]), pr.y(in.positions[i]));
+    if (i == 0)
+      cairo_move_to(cr, pr.x(in.positions[i]), pr.y(in.positions[i]));
+    else
+      cairo_line_to(cr, pr.x(in.positions[i]), pr.y(in.positions[i]));
   }
   cairo_stroke(cr);
   for (std::size_t i = 0; i < n; ++i) {
@@ -84,12 +88,13 @@ void drawPath(cairo_t* cr, const PathPlotInput& in, const Projection& pr) {
     cairo_fill(cr);
     if (!labelled) continue;
     detail::setColor(cr, kInk);
-    detail::drawText(cr, std::to_string(in.frames[i]), pr.x(in.positions[i]) + 5, pr.y(in.positions[i]) - 5, 12);
+    detail::drawText(cr, std::to_string(in.frames[i]), pr.x(in.positions[i]) + 5, pr.y(in.positions[i]) - 5,
+                     12);
   }
 }
 
-void drawPanel(cairo_t* cr, const PathPlotInput& in, int a, int b, const std::string& name, double x0, double y0,
-               double w, double h) {
+void drawPanel(cairo_t* cr, const PathPlotInput& in, int a, int b, const std::string& name, double x0,
+               double y0, double w, double h) {
   cairo_save(cr);
   cairo_rectangle(cr, x0, y0, w, h);
   cairo_clip(cr);
@@ -116,10 +121,11 @@ Rgb8Image drawPathPlot(const PathPlotInput& in, int panelWidth, int panelHeight)
   detail::drawWithCairo(picture, [&](cairo_t* cr) {
     detail::setColor(cr, kInk);
     detail::drawText(cr, in.title, 10, 22, 16);
-    detail::drawText(cr,
-                     "camera path (numbers: frames; green first, red last), x: look-at points, orange: view lines, "
-                     "blue box: volume, grey: meshes",
-                     10, 42, 11);
+    detail::drawText(
+        cr,
+        "camera path (numbers: frames; green first, red last), x: look-at points, orange: view lines, "
+        "blue box: volume, grey: meshes",
+        10, 42, 11);
     drawPanel(cr, in, 0, 1, "top (x, y)", 0, titleHeight, panelWidth, panelHeight);
     drawPanel(cr, in, 0, 2, "side (x, z)", panelWidth, titleHeight, panelWidth, panelHeight);
   });

@@ -18,10 +18,10 @@ struct PlotBox {
 struct PathPlotInput {
   std::string title;
   std::vector<PlotBox> boxes;
-  std::vector<int> frames;       ///< one per camera sample
-  std::vector<Vec3> positions;   ///< eye, parallel to frames
-  std::vector<Vec3> lookAts;     ///< parallel to frames
-  int labelEvery = 12;           ///< a frame number, view line and look-at every this many samples
+  std::vector<int> frames;      ///< one per camera sample
+  std::vector<Vec3> positions;  ///< eye, parallel to frames
+  std::vector<Vec3> lookAts;    ///< parallel to frames
+  int labelEvery = 12;          ///< a frame number, view line and look-at every this many samples
 };
 
 /// Two panels side by side, each `panelWidth` x `panelHeight` pixels, under a title row.

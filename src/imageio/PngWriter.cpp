@@ -24,7 +24,8 @@ std::uint8_t linearToSrgb8(float linear) {
 
 Rgb8Image::Rgb8Image(int w, int h, std::array<std::uint8_t, 3> fill)
     : width(w), height(h), rgb(std::size_t(std::max(w, 0)) * std::size_t(std::max(h, 0)) * 3) {
-  for (std::size_t i = 0; i < rgb.size(); i += 3) std::copy(fill.begin(), fill.end(), rgb.begin() + std::ptrdiff_t(i));
+  for (std::size_t i = 0; i < rgb.size(); i += 3)
+    std::copy(fill.begin(), fill.end(), rgb.begin() + std::ptrdiff_t(i));
 }
 
 std::array<std::uint8_t, 3> Rgb8Image::at(int x, int y) const {

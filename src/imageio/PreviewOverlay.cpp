@@ -37,8 +37,8 @@ void drawBar(Rgb8Image& picture, const ColorBar& bar) {
     const std::string title = bar.units.empty() ? bar.title : bar.title + " [" + bar.units + "]";
     const double titleWidth = detail::textWidth(cr, title, f);
     const double left = std::min(r.x0 - labelWidth - 1.5 * m, double(r.x1) - titleWidth - m * 0.5);
-    detail::drawBackdrop(cr, left - m * 0.5, r.y0 - 1.8 * f - m * 0.5, picture.width - left + m * 0.5 - m * 0.5,
-                         (r.y1 - r.y0) + 1.8 * f + f + m);
+    detail::drawBackdrop(cr, left - m * 0.5, r.y0 - 1.8 * f - m * 0.5,
+                         picture.width - left + m * 0.5 - m * 0.5, (r.y1 - r.y0) + 1.8 * f + f + m);
     detail::setColor(cr, white);
     detail::drawText(cr, title, r.x1, r.y0 - 0.8 * f, f, 1.0);
     cairo_set_line_width(cr, 1.0);
@@ -54,7 +54,9 @@ void drawBar(Rgb8Image& picture, const ColorBar& bar) {
   for (int y = r.y0; y < r.y1; ++y) {
     const std::array<std::uint8_t, 3> c = barColor(bar, 1.0 - (double(y - r.y0) + 0.5) / h);
     for (int x = r.x0; x < r.x1; ++x)
-      std::copy(c.begin(), c.end(), picture.rgb.begin() + std::ptrdiff_t((std::size_t(y) * std::size_t(picture.width) + std::size_t(x)) * 3));
+      std::copy(c.begin(), c.end(),
+                picture.rgb.begin() +
+                    std::ptrdiff_t((std::size_t(y) * std::size_t(picture.width) + std::size_t(x)) * 3));
   }
 }
 
@@ -65,7 +67,8 @@ void drawLines(Rgb8Image& picture, const std::vector<std::string>& lines) {
     for (const std::string& l : lines) w = std::max(w, detail::textWidth(cr, l, f));
     detail::drawBackdrop(cr, m * 0.5, m * 0.5, w + m, double(lines.size()) * f * 1.3 + m * 0.5);
     detail::setColor(cr, {1, 1, 1});
-    for (std::size_t i = 0; i < lines.size(); ++i) detail::drawText(cr, lines[i], m, m * 0.5 + f * (1.05 + 1.3 * double(i)), f);
+    for (std::size_t i = 0; i < lines.size(); ++i)
+      detail::drawText(cr, lines[i], m, m * 0.5 + f * (1.05 + 1.3 * double(i)), f);
   });
 }
 }  // namespace

@@ -177,7 +177,8 @@ void readStereoKeys(const ParseContext& ctx, MapReader& r, StereoDesc& s) {
 }
 }  // namespace
 
-StereoDesc parseStereo(const ParseContext& ctx, const YamlValue& v, SourceLoc& layoutLoc, const fs::path& sceneDir) {
+StereoDesc parseStereo(const ParseContext& ctx, const YamlValue& v, SourceLoc& layoutLoc,
+                       const fs::path& sceneDir) {
   MapReader r(ctx, v, schema::stereo);
   StereoDesc s;
   s.loc = locate(ctx, r.loc());

@@ -22,7 +22,7 @@ const char* presetFolder(PresetKind kind);
 std::vector<std::filesystem::path> configRoots(const std::filesystem::path& sceneDir);
 
 struct PresetLookup {
-  std::optional<std::filesystem::path> file;  ///< the preset found
+  std::optional<std::filesystem::path> file;    ///< the preset found
   std::vector<std::filesystem::path> searched;  ///< every place looked, for the message
   std::vector<std::string> knownNames;          ///< preset names of this kind in the roots
 };

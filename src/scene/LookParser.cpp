@@ -65,7 +65,8 @@ void readTransferFunctionKeys(const ParseContext& ctx, MapReader& r, SceneDesc& 
   std::optional<YamlValue> range = r.find("range");
   if (range) {
     if (!range->node.IsSequence() || range->node.size() != 2)
-      ctx.fail(range->loc, range->path + " must be a list of 2 numbers [low, high], got " + describeNode(range->node));
+      ctx.fail(range->loc,
+               range->path + " must be a list of 2 numbers [low, high], got " + describeNode(range->node));
     const std::vector<YamlValue> ends = readList(ctx, *range);
     const double lo = readNumber(ctx, ends[0]), hi = readNumber(ctx, ends[1]);
     if (!(lo < hi))
@@ -82,14 +83,16 @@ void readTransferFunctionKeys(const ParseContext& ctx, MapReader& r, SceneDesc& 
   PointsRead read;
   if (auto points = r.find("points")) readPoints(ctx, *points, d, read);
   if (tf.colormap && read.colorLoc)
-    ctx.fail(*read.colorLoc, read.colorPath +
-                                 " cannot be combined with a colour map: the map gives the colour, the points "
-                                 "give opacity only; remove 'color' here or 'colormap'");
+    ctx.fail(*read.colorLoc,
+             read.colorPath +
+                 " cannot be combined with a colour map: the map gives the colour, the points "
+                 "give opacity only; remove 'color' here or 'colormap'");
   if (auto contours = r.find("iso_contours")) readIsoContours(ctx, *contours, tf);
 }
 
 /// A colour map's range defaults to the points' value range.
-void defaultColorMapRange(const ParseContext& ctx, const MapReader& r, bool rangeGiven, TransferFunctionDesc& tf) {
+void defaultColorMapRange(const ParseContext& ctx, const MapReader& r, bool rangeGiven,
+                          TransferFunctionDesc& tf) {
   if (!tf.colormap || rangeGiven) return;
   const auto& P = tf.points;
   if (P.size() >= 2 && P.front().value < P.back().value) {
@@ -134,7 +137,8 @@ void parseTransferFunction(const ParseContext& ctx, const YamlValue& value, cons
   defaultColorMapRange(ctx, r, rangeGiven, d.transferFunction);
 }
 
-std::optional<QualityPreset> readQualityPreset(const ParseContext& ctx, const std::optional<YamlValue>& presetValue,
+std::optional<QualityPreset> readQualityPreset(const ParseContext& ctx,
+                                               const std::optional<YamlValue>& presetValue,
                                                const std::optional<std::string>& cliPreset,
                                                const fs::path& sceneDir) {
   if (!presetValue && !cliPreset) return std::nullopt;
@@ -145,7 +149,8 @@ std::optional<QualityPreset> readQualityPreset(const ParseContext& ctx, const st
   q.name = cliPreset ? *cliPreset : readString(ctx, *presetValue);
   q.imageScale = r.get<double>("image_scale", q.imageScale, Range::openClosed(0, 16));
   q.stepScale = r.get<double>("step_scale", q.stepScale, Range::openClosed(0, 1000));
-  if (auto t = r.find("termination_opacity")) q.terminationOpacity = float(readNumber(*p.ctx, *t, Range::openClosed(0, 1)));
+  if (auto t = r.find("termination_opacity"))
+    q.terminationOpacity = float(readNumber(*p.ctx, *t, Range::openClosed(0, 1)));
   if (auto v = r.find("previews")) q.previews = readBool(*p.ctx, *v);
   r.finish();
   return q;
@@ -172,7 +177,8 @@ void parsePreviewOverlay(const ParseContext& ctx, MapReader& output, const Scene
   if (auto legend = output.find("legend")) {
     MapReader l(ctx, *legend, schema::legend);
     LegendSettings s;
-    if (d.volume) s.title = !d.volume->series.arrayName.empty() ? d.volume->series.arrayName : d.volume->series.grid;
+    if (d.volume)
+      s.title = !d.volume->series.arrayName.empty() ? d.volume->series.arrayName : d.volume->series.grid;
     if (s.title.empty()) s.title = "value";
     s.title = l.get<std::string>("title", s.title);
     s.units = l.get<std::string>("units", s.units);

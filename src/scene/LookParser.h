@@ -12,12 +12,13 @@ namespace voxsurf::detail::scene {
 
 /// `transfer_function`, over its preset if it names one (the scene's keys win; its `points` or
 /// `iso_contours` replace the preset's lists).
-void parseTransferFunction(const ParseContext& ctx, const YamlValue& value, const std::filesystem::path& sceneDir,
-                           SceneDesc& d);
+void parseTransferFunction(const ParseContext& ctx, const YamlValue& value,
+                           const std::filesystem::path& sceneDir, SceneDesc& d);
 
 /// The quality preset a scene's `render.preset` names (or `cliPreset`, which wins), or nullopt.
 /// Reads the preset file; the render section's own keys are read afterwards by the caller.
-std::optional<QualityPreset> readQualityPreset(const ParseContext& ctx, const std::optional<YamlValue>& presetValue,
+std::optional<QualityPreset> readQualityPreset(const ParseContext& ctx,
+                                               const std::optional<YamlValue>& presetValue,
                                                const std::optional<std::string>& cliPreset,
                                                const std::filesystem::path& sceneDir);
 

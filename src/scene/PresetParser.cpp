@@ -44,7 +44,8 @@ LoadedPreset parseFile(const fs::path& file) {
 LoadedPreset loadPreset(const ParseContext& ctx, const YamlValue& value, PresetKind kind,
                         const fs::path& sceneDir) {
   const std::string name = readString(ctx, value);
-  if (name.empty()) ctx.fail(value.loc, value.path + " must name a preset or a preset file, got an empty value");
+  if (name.empty())
+    ctx.fail(value.loc, value.path + " must name a preset or a preset file, got an empty value");
   const PresetLookup lookup = findPreset(kind, name, sceneDir);
   if (!lookup.file) ctx.fail(value.loc, notFound(value.path, name, kind, lookup));
   return parseFile(*lookup.file);

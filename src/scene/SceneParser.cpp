@@ -184,7 +184,8 @@ struct Parser {
   }
 
   /// `render`, over the quality preset it (or the command line) names.
-  void render(const std::optional<YamlValue>& v, const std::optional<std::string>& cliPreset, SceneDesc& d) const {
+  void render(const std::optional<YamlValue>& v, const std::optional<std::string>& cliPreset,
+              SceneDesc& d) const {
     RenderSettings& s = d.settings;
     std::optional<MapReader> reader;
     if (v) reader.emplace(ctx, *v, schema::render);

@@ -19,7 +19,8 @@ K kRoot[] = {"animation",      "volume",    "transfer_function",
 K kAnimation[] = {"fps", "frames", "time_offset", "resident_steps"};
 K kVolume[] = {"file",          "sequence",      "pvd",         "grid", "array", "first_step_time",
                "step_interval", "interpolation", "sequence_end"};
-K kTransferFunction[] = {"preset", "colormap", "range", "unit_length", "table_size", "points", "iso_contours"};
+K kTransferFunction[] = {"preset",     "colormap", "range",       "unit_length",
+                         "table_size", "points",   "iso_contours"};
 K kTfPoint[] = {"value", "color", "opacity"};
 K kIsoContour[] = {"value", "color", "opacity", "thickness"};
 K kVolumeShading[] = {"enabled", "emission", "diffuse", "specular", "shininess"};
@@ -39,8 +40,8 @@ K kCameraOrbit[] = {"center", "radius", "height", "target_height", "start_degree
                     "turns"};
 K kStereo[] = {"preset", "interaxial", "convergence", "layout"};
 K kImage[] = {"width", "height", "background"};
-K kRender[] = {"preset", "step",    "show_volume_inside", "termination_opacity", "tile_size", "index", "threads",
-               "sampling"};
+K kRender[] = {"preset",  "step",    "show_volume_inside", "termination_opacity", "tile_size", "index",
+               "threads", "sampling"};
 K kOutput[] = {"exr", "pixel_type", "compression", "depth", "png", "legend", "burn_in"};
 K kLegend[] = {"title", "units", "ticks"};
 K kBurnIn[] = {"frame", "time"};
@@ -79,7 +80,8 @@ std::span<const KeyTable* const> allTables() {
       &root,          &animation, &volume,   &transferFunction, &tfPoint,      &isoContour,
       &volumeShading, &material,  &mesh,     &transform,        &meshKeyframe, &lighting,
       &light,         &headlight, &depthCue, &camera,           &cameraPath,   &cameraPathKey,
-      &cameraOrbit,   &stereo,    &image,    &render,           &output, &legend, &burnIn};
+      &cameraOrbit,   &stereo,    &image,    &render,           &output,       &legend,
+      &burnIn};
   return tables;
 }
 }  // namespace schema

@@ -29,8 +29,8 @@ namespace {
 const std::array<ColorMap, 8>& allMaps() {
   namespace d = detail::colormaps;
   static const std::array<ColorMap, 8> maps{
-      ColorMap("viridis", d::viridis), ColorMap("magma", d::magma),       ColorMap("inferno", d::inferno),
-      ColorMap("plasma", d::plasma),   ColorMap("cividis", d::cividis),   ColorMap("turbo", d::turbo),
+      ColorMap("viridis", d::viridis),    ColorMap("magma", d::magma),     ColorMap("inferno", d::inferno),
+      ColorMap("plasma", d::plasma),      ColorMap("cividis", d::cividis), ColorMap("turbo", d::turbo),
       ColorMap("cool_warm", d::coolWarm), ColorMap("rainbow", d::rainbow)};
   return maps;
 }

@@ -73,6 +73,19 @@ output:
   png: renders/full.png
 )";
 
+/// The look keys that cannot share kFullScene (a colour map excludes point colours): presets of
+/// every kind (the shipped ones), a colour map with its range, the preview's legend and burn-in.
+const char* const kLookScene = R"(volume: {file: data/booth.vtk}
+transfer_function: {preset: dust_viridis, colormap: plasma, range: [0, 7]}
+camera: {position: [1, -10, 2], look_at: [1, 0, 2]}
+stereo: {preset: booth_rig}
+render: {preset: draft}
+output:
+  png: out/look.png
+  legend: {title: dust, units: mg/m3, ticks: 3}
+  burn_in: {frame: true, time: true}
+)";
+
 void expectRgb(const Rgb& c, float r, float g, float b) {
   EXPECT_FLOAT_EQ(c.r, r);
   EXPECT_FLOAT_EQ(c.g, g);
@@ -107,9 +120,26 @@ TEST(SceneLoader, FullSceneUsesEveryKnownKey) {
   // the animation test scenes cover the others.
   std::set<std::string> used;
   collectKeys(YAML::Load(kFullScene), "", used);
+  collectKeys(YAML::Load(kLookScene), "", used);
   for (const char* scene : test::kAnimationScenes) collectKeys(YAML::Load(scene), "", used);
   const std::vector<std::string> known = knownSceneKeys();
   EXPECT_EQ(used, std::set<std::string>(known.begin(), known.end()));
+}
+
+TEST(SceneLoader, LookSceneRoundTripsEveryValue) {
+  const fs::path dir = testDir();
+  test::writeTinyVtk(dir / "data/booth.vtk", "dust");
+  const Scene s = parseScene(kLookScene, dir, "look.yaml");
+  ASSERT_TRUE(s.transferFunction.colormap);
+  EXPECT_EQ(s.transferFunction.colormap->name, "plasma");  // the scene's key over the preset's viridis
+  EXPECT_EQ(s.transferFunction.colormap->hi, 7);
+  EXPECT_EQ(s.transferFunction.unitLength, 0.1);  // from the preset
+  EXPECT_EQ(s.animation.stereo->convergence, 2.8);
+  EXPECT_EQ(s.settings.width, 160);  // draft: a quarter of the default 640
+  EXPECT_EQ(s.output.legend->title, "dust");
+  EXPECT_EQ(s.output.legend->units, "mg/m3");
+  EXPECT_EQ(s.output.legend->ticks, 3);
+  EXPECT_TRUE(s.output.burnInFrame && s.output.burnInTime);
 }
 
 TEST(SceneLoader, FullSceneRoundTripsEveryValue) {
