@@ -40,4 +40,5 @@ camera: {projection: perspective, position: [-0.2, -1.6, 2.15], look_at: [1.5, 1
 
 image: {width: 1280, height: 720, background: [0, 0, 0]}
 render: {step: 0, index: exact}
-output: {exr: out/fig8.exr, pixel_type: half, compression: zip, depth: true, png: out/fig8.png}
+output: {exr: out/fig8.exr, pixel_type: half, compression: zip, depth: true, png: out/fig8.png,
+         legend: {title: dust concentration}}   # colour bar on the PNG preview only

@@ -38,4 +38,11 @@ camera: {projection: perspective, position: [-0.2, -1.3, 1.7], look_at: [1.5, 1.
 
 image: {width: 640, height: 360, background: [0.02, 0.02, 0.03]}
 render: {step: 0.01}
-output: {exr: out/plume.####.exr, pixel_type: half, compression: zip, depth: true, png: out/plume.####.png}
+output:
+  exr: out/plume.####.exr
+  pixel_type: half
+  compression: zip
+  depth: true
+  png: out/plume.####.png
+  legend: {title: smoke density, ticks: 5}   # on the PNG previews only; the EXR stays clean data
+  burn_in: {frame: true, time: true}

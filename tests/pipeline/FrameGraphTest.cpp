@@ -86,10 +86,10 @@ std::vector<FrameJob> jobs(const std::vector<int>& frames, int framesPerStep, bo
     CameraDesc c;
     c.position = {1 + 0.05 * f, -3, 1.5};
     c.lookAt = {1, 1, 1};
-    j.views.push_back({stereo ? "left" : "", c, {}});
+    j.views.push_back({stereo ? "left" : "", c, {}, {}});
     if (stereo) {
       c.position.x += 0.1;
-      j.views.push_back({"right", c, {}});
+      j.views.push_back({"right", c, {}, {}});
     }
     out.push_back(j);
   }
