@@ -14,10 +14,11 @@ std::string notFound(const std::string& what, const std::string& name, PresetKin
                      const PresetLookup& lookup) {
   std::string message = what + ": no " + presetFolder(kind) + " preset '" + name + "'";
   if (auto guess = closestMatch(name, lookup.knownNames)) message += "; did you mean '" + *guess + "'?";
-  if (!lookup.knownNames.empty()) message += " Known: " + joinNames(lookup.knownNames) + ".";
-  message += " Looked in:";
+  message += " (";
+  if (!lookup.knownNames.empty()) message += "known: " + joinNames(lookup.knownNames) + "; ";
+  message += "looked in:";
   for (const fs::path& p : lookup.searched) message += " " + p.string();
-  return message;
+  return message + ")";
 }
 
 LoadedPreset parseFile(const fs::path& file) {
