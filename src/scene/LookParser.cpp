@@ -53,8 +53,9 @@ void readIsoContours(const ParseContext& ctx, const YamlValue& list, TransferFun
   }
 }
 
-/// The keys of one transfer-function map (a scene's or a preset's) over what `d` holds.
-void readTransferFunctionKeys(const ParseContext& ctx, MapReader& r, SceneDesc& d) {
+/// The keys of one transfer-function map (a scene's or a preset's) over what `d` holds. Returns
+/// whether its points gave colours.
+bool readTransferFunctionKeys(const ParseContext& ctx, MapReader& r, SceneDesc& d) {
   TransferFunctionDesc& tf = d.transferFunction;
   if (auto name = r.find("colormap")) {
     const std::vector<std::string> names = colorMapNames();
@@ -88,6 +89,7 @@ void readTransferFunctionKeys(const ParseContext& ctx, MapReader& r, SceneDesc& 
                  " cannot be combined with a colour map: the map gives the colour, the points "
                  "give opacity only; remove 'color' here or 'colormap'");
   if (auto contours = r.find("iso_contours")) readIsoContours(ctx, *contours, tf);
+  return read.colorLoc.has_value();
 }
 
 /// A colour map's range defaults to the points' value range.
@@ -119,19 +121,26 @@ void checkPresetPointOrder(const ParseContext& ctx, const SceneDesc& d) {
 void parseTransferFunction(const ParseContext& ctx, const YamlValue& value, const fs::path& sceneDir,
                            SceneDesc& d) {
   MapReader r(ctx, value, schema::transferFunction);
-  bool rangeGiven = false;
+  bool rangeGiven = false, presetPointColours = false;
+  std::string presetName;
   if (auto preset = r.find("preset")) {
+    presetName = readString(ctx, *preset);
     const LoadedPreset p = loadPreset(ctx, *preset, PresetKind::TransferFunction, sceneDir);
     MapReader pr(*p.ctx, p.root, schema::transferFunction);
     refuseNestedPreset(pr);
-    readTransferFunctionKeys(*p.ctx, pr, d);
+    presetPointColours = readTransferFunctionKeys(*p.ctx, pr, d);
     checkPresetPointOrder(*p.ctx, d);
     rangeGiven = pr.find("range").has_value();
     d.tfPointsFromPreset = true;
     pr.finish();
   }
-  if (r.find("points")) d.tfPointsFromPreset = false;
+  const bool scenePoints = r.find("points").has_value();
+  if (scenePoints) d.tfPointsFromPreset = false;
   readTransferFunctionKeys(ctx, r, d);
+  // A colour map given here over a preset whose points carry colours would drop those colours.
+  if (const auto map = r.find("colormap"); map && presetPointColours && !scenePoints)
+    ctx.fail(map->loc, map->path + " cannot be combined with preset '" + presetName +
+                           "', whose points give colours; give 'points' with opacity only here as well");
   rangeGiven = rangeGiven || r.find("range").has_value();
   r.finish();
   defaultColorMapRange(ctx, r, rangeGiven, d.transferFunction);

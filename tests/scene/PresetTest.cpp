@@ -136,6 +136,19 @@ TEST_F(Presets, TransferFunctionPresetUnderTheScenesKeys) {
   EXPECT_EQ(t.transferFunction.points[0].value, 1);
 }
 
+TEST_F(Presets, ColourMapOverAPresetWithColouredPointsNeedsItsOwnPoints) {
+  // dust_iso's points carry colours: a colour map here would silently drop them.
+  EXPECT_EQ(
+      errorOf("transfer_function: {preset: dust_iso, colormap: viridis, range: [0, 1]}\n"),
+      "scene.yaml:3:49: transfer_function.colormap cannot be combined with preset 'dust_iso', whose points "
+      "give colours; give 'points' with opacity only here as well");
+  const Scene s = parse(
+      "transfer_function: {preset: dust_iso, colormap: viridis, points: [{value: 0, opacity: 0}, "
+      "{value: 1, opacity: 0.2}]}\n");
+  EXPECT_EQ(s.transferFunction.colormap->name, "viridis");
+  EXPECT_EQ(s.transferFunction.isoContours.size(), 3u);  // the preset's contours stay
+}
+
 TEST_F(Presets, ShippedTransferFunctionAndStereoPresets) {
   const Scene s =
       parse("transfer_function: {preset: dust_viridis}\nstereo: {preset: booth_rig, convergence: 4}\n");
