@@ -4,6 +4,7 @@
 // report. Throws UsageError, InputError, RenderError or Interrupted (main maps them to exit codes).
 #include "cli/CommandLine.h"
 #include "pipeline/AnimationPlan.h"
+#include "scene/Scene.h"
 
 namespace voxsurf::cli {
 
@@ -13,5 +14,12 @@ AnimationPlan planScene(const RenderArgs& args, Scene& scene);
 
 void runRender(const RenderArgs& args);
 void runInfo(const RenderArgs& args);
+
+class StopSignals;
+/// Renders `plan` of `scene` through the frame graph with the render options of `args`
+/// (--resume, --sequential, progress and summary), as `voxsurf render` does. `stop`: the
+/// caller's signal guard, installed before the scene was loaded (null: one of its own).
+void renderPlan(const RenderArgs& args, const Scene& scene, AnimationPlan& plan, double sceneLoadSeconds,
+                StopSignals* stop = nullptr);
 
 }  // namespace voxsurf::cli
