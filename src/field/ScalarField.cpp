@@ -63,7 +63,8 @@ void ScalarField::computeGradients() const {
     }
   }
   const std::ptrdiff_t stride[3] = {1, std::ptrdiff_t(n[0]), std::ptrdiff_t(n[0]) * std::ptrdiff_t(n[1])};
-  m_gradients.assign(m_values.size(), Vec3f{});
+  std::vector<Vec3f>& grads = m_gradients.data;
+  grads.assign(m_values.size(), Vec3f{});
   const float* v = m_values.data();
   // Slabs of k in parallel: each node's gradient depends only on the values.
   tbb::parallel_for(tbb::blocked_range<int>(0, n[2]), [&](const tbb::blocked_range<int>& ks) {
@@ -90,7 +91,7 @@ void ScalarField::computeGradients() const {
               d = (f - v[std::ptrdiff_t(id) - stride[a]]) * c.invLo;
             g[std::size_t(a)] = float(d);
           }
-          m_gradients[id] = g;
+          grads[id] = g;
         }
       }
   });

@@ -51,8 +51,8 @@ class ScalarField : public Volume {
   /// All node gradients, x fastest. Computed on first use (thread-safe, in parallel): a scene
   /// that shades nothing by gradient never pays for them (3 floats per node).
   const std::vector<Vec3f>& gradients() const {
-    std::call_once(*m_gradientsOnce, [this] { computeGradients(); });
-    return m_gradients;
+    std::call_once(*m_gradients.once, [this] { computeGradients(); });
+    return m_gradients.data;
   }
   const std::vector<float>& values() const { return m_values; }
   std::size_t nonFiniteCount() const { return m_nonFinite; }
@@ -72,9 +72,22 @@ class ScalarField : public Volume {
   Lattice m_lattice;
   Affine3 m_identity;
   std::vector<float> m_values;
-  // Lazy (see gradients()); the flag lives on the heap so the field stays movable.
-  std::unique_ptr<std::once_flag> m_gradientsOnce = std::make_unique<std::once_flag>();
-  mutable std::vector<Vec3f> m_gradients;
+  // Lazy (see gradients()). The flag lives on the heap so the field stays movable; a copy
+  // starts without gradients and computes its own on first use.
+  struct LazyGradients {
+    std::unique_ptr<std::once_flag> once = std::make_unique<std::once_flag>();
+    std::vector<Vec3f> data;
+    LazyGradients() = default;
+    LazyGradients(const LazyGradients&) : LazyGradients() {}
+    LazyGradients& operator=(const LazyGradients&) {
+      once = std::make_unique<std::once_flag>();
+      data.clear();
+      return *this;
+    }
+    LazyGradients(LazyGradients&&) noexcept = default;
+    LazyGradients& operator=(LazyGradients&&) noexcept = default;
+  };
+  mutable LazyGradients m_gradients;
   std::string m_name;
   std::size_t m_nonFinite = 0;
   float m_min = 0, m_max = 0;

@@ -165,8 +165,7 @@ TEST_F(Cli, UnknownCommandIsAUsageErrorWithAHint) {
   EXPECT_EQ(r.exitCode, 2) << runSummary(r);
   EXPECT_EQ(r.err,
             "voxsurf: unknown command 'draw'; the commands are 'render', 'info', 'verify', 'submit', 'preview' "
-            "and 'movie' (see --help)
-");
+            "and 'movie' (see --help)\n");
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(listTree(m_dir), inputs());
 }
