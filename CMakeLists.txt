@@ -77,6 +77,9 @@ set_target_properties(voxsurf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY
 if(VOXSURF_BUILD_TESTS)
   add_subdirectory(tests/support)
 endif()
+if(VOXSURF_BUILD_TESTS OR VOXSURF_BUILD_BENCHMARKS)
+  add_subdirectory(tests/reference)  # the independent reference integrator (tests and bench)
+endif()
 add_subdirectory(pipeline)
 add_subdirectory(examples)
 
@@ -86,7 +89,7 @@ if(VOXSURF_BUILD_TESTS)
   voxsurf_module_tests(field)
   voxsurf_module_tests(surface)
   voxsurf_module_tests(shading)
-  voxsurf_module_tests(render)
+  voxsurf_module_tests(render LIBS voxsurf_reference)
   voxsurf_module_tests(volumeio)
   voxsurf_module_tests(vdb LIBS voxsurf::render)  # renders through the core
   voxsurf_module_tests(meshio)

@@ -11,6 +11,7 @@
 
 #include "pipeline/FramePreparation.h"
 #include "pipeline/InterpolatedVolume.h"
+#include "pipeline/TargetStep.h"
 #include "render/Renderer.h"
 
 namespace voxsurf {
@@ -122,12 +123,14 @@ std::shared_ptr<const Volume> loadVolume(StepCache& cache, std::size_t index, Fr
   return v;
 }
 
-// Renders every view `options.repeat` times; the report gets the median time and the last
-// repeat's statistics, summed over the views.
+// Renders every view `options.repeat` times, at the step `target` gives; the report gets the
+// median time and the last repeat's statistics, summed over the views, and each view's error
+// estimate (after the timed renders).
 std::vector<Image> renderViews(const FrameJob& job, InFlight& m, FrameSource& source,
-                               const FrameGraphOptions& options) {
+                               const FrameGraphOptions& options, TargetStep& target) {
   const RenderScene scene = frameRenderScene(source, m.volume.get(), *m.prepared);
   FrameReport& r = m.report;
+  const RenderSettings settings = target.settingsFor(scene, job, source.settings(), r.stepChoice);
   std::vector<Image> images;
   for (int rep = 0; rep < std::max(1, options.repeat); ++rep) {
     images.clear();
@@ -135,7 +138,7 @@ std::vector<Image> renderViews(const FrameJob& job, InFlight& m, FrameSource& so
     double seconds = 0;
     for (const ViewJob& v : job.views) {
       RenderStats st;
-      images.push_back(renderImage(scene, v.camera, source.settings(), &st, options.renderProgress));
+      images.push_back(renderImage(scene, v.camera, settings, &st, options.renderProgress));
       seconds += st.seconds;
       r.render.seconds += st.seconds;
       r.render.rays += st.rays;
@@ -147,6 +150,13 @@ std::vector<Image> renderViews(const FrameJob& job, InFlight& m, FrameSource& so
   }
   std::sort(r.repeatSeconds.begin(), r.repeatSeconds.end());
   r.renderSeconds = r.repeatSeconds[r.repeatSeconds.size() / 2];
+  r.errors.clear();
+  for (std::size_t v = 0; v < job.views.size(); ++v) {
+    ErrorEstimate e;
+    if (settings.error.estimate) e = estimateError(scene, job.views[v].camera, settings, images[v]);
+    e.step = r.render.step;
+    r.errors.push_back(e);
+  }
   const PreparedSurfaces& p = *m.prepared;
   r.index = p.accel.index.stats();
   r.indexBuilder = p.accel.index.builder();
@@ -164,6 +174,7 @@ FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& so
   FrameGraphStats stats;
   StepCache cache(jobs, source, stats);
   Preparer preparer(source, stats);
+  TargetStep target;
   std::mutex errorMutex;
   std::exception_ptr error;
   // The first failing frame (lowest index) wins; frames before it still complete, so the
@@ -214,7 +225,7 @@ FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& so
   function_node<Msg, Msg> render(g, serial, [&](Msg m) -> Msg {
     if (skip(m)) return m;
     try {
-      m->images = renderViews(jobs[m->index], *m, source, options);
+      m->images = renderViews(jobs[m->index], *m, source, options, target);
       m->prepared.reset();
     } catch (...) {
       fail(m->index);
@@ -225,7 +236,7 @@ FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& so
     if (!m) return {};
     try {
       if (!skip(m) && !m->images.empty()) {
-        source.writeFrame(jobs[m->index], m->images);
+        source.writeFrame(jobs[m->index], m->images, m->report.errors);
         ++stats.framesWritten;
         if (options.onFrameWritten) options.onFrameWritten(jobs[m->index], m->report);
       }
@@ -255,6 +266,7 @@ FrameGraphStats runFramesSequentially(const std::vector<FrameJob>& jobs, FrameSo
   FrameGraphStats stats;
   StepCache cache(jobs, source, stats);
   Preparer preparer(source, stats);
+  TargetStep target;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     if (options.cancel && options.cancel->load()) {
       stats.cancelled = true;
@@ -264,9 +276,9 @@ FrameGraphStats runFramesSequentially(const std::vector<FrameJob>& jobs, FrameSo
     m->index = i;
     m->volume = loadVolume(cache, i, m->report);
     m->prepared = preparer.prepare(jobs[i], m->volume, m->report);
-    m->images = renderViews(jobs[i], *m, source, options);
+    m->images = renderViews(jobs[i], *m, source, options, target);
     m->prepared.reset();
-    source.writeFrame(jobs[i], m->images);
+    source.writeFrame(jobs[i], m->images, m->report.errors);
     ++stats.framesWritten;
     if (options.onFrameWritten) options.onFrameWritten(jobs[i], m->report);
     m->volume.reset();

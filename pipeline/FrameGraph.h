@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "pipeline/FrameSource.h"
+#include "render/ErrorEstimate.h"
 #include "render/Renderer.h"
 #include "surface/SurfaceIndex.h"
 
@@ -35,6 +36,12 @@ struct FrameReport {
   IndexBuilder indexBuilder = IndexBuilder::Exact;
   int indexCells[3] = {0, 0, 0};  ///< cells of the walk lattice per axis
   std::size_t triangles = 0, degenerateTriangles = 0;
+  /// Per view: its error estimate (valid false with render.error_estimate off), step always
+  /// set. Not part of renderSeconds; its cost is in each estimate's seconds.
+  std::vector<ErrorEstimate> errors;
+  /// render.target_error: the step search run on this frame (trials 0 when the shot's step was
+  /// reused, or without a target).
+  StepChoiceResult stepChoice;
 };
 
 struct FrameGraphOptions {

@@ -7,6 +7,7 @@
 #include "base/Image.h"
 #include "field/Volume.h"
 #include "pipeline/FrameJob.h"
+#include "render/ErrorEstimate.h"
 #include "render/RenderScene.h"
 #include "render/RenderSettings.h"
 #include "surface/SurfaceSet.h"
@@ -23,8 +24,10 @@ class FrameSource {
   /// Transfer function, shading and lighting (volume, surfaces and index are set by the graph).
   virtual const RenderScene& sceneTemplate() const = 0;
   virtual const RenderSettings& settings() const = 0;
-  /// Writes the rendered views (same order as job.views) atomically.
-  virtual void writeFrame(const FrameJob& job, const std::vector<Image>& views) = 0;
+  /// Writes the rendered views (same order as job.views) atomically; `errors` holds each
+  /// view's error estimate (ErrorEstimate::valid false when render.error_estimate is off).
+  virtual void writeFrame(const FrameJob& job, const std::vector<Image>& views,
+                          const std::vector<ErrorEstimate>& errors) = 0;
 };
 
 }  // namespace voxsurf

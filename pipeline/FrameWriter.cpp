@@ -55,10 +55,22 @@ std::string stepsAttribute(const StepSample& steps) {
   return os.str();
 }
 
+void addErrorAttributes(const ErrorEstimate& e, const std::string& prefix,
+                        std::map<std::string, ExrAttribute>& attributes) {
+  attributes[prefix + "voxsurf:step"] = e.step;
+  if (!e.valid) return;
+  attributes[prefix + "voxsurf:errorRMSE"] = e.rmse;
+  attributes[prefix + "voxsurf:errorMax"] = e.maxAbs;
+  attributes[prefix + "voxsurf:errorOrder"] = e.order;
+  attributes[prefix + "voxsurf:errorPixels"] = e.pixels;
+}
+
 void writeFrameOutputs(const FrameJob& job, const std::vector<Image>& views,
-                       const FrameOutputOptions& options) {
+                       const FrameOutputOptions& options, const std::vector<ErrorEstimate>& errors) {
   if (views.size() != job.views.size() || views.empty())
     throw RenderError("frame " + std::to_string(job.frame) + ": view count mismatch");
+  if (!errors.empty() && errors.size() != views.size())
+    throw RenderError("frame " + std::to_string(job.frame) + ": error estimate count mismatch");
   auto frameFor = [&](std::size_t first, std::size_t count) {
     ExrFrame f;
     for (std::size_t v = first; v < first + count; ++v) {
@@ -73,6 +85,14 @@ void writeFrameOutputs(const FrameJob& job, const std::vector<Image>& views,
     f.attributes["voxsurf:frame"] = job.frame;
     f.attributes["voxsurf:time"] = job.time;
     f.attributes["voxsurf:timeSteps"] = stepsAttribute(job.steps);
+    if (!errors.empty()) {
+      // Unprefixed: the default (first) view's, as for worldToCamera; in a multi-view file
+      // every view's own under its name too.
+      addErrorAttributes(errors[first], "", f.attributes);
+      if (count > 1)
+        for (std::size_t v = first; v < first + count; ++v)
+          addErrorAttributes(errors[v], job.views[v].name + ".", f.attributes);
+    }
     return f;
   };
   // Preview first: if it fails, no EXR under a final name claims the frame is complete.

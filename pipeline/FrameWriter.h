@@ -11,6 +11,7 @@
 #include "base/Image.h"
 #include "imageio/ExrWriter.h"
 #include "pipeline/FrameJob.h"
+#include "render/ErrorEstimate.h"
 
 namespace voxsurf {
 
@@ -28,7 +29,14 @@ Imath::M44f worldToNdcMatrix(const CameraDesc& camera, int width, int height);
 /// "step:weight,step:weight" for the voxsurf:timeSteps attribute ("" without a volume).
 std::string stepsAttribute(const StepSample& steps);
 
+/// The error attributes of one view (docs/formats/outputs.md): voxsurf:step (e.step) always, and
+/// voxsurf:errorRMSE, voxsurf:errorMax, voxsurf:errorOrder, voxsurf:errorPixels when `e` is
+/// valid; each name gets `prefix` in front (a view's "right." in a multi-view file).
+void addErrorAttributes(const ErrorEstimate& e, const std::string& prefix,
+                        std::map<std::string, ExrAttribute>& attributes);
+
+/// `errors`: one per view, or empty (no estimate attributes; voxsurf:step is then not written).
 void writeFrameOutputs(const FrameJob& job, const std::vector<Image>& views,
-                       const FrameOutputOptions& options);
+                       const FrameOutputOptions& options, const std::vector<ErrorEstimate>& errors = {});
 
 }  // namespace voxsurf

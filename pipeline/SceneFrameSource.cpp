@@ -55,10 +55,11 @@ void SceneFrameSource::buildSurfaces(const FrameJob& job, const Affine3& worldTo
   m_meshes.build(job.frame, worldToVolume, out);
 }
 
-void SceneFrameSource::writeFrame(const FrameJob& job, const std::vector<Image>& views) {
+void SceneFrameSource::writeFrame(const FrameJob& job, const std::vector<Image>& views,
+                                  const std::vector<ErrorEstimate>& errors) {
   switch (m_sink) {
     case FrameSink::Write:
-      writeFrameOutputs(job, views, m_output);
+      writeFrameOutputs(job, views, m_output, errors);
       return;
     case FrameSink::Keep: {
       std::lock_guard lock(m_keptMutex);

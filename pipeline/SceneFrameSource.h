@@ -35,7 +35,8 @@ class SceneFrameSource : public FrameSource {
   void buildSurfaces(const FrameJob& job, const Affine3& worldToVolume, SurfaceSet& out) override;
   const RenderScene& sceneTemplate() const override { return m_template; }
   const RenderSettings& settings() const override { return m_scene.settings; }
-  void writeFrame(const FrameJob& job, const std::vector<Image>& views) override;
+  void writeFrame(const FrameJob& job, const std::vector<Image>& views,
+                  const std::vector<ErrorEstimate>& errors) override;
 
   /// Files read (a step found in the store is not a load).
   int volumeLoads() const { return m_loads; }

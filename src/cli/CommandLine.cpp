@@ -24,6 +24,8 @@ render options:
   --no-png             write no PNG preview
   --threads N          worker threads (default: render.threads, 0 = all cores)
   --step S             volume sampling step in world units (overrides render.step; 0 = auto)
+  --target-error E     choose the step so that the estimated error (render.error_metric, RMSE
+                       by default) is <= E (overrides render.target_error; 0 = off)
   --index KIND         voxel-polygon index: exact | minmax | none (overrides render.index)
   --size WxH           image size (overrides image.width / image.height)
   --repeat N           render every frame N times and report the median time (benchmarking)
@@ -65,7 +67,7 @@ T number(const std::string& flag, const std::string& text) {
 // Every option is taken as text by CLI11 (which owns the grammar: subcommands, flags, values,
 // unknown options) and converted here, so each value error names its flag the same way.
 struct RawArgs {
-  std::string scene, out, png, threads, step, index, size, repeat, frames, chunk, resident;
+  std::string scene, out, png, threads, step, targetError, index, size, repeat, frames, chunk, resident;
   bool noPng = false, resume = false, sequential = false, quiet = false, noWrite = false;
 };
 
@@ -76,6 +78,7 @@ void addOptions(CLI::App& app, RawArgs& raw) {
   app.add_flag("--no-png", raw.noPng);
   app.add_option("--threads", raw.threads);
   app.add_option("--step", raw.step);
+  app.add_option("--target-error", raw.targetError);
   app.add_option("--index", raw.index);
   app.add_option("--size", raw.size);
   app.add_option("--repeat", raw.repeat);
@@ -122,6 +125,11 @@ RenderArgs convert(const RawArgs& raw, const std::string& command) {
     r.step = number<double>("--step", raw.step);
     if (!(std::isfinite(*r.step) && *r.step >= 0))
       throw UsageError("--step must be a finite number >= 0, got '" + raw.step + "'");
+  }
+  if (!raw.targetError.empty()) {
+    r.targetError = number<double>("--target-error", raw.targetError);
+    if (!(std::isfinite(*r.targetError) && *r.targetError >= 0))
+      throw UsageError("--target-error must be a finite number >= 0, got '" + raw.targetError + "'");
   }
   if (!raw.index.empty()) {
     r.index = parseIndexBuilder(raw.index);

@@ -29,6 +29,7 @@ struct RenderArgs {
   bool noPng = false;                        ///< write no preview
   std::optional<int> threads;                ///< overrides render.threads
   std::optional<double> step;                ///< overrides render.step
+  std::optional<double> targetError;         ///< overrides render.target_error (0 = off)
   std::optional<IndexBuilder> index;         ///< overrides render.index
   std::optional<int> width, height;          ///< override image size
   std::optional<std::string> frames;         ///< --frames spec (animation)

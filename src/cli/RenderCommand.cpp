@@ -42,6 +42,7 @@ void applyOverrides(const RenderArgs& args, Scene& scene) {
   if (args.noPng) scene.output.png.reset();
   if (args.threads) scene.settings.threads = *args.threads;
   if (args.step) scene.settings.step = *args.step;
+  if (args.targetError) scene.settings.error.targetError = *args.targetError;
   if (args.width) scene.settings.width = *args.width;
   if (args.height) scene.settings.height = *args.height;
   if (args.index) scene.settings.indexBuilder = *args.index;

@@ -17,6 +17,25 @@ std::string clock(double s) {
     std::snprintf(buf, sizeof buf, "%d:%02d", t / 60, t % 60);
   return buf;
 }
+// "step 0.01, est. error RMSE 3.4e-04, max 3.1e-02": the worst of the frame's views.
+std::string errorText(const FrameReport& r) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "step %.4g", r.render.step);
+  std::string out = buf;
+  double rmse = 0, maxAbs = 0;
+  bool any = false;
+  for (const ErrorEstimate& e : r.errors) {
+    if (!e.valid) continue;
+    any = true;
+    rmse = std::max(rmse, e.rmse);
+    maxAbs = std::max(maxAbs, e.maxAbs);
+  }
+  if (any) {
+    std::snprintf(buf, sizeof buf, ", est. error RMSE %.2e, max %.2e", rmse, maxAbs);
+    out += buf;
+  }
+  return out;
+}
 }  // namespace
 
 RenderLog::RenderLog(std::string sceneName, int totalFrames, bool quiet, bool tty)
@@ -48,8 +67,8 @@ void RenderLog::frameWritten(const FrameJob& job, const FrameReport& report) {
                  clock(eta).c_str());
     m_progressShown = true;
   } else {
-    std::fprintf(stderr, "voxsurf: frame %d (%d/%d) rendered in %.3f s, ETA %s\n", job.frame, m_done, m_total,
-                 report.renderSeconds, clock(eta).c_str());
+    std::fprintf(stderr, "voxsurf: frame %d (%d/%d) rendered in %.3f s, %s, ETA %s\n", job.frame, m_done,
+                 m_total, report.renderSeconds, errorText(report).c_str(), clock(eta).c_str());
   }
   std::fflush(stderr);
 }
@@ -79,11 +98,35 @@ void RenderLog::stillSummary(const FrameJob& job, const FrameReport& r, double s
                (unsigned long long)r.render.rays, (unsigned long long)r.render.samples,
                double(r.render.samples) / std::max(r.render.seconds, 1e-9) / 1e6,
                (unsigned long long)r.render.triangleTests);
+  errorSummary(r);
   if (!wrote) return;
   std::string files;
   for (const auto& o : job.outputs()) files += (files.empty() ? "" : ", ") + o.string();
   if (!job.png.empty()) files += " and " + job.png.string();
   std::fprintf(stderr, "  wrote %s\n", files.c_str());
+}
+
+void RenderLog::errorSummary(const FrameReport& r) const {
+  const StepChoiceResult& c = r.stepChoice;
+  if (c.trials > 0)
+    std::fprintf(stderr, "  target error: step %.4g chosen in %d trial(s), %.3f s, %llu volume samples\n",
+                 c.step, c.trials, c.seconds, (unsigned long long)c.samples);
+  for (std::size_t v = 0; v < r.errors.size(); ++v) {
+    const ErrorEstimate& e = r.errors[v];
+    const std::string view = r.errors.size() > 1 ? " (view " + std::to_string(v) + ")" : "";
+    if (!e.valid) {
+      std::fprintf(stderr, "  error estimate%s: off (render.error_estimate: false)\n", view.c_str());
+    } else if (e.pixels == 0) {
+      std::fprintf(stderr, "  error estimate%s: exact (no visible volume is sampled)\n", view.c_str());
+    } else {
+      std::fprintf(
+          stderr,
+          "  error estimate%s at step %.4g: RMSE %.3e, max %.3e (order %.2f; %d pixels at h/2 and 2h, "
+          "%.3f s = %.1f %% of the render)\n",
+          view.c_str(), e.step, e.rmse, e.maxAbs, e.order, e.pixels, e.seconds,
+          100.0 * e.seconds / std::max(r.renderSeconds, 1e-9));
+    }
+  }
 }
 
 void RenderLog::animationSummary(const FrameGraphStats& stats, bool sequential) const {

@@ -26,6 +26,9 @@ class RenderLog {
   /// The single-frame summary.
   void stillSummary(const FrameJob& job, const FrameReport& report, double sceneLoadSeconds, int width,
                     int height, int repeat, bool wrote) const;
+  /// The error lines of the single-frame summary: the step search (render.target_error) and
+  /// each view's estimate.
+  void errorSummary(const FrameReport& report) const;
   /// The several-frames summary.
   void animationSummary(const FrameGraphStats& stats, bool sequential) const;
 

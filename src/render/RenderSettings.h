@@ -1,5 +1,6 @@
 #pragma once
 #include "base/Color.h"
+#include "render/ErrorControl.h"
 #include "surface/IndexBuilder.h"
 
 namespace voxsurf {
@@ -28,6 +29,8 @@ struct RenderSettings {
   bool skipEmpty = true;
   int threads = 0;  ///< 0 = all hardware threads
   Sampling sampling = Sampling::Lattice;
+  /// The error estimate and render-to-error (used by the frame pipeline, not by one render).
+  ErrorControl error;
 };
 
 }  // namespace voxsurf

@@ -226,6 +226,12 @@ struct Parser {
     s.threads = r.get<int>("threads", s.threads, Range::atLeast(0));
     s.sampling = r.getEnum("sampling", s.sampling,
                            {{"lattice", Sampling::Lattice}, {"cell_pieces", Sampling::CellPieces}});
+    ErrorControl& e = s.error;
+    e.estimate = r.get<bool>("error_estimate", e.estimate);
+    e.targetError = r.get<double>("target_error", e.targetError, Range::atLeast(0));
+    e.metric = r.getEnum("error_metric", e.metric, {{"rmse", ErrorMetric::Rmse}, {"max", ErrorMetric::Max}});
+    e.choice = r.getEnum("step_choice", e.choice, {{"shot", StepChoice::Shot}, {"frame", StepChoice::Frame}});
+    e.sampleBudget = r.get<double>("sample_budget", e.sampleBudget, Range::atLeast(1));
     r.finish();
   }
 

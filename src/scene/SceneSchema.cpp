@@ -39,8 +39,9 @@ K kCameraOrbit[] = {"center", "radius", "height", "target_height", "start_degree
                     "turns"};
 K kStereo[] = {"interaxial", "convergence", "layout"};
 K kImage[] = {"width", "height", "background"};
-K kRender[] = {"step",    "show_volume_inside", "termination_opacity", "tile_size", "index", "threads",
-               "sampling"};
+K kRender[] = {"step",        "show_volume_inside", "termination_opacity", "tile_size",    "index",
+               "threads",     "sampling",           "error_estimate",      "target_error", "error_metric",
+               "step_choice", "sample_budget"};
 K kOutput[] = {"exr", "pixel_type", "compression", "depth", "png"};
 }  // namespace
 

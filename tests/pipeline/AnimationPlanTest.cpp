@@ -90,7 +90,8 @@ Scene sceneFrom(const fs::path& dir, const std::string& yaml) {
 class CapturingSource : public SceneFrameSource {
  public:
   using SceneFrameSource::SceneFrameSource;
-  void writeFrame(const FrameJob& job, const std::vector<Image>& views) override {
+  void writeFrame(const FrameJob& job, const std::vector<Image>& views,
+                  const std::vector<ErrorEstimate>&) override {
     std::lock_guard lock(m_mutex);
     EXPECT_EQ(frames.count(job.frame), 0u) << "frame " << job.frame << " written twice";
     frames[job.frame] = views;

@@ -51,10 +51,12 @@ class MemorySource : public FrameSource {
   }
   const RenderScene& sceneTemplate() const override { return m_template; }
   const RenderSettings& settings() const override { return m_settings; }
-  void writeFrame(const FrameJob& job, const std::vector<Image>& views) override {
+  void writeFrame(const FrameJob& job, const std::vector<Image>& views,
+                  const std::vector<ErrorEstimate>& errs) override {
     std::lock_guard lock(m_mutex);
     ASSERT_EQ(written.count(job.frame), 0u) << "frame written twice";
     written[job.frame] = views;
+    errors[job.frame] = errs;
     order.push_back(job.frame);
   }
 
@@ -62,6 +64,7 @@ class MemorySource : public FrameSource {
   int surfaceBuilds = 0;
   int failStep = -1;
   std::map<int, std::vector<Image>> written;
+  std::map<int, std::vector<ErrorEstimate>> errors;
   std::vector<int> order;
 
  private:

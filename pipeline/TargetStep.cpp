@@ -1,0 +1,18 @@
+#include "pipeline/TargetStep.h"
+
+namespace voxsurf {
+
+RenderSettings TargetStep::settingsFor(const RenderScene& scene, const FrameJob& job,
+                                       const RenderSettings& settings, StepChoiceResult& choice) {
+  RenderSettings s = settings;
+  const ErrorControl& ec = settings.error;
+  if (!(ec.targetError > 0) || job.views.empty()) return s;
+  if (!m_step || ec.choice == StepChoice::Frame) {
+    choice = chooseStep(scene, job.views.front().camera, settings, m_step.value_or(0.0));
+    m_step = choice.step;
+  }
+  s.step = *m_step;
+  return s;
+}
+
+}  // namespace voxsurf

@@ -1,0 +1,75 @@
+#pragma once
+// The discretisation error of a rendered view, estimated by the renderer itself, and the step
+// that meets a requested error (docs/algorithm.md, "Error estimate and render-to-error").
+//
+// Method: a fixed, stratified subset of the pixels (one per stride x stride block, at a
+// position hashed from the block) is rendered again through renderPixels at step h/2 and 2h.
+// From the differences dc = I(2h) - I(h) and df = I(h) - I(h/2) over the subset: the measured
+// order p = log2(rms(dc) / rms(df)), and the correlation g of the errors at neighbouring steps
+// from mean(dc df). The RMSE at step h is rms(df) / sqrt(1 - 2 g 2^-p + 2^-2p): Richardson's
+// extrapolation rms(df) 2^p / (2^p - 1) when g = 1 (the asymptotic range), less where the
+// errors are not yet smooth in the step (richardsonEstimate; derivation in docs/algorithm.md).
+// The largest error is max |df| times the same factor. Deterministic: the subset and every
+// pixel are the same on every run and thread count.
+#include <cstdint>
+#include <vector>
+
+#include "render/Renderer.h"
+
+namespace voxsurf {
+
+struct ErrorEstimate {
+  bool valid = false;  ///< false: not estimated (render.error_estimate: false)
+  double step = 0;     ///< the step of the estimated image, world units (0: no visible volume)
+  /// Estimated RMSE against the converged image over every pixel and channel of premultiplied
+  /// RGBA, and the largest estimated |error| over the subset's pixels and channels.
+  double rmse = 0, maxAbs = 0;
+  double order = 0;  ///< measured convergence order used (clamped, see kMinOrder); 0 when exact
+  /// Measured correlation of the errors at neighbouring steps, in [-1, 1]: 1 in the asymptotic
+  /// range (Richardson), about 0 where the errors change from step to step (pre-asymptotic).
+  double correlation = 0;
+  int pixels = 0;             ///< subset size (each rendered at h/2 and 2h)
+  std::uint64_t samples = 0;  ///< volume samples the estimate cost
+  double seconds = 0;         ///< wall time the estimate cost
+};
+
+/// The measured order is clamped to [kMinOrder, kMaxOrder] before extrapolating: below it the
+/// pair of differences is pre-asymptotic or noise, and 2^p/(2^p-1) would blow up.
+constexpr double kMinOrder = 0.75, kMaxOrder = 3.0;
+
+/// The subset for a width x height image: one pixel per block of errorEstimateStride() pixels
+/// square, at a fixed pseudo-random position inside the block (clipped at the image edge).
+std::vector<PixelXY> errorEstimatePixels(int width, int height);
+/// 8 (1/64 of the pixels) for images of 256 x 256 pixels or more; smaller images get a finer
+/// stride so that the subset keeps about 1024 pixels (every pixel for images under 32 x 32).
+int errorEstimateStride(int width, int height);
+
+/// The estimate from the subset rendered at 2h, h and h/2 (same order, same size).
+ErrorEstimate richardsonEstimate(const std::vector<Rgba>& at2h, const std::vector<Rgba>& atH,
+                                 const std::vector<Rgba>& atHalf);
+
+/// Estimates the error of `image`, which renderImage(scene, camera, settings) made; re-renders
+/// the subset at h/2 and 2h. Exact (0) without a visible volume: nothing is sampled then.
+ErrorEstimate estimateError(const RenderScene& scene, const CameraDesc& camera,
+                            const RenderSettings& settings, const Image& image);
+/// The same without the image: the subset is also rendered at h (used by chooseStep).
+ErrorEstimate estimateError(const RenderScene& scene, const CameraDesc& camera,
+                            const RenderSettings& settings);
+
+struct StepChoiceResult {
+  double step = 0;         ///< the chosen step, world units
+  ErrorEstimate estimate;  ///< the subset estimate at that step
+  int trials = 0;          ///< steps tried
+  std::uint64_t samples = 0;
+  double seconds = 0;
+};
+
+/// The step for settings.error.targetError under settings.error.metric: the coarsest step
+/// tried whose estimate is <= the target, aiming at half of it, within [base / sampleBudget,
+/// 16 base] (base = settings.step, or defaultStep). At most 8 steps are tried. Throws
+/// InputError naming render.target_error and render.sample_budget when even the finest allowed
+/// step misses the target, so an unmeetable target is a message, not a hang.
+StepChoiceResult chooseStep(const RenderScene& scene, const CameraDesc& camera,
+                            const RenderSettings& settings, double startStep = 0);
+
+}  // namespace voxsurf

@@ -1,0 +1,286 @@
+// The per-frame error estimate and render-to-error (render/ErrorEstimate.h) against true
+// errors: a closed-form scene (linear field, sigma linear in the value, colour = value) and a
+// random trilinear field with shading and an iso contour, whose truth is the independent
+// reference integrator (tests/reference). Also: the reference itself against the closed form.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "TestScene.h"
+#include "base/Error.h"
+#include "reference/ReferenceIntegrator.h"
+#include "render/ErrorEstimate.h"
+
+namespace voxsurf::test {
+namespace {
+
+double rmse(const Image& a, const Image& b) {
+  double sq = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    const Rgba &p = a.pixels[i], &q = b.pixels[i];
+    sq += (p.r - q.r) * (p.r - q.r) + (p.g - q.g) * (p.g - q.g) + (p.b - q.b) * (p.b - q.b) +
+          (p.a - q.a) * (p.a - q.a);
+  }
+  return std::sqrt(sq / (4.0 * double(a.pixels.size())));
+}
+
+// v = x / 4 on [0,4] x [-2,2]^2 (stretched), sigma(v) = s0 + (s1 - s0) v, colour v (grey), no
+// shading, no early termination; a perspective camera at x = -1 looking along +x, so every ray
+// enters at x = 0 and leaves at x = 4 with its own direction cosine dx.
+struct LinearField {
+  double s0 = -std::log(1 - 0.05), s1 = -std::log(1 - 0.9);
+  SceneFixture f;
+  CameraDesc camera;
+  LinearField() {
+    f.setField(Lattice(stretched(0, 4, 11, 20.0), stretched(-2, 2, 6, 3.0), stretched(-2, 2, 5, 0.2)),
+               [](const Vec3& p) { return p.x / 4; });
+    f.setTransfer(0.0, 1.0, {0, 0, 0}, {1, 1, 1}, 0.05f, 0.9f);
+    f.finish();
+    camera.position = {-1, 0, 0};
+    camera.lookAt = {0, 0, 0};
+    camera.up = {0, 0, 1};
+    camera.fovYDegrees = 30;
+  }
+  // The pixel's converged colour: I = int_0^4 (u/4) sigma(u/4) exp(-tau(u)) du / dx with
+  // tau(u) = (s0 u + (s1 - s0) u^2 / 8) / dx; 5-point Gauss-Legendre on 400 panels (the
+  // integrand is analytic: converged to ~1e-15).
+  Rgba exact(double dx) const {
+    static const double xg[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                                 0.9061798459386640};
+    static const double wg[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                 0.4786286704993665, 0.2369268850561891};
+    auto tau = [&](double u) { return (s0 * u + (s1 - s0) * u * u / 8) / dx; };
+    double I = 0;
+    const int n = 400;
+    for (int p = 0; p < n; ++p) {
+      const double a = 4.0 * p / n, b = 4.0 * (p + 1) / n;
+      for (int g = 0; g < 5; ++g) {
+        const double u = 0.5 * (a + b) + 0.5 * (b - a) * xg[g];
+        I += 0.5 * (b - a) * wg[g] * (u / 4) * (s0 + (s1 - s0) * u / 4) * std::exp(-tau(u)) / dx;
+      }
+    }
+    const float c = float(I);
+    return {c, c, c, float(1 - std::exp(-tau(4)))};
+  }
+  Image exactImage() const {
+    const Camera cam(camera, f.settings.width, f.settings.height);
+    Image img(f.settings.width, f.settings.height);
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        Vec3 o, d;
+        cam.ray(x + 0.5, y + 0.5, o, d);
+        img.at(x, y) = exact(d.x);
+      }
+    return img;
+  }
+};
+
+// A random trilinear field on a stretched grid, shading on, a table with four points and an iso
+// contour: the truth is the reference integrator.
+struct RandomField {
+  SceneFixture f;
+  CameraDesc camera;
+  RandomField() {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(0, 1);
+    f.setField(Lattice(stretched(0, 2, 9, 4.0), stretched(0, 2, 7, 0.3), stretched(0, 1.5, 6, 2.0)),
+               [&](const Vec3&) { return u(rng); });
+    TransferFunctionDesc d;
+    d.points = {{0.0, {0.1f, 0.2f, 0.9f}, 0.0f},
+                {0.4, {0.2f, 0.9f, 0.3f}, 0.3f},
+                {0.7, {1.0f, 0.5f, 0.1f}, 0.1f},
+                {1.0, {1.0f, 0.1f, 0.1f}, 0.8f}};
+    d.unitLength = 0.5;
+    d.isoContours = {{0.55, {1.0f, 1.0f, 0.8f}, 0.6f, 0.05}};
+    f.scene.transferFunction = TransferFunction(d);
+    f.scene.volumeShading.enabled = true;
+    f.scene.lighting.lights = {{normalize(Vec3{0.3, 0.5, -1}), {1, 1, 1}}};
+    f.settings.terminationOpacity = 0.999f;
+    f.finish();
+    camera.position = {-1.5, -2.0, 2.5};
+    camera.lookAt = {1, 1, 0.75};
+    camera.up = {0, 0, 1};
+    camera.fovYDegrees = 45;
+  }
+};
+
+TEST(RenderPixels, AreBitIdenticalToTheImage) {
+  RandomField r;
+  r.f.settings.width = 37;
+  r.f.settings.height = 23;
+  r.f.settings.step = 0.05;
+  const Image img = renderImage(r.f.scene, r.camera, r.f.settings);
+  const std::vector<PixelXY> px = {{0, 0}, {36, 22}, {17, 9}, {5, 20}, {17, 9}};
+  const std::vector<Rgba> c = renderPixels(r.f.scene, r.camera, r.f.settings, px);
+  ASSERT_EQ(c.size(), px.size());
+  for (std::size_t i = 0; i < px.size(); ++i) EXPECT_EQ(c[i], img.at(px[i].x, px[i].y)) << i;
+  EXPECT_THROW(renderPixels(r.f.scene, r.camera, r.f.settings, {{37, 0}}), RenderError);
+}
+
+TEST(ErrorEstimatePixels, OnePerBlockDeterministicAndInside) {
+  EXPECT_EQ(errorEstimateStride(1280, 720), 8);
+  EXPECT_EQ(errorEstimateStride(20, 20), 1);
+  const auto a = errorEstimatePixels(1280, 720), b = errorEstimatePixels(1280, 720);
+  ASSERT_EQ(a.size(), std::size_t(160 * 90));
+  std::vector<int> perBlock(160 * 90, 0);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].x, b[i].x);
+    EXPECT_EQ(a[i].y, b[i].y);
+    ASSERT_TRUE(a[i].x >= 0 && a[i].x < 1280 && a[i].y >= 0 && a[i].y < 720);
+    ++perBlock[std::size_t(a[i].y / 8 * 160 + a[i].x / 8)];
+  }
+  for (int n : perBlock) EXPECT_EQ(n, 1);
+  // Not the same place in every block (a fixed offset would alias with regular structure).
+  int distinct = 0;
+  for (std::size_t i = 1; i < a.size(); ++i)
+    distinct += (a[i].x % 8 != a[0].x % 8) || (a[i].y % 8 != a[0].y % 8);
+  EXPECT_GT(distinct, int(a.size()) / 2);
+  // Edge blocks of an image that is not a multiple of the stride stay inside.
+  for (const PixelXY& p : errorEstimatePixels(301, 299)) EXPECT_TRUE(p.x < 301 && p.y < 299);
+}
+
+TEST(ReferenceIntegrator, MatchesTheClosedForm) {
+  LinearField s;
+  s.f.settings.width = 16;
+  s.f.settings.height = 16;
+  const Image ref = reference::renderReference(s.f.scene, s.camera, s.f.settings);
+  const Image exact = s.exactImage();
+  for (std::size_t i = 0; i < ref.pixels.size(); ++i) {
+    EXPECT_NEAR(ref.pixels[i].r, exact.pixels[i].r, 2e-7) << i;
+    EXPECT_NEAR(ref.pixels[i].a, exact.pixels[i].a, 2e-7) << i;
+  }
+}
+
+TEST(ReferenceIntegrator, StopsWhereTheRendererTerminates) {
+  // Constant sigma and colour: I = c (1 - T_stop) exactly once the ray is stopped early.
+  SceneFixture f;
+  f.setField(Lattice(stretched(0, 4, 5, 3.0), {-1, 1}, {-1, 1}), [](const Vec3&) { return 0.5; });
+  f.setTransfer(0.0, 1.0, {0.8f, 0.8f, 0.8f}, {0.8f, 0.8f, 0.8f}, 0.9f, 0.9f);
+  f.settings.terminationOpacity = 0.99f;
+  f.finish();
+  const Rgba c = reference::traceReference(f.scene, f.settings, {-1, 0, 0}, {1, 0, 0}, 0);
+  EXPECT_NEAR(c.a, 0.99, 1e-6);
+  EXPECT_NEAR(c.r, 0.8 * 0.99, 1e-6);
+}
+
+struct Rung {
+  double step, estimated, truth;
+};
+
+std::vector<Rung> ladder(const SceneFixture& f, const CameraDesc& camera, const Image& truth,
+                         const std::vector<double>& steps) {
+  std::vector<Rung> out;
+  for (double h : steps) {
+    RenderSettings s = f.settings;
+    s.step = h;
+    const Image img = renderImage(f.scene, camera, s);
+    const ErrorEstimate e = estimateError(f.scene, camera, s, img);
+    out.push_back({h, e.rmse, rmse(img, truth)});
+    std::printf("step %-8g estimated RMSE %.3e  true %.3e  ratio %.3f  order %.2f  correlation %.2f\n", h,
+                e.rmse, out.back().truth, e.rmse / out.back().truth, e.order, e.correlation);
+  }
+  return out;
+}
+
+TEST(ErrorEstimate, WithinTwiceTheTrueErrorOverTwoDecadesOfStepClosedForm) {
+  LinearField s;
+  s.f.settings.width = 96;
+  s.f.settings.height = 96;
+  const Image truth = s.exactImage();
+  for (const Rung& r : ladder(s.f, s.camera, truth, {0.8, 0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.008})) {
+    EXPECT_GT(r.estimated, 0.5 * r.truth) << "step " << r.step;
+    EXPECT_LT(r.estimated, 2.0 * r.truth) << "step " << r.step;
+  }
+}
+
+TEST(ErrorEstimate, WithinTwiceTheTrueErrorOverTwoDecadesOfStepAgainstTheReference) {
+  RandomField r;
+  r.f.settings.width = 96;
+  r.f.settings.height = 72;
+  const Image truth = reference::renderReference(r.f.scene, r.camera, r.f.settings);
+  for (const Rung& g : ladder(r.f, r.camera, truth, {0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.004})) {
+    EXPECT_GT(g.estimated, 0.5 * g.truth) << "step " << g.step;
+    EXPECT_LT(g.estimated, 2.0 * g.truth) << "step " << g.step;
+  }
+}
+
+TEST(ErrorEstimate, ExactWithoutAVisibleVolume) {
+  SceneFixture f;
+  f.surfaces.addObject(sheetX(1.0, -3, 3, -3, 3), flatMaterial({0.5f, 0.5f, 0.5f}), false, "sheet");
+  f.finish();
+  f.settings.width = 8;
+  f.settings.height = 8;
+  CameraDesc cam;
+  cam.position = {-2, 0, 0};
+  const Image img = renderImage(f.scene, cam, f.settings);
+  const ErrorEstimate e = estimateError(f.scene, cam, f.settings, img);
+  EXPECT_TRUE(e.valid);
+  EXPECT_EQ(e.rmse, 0.0);
+  EXPECT_EQ(e.pixels, 0);
+}
+
+void expectTargetMet(const SceneFixture& f, const CameraDesc& camera, const Image& truth,
+                     ErrorMetric metric) {
+  for (double E : {1e-2, 1e-3, 1e-4}) {
+    RenderSettings s = f.settings;
+    s.error.targetError = E;
+    s.error.metric = metric;
+    const StepChoiceResult c = chooseStep(f.scene, camera, s);
+    s.step = c.step;
+    const Image img = renderImage(f.scene, camera, s);
+    double trueError = rmse(img, truth);
+    if (metric == ErrorMetric::Max) {
+      trueError = 0;
+      for (std::size_t i = 0; i < img.pixels.size(); ++i) {
+        const Rgba &p = img.pixels[i], &q = truth.pixels[i];
+        trueError = std::max({trueError, double(std::abs(p.r - q.r)), double(std::abs(p.g - q.g)),
+                              double(std::abs(p.b - q.b)), double(std::abs(p.a - q.a))});
+      }
+    }
+    std::printf("target %.0e: step %.4g in %d trials, estimate %.3e, true %.3e\n", E, c.step, c.trials,
+                metric == ErrorMetric::Rmse ? c.estimate.rmse : c.estimate.maxAbs, trueError);
+    EXPECT_LE(trueError, E) << "target " << E;
+    EXPECT_GE(trueError, E / 8) << "target " << E << ": wastefully fine";
+  }
+}
+
+TEST(TargetError, MeetsRmseTargetsClosedForm) {
+  LinearField s;
+  s.f.settings.width = 64;
+  s.f.settings.height = 64;
+  s.f.settings.step = 0.1;
+  expectTargetMet(s.f, s.camera, s.exactImage(), ErrorMetric::Rmse);
+}
+
+TEST(TargetError, MeetsRmseTargetsAgainstTheReference) {
+  RandomField r;
+  r.f.settings.width = 64;
+  r.f.settings.height = 48;
+  r.f.settings.step = 0.05;
+  expectTargetMet(r.f, r.camera, reference::renderReference(r.f.scene, r.camera, r.f.settings),
+                  ErrorMetric::Rmse);
+}
+
+TEST(TargetError, UnmeetableTargetIsAMessageNotAHang) {
+  RandomField r;
+  r.f.settings.width = 32;
+  r.f.settings.height = 24;
+  r.f.settings.step = 0.05;
+  r.f.settings.error.targetError = 1e-12;
+  r.f.settings.error.sampleBudget = 8;
+  try {
+    chooseStep(r.f.scene, r.camera, r.f.settings);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("render.target_error 1e-12 (rmse) cannot be met within render.sample_budget 8"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("finest allowed is 0.00625"), std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace voxsurf::test
