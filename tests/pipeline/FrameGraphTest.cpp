@@ -51,6 +51,7 @@ class MemorySource : public FrameSource {
   }
   const RenderScene& sceneTemplate() const override { return m_template; }
   const RenderSettings& settings() const override { return m_settings; }
+  RenderSettings& editSettings() { return m_settings; }
   void writeFrame(const FrameJob& job, const std::vector<Image>& views,
                   const std::vector<ErrorEstimate>& errs) override {
     std::lock_guard lock(m_mutex);
@@ -198,6 +199,55 @@ TEST(FrameGraph, ALoadErrorStopsTheGraphAndIsRethrown) {
   EXPECT_EQ(src.written.count(4), 1u) << "every frame before the failing one is written";
   EXPECT_EQ(src.written.size(), 4u);
   EXPECT_EQ(src.written.count(5), 0u) << "frame 5 needs step 2";
+}
+
+TEST(FrameGraph, EveryViewCarriesItsErrorEstimateAndStep) {
+  MemorySource src(2);
+  std::map<int, FrameReport> reports;
+  FrameGraphOptions opt;
+  opt.onFrameWritten = [&](const FrameJob& j, const FrameReport& r) { reports[j.frame] = r; };
+  runFrameGraph(jobs({1, 2}, 1, false, true), src, opt);
+  for (int f : {1, 2}) {
+    ASSERT_EQ(src.errors.at(f).size(), 2u);
+    for (const ErrorEstimate& e : src.errors.at(f)) {
+      EXPECT_TRUE(e.valid);
+      EXPECT_GT(e.rmse, 0);
+      EXPECT_GT(e.pixels, 0);
+      EXPECT_EQ(e.step, reports.at(f).render.step);
+    }
+    EXPECT_EQ(reports.at(f).stepChoice.trials, 0) << "no target: no search";
+  }
+  MemorySource off(2);
+  off.editSettings().error.estimate = false;
+  runFrameGraph(jobs({1}, 1), off, {});
+  ASSERT_EQ(off.errors.at(1).size(), 1u);
+  EXPECT_FALSE(off.errors.at(1)[0].valid);
+  EXPECT_GT(off.errors.at(1)[0].step, 0) << "the step is known without the estimate";
+}
+
+TEST(FrameGraph, TargetErrorChoosesTheStepOncePerShotOrPerFrame) {
+  for (StepChoice choice : {StepChoice::Shot, StepChoice::Frame}) {
+    MemorySource src(4, true);
+    src.editSettings().error.targetError = 2e-4;
+    src.editSettings().error.choice = choice;
+    std::map<int, FrameReport> reports;
+    FrameGraphOptions opt;
+    opt.onFrameWritten = [&](const FrameJob& j, const FrameReport& r) { reports[j.frame] = r; };
+    runFrameGraph(jobs({1, 2, 3, 4}, 1), src, opt);
+    ASSERT_EQ(reports.size(), 4u);
+    for (int f = 1; f <= 4; ++f) {
+      const FrameReport& r = reports.at(f);
+      const bool searched = r.stepChoice.trials > 0;
+      EXPECT_EQ(searched, f == 1 || choice == StepChoice::Frame) << "frame " << f;
+      if (searched) {
+        EXPECT_EQ(r.stepChoice.step, r.render.step);
+      }
+      EXPECT_LE(src.errors.at(f)[0].rmse, 2e-4 * (choice == StepChoice::Shot ? 4 : 1)) << "frame " << f;
+    }
+    if (choice == StepChoice::Shot) {
+      for (int f = 2; f <= 4; ++f) EXPECT_EQ(reports.at(f).render.step, reports.at(1).render.step);
+    }
+  }
 }
 
 }  // namespace

@@ -9,7 +9,10 @@
 
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
+#include <OpenEXR/ImfDoubleAttribute.h>
+#include <OpenEXR/ImfIntAttribute.h>
 
+#include "base/Error.h"
 #include "imageio/ExrReader.h"
 #include "render/Camera.h"
 #include "support/TestSupport.h"
@@ -98,6 +101,45 @@ TEST(FrameWriter, MultiViewAndSeparateFilesReadBackWithViewsAndAttributes) {
   writeFrameOutputs(sep, views, opt);
   EXPECT_EQ(readExr(sep.views[1].output).image.at(1, 1).g, 0.125f);
   EXPECT_TRUE(readExr(sep.views[0].output).views.empty()) << "a single-view file has no multiView attribute";
+}
+
+double doubleAttribute(const Imf::Header& h, const std::string& name) {
+  const auto* a = h.findTypedAttribute<Imf::DoubleAttribute>(name);
+  if (!a) throw std::runtime_error("no double attribute " + name);
+  return a->value();
+}
+
+TEST(FrameWriter, ErrorEstimateAttributesPerViewAndForTheDefaultView) {
+  const std::filesystem::path dir = test::testDir();
+  FrameJob job;
+  CameraDesc c;
+  job.views = {{"left", c, {}}, {"right", c, {}}};
+  job.output = dir / "err.exr";
+  std::vector<ErrorEstimate> errors(2);
+  errors[0] = {true, 0.01, 3.5e-4, 2e-2, 1.9, 0.8, 1024, 0, 0};
+  errors[1] = {true, 0.01, 4.5e-4, 3e-2, 1.7, 0.5, 1024, 0, 0};
+  writeFrameOutputs(job, {solid(0.1f, 0.2f), solid(0.3f, 0.4f)}, FrameOutputOptions{}, errors);
+  Imf::InputFile in(job.output.c_str());
+  const Imf::Header& h = in.header();
+  EXPECT_EQ(doubleAttribute(h, "voxsurf:step"), 0.01);
+  EXPECT_EQ(doubleAttribute(h, "voxsurf:errorRMSE"), 3.5e-4);  // the default view's
+  EXPECT_EQ(doubleAttribute(h, "voxsurf:errorMax"), 2e-2);
+  EXPECT_EQ(doubleAttribute(h, "voxsurf:errorOrder"), 1.9);
+  EXPECT_EQ(h.typedAttribute<Imf::IntAttribute>("voxsurf:errorPixels").value(), 1024);
+  EXPECT_EQ(doubleAttribute(h, "left.voxsurf:errorRMSE"), 3.5e-4);
+  EXPECT_EQ(doubleAttribute(h, "right.voxsurf:errorRMSE"), 4.5e-4);
+  EXPECT_EQ(doubleAttribute(h, "right.voxsurf:errorMax"), 3e-2);
+  // Estimate off: the step only.
+  FrameJob mono;
+  mono.views = {{"", c, {}}};
+  mono.output = dir / "off.exr";
+  ErrorEstimate off;
+  off.step = 0.02;
+  writeFrameOutputs(mono, {solid(0.1f, 0.2f)}, FrameOutputOptions{}, {off});
+  Imf::InputFile in2(mono.output.c_str());
+  EXPECT_EQ(doubleAttribute(in2.header(), "voxsurf:step"), 0.02);
+  EXPECT_EQ(in2.header().findTypedAttribute<Imf::DoubleAttribute>("voxsurf:errorRMSE"), nullptr);
+  EXPECT_THROW(writeFrameOutputs(mono, {solid(0.1f, 0.2f)}, FrameOutputOptions{}, errors), RenderError);
 }
 
 }  // namespace
