@@ -13,6 +13,10 @@
 #include "cli/CliRunner.h"
 #include "imageio/ExrReader.h"
 
+#include <OpenEXR/ImfDoubleAttribute.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+
 namespace voxsurf {
 namespace {
 
@@ -381,6 +385,95 @@ TEST_F(Cli, BadFlagValues) {
   const CliRun r = run({"render", "--quiet"});
   EXPECT_EQ(r.exitCode, 2) << runSummary(r);
   EXPECT_EQ(r.err, "voxsurf: render needs a scene file: voxsurf render SCENE.yaml\n");
+}
+
+// --- error estimate and render-to-error -------------------------------------------------------
+
+/// A double attribute of an EXR file; NaN when it is missing.
+double exrDouble(const fs::path& file, const std::string& name) {
+  Imf::InputFile in(file.c_str());
+  const auto* a = in.header().findTypedAttribute<Imf::DoubleAttribute>(name);
+  return a ? a->value() : std::nan("");
+}
+
+TEST_F(Cli, EveryImageCarriesItsErrorEstimate) {
+  const CliRun r = run({"render", "scene.yaml"});
+  ASSERT_EQ(r.exitCode, 0) << runSummary(r);
+  EXPECT_NE(r.err.find("\n  error estimate at step "), std::string::npos) << r.err;
+  const fs::path exr = m_dir / "out/scene.exr";
+  const double rmse = exrDouble(exr, "voxsurf:errorRMSE"), step = exrDouble(exr, "voxsurf:step");
+  EXPECT_GT(rmse, 0);
+  EXPECT_LT(rmse, 0.1);
+  EXPECT_GE(exrDouble(exr, "voxsurf:errorMax"), rmse);
+  EXPECT_GT(step, 0);
+  EXPECT_NE(r.err.find("RMSE " +
+                       [&] {
+                         char buf[32];
+                         std::snprintf(buf, sizeof buf, "%.3e", rmse);
+                         return std::string(buf);
+                       }()),
+            std::string::npos)
+      << "the summary prints the attribute's value: " << r.err;
+}
+
+TEST_F(Cli, ErrorEstimateOffWritesTheStepOnly) {
+  writeFile(m_dir / "off.yaml",
+            replaced(kGoodScene, "render: {tile_size: 8}", "render: {error_estimate: false}"));
+  const CliRun r = run({"render", "off.yaml", "--out", "out/off.exr"});
+  ASSERT_EQ(r.exitCode, 0) << runSummary(r);
+  EXPECT_NE(r.err.find("\n  error estimate: off (render.error_estimate: false)\n"), std::string::npos)
+      << r.err;
+  EXPECT_TRUE(std::isnan(exrDouble(m_dir / "out/off.exr", "voxsurf:errorRMSE")));
+  EXPECT_GT(exrDouble(m_dir / "out/off.exr", "voxsurf:step"), 0);
+}
+
+TEST_F(Cli, TargetErrorFlagChoosesTheStepThatMeetsIt) {
+  const CliRun coarse = run({"render", "scene.yaml", "--step", "0.2", "--out", "out/coarse.exr"});
+  ASSERT_EQ(coarse.exitCode, 0) << runSummary(coarse);
+  const double coarseError = exrDouble(m_dir / "out/coarse.exr", "voxsurf:errorRMSE");
+  const double target = coarseError / 10;
+  const CliRun r = run({"render", "scene.yaml", "--step", "0.2", "--target-error", std::to_string(target)});
+  ASSERT_EQ(r.exitCode, 0) << runSummary(r);
+  EXPECT_NE(r.err.find("\n  target error: step "), std::string::npos) << r.err;
+  const fs::path exr = m_dir / "out/scene.exr";
+  EXPECT_LE(exrDouble(exr, "voxsurf:errorRMSE"), target);
+  EXPECT_LT(exrDouble(exr, "voxsurf:step"), 0.2);
+  // The scene key does the same.
+  writeFile(m_dir / "target.yaml",
+            replaced(kGoodScene, "render: {tile_size: 8}",
+                     "render: {step: 0.2, target_error: " + std::to_string(target) + "}"));
+  const CliRun k = run({"render", "target.yaml", "--out", "out/target.exr"});
+  ASSERT_EQ(k.exitCode, 0) << runSummary(k);
+  EXPECT_EQ(exrDouble(m_dir / "out/target.exr", "voxsurf:step"), exrDouble(exr, "voxsurf:step"));
+}
+
+TEST_F(Cli, UnmeetableTargetErrorIsAMessage) {
+  writeFile(m_dir / "tight.yaml",
+            replaced(kGoodScene, "render: {tile_size: 8}", "render: {step: 0.1, sample_budget: 2}"));
+  const CliRun r = run({"render", "tight.yaml", "--target-error", "1e-12"});
+  EXPECT_EQ(r.exitCode, 2) << runSummary(r);
+  EXPECT_NE(
+      r.err.find("voxsurf: render.target_error 1e-12 (rmse) cannot be met within render.sample_budget 2: "),
+      std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("raise render.target_error or render.sample_budget"), std::string::npos) << r.err;
+  EXPECT_EQ(listTree(m_dir), inputsAnd({"tight.yaml"}));
+}
+
+TEST_F(Cli, ErrorKeysAndFlagAreChecked) {
+  expectSceneError(
+      std::string(kScenePrefix) + "image: {width: 64, height: 48}\nrender: {error_metric: mse}\n",
+      "bad.yaml:13:24: render.error_metric must be one of rmse, max; got 'mse'; did you mean 'rmse'?");
+  expectSceneError(std::string(kScenePrefix) + "image: {width: 64, height: 48}\nrender: {target_error: -1}\n",
+                   "bad.yaml:13:24: render.target_error must be a number >= 0, got '-1'");
+  expectSceneError(
+      std::string(kScenePrefix) + "image: {width: 64, height: 48}\nrender: {step_choice: shots}\n",
+      "bad.yaml:13:23: render.step_choice must be one of shot, frame; got 'shots'; did you mean 'shot'?");
+}
+
+TEST_F(Cli, TargetErrorFlagIsChecked) {
+  expectUsageError({"--target-error", "-1"}, "--target-error must be a finite number >= 0, got '-1'");
+  expectUsageError({"--target-error", "x"}, "--target-error expects a number, got 'x'");
 }
 
 // --- output failures: exit 1, the path in the message, nothing written ------------------------
