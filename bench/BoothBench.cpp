@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "EqualError.h"
+#include "ErrorReport.h"
 #include "peer/Machine.h"
 #include "base/Error.h"
 #include "render/ActiveCells.h"
@@ -68,6 +69,9 @@ struct Options {
   bool diag = false;
   bool schemes = false;
   std::string svg;
+  bool error = false;
+  std::string errorSvg;
+  std::pair<int, int> checkSize{160, 90};
 };
 
 std::pair<int, int> parseSize(const std::string& s) {
@@ -97,6 +101,10 @@ Options parseArgs(int argc, char** argv) {
   app.add_flag("--diag", o.diag, "self-convergence diagnostics");
   app.add_flag("--schemes", o.schemes, "sampling schemes (lattice, cell_pieces) at equal error");
   app.add_option("--svg", o.svg, "with --schemes: write the time-against-error plot here");
+  app.add_flag("--error", o.error, "the error estimate and render.target_error against the true error");
+  app.add_option("--error-svg", o.errorSvg, "with --error: write PREFIX-estimate.svg and PREFIX-target.svg");
+  std::string checkSize;
+  app.add_option("--check-size", checkSize, "with --error: image size of the reference-integrator check");
   app.add_option("--diag-size", diagSize, "image size of the diagnostics");
   app.add_option("--diag-levels", o.diagLevels, "levels of the diagnostics")->check(CLI::Range(2, 30));
   try {
@@ -104,6 +112,7 @@ Options parseArgs(int argc, char** argv) {
     if (!size.empty()) o.size = parseSize(size);
     if (!ladderSize.empty()) o.ladderSize = parseSize(ladderSize);
     if (!diagSize.empty()) o.diagSize = parseSize(diagSize);
+    if (!checkSize.empty()) o.checkSize = parseSize(checkSize);
   } catch (const CLI::ParseError& e) {
     std::exit(app.exit(e));
   }
@@ -548,6 +557,22 @@ int main(int argc, char** argv) try {
     }
     std::cout << "\nRMSE and max abs over the premultiplied float RGBA of every pixel (depth excluded); "
                  "order = log(e_prev / e) / log 2 between successive rungs (2 = second order).\n\n";
+
+    if (opt.error) {
+      progress("error estimate and target_error");
+      bench::ErrorReportInput ei;
+      ei.scene = &rsSkip;
+      ei.camera = cam;
+      ei.settings = ls;
+      for (int i = 0; i < 5; ++i)
+        ei.rungs.push_back({labels[i], rungs[i].stats.step, rungs[i].med(), &rungs[i].image});
+      ei.reference = &ref;
+      ei.referenceStep = refStep;
+      ei.repeat = N;
+      ei.svgPrefix = opt.errorSvg;
+      std::tie(ei.checkWidth, ei.checkHeight) = opt.checkSize;
+      bench::writeErrorReport(ei);
+    }
 
     // ---- e. sampling schemes at equal error ----------------------------------------------------
     if (opt.schemes) {

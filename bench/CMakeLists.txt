@@ -3,9 +3,9 @@
 #  voxsurf_microbench            Google Benchmark kernels (ray/triangle, CellWalker, sampling, TF)
 #  voxsurf_peer_bench            voxsurf against vdb_render and a bare-kernel floor on generated
 #                                fog files (docs/benchmarks-peer.md); bench/peer/ holds its parts
-add_executable(voxsurf_bench BoothBench.cpp peer/Machine.cpp)
+add_executable(voxsurf_bench BoothBench.cpp ErrorReport.cpp peer/Machine.cpp)
 target_include_directories(voxsurf_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(voxsurf_bench PRIVATE voxsurf::pipeline CLI11::CLI11 voxsurf_warnings)
+target_link_libraries(voxsurf_bench PRIVATE voxsurf::pipeline voxsurf_reference CLI11::CLI11 voxsurf_warnings)
 set_target_properties(voxsurf_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 add_executable(voxsurf_microbench MicroBench.cpp)
@@ -35,5 +35,10 @@ if(VOXSURF_BUILD_TESTS)
   add_test(NAME bench.peerSmoke
            COMMAND voxsurf_peer_bench --scale 0.125 --sizes 64x48 --repeat 1
                    --work ${CMAKE_BINARY_DIR}/test-tmp/peer-bench)
-  set_tests_properties(bench.vdbSequenceScene bench.legacyVtkScene bench.peerSmoke PROPERTIES LABELS bench TIMEOUT 120)
+  # The error report (sections f-h) end to end at a small size.
+  add_test(NAME bench.errorReport
+           COMMAND voxsurf_bench ${CMAKE_BINARY_DIR}/examples/booth/fig6.yaml --size 64x36 --repeat 1 --error
+                   --check-size 32x18 --ref-div-max 32)
+  set_tests_properties(bench.vdbSequenceScene bench.legacyVtkScene bench.peerSmoke bench.errorReport
+                       PROPERTIES LABELS bench TIMEOUT 120)
 endif()
