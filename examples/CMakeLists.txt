@@ -44,5 +44,10 @@ add_custom_target(booth_data ALL DEPENDS ${booth_generated} ${booth_scenes})
 if(VOXSURF_BUILD_TESTS)
   voxsurf_tests(examples DIR ${CMAKE_CURRENT_SOURCE_DIR}/booth/tests
                 LIBS voxsurf_booth voxsurf::volumeio voxsurf::meshio)
+  # The error estimate and target_error on the generated figures (docs/algorithm.md).
+  voxsurf_tests(booth_error DIR ${CMAKE_CURRENT_SOURCE_DIR}/booth/tests/error
+                LIBS voxsurf::pipeline voxsurf_reference LABEL examples)
+  target_compile_definitions(voxsurf_booth_error_tests PRIVATE VOXSURF_BOOTH_DIR="${booth_dir}")
+  add_dependencies(voxsurf_booth_error_tests booth_data)
 endif()
 add_subdirectory(plume)
