@@ -65,6 +65,11 @@ render:
   index: minmax
   threads: 3
   sampling: cell_pieces
+  error_estimate: false
+  target_error: 0.001
+  error_metric: max
+  step_choice: frame
+  sample_budget: 64
 output:
   exr: renders/full.exr
   pixel_type: float
@@ -209,6 +214,11 @@ TEST(SceneLoader, FullSceneRoundTripsEveryValue) {
   EXPECT_EQ(r.indexBuilder, IndexBuilder::MinMax);
   EXPECT_EQ(r.threads, 3);
   EXPECT_EQ(r.sampling, Sampling::CellPieces);
+  EXPECT_FALSE(r.error.estimate);
+  EXPECT_DOUBLE_EQ(r.error.targetError, 0.001);
+  EXPECT_EQ(r.error.metric, ErrorMetric::Max);
+  EXPECT_EQ(r.error.choice, StepChoice::Frame);
+  EXPECT_DOUBLE_EQ(r.error.sampleBudget, 64);
 
   EXPECT_EQ(s.output.exr, dir / "renders/full.exr");
   EXPECT_EQ(s.output.exrOptions.pixelType, ExrPixelType::Float);
@@ -270,6 +280,11 @@ TEST(SceneLoader, MinimalSceneGetsTheDocumentedDefaults) {
   EXPECT_EQ(s.settings.indexBuilder, IndexBuilder::Exact);
   EXPECT_EQ(s.settings.sampling, Sampling::Lattice);
   EXPECT_EQ(s.settings.threads, 0);
+  EXPECT_TRUE(s.settings.error.estimate);
+  EXPECT_EQ(s.settings.error.targetError, 0);
+  EXPECT_EQ(s.settings.error.metric, ErrorMetric::Rmse);
+  EXPECT_EQ(s.settings.error.choice, StepChoice::Shot);
+  EXPECT_EQ(s.settings.error.sampleBudget, 256);
 
   EXPECT_EQ(s.output.exr, dir / "out/minimal.exr");
   EXPECT_EQ(s.output.exrOptions.pixelType, ExrPixelType::Half);
