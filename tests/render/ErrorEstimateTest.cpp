@@ -254,6 +254,16 @@ TEST(TargetError, MeetsRmseTargetsClosedForm) {
   expectTargetMet(s.f, s.camera, s.exactImage(), ErrorMetric::Rmse);
 }
 
+TEST(TargetError, MeetsMaxTargetsWhereTheSubsetIsEveryPixel) {
+  // 32x32: the estimate's subset is every pixel, so its max is the image's max.
+  RandomField r;
+  r.f.settings.width = 32;
+  r.f.settings.height = 32;
+  r.f.settings.step = 0.05;
+  ASSERT_EQ(errorEstimatePixels(32, 32).size(), 1024u);
+  expectTargetMet(r.f, r.camera, reference::renderReference(r.f.scene, r.camera, r.f.settings), ErrorMetric::Max);
+}
+
 TEST(TargetError, MeetsRmseTargetsAgainstTheReference) {
   RandomField r;
   r.f.settings.width = 64;
