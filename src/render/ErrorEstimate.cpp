@@ -108,8 +108,11 @@ ErrorEstimate richardsonEstimate(const std::vector<Rgba>& at2h, const std::vecto
   return e;
 }
 
-ErrorEstimate estimateError(const RenderScene& scene, const CameraDesc& camera,
-                            const RenderSettings& settings, const Image& image) {
+namespace {
+// The estimate at settings' step; the subset's values at h come from `image` when given (the
+// frame just rendered), else they are rendered too.
+ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, const RenderSettings& settings,
+                         const Image* image) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!volumeVisible(scene)) {
     ErrorEstimate exact;
@@ -118,10 +121,14 @@ ErrorEstimate estimateError(const RenderScene& scene, const CameraDesc& camera,
   }
   const double h = baseStep(scene, settings);
   const std::vector<PixelXY> pixels = errorEstimatePixels(settings.width, settings.height);
-  std::vector<Rgba> atH;
-  atH.reserve(pixels.size());
-  for (const PixelXY& p : pixels) atH.push_back(image.at(p.x, p.y));
   std::uint64_t samples = 0;
+  std::vector<Rgba> atH;
+  if (image) {
+    atH.reserve(pixels.size());
+    for (const PixelXY& p : pixels) atH.push_back(image->at(p.x, p.y));
+  } else {
+    atH = renderAt(scene, camera, settings, h, pixels, samples);
+  }
   const std::vector<Rgba> atHalf = renderAt(scene, camera, settings, 0.5 * h, pixels, samples);
   const std::vector<Rgba> at2h = renderAt(scene, camera, settings, 2.0 * h, pixels, samples);
   ErrorEstimate e = richardsonEstimate(at2h, atH, atHalf);
@@ -130,26 +137,18 @@ ErrorEstimate estimateError(const RenderScene& scene, const CameraDesc& camera,
   e.seconds = since(t0);
   return e;
 }
+}  // namespace
+
+ErrorEstimate estimateError(const RenderScene& scene, const CameraDesc& camera,
+                            const RenderSettings& settings, const Image& image) {
+  if (image.width != settings.width || image.height != settings.height)
+    throw RenderError("estimateError: the image is not settings.width x settings.height");
+  return estimateAt(scene, camera, settings, &image);
+}
 
 ErrorEstimate estimateError(const RenderScene& scene, const CameraDesc& camera,
                             const RenderSettings& settings) {
-  const auto t0 = std::chrono::steady_clock::now();
-  if (!volumeVisible(scene)) {
-    ErrorEstimate exact;
-    exact.valid = true;
-    return exact;
-  }
-  const double h = baseStep(scene, settings);
-  const std::vector<PixelXY> pixels = errorEstimatePixels(settings.width, settings.height);
-  std::uint64_t samples = 0;
-  const std::vector<Rgba> atH = renderAt(scene, camera, settings, h, pixels, samples);
-  const std::vector<Rgba> atHalf = renderAt(scene, camera, settings, 0.5 * h, pixels, samples);
-  const std::vector<Rgba> at2h = renderAt(scene, camera, settings, 2.0 * h, pixels, samples);
-  ErrorEstimate e = richardsonEstimate(at2h, atH, atHalf);
-  e.step = h;
-  e.samples = samples;
-  e.seconds = since(t0);
-  return e;
+  return estimateAt(scene, camera, settings, nullptr);
 }
 
 StepChoiceResult chooseStep(const RenderScene& scene, const CameraDesc& camera,
