@@ -142,5 +142,23 @@ TEST(FrameWriter, ErrorEstimateAttributesPerViewAndForTheDefaultView) {
   EXPECT_THROW(writeFrameOutputs(mono, {solid(0.1f, 0.2f)}, FrameOutputOptions{}, errors), RenderError);
 }
 
+// Regression: the preview was written first, so an EXR that failed (disk full) left a PNG under
+// its final name claiming a frame that does not exist.
+TEST(FrameWriter, FailedExrLeavesNoPreview) {
+  const std::filesystem::path dir = test::testDir();
+  test::writeFile(dir / "blocker", "a file where the EXR's directory should be\n");
+  FrameJob job;
+  job.frame = 3;
+  job.views = {{"", CameraDesc{}, {}}};
+  job.output = dir / "blocker/f.0003.exr";
+  job.png = dir / "f.0003.png";
+  EXPECT_THROW(writeFrameOutputs(job, {solid(0.5f, 0.5f)}, FrameOutputOptions{}), RenderError);
+  EXPECT_FALSE(std::filesystem::exists(job.png));
+  job.output = dir / "f.0003.exr";
+  writeFrameOutputs(job, {solid(0.5f, 0.5f)}, FrameOutputOptions{});
+  EXPECT_TRUE(std::filesystem::exists(job.output));
+  EXPECT_TRUE(std::filesystem::exists(job.png));
+}
+
 }  // namespace
 }  // namespace voxsurf
