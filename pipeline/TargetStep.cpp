@@ -12,6 +12,7 @@ RenderSettings TargetStep::settingsFor(const RenderScene& scene, const FrameJob&
     m_step = choice.step;
   }
   s.step = *m_step;
+  s.stepScale = 1;  // the chosen step is the step itself
   return s;
 }
 

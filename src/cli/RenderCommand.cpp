@@ -16,6 +16,7 @@
 #include "base/Error.h"
 #include "base/OutputError.h"
 #include "cli/RenderLog.h"
+#include "cli/SceneSetup.h"
 #include "cli/StopSignals.h"
 #include "cli/TaskSplitArgs.h"
 #include "pipeline/AnimationPlan.h"
@@ -36,95 +37,6 @@ double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-/// The command line over the scene, the same for every kind of scene and frame count.
-void applyOverrides(const RenderArgs& args, Scene& scene) {
-  if (args.out) {
-    scene.output.exr = *args.out;
-    // The scene's preview moves with the EXR: same directory and stem (placeholders included).
-    if (scene.output.png) scene.output.png = fs::path(*args.out).replace_extension(".png");
-  }
-  if (args.png) scene.output.png = *args.png;
-  if (args.noPng) scene.output.png.reset();
-  if (args.threads) scene.settings.threads = *args.threads;
-  if (args.step) scene.settings.step = *args.step;
-  if (args.targetError) scene.settings.error.targetError = *args.targetError;
-  if (args.width) scene.settings.width = *args.width;
-  if (args.height) scene.settings.height = *args.height;
-  if (args.index) scene.settings.indexBuilder = *args.index;
-  if (scene.output.exr.extension() != ".exr")
-    throw UsageError("output path '" + scene.output.exr.string() + "' must end in .exr");
-}
-
-PlanOptions planOptions(const RenderArgs& args) {
-  PlanOptions o;
-  o.frames = args.frames;
-  o.outputPattern = args.out;
-  o.chunk = taskSplitFromArgs(args);
-  return o;
-}
-
-/// Throws OutputError before anything is rendered when `target` obviously cannot be written: it
-/// is a directory, or the nearest existing ancestor of its directory is not a writable
-/// directory. Without this check a late failure would cost the render, and a PNG failing after
-/// its EXR was written would leave half a frame behind.
-void checkWritable(const fs::path& target) {
-  const auto fail = [&](const std::string& cause) {
-    throw OutputError("cannot write '" + target.string() + "': " + cause);
-  };
-  std::error_code ec;
-  if (fs::is_directory(target, ec)) fail("it is a directory");
-  fs::path dir = target.parent_path();
-  while (!dir.empty() && !fs::exists(dir, ec) && dir.parent_path() != dir) dir = dir.parent_path();
-  if (dir.empty()) dir = ".";
-  if (!fs::is_directory(dir, ec)) fail("'" + dir.string() + "' is not a directory");
-  if (::access(dir.c_str(), W_OK | X_OK) != 0)
-    fail("directory '" + dir.string() + "' is not writable (" + std::strerror(errno) + ")");
-}
-
-void checkOutputsWritable(const std::vector<FrameJob>& jobs) {
-  std::set<fs::path> checkedDirs;
-  for (const FrameJob& j : jobs) {
-    std::vector<fs::path> files = j.outputs();
-    if (!j.png.empty()) files.push_back(j.png);
-    for (const fs::path& f : files) {
-      std::error_code ec;
-      if (fs::is_directory(f, ec)) checkWritable(f);
-      if (checkedDirs.insert(f.parent_path()).second) checkWritable(f);
-    }
-  }
-}
-
-/// Drops the frames whose files are complete (checkFrame: readable, right size, views and frame
-/// number) and removes the temporaries a killed run left beside this task's outputs.
-void dropCompleteFrames(AnimationPlan& plan, int width, int height, bool quiet) {
-  const std::size_t requested = plan.jobs.size();
-  std::size_t removed = 0;
-  for (const fs::path& stale : staleTemporaries(plan.jobs)) {
-    std::error_code ec;
-    if (fs::remove(stale, ec)) ++removed;
-  }
-  std::vector<FrameJob> todo;
-  std::size_t redone = 0;
-  for (auto& j : plan.jobs) {
-    const FrameCheck check = checkFrame(j, width, height);
-    if (check.state == FrameState::Complete) continue;
-    if (check.state != FrameState::Missing) {
-      ++redone;
-      if (!quiet)
-        std::fprintf(stderr, "voxsurf: --resume: frame %d is %s, rendering it again: %s\n", j.frame,
-                     frameStateName(check.state), check.detail.c_str());
-    }
-    todo.push_back(std::move(j));
-  }
-  plan.jobs = std::move(todo);
-  if (quiet) return;
-  std::fprintf(stderr, "voxsurf: --resume: %zu of %zu frames already complete\n",
-               requested - plan.jobs.size(), requested);
-  if (removed > 0)
-    std::fprintf(stderr, "voxsurf: --resume: removed %zu stale temporary file%s of an earlier run\n", removed,
-                 removed == 1 ? "" : "s");
-}
-
 /// "chunk 2 of 4: 24 of 96 frames (25..48)" for a farm task.
 void printTaskLine(const AnimationPlan& plan, const RenderArgs& args) {
   if (!args.chunk || args.quiet || plan.jobs.empty()) return;
@@ -137,8 +49,7 @@ void printTaskLine(const AnimationPlan& plan, const RenderArgs& args) {
 }  // namespace
 
 AnimationPlan planScene(const RenderArgs& args, Scene& scene) {
-  scene = loadScene(args.scene);
-  applyOverrides(args, scene);
+  scene = loadSceneFor(args);
   return makePlan(scene, planOptions(args));
 }
 
@@ -149,7 +60,14 @@ void runRender(const RenderArgs& args) {
   StopSignals stop;
   Scene scene;
   AnimationPlan plan = planScene(args, scene);
-  const double sceneLoadSeconds = seconds(t0);
+  renderPlan(args, scene, plan, seconds(t0), &stop);
+}
+
+void renderPlan(const RenderArgs& args, const Scene& scene, AnimationPlan& plan, double sceneLoadSeconds,
+                StopSignals* stopSignals) {
+  std::optional<StopSignals> ownStop;
+  if (!stopSignals) stopSignals = &ownStop.emplace();
+  StopSignals& stop = *stopSignals;
   if (!args.quiet)
     for (const SceneObject& o : scene.objects)
       for (const std::string& w : o.warnings) std::fprintf(stderr, "voxsurf: warning: %s\n", w.c_str());

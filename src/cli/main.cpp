@@ -11,6 +11,8 @@
 #include "cli/CommandLine.h"
 #include "cli/ExitCodes.h"
 #include "cli/FarmCommands.h"
+#include "cli/MovieCommand.h"
+#include "cli/PreviewCommand.h"
 #include "cli/RenderCommand.h"
 #include "cli/Version.h"
 
@@ -37,6 +39,12 @@ int main(int argc, char** argv) {
         return cli::runVerify(cmd.render);
       case cli::Command::Kind::Submit:
         cli::runSubmit(cmd.render, cmd.submit);
+        return code::kSuccess;
+      case cli::Command::Kind::Preview:
+        cli::runPreview(cmd.render);
+        return code::kSuccess;
+      case cli::Command::Kind::Movie:
+        cli::runMovie(cmd.render);
         return code::kSuccess;
     }
   } catch (const cli::UsageError& e) {

@@ -30,12 +30,13 @@ std::uint32_t mix(std::uint32_t x) {
 bool volumeVisible(const RenderScene& scene) { return scene.volume && scene.transferFunction.anyOpacity(); }
 
 double baseStep(const RenderScene& scene, const RenderSettings& settings) {
-  return settings.step > 0 ? settings.step : defaultStep(*scene.volume);
+  return (settings.step > 0 ? settings.step : defaultStep(*scene.volume)) * settings.stepScale;
 }
 
 std::vector<Rgba> renderAt(const RenderScene& scene, const CameraDesc& camera, RenderSettings settings,
                            double step, const std::vector<PixelXY>& pixels, std::uint64_t& samples) {
   settings.step = step;
+  settings.stepScale = 1;  // `step` is the step itself
   RenderStats st;
   std::vector<Rgba> out = renderPixels(scene, camera, settings, pixels, &st);
   samples += st.samples;
@@ -165,6 +166,7 @@ StepChoiceResult chooseStep(const RenderScene& scene, const CameraDesc& camera,
   const double hMin = base / ec.sampleBudget, hMax = 16.0 * base;
   const double target = ec.targetError;
   RenderSettings s = settings;
+  s.stepScale = 1;  // every step tried is the step itself
   double h = std::clamp(startStep > 0 ? startStep : base, hMin, hMax);
   double failedAt = 0;  // the finest step tried that missed the target (0: none)
   ErrorEstimate finest;
