@@ -42,6 +42,7 @@ void applyOverrides(const RenderArgs& args, Scene& scene) {
     scene.settings.step = *args.step;
     scene.settings.stepScale = 1;  // the command line's step is used as given, preset or not
   }
+  if (args.targetError) scene.settings.error.targetError = *args.targetError;
   if (args.width) scene.settings.width = *args.width;
   if (args.height) scene.settings.height = *args.height;
   if (args.index) scene.settings.indexBuilder = *args.index;
