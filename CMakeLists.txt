@@ -39,6 +39,8 @@ find_package(CLI11 2.1 REQUIRED)
 find_package(LibLZMA REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+# Cairo draws the legends, labels, path plots and contact sheets of the PNG previews (imageio).
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo>=1.16)
 if(VOXSURF_BUILD_TESTS)
   # Found once, before any directory that adds tests (pipeline/, examples/).
   find_package(GTest 1.12 REQUIRED)
@@ -68,15 +70,22 @@ endif()
 # shading's Material per object; imageio's ExrWriter.h uses Imath matrices).
 voxsurf_module(base)
 voxsurf_module(lattice   DEPS voxsurf::base)
-voxsurf_module(field     DEPS voxsurf::lattice)
+voxsurf_module(field     DEPS voxsurf::lattice TBB::tbb)
 voxsurf_module(shading   DEPS voxsurf::base)
 voxsurf_module(surface   DEPS voxsurf::lattice voxsurf::shading)
 voxsurf_module(render    DEPS voxsurf::field voxsurf::surface voxsurf::shading TBB::tbb)
 voxsurf_module(volumeio  DEPS voxsurf::field ZLIB::ZLIB LibLZMA::LibLZMA PkgConfig::LZ4)
 voxsurf_module(vdb       DEPS voxsurf::field OpenVDB::openvdb)
 voxsurf_module(meshio    DEPS voxsurf::surface OpenMeshCore)
-voxsurf_module(imageio   DEPS voxsurf::base OpenEXR::OpenEXR Imath::Imath PNG::PNG)
+voxsurf_module(imageio   DEPS voxsurf::base OpenEXR::OpenEXR Imath::Imath PNG::PNG PkgConfig::CAIRO)
 voxsurf_module(scene     DEPS voxsurf::render voxsurf::volumeio voxsurf::vdb voxsurf::meshio voxsurf::imageio yaml-cpp)
+# Presets: the source tree's configs/ is the last place a preset name is looked up
+# (scene/ConfigSearch.h); the build copies it beside the voxsurf binary, and install puts it in
+# share/voxsurf/configs.
+target_compile_definitions(voxsurf_scene PRIVATE VOXSURF_SOURCE_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
+add_custom_target(voxsurf_configs ALL
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/configs ${CMAKE_BINARY_DIR}/configs
+  COMMENT "Copying configs/ into the build tree")
 
 # The version `voxsurf --version` prints, from project(VERSION).
 configure_file(cmake/Version.h.in ${CMAKE_BINARY_DIR}/generated/cli/Version.h @ONLY)
@@ -86,9 +95,16 @@ add_executable(voxsurf ${voxsurf_cli_sources})
 target_include_directories(voxsurf PRIVATE src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(voxsurf PRIVATE voxsurf::scene voxsurf::pipeline CLI11::CLI11 voxsurf_warnings)
 set_target_properties(voxsurf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_dependencies(voxsurf voxsurf_configs)
+include(GNUInstallDirs)
+install(TARGETS voxsurf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/voxsurf/configs)
 
 if(VOXSURF_BUILD_TESTS)
   add_subdirectory(tests/support)
+endif()
+if(VOXSURF_BUILD_TESTS OR VOXSURF_BUILD_BENCHMARKS)
+  add_subdirectory(tests/reference)  # the independent reference integrator (tests and bench)
 endif()
 add_subdirectory(pipeline)
 add_subdirectory(examples)
@@ -99,7 +115,7 @@ if(VOXSURF_BUILD_TESTS)
   voxsurf_module_tests(field)
   voxsurf_module_tests(surface)
   voxsurf_module_tests(shading)
-  voxsurf_module_tests(render)
+  voxsurf_module_tests(render LIBS voxsurf_reference)
   voxsurf_module_tests(volumeio)
   voxsurf_module_tests(vdb LIBS voxsurf::render)  # renders through the core
   voxsurf_module_tests(meshio)
@@ -107,6 +123,7 @@ if(VOXSURF_BUILD_TESTS)
   voxsurf_module_tests(scene)
   voxsurf_module_tests(pipeline)
   add_subdirectory(tests/cli)
+  add_subdirectory(tests/farm)
 endif()
 
 if(VOXSURF_FUZZ)

@@ -11,6 +11,7 @@
 
 #include "pipeline/FramePreparation.h"
 #include "pipeline/InterpolatedVolume.h"
+#include "pipeline/TargetStep.h"
 #include "render/Renderer.h"
 
 namespace voxsurf {
@@ -122,20 +123,36 @@ std::shared_ptr<const Volume> loadVolume(StepCache& cache, std::size_t index, Fr
   return v;
 }
 
-// Renders every view `options.repeat` times; the report gets the median time and the last
-// repeat's statistics, summed over the views.
+/// Thrown from the tile callback when a stop is requested: the frame in flight is abandoned
+/// (never written), so SIGTERM/SIGINT end a long frame within one tile's time.
+struct FrameAbandoned {};
+
+/// options.renderProgress, plus the stop check after every tile.
+ProgressFn tileCallback(const FrameGraphOptions& options) {
+  if (!options.cancel) return options.renderProgress;
+  return [&options](double fraction) {
+    if (options.cancel->load()) throw FrameAbandoned{};
+    if (options.renderProgress) options.renderProgress(fraction);
+  };
+}
+
+// Renders every view `options.repeat` times, at the step `target` gives; the report gets the
+// median time and the last repeat's statistics, summed over the views, and each view's error
+// estimate (after the timed renders).
 std::vector<Image> renderViews(const FrameJob& job, InFlight& m, FrameSource& source,
-                               const FrameGraphOptions& options) {
+                               const FrameGraphOptions& options, TargetStep& target) {
   const RenderScene scene = frameRenderScene(source, m.volume.get(), *m.prepared);
   FrameReport& r = m.report;
+  const RenderSettings settings = target.settingsFor(scene, job, source.settings(), r.stepChoice);
   std::vector<Image> images;
+  const ProgressFn progress = tileCallback(options);
   for (int rep = 0; rep < std::max(1, options.repeat); ++rep) {
     images.clear();
     r.render = RenderStats{};
     double seconds = 0;
     for (const ViewJob& v : job.views) {
       RenderStats st;
-      images.push_back(renderImage(scene, v.camera, source.settings(), &st, options.renderProgress));
+      images.push_back(renderImage(scene, v.camera, settings, &st, progress));
       seconds += st.seconds;
       r.render.seconds += st.seconds;
       r.render.rays += st.rays;
@@ -147,6 +164,13 @@ std::vector<Image> renderViews(const FrameJob& job, InFlight& m, FrameSource& so
   }
   std::sort(r.repeatSeconds.begin(), r.repeatSeconds.end());
   r.renderSeconds = r.repeatSeconds[r.repeatSeconds.size() / 2];
+  r.errors.clear();
+  for (std::size_t v = 0; v < job.views.size(); ++v) {
+    ErrorEstimate e;
+    if (settings.error.estimate) e = estimateError(scene, job.views[v].camera, settings, images[v]);
+    e.step = r.render.step;
+    r.errors.push_back(e);
+  }
   const PreparedSurfaces& p = *m.prepared;
   r.index = p.accel.index.stats();
   r.indexBuilder = p.accel.index.builder();
@@ -164,6 +188,7 @@ FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& so
   FrameGraphStats stats;
   StepCache cache(jobs, source, stats);
   Preparer preparer(source, stats);
+  TargetStep target;
   std::mutex errorMutex;
   std::exception_ptr error;
   // The first failing frame (lowest index) wins; frames before it still complete, so the
@@ -211,11 +236,15 @@ FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& so
     }
     return m;
   });
+  std::atomic<bool> abandoned{false};
   function_node<Msg, Msg> render(g, serial, [&](Msg m) -> Msg {
     if (skip(m)) return m;
     try {
-      m->images = renderViews(jobs[m->index], *m, source, options);
+      m->images = renderViews(jobs[m->index], *m, source, options, target);
       m->prepared.reset();
+    } catch (const FrameAbandoned&) {
+      m->prepared.reset();
+      abandoned = true;
     } catch (...) {
       fail(m->index);
     }
@@ -225,7 +254,7 @@ FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& so
     if (!m) return {};
     try {
       if (!skip(m) && !m->images.empty()) {
-        source.writeFrame(jobs[m->index], m->images);
+        source.writeFrame(jobs[m->index], m->images, m->report.errors);
         ++stats.framesWritten;
         if (options.onFrameWritten) options.onFrameWritten(jobs[m->index], m->report);
       }
@@ -244,6 +273,7 @@ FrameGraphStats runFrameGraph(const std::vector<FrameJob>& jobs, FrameSource& so
   make_edge(write, limiter.decrementer());
   frames.activate();
   g.wait_for_all();
+  if (abandoned) stats.cancelled = true;
   stats.seconds = since(start);
   if (error) std::rethrow_exception(error);
   return stats;
@@ -255,6 +285,7 @@ FrameGraphStats runFramesSequentially(const std::vector<FrameJob>& jobs, FrameSo
   FrameGraphStats stats;
   StepCache cache(jobs, source, stats);
   Preparer preparer(source, stats);
+  TargetStep target;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     if (options.cancel && options.cancel->load()) {
       stats.cancelled = true;
@@ -264,9 +295,14 @@ FrameGraphStats runFramesSequentially(const std::vector<FrameJob>& jobs, FrameSo
     m->index = i;
     m->volume = loadVolume(cache, i, m->report);
     m->prepared = preparer.prepare(jobs[i], m->volume, m->report);
-    m->images = renderViews(jobs[i], *m, source, options);
+    try {
+      m->images = renderViews(jobs[i], *m, source, options, target);
+    } catch (const FrameAbandoned&) {
+      stats.cancelled = true;
+      break;
+    }
     m->prepared.reset();
-    source.writeFrame(jobs[i], m->images);
+    source.writeFrame(jobs[i], m->images, m->report.errors);
     ++stats.framesWritten;
     if (options.onFrameWritten) options.onFrameWritten(jobs[i], m->report);
     m->volume.reset();

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "pipeline/FrameSource.h"
+#include "render/ErrorEstimate.h"
 #include "render/Renderer.h"
 #include "surface/SurfaceIndex.h"
 
@@ -35,11 +36,19 @@ struct FrameReport {
   IndexBuilder indexBuilder = IndexBuilder::Exact;
   int indexCells[3] = {0, 0, 0};  ///< cells of the walk lattice per axis
   std::size_t triangles = 0, degenerateTriangles = 0;
+  /// Per view: its error estimate (valid false with render.error_estimate off), step always
+  /// set. Not part of renderSeconds; its cost is in each estimate's seconds.
+  std::vector<ErrorEstimate> errors;
+  /// render.target_error: the step search run on this frame (trials 0 when the shot's step was
+  /// reused, or without a target).
+  StepChoiceResult stepChoice;
 };
 
 struct FrameGraphOptions {
-  int residentFrames = 2;                     ///< >= 1
-  const std::atomic<bool>* cancel = nullptr;  ///< set (e.g. by SIGINT): no new frames start
+  int residentFrames = 2;  ///< >= 1
+  /// Set (e.g. by SIGTERM): no new frame starts, and a frame being rendered is abandoned at its
+  /// next tile (not written); frames already rendered are still written.
+  const std::atomic<bool>* cancel = nullptr;
   int repeat = 1;  ///< render every view this many times (benchmarking); the median is reported
   /// Fraction of the current frame's tiles done, from worker threads (must be thread-safe).
   ProgressFn renderProgress;

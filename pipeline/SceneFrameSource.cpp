@@ -1,24 +1,12 @@
 #include "pipeline/SceneFrameSource.h"
 
 #include "base/Error.h"
+#include "pipeline/StepFileCheck.h"
+#include "pipeline/PreviewLabels.h"
 #include "render/WorkEstimate.h"
 #include "scene/VolumeFile.h"
 
 namespace voxsurf {
-
-namespace {
-const char* volumeKey(AnimatedVolumeDesc::Source source) {
-  switch (source) {
-    case AnimatedVolumeDesc::Source::File:
-      return "volume.file";
-    case AnimatedVolumeDesc::Source::Sequence:
-      return "volume.sequence";
-    case AnimatedVolumeDesc::Source::Pvd:
-      return "volume.pvd";
-  }
-  return "volume";
-}
-}  // namespace
 
 SceneFrameSource::SceneFrameSource(const Scene& scene, const AnimationPlan& plan, FrameSink sink,
                                    VolumeStepStore* store)
@@ -29,6 +17,9 @@ SceneFrameSource::SceneFrameSource(const Scene& scene, const AnimationPlan& plan
   m_output.exr = scene.output.exrOptions;
   m_output.fps = plan.fps;
   m_output.previewBackground = scene.settings.background;
+  m_output.colorBar = sceneColorBar(scene);
+  if (scene.output.burnInFrame || scene.output.burnInTime)
+    m_output.burnIn = [&scene](const FrameJob& job) { return burnInLines(scene, job); };
 }
 
 std::shared_ptr<const Volume> SceneFrameSource::loadStep(int step) {
@@ -61,10 +52,11 @@ void SceneFrameSource::buildSurfaces(const FrameJob& job, const Affine3& worldTo
   m_meshes.build(job.frame, worldToVolume, out);
 }
 
-void SceneFrameSource::writeFrame(const FrameJob& job, const std::vector<Image>& views) {
+void SceneFrameSource::writeFrame(const FrameJob& job, const std::vector<Image>& views,
+                                  const std::vector<ErrorEstimate>& errors) {
   switch (m_sink) {
     case FrameSink::Write:
-      writeFrameOutputs(job, views, m_output);
+      writeFrameOutputs(job, views, m_output, errors);
       return;
     case FrameSink::Keep: {
       std::lock_guard lock(m_keptMutex);

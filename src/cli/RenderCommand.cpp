@@ -8,18 +8,24 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <string>
 #include <system_error>
 #include <vector>
 
 #include "base/Error.h"
+#include "base/OutputError.h"
 #include "cli/RenderLog.h"
+#include "cli/SceneSetup.h"
 #include "cli/StopSignals.h"
+#include "cli/TaskSplitArgs.h"
 #include "pipeline/AnimationPlan.h"
+#include "pipeline/FrameCheck.h"
 #include "pipeline/FrameGraph.h"
 #include "pipeline/FrameRange.h"
 #include "pipeline/SceneFrameSource.h"
+#include "pipeline/StepFileCheck.h"
 #include "render/WorkEstimate.h"
 #include "scene/SceneLoader.h"
 #include "scene/VolumeFile.h"
@@ -34,82 +40,25 @@ double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-/// The command line over the scene, the same for every kind of scene and frame count.
-void applyOverrides(const RenderArgs& args, Scene& scene) {
-  if (args.out) {
-    scene.output.exr = *args.out;
-    // The scene's preview moves with the EXR: same directory and stem (placeholders included).
-    if (scene.output.png) scene.output.png = fs::path(*args.out).replace_extension(".png");
-  }
-  if (args.png) scene.output.png = *args.png;
-  if (args.noPng) scene.output.png.reset();
-  if (args.threads) scene.settings.threads = *args.threads;
-  if (args.step) scene.settings.step = *args.step;
-  if (args.width) scene.settings.width = *args.width;
-  if (args.height) scene.settings.height = *args.height;
-  if (args.index) scene.settings.indexBuilder = *args.index;
-  if (scene.output.exr.extension() != ".exr")
-    throw UsageError("output path '" + scene.output.exr.string() + "' must end in .exr");
+/// "chunk 2 of 4: 24 of 96 frames (25..48)" for a farm task.
+void printTaskLine(const AnimationPlan& plan, const RenderArgs& args) {
+  if (!args.chunk || args.quiet || plan.jobs.empty()) return;
+  const std::optional<TaskSplit> split = taskSplitFromArgs(args);
+  const int tasks = taskCount(plan.allFrames, *split);
+  const int index = split->array ? split->array->id : split->index.value_or(0);
+  std::fprintf(stderr, "voxsurf: chunk %d of %d: %zu of %zu frames (%d..%d)\n", index, tasks,
+               plan.jobs.size(), plan.allFrames, plan.jobs.front().frame, plan.jobs.back().frame);
 }
 
-PlanOptions planOptions(const RenderArgs& args) {
-  PlanOptions o;
-  o.frames = args.frames;
-  o.outputPattern = args.out;
-  if (args.chunk) {
-    std::string spec = *args.chunk;
-    if (spec.rfind("slurm/", 0) == 0) {
-      const int index = chunkIndexFromEnv("SLURM_ARRAY_TASK_ID");
-      const ChunkSpec count = parseChunk("1" + spec.substr(5), "--chunk");
-      if (index < 1 || index > count.count)
-        throw InputError("--chunk " + spec + ": SLURM_ARRAY_TASK_ID is " + std::to_string(index) +
-                         ", but chunk indices are 1-based: submit with --array=1-" +
-                         std::to_string(count.count));
-      spec = std::to_string(index) + spec.substr(5);
-    }
-    o.chunk = parseChunk(spec, "--chunk");
-  }
-  return o;
-}
-
-/// Throws RenderError before anything is rendered when `target` obviously cannot be written: it
-/// is a directory, or the nearest existing ancestor of its directory is not a writable
-/// directory. Without this check a late failure would cost the render, and a PNG failing after
-/// its EXR was written would leave half a frame behind.
-void checkWritable(const fs::path& target) {
-  const auto fail = [&](const std::string& cause) {
-    throw RenderError("cannot write '" + target.string() + "': " + cause);
-  };
-  std::error_code ec;
-  if (fs::is_directory(target, ec)) fail("it is a directory");
-  fs::path dir = target.parent_path();
-  while (!dir.empty() && !fs::exists(dir, ec) && dir.parent_path() != dir) dir = dir.parent_path();
-  if (dir.empty()) dir = ".";
-  if (!fs::is_directory(dir, ec)) fail("'" + dir.string() + "' is not a directory");
-  if (::access(dir.c_str(), W_OK | X_OK) != 0)
-    fail("directory '" + dir.string() + "' is not writable (" + std::strerror(errno) + ")");
-}
-
-void checkOutputsWritable(const std::vector<FrameJob>& jobs) {
-  std::set<fs::path> checkedDirs;
-  for (const FrameJob& j : jobs) {
-    std::vector<fs::path> files = j.outputs();
-    if (!j.png.empty()) files.push_back(j.png);
-    for (const fs::path& f : files) {
-      std::error_code ec;
-      if (fs::is_directory(f, ec)) checkWritable(f);
-      if (checkedDirs.insert(f.parent_path()).second) checkWritable(f);
-    }
-  }
-}
-
-/// How long a stop signal waits for the frames in flight before abandoning them.
+/// How long a stop signal waits for the frames in flight before abandoning them. The frame
+/// graph stops a frame at its next tile; this is the backstop for a tile that never ends.
 constexpr double kStopGraceSeconds = 1.0;
+
+const char* stopWord(int exitCode) { return exitCode == 143 ? "terminated" : "interrupted"; }
 
 /// The watchdog's last words (StopSignals): this process's temporaries go, the report stays the
 /// same as for a graceful stop. Runs on the watchdog thread; throws nothing.
-void abandonFramesInFlight(const std::vector<FrameJob>& jobs, int written, int total,
-                           bool terminated) noexcept {
+void abandonFramesInFlight(const std::vector<FrameJob>& jobs, int written, int total, int exitCode) noexcept {
   try {
     std::set<fs::path> dirs;
     for (const FrameJob& j : jobs) {
@@ -128,9 +77,31 @@ void abandonFramesInFlight(const std::vector<FrameJob>& jobs, int written, int t
   std::fprintf(stderr,
                "%svoxsurf: the frames in flight did not finish within %g s of the signal; abandoned them\n"
                "voxsurf: %s: %d of %d frames written; rerun with --resume to finish\n",
-               isatty(STDERR_FILENO) ? "\n" : "", kStopGraceSeconds,
-               terminated ? "terminated" : "interrupted", written, total);
+               isatty(STDERR_FILENO) ? "\n" : "", kStopGraceSeconds, stopWord(exitCode), written, total);
 }
+
+/// The watchdog's last words while the scene is still being loaded and planned.
+void abandonBeforeTheFrames(int exitCode) noexcept {
+  std::fprintf(
+      stderr,
+      "voxsurf: %s: the scene was still being loaded and checked %g s after the signal; no frame rendered\n",
+      stopWord(exitCode), kStopGraceSeconds);
+}
+
+/// Puts the previous give-up callback back when renderPlan returns or throws (the one it sets
+/// refers to its locals).
+class GiveUpScope {
+ public:
+  GiveUpScope(StopSignals& stop, StopSignals::GiveUp giveUp)
+      : m_stop(stop), m_previous(stop.setOnGiveUp(std::move(giveUp))) {}
+  ~GiveUpScope() { m_stop.setOnGiveUp(std::move(m_previous)); }
+  GiveUpScope(const GiveUpScope&) = delete;
+  GiveUpScope& operator=(const GiveUpScope&) = delete;
+
+ private:
+  StopSignals& m_stop;
+  StopSignals::GiveUp m_previous;
+};
 
 /// The work bound for `info`: reads the first step the plan needs (the only volume data info
 /// reads), prints its estimate and warns on stderr where `render` would refuse the frames.
@@ -151,48 +122,43 @@ void describeWorkOfFirstStep(const Scene& scene, const AnimationPlan& plan) {
     std::fprintf(stderr, "voxsurf: warning: %s: render would refuse these frames: %s\n",
                  scene.sourceFile.string().c_str(), tooMuch.c_str());
 }
-
-/// Drops the frames whose files all exist (each was renamed into place whole).
-void dropCompleteFrames(AnimationPlan& plan) {
-  std::vector<FrameJob> todo;
-  for (auto& j : plan.jobs) {
-    bool done = true;
-    for (const auto& o : j.outputs()) done = done && fs::is_regular_file(o);
-    if (!j.png.empty()) done = done && fs::is_regular_file(j.png);
-    if (!done) todo.push_back(std::move(j));
-  }
-  plan.jobs = std::move(todo);
-}
 }  // namespace
+
+AnimationPlan planScene(const RenderArgs& args, Scene& scene) {
+  scene = loadSceneFor(args);
+  return makePlan(scene, planOptions(args));
+}
 
 void runRender(const RenderArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
-  Scene scene = loadScene(args.scene);
-  applyOverrides(args, scene);
-  AnimationPlan plan = makePlan(scene, planOptions(args));
-  const double sceneLoadSeconds = seconds(t0);
+  // From the start: a SIGTERM while the scene loads must stop the run with its message and
+  // code, not kill it silently. The frame graph then starts no frame.
+  StopSignals stop(kStopGraceSeconds, abandonBeforeTheFrames);
+  Scene scene;
+  AnimationPlan plan = planScene(args, scene);
+  renderPlan(args, scene, plan, seconds(t0), &stop);
+}
+
+void renderPlan(const RenderArgs& args, const Scene& scene, AnimationPlan& plan, double sceneLoadSeconds,
+                StopSignals* stopSignals) {
+  std::optional<StopSignals> ownStop;
+  if (!stopSignals) stopSignals = &ownStop.emplace(kStopGraceSeconds, abandonBeforeTheFrames);
+  StopSignals& stop = *stopSignals;
   if (!args.quiet)
     for (const SceneObject& o : scene.objects)
       for (const std::string& w : o.warnings) std::fprintf(stderr, "voxsurf: warning: %s\n", w.c_str());
   if (!args.noWrite) checkOutputsWritable(plan.jobs);
 
-  const std::size_t requested = plan.jobs.size();
-  if (args.resume) {
-    dropCompleteFrames(plan);
-    if (!args.quiet)
-      std::fprintf(stderr, "voxsurf: --resume: %zu of %zu frames already complete\n",
-                   requested - plan.jobs.size(), requested);
-  }
+  checkStepFiles(scene, plan);
+  printTaskLine(plan, args);
+  if (args.resume) dropCompleteFrames(plan, scene.settings.width, scene.settings.height, args.quiet);
   if (plan.jobs.empty()) return;
 
   const int total = int(plan.jobs.size());
   SceneFrameSource source(scene, plan, args.noWrite ? FrameSink::Discard : FrameSink::Write);
   std::atomic<int> framesWritten{0};
-  StopSignals* signals = nullptr;
-  StopSignals stop(kStopGraceSeconds, [&] {
-    abandonFramesInFlight(plan.jobs, framesWritten.load(), total, signals && signals->exitCode() == 143);
-  });
-  signals = &stop;
+  const GiveUpScope giveUp(
+      stop, [&](int exitCode) { abandonFramesInFlight(plan.jobs, framesWritten.load(), total, exitCode); });
   RenderLog log(args.scene.string(), total, args.quiet, isatty(STDERR_FILENO) != 0);
   FrameReport single;
   FrameGraphOptions opt;
@@ -229,10 +195,12 @@ void runRender(const RenderArgs& args) {
 }
 
 void runInfo(const RenderArgs& args) {
-  Scene scene = loadScene(args.scene);
-  applyOverrides(args, scene);
-  const AnimationPlan plan = makePlan(scene, planOptions(args));
+  Scene scene;
+  const AnimationPlan plan = planScene(args, scene);
+  const std::size_t checked = checkStepFiles(scene, plan);
   std::fputs(describePlan(scene, plan).c_str(), stdout);
+  std::printf("files checked: %zu step and mesh file%s exist with readable headers\n", checked,
+              checked == 1 ? "" : "s");
   describeWorkOfFirstStep(scene, plan);
 }
 

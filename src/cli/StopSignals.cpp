@@ -16,7 +16,7 @@ extern "C" void onStopSignal(int sig) {
 }
 }  // namespace
 
-StopSignals::StopSignals(double graceSeconds, std::function<void()> onGiveUp)
+StopSignals::StopSignals(double graceSeconds, GiveUp onGiveUp)
     : m_graceSeconds(graceSeconds), m_onGiveUp(std::move(onGiveUp)) {
   g_requested = false;
   g_signal = 0;
@@ -49,8 +49,15 @@ void StopSignals::watch() {
   if (m_finished) return;
   const auto grace = duration<double>(m_graceSeconds);
   if (m_done.wait_for(lock, grace, [&] { return m_finished; })) return;
-  if (m_onGiveUp) m_onGiveUp();
-  ::_exit(exitCode() != 0 ? exitCode() : 130);
+  const int code = exitCode() != 0 ? exitCode() : 130;
+  if (m_onGiveUp) m_onGiveUp(code);
+  ::_exit(code);
+}
+
+StopSignals::GiveUp StopSignals::setOnGiveUp(GiveUp onGiveUp) {
+  std::lock_guard lock(m_mutex);
+  std::swap(m_onGiveUp, onGiveUp);
+  return onGiveUp;
 }
 
 const std::atomic<bool>& StopSignals::requested() const { return g_requested; }

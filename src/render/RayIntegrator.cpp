@@ -46,7 +46,7 @@ std::shared_ptr<const BrickTable> makeBrickTable(const RenderScene& scene, const
 RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& settings)
     : m_scene(scene), m_settings(settings), m_shader(scene.lighting) {
   if (scene.volume) {
-    m_step = settings.step > 0 ? settings.step : defaultStep(*scene.volume);
+    m_step = (settings.step > 0 ? settings.step : defaultStep(*scene.volume)) * settings.stepScale;
     m_volumeVisible = scene.transferFunction.anyOpacity();
     m_needGradient = scene.transferFunction.hasIsoContours() || scene.volumeShading.enabled;
   }
@@ -61,9 +61,15 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
       axis[std::size_t(a)] = 1.0;
       const double worldPerUnit = length(toWorld.linear(axis));
       m_thin[a].resize(std::size_t(L.cellCount(a)));
-      for (int i = 0; i < L.cellCount(a); ++i)
+      m_thinBrick[a].assign(std::size_t(m_bricks->count(a)), 0);
+      m_invWidth[a].resize(std::size_t(L.cellCount(a)));
+      for (int i = 0; i < L.cellCount(a); ++i) {
+        m_invWidth[a][std::size_t(i)] = 1.0 / (L.coord(a, i + 1) - L.coord(a, i));
         m_thin[a][std::size_t(i)] = (L.coord(a, i + 1) - L.coord(a, i)) * worldPerUnit < m_step ? 1 : 0;
+        m_thinBrick[a][std::size_t(i / BrickTable::kSize)] |= m_thin[a][std::size_t(i)];
+      }
     }
+    if (!scene.volume->denseNodes(m_needGradient, m_dense)) m_dense = DenseNodes{};
   }
   for (const auto& o : scene.surfaces->objects()) m_anySolid = m_anySolid || o.solid;
   m_solidBounds = scene.surfaces->solidBounds();
@@ -223,7 +229,7 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
     }
   };
   // The t at which the ray leaves brick `b` (volume cells), from the index lattice's planes as
-  // the walker computes them, so a walker restarted there starts in the next cell.
+  // the walker computes them, so the walker moved there (jumpTo) is in the next cell.
   auto brickExit = [&](const CellIndex& vc) {
     double t = kInf;
     for (int a = 0; a < 3; ++a) {
@@ -261,8 +267,33 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
       if (volumeCell && !s.done) integrateVolume(s, cursor, span.t1, vc);
       continue;
     }
-    const std::size_t brickId = inVolume ? m_bricks->id(BrickTable::brickOf(vc)) : SIZE_MAX;
+    const CellIndex brickCoord = BrickTable::brickOf(vc);
+    const std::size_t brickId = inVolume ? m_bricks->id(brickCoord) : SIZE_MAX;
     const BrickTable::Brick* brick = inVolume ? &m_bricks->at(brickId) : nullptr;
+    // A Full brick with nothing to hit and no thin cell: sampled from its nodes, crossed in one step.
+    if (brick && brick->state == BrickTable::State::Full && !brick->triangles &&
+        scratch.history.pending() == 0 && (s.solidsInside == 0 || m_settings.showVolumeInside) &&
+        !(m_thinBrick[0][std::size_t(brickCoord[0])] | m_thinBrick[1][std::size_t(brickCoord[1])] |
+          m_thinBrick[2][std::size_t(brickCoord[2])])) {
+      CellIndex first{}, end{}, cells{};
+      for (std::size_t a = 0; a < 3; ++a) {
+        first[a] = brickCoord[a] * BrickTable::kSize;
+        end[a] = std::min(first[a] + BrickTable::kSize, grid.volumeCells[a]);
+        cells[a] = end[a] - first[a];
+      }
+      BrickNodes nodes;
+      if (brickNodes(scratch, brickId, first, cells, nodes)) {
+        if (brickId != lastBrick) closeAt(s, span.t0);  // the cut at the brick face
+        lastBrick = brickId;
+        const double tExit = brickExit(vc);
+        if (std::isnan(s.pend) && tExit > std::max(span.t0, s.tStart)) s.pend = std::max(span.t0, s.tStart);
+        if (!std::isnan(s.pend)) marchBrick(s, nodes, first, end, vc, tExit);
+        s.cur->t1 = s.prev->t1 = -1;  // the cells the Lattice sampler held are behind the ray now
+        walkEnd = std::max(span.t1, tExit);
+        if (!s.done && tExit > span.t1) walker.jumpTo(tExit);
+        continue;
+      }
+    }
     if (!brick || brick->triangles) testTriangles(span.cell);
     const bool cutFaces = !inVolume || brick->state == BrickTable::State::Partial || thinCell(vc);
     std::swap(s.prev, s.cur);  // the pointers: the cell data stays where it is
@@ -286,7 +317,7 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
     if (!s.done && brick && brick->state == BrickTable::State::Empty && !brick->triangles) {
       const double tExit = brickExit(vc);
       if (tExit > span.t1) {
-        walker = CellWalker(grid.lattice, s.origin, s.dir, tExit, kInf);
+        walker.jumpTo(tExit);
         s.pend = std::numeric_limits<double>::quiet_NaN();  // the next piece starts at tExit
         walkEnd = tExit;
       }

@@ -1,5 +1,6 @@
 #pragma once
 #include "base/Color.h"
+#include "render/ErrorControl.h"
 #include "surface/IndexBuilder.h"
 
 namespace voxsurf {
@@ -17,6 +18,7 @@ struct RenderSettings {
   int width = 640;
   int height = 360;
   double step = 0.0;                  ///< volume sampling distance, world units; 0 = defaultStep()
+  double stepScale = 1.0;             ///< multiplies the step (given or default): quality presets
   bool showVolumeInside = false;      ///< sample the volume inside solids too (paper's INflag variation)
   Rgb background{0, 0, 0};            ///< composited under the image only for previews; EXR alpha stays
   float terminationOpacity = 0.999f;  ///< early ray termination threshold
@@ -31,6 +33,8 @@ struct RenderSettings {
   /// The work bound (render/WorkEstimate.h): a frame whose estimated volume samples exceed it
   /// is refused before rendering; 0 = no bound.
   double maxSamples = 1e11;
+  /// The error estimate and render-to-error (used by the frame pipeline, not by one render).
+  ErrorControl error;
 };
 
 }  // namespace voxsurf

@@ -65,6 +65,7 @@ WorkEstimate estimateWork(const Volume& volume, const RenderSettings& settings, 
   } else {
     w.step = settings.step;
   }
+  w.step *= settings.stepScale;  // a quality preset's step_scale, as RayIntegrator applies it
   const Lattice& lattice = volume.lattice();
   w.narrowest = INFINITY;
   for (int a = 0; a < 3; ++a) {
@@ -110,10 +111,13 @@ std::string workBoundViolation(const WorkEstimate& w, const RenderSettings& sett
   std::string why;
   if (w.automatic) {
     why = "the automatic step " + approx(w.step) + " (half the median cell width " +
-          approx(w.stepAxisMedian) + " along " + axisName(w.stepAxis) + ")";
+          approx(w.stepAxisMedian) + " along " + axisName(w.stepAxis);
   } else {
-    why = "the step " + formatNumber(w.step) + " (render.step or --step)";
+    why = "the step " + formatNumber(w.step) + " (render.step or --step";
   }
+  if (settings.stepScale != 1)
+    why += ", times the quality preset's step_scale " + formatNumber(settings.stepScale);
+  why += ")";
   std::string s = why + " needs up to " + approx(w.samplesPerFrame) + " volume samples per frame (" +
                   approx(w.samplesPerRay) + " per ray over the volume's " + approx(w.diagonal) +
                   "-unit diagonal";

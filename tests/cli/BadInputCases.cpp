@@ -138,8 +138,8 @@ std::vector<BadInput> badInputCases() {
   add("empty .vtk", "refuses, names the file",
       {{"empty.vtk", ""}, {"scene.yaml", volumeScene("volume: {file: empty.vtk}\n")}}, kRender, 2,
       "empty.vtk");
-  add(".vtk that is plain text", "refuses, names the file and line", {{"grid.vtk", "hello world\n"}}, kRender,
-      2, "grid.vtk");
+  add(".vtk that is plain text", "refuses, names the file and how it starts", {{"grid.vtk", "hello world\n"}},
+      kRender, 2, "grid.vtk");
   add(".vtk that is an XML VTK file", "refuses, tells to use .vtr",
       {{"grid.vtk", vtr("0 1 0 1 0 1", kVtrValues)}}, kRender, 2, ".vtr");
   add(".vtk cut off inside the values", "refuses, says how many values are missing",
@@ -236,8 +236,8 @@ std::vector<BadInput> badInputCases() {
   add("OM file that is plain text", "refuses, names the file",
       {{"m.om", "not an om file\n"}, {"scene.yaml", meshScene("m.om")}}, kRender, 2, "m.om");
   // --- outputs ----------------------------------------------------------------------------
-  add("output path that is a directory", "refuses before rendering (I/O)",
-      {{"scene.yaml", scene() + ""}, {"out.exr/keep", "x"}}, {"render", "scene.yaml", "--out", "out.exr"}, 1,
+  add("output path that is a directory", "refuses before rendering (output failure)",
+      {{"scene.yaml", scene() + ""}, {"out.exr/keep", "x"}}, {"render", "scene.yaml", "--out", "out.exr"}, 74,
       "it is a directory");
   return c;
 }

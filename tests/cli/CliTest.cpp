@@ -13,6 +13,10 @@
 #include "cli/CliRunner.h"
 #include "imageio/ExrReader.h"
 
+#include <OpenEXR/ImfDoubleAttribute.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+
 namespace voxsurf {
 namespace {
 
@@ -134,9 +138,13 @@ TEST_F(Cli, HelpPrintsUsageOnStdout) {
     EXPECT_EQ(r.out.rfind("voxsurf - unified voxel/polygon ray caster", 0), 0u) << r.out;
     EXPECT_NE(r.out.find("Usage:\n  voxsurf render SCENE.yaml [options]\n"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("--threads N"), std::string::npos);
-    EXPECT_NE(r.out.find("Exit codes: 0 success, 2 bad scene, arguments or input data, 1 render or I/O "
-                         "failure,\n130 interrupted"),
-              std::string::npos);
+    EXPECT_NE(
+        r.out.find("Exit codes (docs/farms.md): permanent 1 internal error, 2 bad scene, arguments or input "
+                   "data;\n3 verify found incomplete frames; transient (retry with --resume) 74 an output "
+                   "could not be\nwritten, 75 out of memory, 130 interrupted (SIGINT), 143 terminated "
+                   "(SIGTERM)."),
+        std::string::npos)
+        << r.out;
     EXPECT_EQ(r.err, "");
   }
   EXPECT_EQ(listTree(m_dir), inputs());
@@ -159,7 +167,9 @@ TEST_F(Cli, NoArgumentsIsAUsageErrorWithAHint) {
 TEST_F(Cli, UnknownCommandIsAUsageErrorWithAHint) {
   const CliRun r = run({"draw", "scene.yaml"});
   EXPECT_EQ(r.exitCode, 2) << runSummary(r);
-  EXPECT_EQ(r.err, "voxsurf: unknown command 'draw'; the commands are 'render' and 'info' (see --help)\n");
+  EXPECT_EQ(r.err,
+            "voxsurf: unknown command 'draw'; the commands are 'render', 'info', 'verify', 'submit', 'preview' "
+            "and 'movie' (see --help)\n");
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(listTree(m_dir), inputs());
 }
@@ -383,14 +393,104 @@ TEST_F(Cli, BadFlagValues) {
   EXPECT_EQ(r.err, "voxsurf: render needs a scene file: voxsurf render SCENE.yaml\n");
 }
 
-// --- output failures: exit 1, the path in the message, nothing written ------------------------
+// --- error estimate and render-to-error -------------------------------------------------------
+
+/// A double attribute of an EXR file; NaN when it is missing.
+double exrDouble(const fs::path& file, const std::string& name) {
+  Imf::InputFile in(file.c_str());
+  const auto* a = in.header().findTypedAttribute<Imf::DoubleAttribute>(name);
+  return a ? a->value() : std::nan("");
+}
+
+TEST_F(Cli, EveryImageCarriesItsErrorEstimate) {
+  const CliRun r = run({"render", "scene.yaml"});
+  ASSERT_EQ(r.exitCode, 0) << runSummary(r);
+  EXPECT_NE(r.err.find("\n  error estimate at step "), std::string::npos) << r.err;
+  const fs::path exr = m_dir / "out/scene.exr";
+  const double rmse = exrDouble(exr, "voxsurf:errorRMSE"), step = exrDouble(exr, "voxsurf:step");
+  EXPECT_GT(rmse, 0);
+  EXPECT_LT(rmse, 0.1);
+  EXPECT_GE(exrDouble(exr, "voxsurf:errorMax"), rmse);
+  EXPECT_GT(step, 0);
+  EXPECT_NE(r.err.find("RMSE " +
+                       [&] {
+                         char buf[32];
+                         std::snprintf(buf, sizeof buf, "%.3e", rmse);
+                         return std::string(buf);
+                       }()),
+            std::string::npos)
+      << "the summary prints the attribute's value: " << r.err;
+}
+
+TEST_F(Cli, ErrorEstimateOffWritesTheStepOnly) {
+  writeFile(m_dir / "off.yaml",
+            replaced(kGoodScene, "render: {tile_size: 8}", "render: {error_estimate: false}"));
+  const CliRun r = run({"render", "off.yaml", "--out", "out/off.exr"});
+  ASSERT_EQ(r.exitCode, 0) << runSummary(r);
+  EXPECT_NE(r.err.find("\n  error estimate: off (render.error_estimate: false)\n"), std::string::npos)
+      << r.err;
+  EXPECT_TRUE(std::isnan(exrDouble(m_dir / "out/off.exr", "voxsurf:errorRMSE")));
+  EXPECT_GT(exrDouble(m_dir / "out/off.exr", "voxsurf:step"), 0);
+}
+
+TEST_F(Cli, TargetErrorFlagChoosesTheStepThatMeetsIt) {
+  const CliRun coarse = run({"render", "scene.yaml", "--step", "0.2", "--out", "out/coarse.exr"});
+  ASSERT_EQ(coarse.exitCode, 0) << runSummary(coarse);
+  const double coarseError = exrDouble(m_dir / "out/coarse.exr", "voxsurf:errorRMSE");
+  const double target = coarseError / 10;
+  const CliRun r = run({"render", "scene.yaml", "--step", "0.2", "--target-error", std::to_string(target)});
+  ASSERT_EQ(r.exitCode, 0) << runSummary(r);
+  EXPECT_NE(r.err.find("\n  target error: step "), std::string::npos) << r.err;
+  const fs::path exr = m_dir / "out/scene.exr";
+  EXPECT_LE(exrDouble(exr, "voxsurf:errorRMSE"), target);
+  EXPECT_LT(exrDouble(exr, "voxsurf:step"), 0.2);
+  // The scene key does the same.
+  writeFile(m_dir / "target.yaml",
+            replaced(kGoodScene, "render: {tile_size: 8}",
+                     "render: {step: 0.2, target_error: " + std::to_string(target) + "}"));
+  const CliRun k = run({"render", "target.yaml", "--out", "out/target.exr"});
+  ASSERT_EQ(k.exitCode, 0) << runSummary(k);
+  EXPECT_EQ(exrDouble(m_dir / "out/target.exr", "voxsurf:step"), exrDouble(exr, "voxsurf:step"));
+}
+
+TEST_F(Cli, UnmeetableTargetErrorIsAMessage) {
+  writeFile(m_dir / "tight.yaml",
+            replaced(kGoodScene, "render: {tile_size: 8}", "render: {step: 0.1, sample_budget: 2}"));
+  const CliRun r = run({"render", "tight.yaml", "--target-error", "1e-12"});
+  EXPECT_EQ(r.exitCode, 2) << runSummary(r);
+  EXPECT_NE(
+      r.err.find("voxsurf: render.target_error 1e-12 (rmse) cannot be met within render.sample_budget 2: "),
+      std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("raise render.target_error or render.sample_budget"), std::string::npos) << r.err;
+  EXPECT_EQ(listTree(m_dir), inputsAnd({"tight.yaml"}));
+}
+
+TEST_F(Cli, ErrorKeysAndFlagAreChecked) {
+  expectSceneError(
+      std::string(kScenePrefix) + "image: {width: 64, height: 48}\nrender: {error_metric: mse}\n",
+      "bad.yaml:13:24: render.error_metric must be one of rmse, max; got 'mse'; did you mean 'rmse'?");
+  expectSceneError(std::string(kScenePrefix) + "image: {width: 64, height: 48}\nrender: {target_error: -1}\n",
+                   "bad.yaml:13:24: render.target_error must be a number >= 0, got '-1'");
+  expectSceneError(
+      std::string(kScenePrefix) + "image: {width: 64, height: 48}\nrender: {step_choice: shots}\n",
+      "bad.yaml:13:23: render.step_choice must be one of shot, frame; got 'shots'; did you mean 'shot'?");
+}
+
+TEST_F(Cli, TargetErrorFlagIsChecked) {
+  expectUsageError({"--target-error", "-1"}, "--target-error must be a finite number >= 0, got '-1'");
+  expectUsageError({"--target-error", "x"}, "--target-error expects a number, got 'x'");
+}
+
+// --- output failures: exit 74 (transient), the path in the message, nothing written ------------------------
 
 TEST_F(Cli, ExrUnderARegularFileFailsWithThePath) {
   writeFile(m_dir / "blocker", "not a directory\n");
   for (const std::string out : {"blocker/x.exr", "blocker/sub/deeper/x.exr"}) {
     const CliRun r = run({"render", "scene.yaml", "--out", out});
-    EXPECT_EQ(r.exitCode, 1) << runSummary(r);
-    EXPECT_EQ(r.err, "voxsurf: error: cannot write '" + out + "': 'blocker' is not a directory\n");
+    EXPECT_EQ(r.exitCode, 74) << runSummary(r);
+    EXPECT_EQ(r.err, "voxsurf: error: cannot write '" + out +
+                         "': 'blocker' is not a directory (transient: rerun with --resume)\n");
     EXPECT_EQ(listTree(m_dir), inputsAnd({"blocker"}));
   }
 }
@@ -398,16 +498,20 @@ TEST_F(Cli, ExrUnderARegularFileFailsWithThePath) {
 TEST_F(Cli, ExrPathThatIsADirectoryFails) {
   fs::create_directories(m_dir / "out/scene.exr");
   const CliRun r = run({"render", "scene.yaml", "--quiet"});
-  EXPECT_EQ(r.exitCode, 1) << runSummary(r);
-  EXPECT_EQ(r.err, "voxsurf: error: cannot write 'out/scene.exr': it is a directory\n");
+  EXPECT_EQ(r.exitCode, 74) << runSummary(r);
+  EXPECT_EQ(
+      r.err,
+      "voxsurf: error: cannot write 'out/scene.exr': it is a directory (transient: rerun with --resume)\n");
   EXPECT_EQ(listTree(m_dir), inputsAnd({"out/", "out/scene.exr/"}));
 }
 
 TEST_F(Cli, UnwritablePngLeavesNoExrBehind) {
   writeFile(m_dir / "blocker", "not a directory\n");
   const CliRun r = run({"render", "scene.yaml", "--png", "blocker/p.png"});
-  EXPECT_EQ(r.exitCode, 1) << runSummary(r);
-  EXPECT_EQ(r.err, "voxsurf: error: cannot write 'blocker/p.png': 'blocker' is not a directory\n");
+  EXPECT_EQ(r.exitCode, 74) << runSummary(r);
+  EXPECT_EQ(r.err,
+            "voxsurf: error: cannot write 'blocker/p.png': 'blocker' is not a directory (transient: rerun "
+            "with --resume)\n");
   EXPECT_EQ(listTree(m_dir), inputsAnd({"blocker"}));
 }
 
@@ -416,7 +520,7 @@ TEST_F(Cli, OutputFailureLeavesAPreviousExrUntouched) {
   const std::string before = readFile(m_dir / "out/scene.exr");
   writeFile(m_dir / "blocker", "not a directory\n");
   const CliRun r = run({"render", "scene.yaml", "--size", "32x24", "--png", "blocker/p.png"});
-  EXPECT_EQ(r.exitCode, 1) << runSummary(r);
+  EXPECT_EQ(r.exitCode, 74) << runSummary(r);
   EXPECT_TRUE(readFile(m_dir / "out/scene.exr") == before) << "the previous EXR was changed";
   EXPECT_EQ(listTree(m_dir), inputsAnd({"blocker", "out/", "out/scene.exr"}));
 }
@@ -427,9 +531,10 @@ TEST_F(Cli, ReadOnlyOutputDirectoryFails) {
   fs::permissions(m_dir / "ro", fs::perms::owner_read | fs::perms::owner_exec);
   const CliRun r = run({"render", "scene.yaml", "--out", "ro/x.exr"});
   fs::permissions(m_dir / "ro", fs::perms::owner_all);
-  EXPECT_EQ(r.exitCode, 1) << runSummary(r);
+  EXPECT_EQ(r.exitCode, 74) << runSummary(r);
   EXPECT_EQ(r.err,
-            "voxsurf: error: cannot write 'ro/x.exr': directory 'ro' is not writable (Permission denied)\n");
+            "voxsurf: error: cannot write 'ro/x.exr': directory 'ro' is not writable (Permission denied) "
+            "(transient: rerun with --resume)\n");
   EXPECT_EQ(listTree(m_dir), inputsAnd({"ro/"}));
 }
 

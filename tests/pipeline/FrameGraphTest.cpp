@@ -51,10 +51,14 @@ class MemorySource : public FrameSource {
   }
   const RenderScene& sceneTemplate() const override { return m_template; }
   const RenderSettings& settings() const override { return m_settings; }
-  void writeFrame(const FrameJob& job, const std::vector<Image>& views) override {
+  RenderSettings& editSettings() { return m_settings; }
+  void setTileSize(int pixels) { m_settings.tileSize = pixels; }
+  void writeFrame(const FrameJob& job, const std::vector<Image>& views,
+                  const std::vector<ErrorEstimate>& errs) override {
     std::lock_guard lock(m_mutex);
     ASSERT_EQ(written.count(job.frame), 0u) << "frame written twice";
     written[job.frame] = views;
+    errors[job.frame] = errs;
     order.push_back(job.frame);
   }
 
@@ -62,6 +66,7 @@ class MemorySource : public FrameSource {
   int surfaceBuilds = 0;
   int failStep = -1;
   std::map<int, std::vector<Image>> written;
+  std::map<int, std::vector<ErrorEstimate>> errors;
   std::vector<int> order;
 
  private:
@@ -86,10 +91,10 @@ std::vector<FrameJob> jobs(const std::vector<int>& frames, int framesPerStep, bo
     CameraDesc c;
     c.position = {1 + 0.05 * f, -3, 1.5};
     c.lookAt = {1, 1, 1};
-    j.views.push_back({stereo ? "left" : "", c, {}});
+    j.views.push_back({stereo ? "left" : "", c, {}, {}});
     if (stereo) {
       c.position.x += 0.1;
-      j.views.push_back({"right", c, {}});
+      j.views.push_back({"right", c, {}, {}});
     }
     out.push_back(j);
   }
@@ -187,6 +192,30 @@ TEST(FrameGraph, CancelStopsStartingNewFrames) {
     EXPECT_EQ(src.written.count(f), 1u) << "frames written are a prefix";
 }
 
+// Regression: a stop only kept new frames from starting, so a long frame in flight ran to its end
+// (and a time limit's SIGKILL came first). Now the frame is abandoned at its next tile.
+TEST(FrameGraph, CancelDuringARenderAbandonsThatFrame) {
+  for (const bool sequential : {false, true}) {
+    MemorySource src(4);
+    src.setTileSize(2);  // 96 tiles a frame, two threads
+    std::atomic<bool> cancel{false};
+    std::atomic<int> tilesAfterCancel{0};
+    FrameGraphOptions opt;
+    opt.cancel = &cancel;
+    opt.renderProgress = [&](double) {
+      if (cancel) ++tilesAfterCancel;
+      cancel = true;  // during frame 1's first tile
+    };
+    const auto js = jobs({1, 2, 3, 4}, 2);
+    const FrameGraphStats st = sequential ? runFramesSequentially(js, src, opt) : runFrameGraph(js, src, opt);
+    EXPECT_TRUE(st.cancelled) << sequential;
+    EXPECT_EQ(st.framesWritten, 0) << sequential;
+    EXPECT_TRUE(src.written.empty()) << "an abandoned frame was written";
+    // The other thread's tile may already be past its check when the flag is set; no more.
+    EXPECT_LE(tilesAfterCancel.load(), 1) << "tiles went on being reported after the stop";
+  }
+}
+
 TEST(FrameGraph, ALoadErrorStopsTheGraphAndIsRethrown) {
   MemorySource src(6);
   src.failStep = 2;
@@ -195,6 +224,55 @@ TEST(FrameGraph, ALoadErrorStopsTheGraphAndIsRethrown) {
   EXPECT_EQ(src.written.count(4), 1u) << "every frame before the failing one is written";
   EXPECT_EQ(src.written.size(), 4u);
   EXPECT_EQ(src.written.count(5), 0u) << "frame 5 needs step 2";
+}
+
+TEST(FrameGraph, EveryViewCarriesItsErrorEstimateAndStep) {
+  MemorySource src(2);
+  std::map<int, FrameReport> reports;
+  FrameGraphOptions opt;
+  opt.onFrameWritten = [&](const FrameJob& j, const FrameReport& r) { reports[j.frame] = r; };
+  runFrameGraph(jobs({1, 2}, 1, false, true), src, opt);
+  for (int f : {1, 2}) {
+    ASSERT_EQ(src.errors.at(f).size(), 2u);
+    for (const ErrorEstimate& e : src.errors.at(f)) {
+      EXPECT_TRUE(e.valid);
+      EXPECT_GT(e.rmse, 0);
+      EXPECT_GT(e.pixels, 0);
+      EXPECT_EQ(e.step, reports.at(f).render.step);
+    }
+    EXPECT_EQ(reports.at(f).stepChoice.trials, 0) << "no target: no search";
+  }
+  MemorySource off(2);
+  off.editSettings().error.estimate = false;
+  runFrameGraph(jobs({1}, 1), off, {});
+  ASSERT_EQ(off.errors.at(1).size(), 1u);
+  EXPECT_FALSE(off.errors.at(1)[0].valid);
+  EXPECT_GT(off.errors.at(1)[0].step, 0) << "the step is known without the estimate";
+}
+
+TEST(FrameGraph, TargetErrorChoosesTheStepOncePerShotOrPerFrame) {
+  for (StepChoice choice : {StepChoice::Shot, StepChoice::Frame}) {
+    MemorySource src(4, true);
+    src.editSettings().error.targetError = 2e-4;
+    src.editSettings().error.choice = choice;
+    std::map<int, FrameReport> reports;
+    FrameGraphOptions opt;
+    opt.onFrameWritten = [&](const FrameJob& j, const FrameReport& r) { reports[j.frame] = r; };
+    runFrameGraph(jobs({1, 2, 3, 4}, 1), src, opt);
+    ASSERT_EQ(reports.size(), 4u);
+    for (int f = 1; f <= 4; ++f) {
+      const FrameReport& r = reports.at(f);
+      const bool searched = r.stepChoice.trials > 0;
+      EXPECT_EQ(searched, f == 1 || choice == StepChoice::Frame) << "frame " << f;
+      if (searched) {
+        EXPECT_EQ(r.stepChoice.step, r.render.step);
+      }
+      EXPECT_LE(src.errors.at(f)[0].rmse, 2e-4 * (choice == StepChoice::Shot ? 4 : 1)) << "frame " << f;
+    }
+    if (choice == StepChoice::Shot) {
+      for (int f = 2; f <= 4; ++f) EXPECT_EQ(reports.at(f).render.step, reports.at(1).render.step);
+    }
+  }
 }
 
 }  // namespace
