@@ -51,6 +51,21 @@ BrickTable::BrickTable(const Volume& volume, const TransferFunction& tf, bool sk
     for (const std::uint64_t cellId : index.occupiedCells())
       mark({int(cellId % nx), int((cellId / nx) % ny), int(cellId / (nx * ny))});
   }
+
+  // The coarse level, from the bricks.
+  for (int a = 0; a < 3; ++a) m_blockCount[a] = (m_count[a] + kSize - 1) / kSize;
+  m_blockEmpty.assign(
+      std::size_t(m_blockCount[0]) * std::size_t(m_blockCount[1]) * std::size_t(m_blockCount[2]), 1);
+  for (int bz = 0; bz < m_count[2]; ++bz)
+    for (int by = 0; by < m_count[1]; ++by)
+      for (int bx = 0; bx < m_count[0]; ++bx) {
+        const Brick& b = m_bricks[id({bx, by, bz})];
+        if (b.state == State::Empty && !b.triangles) continue;
+        m_blockEmpty[std::size_t(bx / kSize) +
+                     std::size_t(m_blockCount[0]) *
+                         (std::size_t(by / kSize) + std::size_t(m_blockCount[1]) * std::size_t(bz / kSize))] =
+            0;
+      }
 }
 
 std::size_t BrickTable::bricksFor(const Lattice& L) {

@@ -50,9 +50,24 @@ class BrickTable {
   std::size_t emptyCount() const;
   std::size_t size() const { return m_bricks.size(); }
 
+  /// The coarse level: blocks of kSize^3 bricks (kSize^2 = 64 cells a side). A block whose
+  /// bricks are all Empty without triangles is crossed in one walk step, as OpenVDB's HDDA
+  /// crosses an empty internal node: a ray through sparse space costs O(blocks), not O(bricks).
+  static CellIndex blockOf(const CellIndex& volumeCell) {
+    constexpr int s = kSize * kSize;
+    return {volumeCell[0] / s, volumeCell[1] / s, volumeCell[2] / s};
+  }
+  bool blockEmpty(const CellIndex& block) const {
+    return m_blockEmpty[std::size_t(block[0]) + std::size_t(m_blockCount[0]) *
+                                                    (std::size_t(block[1]) + std::size_t(m_blockCount[1]) *
+                                                                                 std::size_t(block[2]))] != 0;
+  }
+
  private:
   int m_count[3] = {0, 0, 0};
   std::vector<Brick> m_bricks;
+  int m_blockCount[3] = {0, 0, 0};
+  std::vector<std::uint8_t> m_blockEmpty;  ///< per coarse block: all bricks Empty, no triangles
 };
 
 }  // namespace voxsurf

@@ -241,15 +241,16 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
       scratch.history.insert(h);
     }
   };
-  // The t at which the ray leaves brick `b` (volume cells), from the index lattice's planes as
-  // the walker computes them, so the walker moved there (jumpTo) is in the next cell.
-  auto brickExit = [&](const CellIndex& vc) {
+  // The t at which the ray leaves the brick (or coarse block, `size` cells a side) of volume cell vc, from
+  // the index lattice's planes as the walker computes them, so the walker moved there (jumpTo) is in the next
+  // cell.
+  auto brickExit = [&](const CellIndex& vc, int size = BrickTable::kSize) {
     double t = kInf;
     for (int a = 0; a < 3; ++a) {
       const std::size_t ax = std::size_t(a);
       if (s.dir[ax] == 0.0) continue;
-      const int lo = (vc[ax] / BrickTable::kSize) * BrickTable::kSize;
-      const int hi = std::min(lo + BrickTable::kSize, grid.volumeCells[ax]);
+      const int lo = (vc[ax] / size) * size;
+      const int hi = std::min(lo + size, grid.volumeCells[ax]);
       const int node = (s.dir[ax] > 0 ? hi : lo) + grid.volumeOffset[ax];
       t = std::min(t, (grid.lattice.coord(a, node) - s.origin[ax]) / s.dir[ax]);
     }
@@ -328,7 +329,9 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
     if (!s.done) march(s, cursor, span.t1, cutFaces);
     // An Empty brick without triangles: nothing in it to sample or hit, cross it in one step.
     if (!s.done && brick && brick->state == BrickTable::State::Empty && !brick->triangles) {
-      const double tExit = brickExit(vc);
+      // ...or its whole coarse block, when every brick of that is empty too.
+      const bool block = m_bricks->blockEmpty(BrickTable::blockOf(vc));
+      const double tExit = brickExit(vc, block ? BrickTable::kSize * BrickTable::kSize : BrickTable::kSize);
       if (tExit > span.t1) {
         walker.jumpTo(tExit);
         s.pend = std::numeric_limits<double>::quiet_NaN();  // the next piece starts at tExit

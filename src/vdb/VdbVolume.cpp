@@ -242,16 +242,26 @@ BlockRange VdbVolume::blockRangeWith(const CellIndex& first, const CellIndex& en
         const auto* leaf = acc.probeConstLeaf(origin);
         float tileValue = 0;
         const bool tileOn = leaf ? false : acc.probeValue(origin, tileValue);
-        for (int x = std::max(bx, glo.x()); x <= std::min(bx + L - 1, ghi.x()); ++x)
-          for (int y = std::max(by, glo.y()); y <= std::min(by + L - 1, ghi.y()); ++y)
-            for (int z = std::max(bz, glo.z()); z <= std::min(bz + L - 1, ghi.z()); ++z) {
+        const openvdb::Coord plo(std::max(bx, glo.x()), std::max(by, glo.y()), std::max(bz, glo.z()));
+        const openvdb::Coord phi(std::min(bx + L - 1, ghi.x()), std::min(by + L - 1, ghi.y()),
+                                 std::min(bz + L - 1, ghi.z()));
+        if (!leaf) {
+          // One value for the whole part of the block (a tile or the background): what visiting
+          // each voxel would give, once, at a voxel of the inner box if the part reaches it.
+          openvdb::Coord probe = plo;
+          for (int a = 0; a < 3; ++a)
+            probe[a] = std::clamp(probe[a], lo[a], std::max(lo[a], std::min(phi[a], hi[a])));
+          const bool reachesInner = plo.x() <= hi.x() && phi.x() >= lo.x() && plo.y() <= hi.y() &&
+                                    phi.y() >= lo.y() && plo.z() <= hi.z() && phi.z() >= lo.z();
+          visit(reachesInner ? probe : plo, tileValue, tileOn);
+          continue;
+        }
+        for (int x = plo.x(); x <= phi.x(); ++x)
+          for (int y = plo.y(); y <= phi.y(); ++y)
+            for (int z = plo.z(); z <= phi.z(); ++z) {
               const openvdb::Coord ijk(x, y, z);
-              if (leaf) {
-                const auto off = leaf->coordToOffset(ijk);
-                visit(ijk, leaf->getValue(off), leaf->isValueOn(off));
-              } else {
-                visit(ijk, tileValue, tileOn);
-              }
+              const auto off = leaf->coordToOffset(ijk);
+              visit(ijk, leaf->getValue(off), leaf->isValueOn(off));
             }
       }
   // A cell has data only if all 8 corners do; "some data" is conservative (any active node).

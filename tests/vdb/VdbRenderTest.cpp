@@ -219,8 +219,8 @@ TEST(VdbRender, SparseBallSamplesOnlyCellsWithAllCornersActive) {
   EXPECT_LT(walkedCells * 3, referenceCells) << "no hierarchical skip";
 }
 
-// A ray through empty space costs O(bricks crossed), not O(cells): along x at index (y, z) =
-// (100, 10), far from the ball and the marker voxels, 256 cells make 32 bricks.
+// A ray through empty space costs O(blocks crossed), not O(cells): along x at index (y, z) =
+// (100, 10), far from the ball and the marker voxels, 256 cells make 32 bricks and 4 blocks.
 // A volume-only scene (the blue ramp, no surfaces) over `v`; `f` must not move afterwards.
 void volumeOnly(SceneFixture& f, const Volume& v) {
   blueRamp(f);
@@ -243,6 +243,9 @@ TEST(VdbRender, ARayThroughEmptySpaceCostsOneStepPerBrick) {
   EXPECT_EQ(r.color.a, 0.0f);
   EXPECT_EQ(scratch.samples, 0u);
   EXPECT_LE(scratch.cellsVisited, 32u) << "empty bricks walked cell by cell";
+  // The row lies in coarse blocks (8^3 bricks, 64 cells a side) with nothing in them: four of
+  // them span the 256 cells, each crossed in one step (OpenVDB's HDDA skips empty nodes so).
+  EXPECT_LE(scratch.cellsVisited, 4u) << "empty coarse blocks walked brick by brick";
   EXPECT_GE(scratch.cellsVisited, 1u);
 }
 
