@@ -215,3 +215,84 @@ TEST(VdbVolume, NullGridIsAnInputError) { EXPECT_THROW(VdbVolume(nullptr), Input
 
 }  // namespace
 }  // namespace voxsurf::test
+
+namespace voxsurf::test {
+namespace {
+
+// The brute force every VdbVolume block query must agree with: the block's nodes probed one
+// voxel at a time (the data rule: active and finite).
+struct NodeScan {
+  BlockRange r;
+  float gLo = INFINITY, gHi = -INFINITY;
+};
+NodeScan scanBlock(const VdbVolume& v, const CellIndex& first, const CellIndex& end, int grow) {
+  NodeScan s;
+  const auto acc = v.grid().getConstAccessor();
+  s.r.allData = true;
+  for (int k = first[2] - grow; k <= end[2] + grow; ++k)
+    for (int j = first[1] - grow; j <= end[1] + grow; ++j)
+      for (int i = first[0] - grow; i <= end[0] + grow; ++i) {
+        const Coord ijk = v.origin() + Coord(i, j, k);
+        float f = 0;
+        const bool data = acc.probeValue(ijk, f) && std::isfinite(f);
+        const bool inner =
+            i >= first[0] && i <= end[0] && j >= first[1] && j <= end[1] && k >= first[2] && k <= end[2];
+        if (data) {
+          s.gLo = std::min(s.gLo, f);
+          s.gHi = std::max(s.gHi, f);
+        }
+        if (!inner) continue;
+        if (!data) {
+          s.r.allData = false;
+          continue;
+        }
+        s.r.anyData = true;
+        s.r.lo = std::min(s.r.lo, f);
+        s.r.hi = std::max(s.r.hi, f);
+      }
+  return s;
+}
+
+// blockRange reads tiles (and the background) once per leaf-sized block and leaves voxel by
+// voxel: on grids mixing leaves, active and inactive tiles of several values, it must give what
+// probing every node gives, for blocks at every alignment.
+TEST(VdbVolume, BlockRangeMatchesANodeByNodeScanOverLeavesAndTiles) {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> pos(0, 60), len(1, 12);
+  std::uniform_real_distribution<float> val(-2, 2);
+  for (int g = 0; g < 6; ++g) {
+    FloatGrid::Ptr grid = FloatGrid::create(0.0f);
+    // Tiles: 8-aligned boxes (sparseFill makes tiles where it can), some inactive, one NaN.
+    for (int t = 0; t < 6; ++t) {
+      const Coord o(8 * (pos(rng) / 8), 8 * (pos(rng) / 8), 8 * (pos(rng) / 8));
+      grid->sparseFill(CoordBBox(o, o.offsetBy(15)), t == 5 ? NAN : val(rng), t % 3 != 0);
+    }
+    auto acc = grid->getAccessor();
+    for (int n = 0; n < 3000; ++n) acc.setValueOn(Coord(pos(rng), pos(rng), pos(rng)), val(rng));
+    for (int n = 0; n < 300; ++n) acc.setValueOff(Coord(pos(rng), pos(rng), pos(rng)));
+    const VdbVolume v(grid);
+    const auto va = v.makeAccessor();
+    for (int b = 0; b < 60; ++b) {
+      CellIndex first{}, end{};
+      for (std::size_t a = 0; a < 3; ++a) {
+        first[a] = std::min(pos(rng), v.lattice().cellCount(int(a)) - 1);
+        end[a] = std::min(first[a] + len(rng), v.lattice().cellCount(int(a)));
+      }
+      for (const bool withGradient : {false, true}) {
+        const BlockRange r = v.blockRange(first, end, withGradient, va.get());
+        const NodeScan s = scanBlock(v, first, end, withGradient ? 1 : 0);
+        EXPECT_EQ(r.anyData, s.r.anyData) << g << " " << b;
+        EXPECT_EQ(r.allData, s.r.allData) << g << " " << b;
+        if (s.r.anyData) {
+          EXPECT_EQ(r.lo, s.r.lo);
+          EXPECT_EQ(r.hi, s.r.hi);
+        }
+        if (withGradient && s.gHi > s.gLo) EXPECT_GT(r.maxGradient, 0.0f);
+        if (withGradient && !(s.gHi >= s.gLo)) EXPECT_EQ(r.maxGradient, 0.0f);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace voxsurf::test
