@@ -5,6 +5,8 @@
 //  - CellRaySampler (the integrator's per-cell cubic-in-t sampler): setup per cell visit, and
 //    value / value+gradient per sample
 //  - TransferFunction::lookup / evaluate per call (figure-6-like table + 3 iso contours)
+//  - the voxel-polygon index build (exact, minmax) of a closed 1 M-triangle sphere on a 256^3
+//    lattice, with 1 and 2 threads
 // Per-item times are the "time_per_item" counter (seconds per item, inverse rate, SI prefix);
 // items_per_second is the rate.
 // Inputs are generated with a fixed seed so runs compare.
@@ -21,6 +23,10 @@
 #include "lattice/Lattice.h"
 #include "shading/TransferFunction.h"
 #include "surface/RayTriangle.h"
+#include "surface/SurfaceIndex.h"
+#include "surface/SurfaceSet.h"
+
+#include <tbb/global_control.h>
 
 using namespace voxsurf;
 
@@ -302,5 +308,68 @@ void BM_TfEvaluate(benchmark::State& state) {
 BENCHMARK(BM_TfEvaluate);
 
 }  // namespace
+
+// ---- voxel-polygon index build --------------------------------------------------------------
+// A UV sphere of radius 100 in a 256^3 unit lattice, ~1 M triangles (two per quad).
+const SurfaceSet& sphere1M() {
+  static const SurfaceSet set = [] {
+    TriangleMesh m;
+    const int nu = 1000, nv = 500;  // 2 nu (nv - 1) = 998 000 triangles
+    const double r = 100, c = 128;
+    m.positions.push_back({c, c, c + r});
+    for (int v = 1; v < nv; ++v)
+      for (int u = 0; u < nu; ++u) {
+        const double th = M_PI * v / nv, ph = 2 * M_PI * u / nu;
+        m.positions.push_back(
+            {c + r * std::sin(th) * std::cos(ph), c + r * std::sin(th) * std::sin(ph), c + r * std::cos(th)});
+      }
+    m.positions.push_back({c, c, c - r});
+    auto at = [&](int v, int u) { return std::uint32_t(1 + (v - 1) * nu + (u % nu)); };
+    const auto south = std::uint32_t(m.positions.size() - 1);
+    for (int u = 0; u < nu; ++u) {
+      m.triangles.push_back({0, at(1, u), at(1, u + 1)});
+      m.triangles.push_back({at(nv - 1, u), south, at(nv - 1, u + 1)});
+    }
+    for (int v = 1; v + 1 < nv; ++v)
+      for (int u = 0; u < nu; ++u) {
+        m.triangles.push_back({at(v, u), at(v + 1, u), at(v + 1, u + 1)});
+        m.triangles.push_back({at(v, u), at(v + 1, u + 1), at(v, u + 1)});
+      }
+    m.cornerNormals.assign(m.triangles.size(), {Vec3f{0, 0, 1}, Vec3f{0, 0, 1}, Vec3f{0, 0, 1}});
+    SurfaceSet s;
+    s.addObject(m, Material{}, true, "sphere");
+    return s;
+  }();
+  return set;
+}
+
+void BM_IndexBuild1M(benchmark::State& state) {
+  const SurfaceSet& set = sphere1M();
+  std::vector<double> axis(257);
+  for (int i = 0; i <= 256; ++i) axis[std::size_t(i)] = i;
+  IndexGrid grid;
+  grid.lattice = Lattice(axis, axis, axis);
+  const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
+                                    std::size_t(state.range(1)));
+  const IndexBuilder builder = state.range(0) ? IndexBuilder::Exact : IndexBuilder::MinMax;
+  std::size_t entries = 0;
+  for (auto _ : state) {
+    const SurfaceIndex index = SurfaceIndex::build(set, grid, builder);
+    entries = index.stats().entries;
+    benchmark::DoNotOptimize(entries);
+  }
+  state.counters["triangles"] = double(set.size());
+  state.counters["entries"] = double(entries);
+  state.counters["index_bytes_per_triangle"] =
+      double(SurfaceIndex::build(set, grid, builder).stats().bytes) / double(set.size());
+}
+BENCHMARK(BM_IndexBuild1M)
+    ->ArgNames({"exact", "threads"})
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 BENCHMARK_MAIN();

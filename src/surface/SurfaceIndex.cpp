@@ -5,6 +5,9 @@
 #include <cmath>
 #include <utility>
 
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
 #include "surface/TriangleBoxOverlap.h"
 
 namespace voxsurf {
@@ -40,34 +43,51 @@ SurfaceIndex SurfaceIndex::build(const SurfaceSet& surfaces, const IndexGrid& gr
     index.m_stats.entries = tris.size();
     index.m_stats.maxListSize = tris.size();
   } else {
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> pairs;
-    pairs.reserve(tris.size() * 4);
-    for (std::size_t ti = 0; ti < tris.size(); ++ti) {
-      const SurfaceTriangle& t = tris[ti];
-      const Vec3 lo = cwiseMin(t.v0, cwiseMin(t.v1, t.v2));
-      const Vec3 hi = cwiseMax(t.v0, cwiseMax(t.v1, t.v2));
-      const double m = relativeMargin(lo, hi);
-      int r[3][2];
-      for (int a = 0; a < 3; ++a) {
-        const auto [l, h] = cellRange(L, a, lo[std::size_t(a)] - m, hi[std::size_t(a)] + m);
-        r[a][0] = l;
-        r[a][1] = h;
-      }
-      for (int k = r[2][0]; k <= r[2][1]; ++k)
-        for (int j = r[1][0]; j <= r[1][1]; ++j)
-          for (int i = r[0][0]; i <= r[0][1]; ++i) {
-            if (builder == IndexBuilder::Exact) {
-              Vec3 blo{L.coord(0, i), L.coord(1, j), L.coord(2, k)};
-              Vec3 bhi{L.coord(0, i + 1), L.coord(1, j + 1), L.coord(2, k + 1)};
-              const double bm = relativeMargin(blo, bhi);
-              blo -= Vec3{bm, bm, bm};
-              bhi += Vec3{bm, bm, bm};
-              if (!triangleOverlapsBox(t.v0, t.v1, t.v2, blo, bhi)) continue;
+    // Candidate (cell, triangle) pairs, in parallel over blocks of triangles; sorting the pairs
+    // (a total order: each pair is unique) makes the index independent of the thread count.
+    using Pair = std::pair<std::uint64_t, std::uint32_t>;
+    constexpr std::size_t kBlock = 4096;
+    const std::size_t blocks = (tris.size() + kBlock - 1) / kBlock;
+    std::vector<std::vector<Pair>> blockPairs(blocks);
+    tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
+      std::vector<Pair>& out = blockPairs[b];
+      out.reserve(kBlock * 4);
+      const std::size_t end = std::min(tris.size(), (b + 1) * kBlock);
+      for (std::size_t ti = b * kBlock; ti < end; ++ti) {
+        const SurfaceTriangle& t = tris[ti];
+        const Vec3 lo = cwiseMin(t.v0, cwiseMin(t.v1, t.v2));
+        const Vec3 hi = cwiseMax(t.v0, cwiseMax(t.v1, t.v2));
+        const double m = relativeMargin(lo, hi);
+        int r[3][2];
+        for (int a = 0; a < 3; ++a) {
+          const auto [l, h] = cellRange(L, a, lo[std::size_t(a)] - m, hi[std::size_t(a)] + m);
+          r[a][0] = l;
+          r[a][1] = h;
+        }
+        for (int k = r[2][0]; k <= r[2][1]; ++k)
+          for (int j = r[1][0]; j <= r[1][1]; ++j)
+            for (int i = r[0][0]; i <= r[0][1]; ++i) {
+              if (builder == IndexBuilder::Exact) {
+                Vec3 blo{L.coord(0, i), L.coord(1, j), L.coord(2, k)};
+                Vec3 bhi{L.coord(0, i + 1), L.coord(1, j + 1), L.coord(2, k + 1)};
+                const double bm = relativeMargin(blo, bhi);
+                blo -= Vec3{bm, bm, bm};
+                bhi += Vec3{bm, bm, bm};
+                if (!triangleOverlapsBox(t.v0, t.v1, t.v2, blo, bhi)) continue;
+              }
+              out.emplace_back(L.cellId({i, j, k}), std::uint32_t(ti));
             }
-            pairs.emplace_back(L.cellId({i, j, k}), std::uint32_t(ti));
-          }
+      }
+    });
+    std::size_t total = 0;
+    for (const auto& v : blockPairs) total += v.size();
+    std::vector<Pair> pairs;
+    pairs.reserve(total);
+    for (auto& v : blockPairs) {
+      pairs.insert(pairs.end(), v.begin(), v.end());
+      std::vector<Pair>().swap(v);
     }
-    std::sort(pairs.begin(), pairs.end());
+    tbb::parallel_sort(pairs.begin(), pairs.end());
     index.m_triangles.reserve(pairs.size());
     for (std::size_t p = 0; p < pairs.size(); ++p) {
       if (p == 0 || pairs[p].first != pairs[p - 1].first) {

@@ -14,6 +14,8 @@
 #include "surface/IndexGrid.h"
 #include "surface/SurfaceSet.h"
 
+#include <tbb/global_control.h>
+
 namespace voxsurf {
 namespace {
 
@@ -465,6 +467,36 @@ TEST(IndexGrid, WithoutVolumeAUniformGridCoversTheGeometry) {
   EXPECT_GT(far.lattice.coords(2).back(), 1e7 + 3);
   // Nothing at all.
   EXPECT_THROW(makeIndexGrid(nullptr, Box3{}, 0), InputError);
+}
+
+}  // namespace
+}  // namespace voxsurf
+
+namespace voxsurf {
+namespace {
+
+// The build runs in parallel over blocks of triangles; the lists must not depend on how many
+// threads ran it (20 000 triangles: several blocks of 4096).
+TEST(SurfaceIndex, ParallelBuildIsIdenticalWithOneAndManyThreads) {
+  std::mt19937_64 rng(23);
+  const SurfaceSet set = makeSet(randomTriangles(rng, kNonUniform, 20000));
+  const IndexGrid g = gridOf(kNonUniform);
+  for (const IndexBuilder b : {IndexBuilder::Exact, IndexBuilder::MinMax}) {
+    SurfaceIndex one;
+    {
+      const tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
+      one = SurfaceIndex::build(set, g, b);
+    }
+    const SurfaceIndex many = SurfaceIndex::build(set, g, b);
+    ASSERT_EQ(one.stats().entries, many.stats().entries);
+    ASSERT_GT(one.stats().entries, 20000u);
+    ASSERT_TRUE(std::equal(one.occupiedCells().begin(), one.occupiedCells().end(),
+                           many.occupiedCells().begin(), many.occupiedCells().end()));
+    for (const std::uint64_t c : one.occupiedCells()) {
+      const auto x = one.trianglesIn(std::size_t(c)), y = many.trianglesIn(std::size_t(c));
+      ASSERT_TRUE(std::equal(x.begin(), x.end(), y.begin(), y.end())) << "cell " << c;
+    }
+  }
 }
 
 }  // namespace
