@@ -109,7 +109,8 @@ void writeFrameOutputs(const FrameJob& job, const std::vector<Image>& views,
   if (options.burnIn) overlay.lines = options.burnIn(job);
   if (!job.png.empty()) writePngPreview(job.png, views[0], options.previewBackground, overlay);
   for (std::size_t v = 0; v < views.size(); ++v)
-    if (!job.views[v].png.empty()) writePngPreview(job.views[v].png, views[v], options.previewBackground, overlay);
+    if (!job.views[v].png.empty())
+      writePngPreview(job.views[v].png, views[v], options.previewBackground, overlay);
 }
 
 }  // namespace voxsurf

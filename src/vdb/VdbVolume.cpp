@@ -85,6 +85,16 @@ inline bool probe(Acc& acc, const openvdb::Coord& ijk, float& v) {
   return acc.probeValue(ijk, v) && std::isfinite(v);
 }
 
+// The index-space difference along one axis at a node of value f: central where both
+// neighbours have data, one-sided where one has, 0 where neither (the one rule loadCell,
+// nodeGradient and loadNodes share, so their gradients agree bit for bit).
+inline double nodeDifference(bool hasLo, float lo, bool hasHi, float hi, double f) {
+  if (hasLo && hasHi) return 0.5 * (double(hi) - double(lo));
+  if (hasHi) return double(hi) - f;
+  if (hasLo) return f - double(lo);
+  return 0;
+}
+
 }  // namespace
 
 VdbVolume::VdbVolume(openvdb::FloatGrid::ConstPtr grid, const std::string& source) : m_grid(std::move(grid)) {
@@ -116,14 +126,7 @@ Vec3f VdbVolume::nodeGradient(Acc& acc, const openvdb::Coord& ijk, float f) cons
     hi[a] += 1;
     float vlo = 0, vhi = 0;
     const bool hasLo = probe(acc, lo, vlo), hasHi = probe(acc, hi, vhi);
-    double d = 0;
-    if (hasLo && hasHi)
-      d = 0.5 * (double(vhi) - double(vlo));
-    else if (hasHi)
-      d = double(vhi) - double(f);
-    else if (hasLo)
-      d = double(f) - double(vlo);
-    g[std::size_t(a)] = d;
+    g[std::size_t(a)] = nodeDifference(hasLo, vlo, hasHi, vhi, double(f));
   }
   return Vec3f(m_worldToIndex.linearTransposed(g));
 }
@@ -155,14 +158,7 @@ bool VdbVolume::loadCellWith(const CellIndex& c, CellData& out, Acc& acc) const 
         q[a] -= 1;
         hasLo = probe(acc, q, lo);
       }
-      double d = 0;
-      if (hasLo && hasHi)
-        d = 0.5 * (double(hi) - double(lo));
-      else if (hasHi)
-        d = double(hi) - f;
-      else if (hasLo)
-        d = f - double(lo);
-      g[std::size_t(a)] = d;
+      g[std::size_t(a)] = nodeDifference(hasLo, lo, hasHi, hi, f);
     }
     out.gradient[n] = Vec3f(m_worldToIndex.linearTransposed(g));
   }
@@ -333,15 +329,7 @@ bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, fl
         for (int a = 0; a < 3; ++a) {
           const int dx = a == 0, dy = a == 1, dz = a == 2;
           const float vlo = at(x - dx, y - dy, z - dz), vhi = at(x + dx, y + dy, z + dz);
-          const bool hasLo = !std::isnan(vlo), hasHi = !std::isnan(vhi);
-          double d = 0;
-          if (hasLo && hasHi)
-            d = 0.5 * (double(vhi) - double(vlo));
-          else if (hasHi)
-            d = double(vhi) - double(f);
-          else if (hasLo)
-            d = double(f) - double(vlo);
-          g[std::size_t(a)] = d;
+          g[std::size_t(a)] = nodeDifference(!std::isnan(vlo), vlo, !std::isnan(vhi), vhi, double(f));
         }
         gradients[out] = Vec3f(m_worldToIndex.linearTransposed(g));
       }

@@ -167,9 +167,10 @@ TEST_F(Cli, NoArgumentsIsAUsageErrorWithAHint) {
 TEST_F(Cli, UnknownCommandIsAUsageErrorWithAHint) {
   const CliRun r = run({"draw", "scene.yaml"});
   EXPECT_EQ(r.exitCode, 2) << runSummary(r);
-  EXPECT_EQ(r.err,
-            "voxsurf: unknown command 'draw'; the commands are 'render', 'info', 'verify', 'submit', 'preview' "
-            "and 'movie' (see --help)\n");
+  EXPECT_EQ(
+      r.err,
+      "voxsurf: unknown command 'draw'; the commands are 'render', 'info', 'verify', 'submit', 'preview' "
+      "and 'movie' (see --help)\n");
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(listTree(m_dir), inputs());
 }

@@ -261,7 +261,8 @@ TEST(TargetError, MeetsMaxTargetsWhereTheSubsetIsEveryPixel) {
   r.f.settings.height = 32;
   r.f.settings.step = 0.05;
   ASSERT_EQ(errorEstimatePixels(32, 32).size(), 1024u);
-  expectTargetMet(r.f, r.camera, reference::renderReference(r.f.scene, r.camera, r.f.settings), ErrorMetric::Max);
+  expectTargetMet(r.f, r.camera, reference::renderReference(r.f.scene, r.camera, r.f.settings),
+                  ErrorMetric::Max);
 }
 
 TEST(TargetError, MeetsRmseTargetsAgainstTheReference) {
