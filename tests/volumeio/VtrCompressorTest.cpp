@@ -38,7 +38,7 @@ TEST(VtrCompressor, Lz4AndLzmaReadBitIdenticalToZlibAndRaw) {
                                  std::to_string(int(type));
         writeVtr(testDir() / (stem + "_raw.vtr"), field, enc, VtrCompression::None, header, type);
         const ScalarField raw = readVtr(testDir() / (stem + "_raw.vtr"));
-        for (const auto [c, attr] : {std::pair{VtrCompression::ZLib, "vtkZLibDataCompressor"},
+        for (const auto& [c, attr] : {std::pair{VtrCompression::ZLib, "vtkZLibDataCompressor"},
                                      std::pair{VtrCompression::LZ4, "vtkLZ4DataCompressor"},
                                      std::pair{VtrCompression::LZMA, "vtkLZMADataCompressor"}}) {
           const auto file = testDir() / (stem + "_" + std::to_string(int(c)) + ".vtr");
