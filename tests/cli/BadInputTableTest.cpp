@@ -30,7 +30,7 @@ fs::path docPath() { return fs::path(VOXSURF_SOURCE_DIR) / "docs" / "bad-inputs.
 /// The first line of stderr with the test's directory taken out, as the table shows it.
 std::string firstLine(const std::string& err, const fs::path& dir) {
   std::string line = err.substr(0, err.find('\n'));
-  for (const std::string prefix : {dir.string() + "/", dir.string()}) {
+  for (const std::string& prefix : {dir.string() + "/", dir.string()}) {
     for (std::size_t at; (at = line.find(prefix)) != std::string::npos;) line.erase(at, prefix.size());
   }
   return line;

@@ -287,8 +287,12 @@ TEST(VdbVolume, BlockRangeMatchesANodeByNodeScanOverLeavesAndTiles) {
           EXPECT_EQ(r.lo, s.r.lo);
           EXPECT_EQ(r.hi, s.r.hi);
         }
-        if (withGradient && s.gHi > s.gLo) EXPECT_GT(r.maxGradient, 0.0f);
-        if (withGradient && !(s.gHi >= s.gLo)) EXPECT_EQ(r.maxGradient, 0.0f);
+        if (withGradient && s.gHi > s.gLo) {
+          EXPECT_GT(r.maxGradient, 0.0f);
+        }
+        if (withGradient && !(s.gHi >= s.gLo)) {
+          EXPECT_EQ(r.maxGradient, 0.0f);
+        }
       }
     }
   }
