@@ -39,8 +39,8 @@ TEST(VtrCompressor, Lz4AndLzmaReadBitIdenticalToZlibAndRaw) {
         writeVtr(testDir() / (stem + "_raw.vtr"), field, enc, VtrCompression::None, header, type);
         const ScalarField raw = readVtr(testDir() / (stem + "_raw.vtr"));
         for (const auto& [c, attr] : {std::pair{VtrCompression::ZLib, "vtkZLibDataCompressor"},
-                                     std::pair{VtrCompression::LZ4, "vtkLZ4DataCompressor"},
-                                     std::pair{VtrCompression::LZMA, "vtkLZMADataCompressor"}}) {
+                                      std::pair{VtrCompression::LZ4, "vtkLZ4DataCompressor"},
+                                      std::pair{VtrCompression::LZMA, "vtkLZMADataCompressor"}}) {
           const auto file = testDir() / (stem + "_" + std::to_string(int(c)) + ".vtr");
           SCOPED_TRACE(file.filename().string());
           writeVtr(file, field, enc, c, header, type);
