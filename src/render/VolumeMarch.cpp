@@ -121,7 +121,8 @@ void RayIntegrator::samplePiece(RayState& s, double p0, double p1) const {
 
 void RayIntegrator::addSample(RayState& s, float value, const Vec3f& grad, double len, double mid) const {
   const TransferFunction& tf = m_scene.transferFunction;
-  const TfSample ts = m_needGradient ? tf.evaluate(value, length(grad)) : tf.lookup(value);
+  // The gradient's length matters only to iso contours (Levoy's shells).
+  const TfSample ts = tf.hasIsoContours() ? tf.evaluate(value, length(grad)) : tf.lookup(value);
   if (!(ts.sigma > 0)) return;
   const double alpha = opacityOf(ts.sigma * len);
   const Rgb color = m_shader.shadeVolume(ts.color, grad, s.viewDir, mid, m_scene.volumeShading);

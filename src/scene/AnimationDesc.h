@@ -44,6 +44,9 @@ struct AnimatedVolumeDesc {
   enum class Format { LegacyVtk, Vtr, Vdb };
   enum class Interpolation { Hold, Nearest, Linear };
   enum class SequenceEnd { Clip, Extend, Repeat, PingPong };
+  /// `volume.inactive` (.vdb only): an inactive voxel holds its stored value (the background or
+  /// its tile's value, as OpenVDB reads it) or no data (never sampled).
+  enum class Inactive { Value, NoData };
 
   Source source = Source::File;
   /// The file, the pattern ('#' runs / %d / %0Nd in the file name; files not checked to exist)
@@ -55,6 +58,7 @@ struct AnimatedVolumeDesc {
   std::optional<Format> format;
   std::string grid;                ///< VDB grid name; empty: the first float grid
   std::string arrayName;           ///< VTK array name; empty: the first scalar array
+  Inactive inactive = Inactive::Value;  ///< .vdb: what inactive voxels hold
   double firstStepTime = 0;        ///< Sequence: scene time of the first file found, seconds
   double stepIntervalSeconds = 0;  ///< Sequence: seconds between files; 0: one file per frame (1 / fps)
   Interpolation interpolation = Interpolation::Hold;  ///< between steps

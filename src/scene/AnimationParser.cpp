@@ -31,7 +31,7 @@ std::string describeSource(const VolumeDesc& d, const std::string& written, Seri
   return d.key + " '" + written + "' " + (plural ? "names " + kind + "s" : "is " + article + kind);
 }
 
-/// volume.grid / volume.array: names inside the file, each for one kind of file.
+/// volume.grid / volume.array: names inside the file, each for one kind of file; volume.inactive.
 void readNames(const ParseContext& ctx, MapReader& r, const VolumeDesc& d, const std::string& written,
                Series& s) {
   if (auto grid = r.find("grid")) {
@@ -49,6 +49,14 @@ void readNames(const ParseContext& ctx, MapReader& r, const VolumeDesc& d, const
                                   "; use volume.grid for the grid name");
     }
     s.arrayName = readString(ctx, *array);
+  }
+  if (auto inactive = r.find("inactive")) {
+    if (s.format && *s.format != Series::Format::Vdb) {
+      ctx.fail(inactive->keyLoc, "volume.inactive applies only to OpenVDB (.vdb) files, whose voxels can be "
+                                 "inactive, and " + describeSource(d, written, *s.format) +
+                                 "; remove volume.inactive");
+    }
+    s.inactive = Series::Inactive(readEnumIndex(ctx, *inactive, {"value", "no_data"}));
   }
 }
 

@@ -39,8 +39,19 @@ std::size_t vdbGridBytes(const std::filesystem::path& file, const std::string& g
 
 std::shared_ptr<const Volume> loadVolumeFile(const std::filesystem::path& file, const std::string& grid,
                                              const std::string& array) {
+  AnimatedVolumeDesc desc;
+  desc.grid = grid;
+  desc.arrayName = array;
+  return loadVolumeFile(file, desc);
+}
+
+std::shared_ptr<const Volume> loadVolumeFile(const std::filesystem::path& file, const AnimatedVolumeDesc& desc) {
   const std::string ext = lowerExtension(file);
-  if (ext == ".vdb") return loadVdbVolume(file, grid);
+  const std::string& array = desc.arrayName;
+  if (ext == ".vdb")
+    return loadVdbVolume(file, desc.grid, EmptyGridPolicy::Error,
+                         desc.inactive == AnimatedVolumeDesc::Inactive::NoData ? VdbInactive::NoData
+                                                                               : VdbInactive::Value);
   if (ext == ".vtr") return std::make_shared<ScalarField>(readVtr(file, array));
   if (ext == ".pvd")
     throw InputError(file.string() +

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "field/Volume.h"
+#include "scene/AnimationDesc.h"
 
 namespace voxsurf {
 
@@ -17,6 +18,8 @@ namespace voxsurf {
 /// InputError naming the file.
 std::shared_ptr<const Volume> loadVolumeFile(const std::filesystem::path& file, const std::string& grid,
                                              const std::string& array);
+/// The same with every reading option of the scene's volume: grid, array, inactive voxels.
+std::shared_ptr<const Volume> loadVolumeFile(const std::filesystem::path& file, const AnimatedVolumeDesc& desc);
 
 /// Resident bytes a loaded volume will take, estimated without reading its data: for .vdb the
 /// grid's own `file_mem_bytes` metadata (what OpenVDB recorded when it wrote the grid), for VTK

@@ -5,6 +5,25 @@
 
 namespace voxsurf {
 
+namespace {
+// x^n for x in [0, 1]: by repeated squaring when n is a whole number up to 256 (the usual Phong
+// exponents; about 8 multiplies instead of powf's log and exp, equal to within a few ulp), else
+// std::pow. 0^0 = 1, as std::pow gives it.
+inline float specularPower(float x, float n) {
+  if (n >= 0 && n <= 256 && n == float(int(n))) {
+    unsigned e = unsigned(n);
+    float result = 1.0f, base = x;
+    while (e) {
+      if (e & 1u) result *= base;
+      base *= base;
+      e >>= 1u;
+    }
+    return result;
+  }
+  return std::pow(x, n);
+}
+}  // namespace
+
 Rgb Shader::lightSum(const Vec3f& n, const Vec3f& v, float kd, float ks, float shininess) const {
   Rgb sum;
   auto addLight = [&](const Vec3f& l, const Rgb& intensity) {
@@ -12,7 +31,7 @@ Rgb Shader::lightSum(const Vec3f& n, const Vec3f& v, float kd, float ks, float s
     if (nl <= 0) return;
     const Vec3f r = n * (2.0f * nl) - l;  // reflection of L about N
     const float rv = std::max(0.0f, dot(r, v));
-    const float spec = ks > 0 ? ks * std::pow(rv, shininess) : 0.0f;
+    const float spec = ks > 0 ? ks * specularPower(rv, shininess) : 0.0f;
     sum += intensity * (kd * nl + spec);
   };
   for (const auto& light : m_lighting.lights) addLight(Vec3f(light.toLight), light.intensity);
@@ -26,7 +45,7 @@ Rgb Shader::lightSumTwoSided(const Vec3f& n, const Vec3f& v, float kd, float ks,
     const float nl = dot(n, l);
     const Vec3f r = n * (2.0f * nl) - l;  // reflection of L about the line of N: even in N
     const float rv = std::max(0.0f, dot(r, v));
-    const float spec = ks > 0 ? ks * std::pow(rv, shininess) : 0.0f;
+    const float spec = ks > 0 ? ks * specularPower(rv, shininess) : 0.0f;
     sum += intensity * (kd * std::abs(nl) + spec);
   };
   for (const auto& light : m_lighting.lights) addLight(Vec3f(light.toLight), light.intensity);

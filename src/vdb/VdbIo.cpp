@@ -133,7 +133,7 @@ std::vector<std::string> listFloatGrids(const std::filesystem::path& file) {
 }
 
 std::shared_ptr<VdbVolume> loadVdbVolume(const std::filesystem::path& file, const std::string& gridName,
-                                         EmptyGridPolicy emptyGrid) {
+                                         EmptyGridPolicy emptyGrid, VdbInactive inactive) {
   initializeOpenVdb();
   openvdb::io::File f(file.string());
   openForReading(f, file);
@@ -150,7 +150,7 @@ std::shared_ptr<VdbVolume> loadVdbVolume(const std::filesystem::path& file, cons
   if (emptyGrid == EmptyGridPolicy::Error && grid->activeVoxelCount() == 0)
     throw InputError("grid '" + chosen.name + "' in " + quoted(file) +
                      " has no active voxels: nothing to render; choose another grid or file");
-  return std::make_shared<VdbVolume>(grid, quoted(file));
+  return std::make_shared<VdbVolume>(grid, quoted(file), inactive);
 }
 
 void writeVdb(const std::filesystem::path& file, const std::vector<openvdb::GridBase::Ptr>& grids) {

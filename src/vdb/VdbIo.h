@@ -31,7 +31,8 @@ std::vector<std::string> listFloatGrids(const std::filesystem::path& file);
 /// is read from the file (io::File::readGrid), fully into memory (no delayed loading, so the
 /// file may change afterwards).
 std::shared_ptr<VdbVolume> loadVdbVolume(const std::filesystem::path& file, const std::string& gridName = "",
-                                         EmptyGridPolicy emptyGrid = EmptyGridPolicy::Error);
+                                         EmptyGridPolicy emptyGrid = EmptyGridPolicy::Error,
+                                         VdbInactive inactive = VdbInactive::Value);
 
 /// Writes `grids` to `file` (replacing it). Throws RenderError on I/O failure.
 void writeVdb(const std::filesystem::path& file, const std::vector<openvdb::GridBase::Ptr>& grids);

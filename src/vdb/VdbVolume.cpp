@@ -79,12 +79,6 @@ std::vector<double> axisNodes(int lo, int hi) {
   return c;
 }
 
-// Active and finite: the only voxels that carry data.
-template <typename Acc>
-inline bool probe(Acc& acc, const openvdb::Coord& ijk, float& v) {
-  return acc.probeValue(ijk, v) && std::isfinite(v);
-}
-
 // The index-space difference along one axis at a node of value f: central where both
 // neighbours have data, one-sided where one has, 0 where neither (the one rule loadCell,
 // nodeGradient and loadNodes share, so their gradients agree bit for bit).
@@ -97,13 +91,15 @@ inline double nodeDifference(bool hasLo, float lo, bool hasHi, float hi, double 
 
 }  // namespace
 
-VdbVolume::VdbVolume(openvdb::FloatGrid::ConstPtr grid, const std::string& source) : m_grid(std::move(grid)) {
+VdbVolume::VdbVolume(openvdb::FloatGrid::ConstPtr grid, const std::string& source, VdbInactive inactive)
+    : m_grid(std::move(grid)), m_inactive(inactive) {
   if (!m_grid)
     throw InputError("VdbVolume: null grid" + (source.empty() ? std::string() : " from " + source));
   m_name = m_grid->getName();
   m_indexToWorld = indexToWorldMap(*m_grid, source);
   m_worldToIndex = m_indexToWorld.inverse();
   m_stats.activeVoxels = m_grid->activeVoxelCount();
+  if (m_stats.activeVoxels == 0) m_inactive = VdbInactive::NoData;  // the one-cell lattice is arbitrary
   openvdb::CoordBBox box(openvdb::Coord(0, 0, 0), openvdb::Coord(0, 0, 0));
   if (m_stats.activeVoxels > 0) box = m_grid->evalActiveVoxelBoundingBox();
   m_origin = box.min();
@@ -191,7 +187,7 @@ bool VdbVolume::loadCell(const CellIndex& c, CellData& out, VolumeAccessor* acce
 
 bool VdbVolume::loadCellValues(const CellIndex& c, float value[8], VolumeAccessor* accessor) const {
   const openvdb::Coord base = m_origin + openvdb::Coord(c[0], c[1], c[2]);
-  auto load = [&](auto& acc) {
+  const auto load = [&](auto& acc) {
     for (int n = 0; n < 8; ++n)
       if (!probe(acc, base.offsetBy(n & 1, (n >> 1) & 1, (n >> 2) & 1), value[n])) return false;
     return true;
@@ -214,7 +210,7 @@ BlockRange VdbVolume::blockRangeWith(const CellIndex& first, const CellIndex& en
   const auto visit = [&](const openvdb::Coord& ijk, float v, bool on) {
     const bool inner = ijk.x() >= lo.x() && ijk.x() <= hi.x() && ijk.y() >= lo.y() && ijk.y() <= hi.y() &&
                        ijk.z() >= lo.z() && ijk.z() <= hi.z();
-    const bool data = on && std::isfinite(v);
+    const bool data = hasData(on, v);
     if (inner) {
       if (!data) {
         allActive = false;
@@ -244,12 +240,12 @@ BlockRange VdbVolume::blockRangeWith(const CellIndex& first, const CellIndex& en
         if (!leaf) {
           // One value for the whole part of the block (a tile or the background): what visiting
           // each voxel would give, once, at a voxel of the inner box if the part reaches it.
-          openvdb::Coord probe = plo;
+          openvdb::Coord at = plo;
           for (int a = 0; a < 3; ++a)
-            probe[a] = std::clamp(probe[a], lo[a], std::max(lo[a], std::min(phi[a], hi[a])));
+            at[a] = std::clamp(at[a], lo[a], std::max(lo[a], std::min(phi[a], hi[a])));
           const bool reachesInner = plo.x() <= hi.x() && phi.x() >= lo.x() && plo.y() <= hi.y() &&
                                     phi.y() >= lo.y() && plo.z() <= hi.z() && phi.z() >= lo.z();
-          visit(reachesInner ? probe : plo, tileValue, tileOn);
+          visit(reachesInner ? at : plo, tileValue, tileOn);
           continue;
         }
         for (int x = plo.x(); x <= phi.x(); ++x)
@@ -302,7 +298,7 @@ bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, fl
         const auto* leaf = acc.probeConstLeaf(origin);
         float tileValue = 0;
         const bool tileOn = leaf ? false : acc.probeValue(origin, tileValue);
-        if (!leaf && !(tileOn && std::isfinite(tileValue))) continue;  // stays NaN
+        if (!leaf && !hasData(tileOn, tileValue)) continue;  // stays NaN
         // x, y, z: a leaf's own memory order (z fastest), so each leaf is read in one sweep.
         for (int x = std::max(bx, glo.x()); x <= std::min(bx + L - 1, ghi.x()); ++x)
           for (int y = std::max(by, glo.y()); y <= std::min(by + L - 1, ghi.y()); ++y)
@@ -313,7 +309,7 @@ bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, fl
               }
               const auto off = leaf->coordToOffset(openvdb::Coord(x, y, z));
               const float v = leaf->getValue(off);
-              if (leaf->isValueOn(off) && std::isfinite(v)) at(x, y, z) = v;
+              if (hasData(leaf->isValueOn(off), v)) at(x, y, z) = v;
             }
       }
   std::size_t out = 0;

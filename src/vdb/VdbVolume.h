@@ -11,11 +11,14 @@
 // sheared, non-uniformly scaled and mirrored transforms are honoured. Non-linear (frustum)
 // maps are rejected.
 //
-// Inactive space is never sampled: loadCell() returns false unless all 8 corner voxels are
-// active with finite values (non-finite values are "no data", ScalarField's policy). Node
+// Inactive voxels (VdbInactive, scene key volume.inactive): under Value (the default) they hold
+// their stored value, the background or an inactive tile's value, as OpenVDB's own samplers and
+// vdb_render read them, so the field is defined everywhere in the lattice. Under NoData they are
+// "no data": loadCell() returns false unless all 8 corner voxels are active, and inactive space
+// is never sampled. Either way non-finite values are "no data" (ScalarField's policy). Node
 // gradients are central differences in index space over the 6 neighbours, one-sided where a
-// neighbour is inactive or non-finite, 0 on an axis where both are; world gradient = A^T g,
-// with A the linear part of worldToVolume().
+// neighbour has no data, 0 on an axis where neither has; world gradient = A^T g, with A the
+// linear part of worldToVolume().
 //
 // An empty grid (no active voxels) gives an empty volume: a one-cell lattice at the index
 // origin whose cell has no data, so it renders nothing (loadVdbVolume rejects empty grids
@@ -23,6 +26,7 @@
 //
 // The grid is shared, not copied; it must not be modified while the volume exists (the
 // per-thread accessors cache its nodes).
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -41,11 +45,18 @@ struct VdbVolumeStats {
   std::size_t bytes() const { return gridBytes + latticeBytes; }
 };
 
+/// What an inactive voxel holds (scene key volume.inactive, docs/formats/openvdb.md).
+enum class VdbInactive {
+  Value,   ///< its stored value: the grid's background or the inactive tile's value (OpenVDB's meaning)
+  NoData,  ///< nothing: cells touching an inactive voxel are not sampled
+};
+
 class VdbVolume : public Volume {
  public:
   /// `source` names where the grid came from (a file path) for error messages. Throws
   /// InputError for a null grid, a non-linear or singular transform.
-  explicit VdbVolume(openvdb::FloatGrid::ConstPtr grid, const std::string& source = "");
+  explicit VdbVolume(openvdb::FloatGrid::ConstPtr grid, const std::string& source = "",
+                     VdbInactive inactive = VdbInactive::Value);
 
   const Lattice& lattice() const override { return m_lattice; }
   const Affine3& worldToVolume() const override { return m_worldToIndex; }
@@ -63,7 +74,7 @@ class VdbVolume : public Volume {
   /// are asked for; the same values and gradients as loadCell.
   bool loadNodes(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,
                  VolumeAccessor* accessor) const override;
-  /// Trilinear in the 8 voxels around the index-space point; NaN unless all are active and finite.
+  /// Trilinear in the 8 voxels around the index-space point; NaN unless all have data.
   float valueAt(const Vec3& indexPoint, VolumeAccessor* accessor) const override;
   const std::string& name() const override { return m_name; }
 
@@ -73,10 +84,18 @@ class VdbVolume : public Volume {
   const VdbVolumeStats& stats() const { return m_stats; }
   std::size_t memoryBytes() const override { return m_stats.bytes(); }
   const openvdb::FloatGrid& grid() const { return *m_grid; }
+  VdbInactive inactive() const { return m_inactive; }
   /// Index -> world (the grid transform's affine map).
   const Affine3& volumeToWorld() const { return m_indexToWorld; }
 
  private:
+  /// The voxel's value if it has data: finite, and active unless inactive voxels hold values.
+  template <typename Acc>
+  bool probe(Acc& acc, const openvdb::Coord& ijk, float& v) const {
+    const bool on = acc.probeValue(ijk, v);
+    return (on || m_inactive == VdbInactive::Value) && std::isfinite(v);
+  }
+  bool hasData(bool on, float v) const { return (on || m_inactive == VdbInactive::Value) && std::isfinite(v); }
   template <typename Acc>
   bool loadCellWith(const CellIndex& c, CellData& out, Acc& acc) const;
   template <typename Acc>
@@ -95,6 +114,7 @@ class VdbVolume : public Volume {
   openvdb::Coord m_origin;
   std::string m_name;
   VdbVolumeStats m_stats;
+  VdbInactive m_inactive = VdbInactive::Value;
 };
 
 }  // namespace voxsurf

@@ -184,6 +184,7 @@ TEST_F(AnimationKeys, VdbFileIsAOneStepSeriesAndStaticCameraStays) {
   EXPECT_EQ(v.format, std::optional<Series::Format>(Series::Format::Vdb));
   EXPECT_EQ(v.path, m_dir / "grids/smoke.vdb");
   EXPECT_EQ(v.grid, "temperature");
+  EXPECT_EQ(v.inactive, Series::Inactive::NoData);
   EXPECT_EQ(v.interpolation, Series::Interpolation::Hold);
   EXPECT_EQ(v.sequenceEnd, Series::SequenceEnd::Extend);
   ASSERT_TRUE(s.animation.cameraOrbit.has_value());
@@ -389,6 +390,14 @@ TEST_F(AnimationKeys, GridAndArrayBelongToTheirFileKinds) {
             "an OpenVDB (.vdb) file; use volume.grid for the grid name");
   // A collection's files may be of any kind: both names are accepted, the pipeline checks them.
   EXPECT_NO_THROW(parse(std::string("volume: {pvd: series/run.pvd, grid: g}\n") + kCamera));
+  EXPECT_EQ(errorOf(std::string("volume:\n  file: grid.vtk\n  inactive: value\n") + kCamera),
+            "scene.yaml:3:3: volume.inactive applies only to OpenVDB (.vdb) files, whose voxels can be "
+            "inactive, and volume.file 'grid.vtk' is a legacy VTK file; remove volume.inactive");
+  EXPECT_EQ(parse(std::string("volume: {file: grids/smoke.vdb}\n") + kCamera).animation.volume->inactive,
+            Series::Inactive::Value);
+  const std::string bad = errorOf(std::string("volume:\n  file: grids/smoke.vdb\n  inactive: zero\n") + kCamera);
+  EXPECT_NE(bad.find("scene.yaml:3:13"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("no_data"), std::string::npos) << bad;
 }
 
 TEST_F(AnimationKeys, TimeStepKeysNeedATimeSeries) {

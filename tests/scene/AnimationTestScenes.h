@@ -74,6 +74,7 @@ stereo: {}
 inline const char* const kVdbTurnsScene = R"(volume:
   file: grids/smoke.vdb
   grid: temperature
+  inactive: no_data
 camera:
   position: [0, -5, 0]
   look_at: [0, 0, 0]

@@ -73,7 +73,8 @@ struct VdbScene {
   std::shared_ptr<VdbVolume> volume;
   SceneFixture f;
 
-  explicit VdbScene(FloatGrid::Ptr grid) : volume(std::make_shared<VdbVolume>(grid)) {}
+  explicit VdbScene(FloatGrid::Ptr grid, VdbInactive inactive = VdbInactive::Value)
+      : volume(std::make_shared<VdbVolume>(grid, "", inactive)) {}
   void addMesh(const TriangleMesh& mesh, const Material& m, bool solid, const std::string& name) {
     f.surfaces.addObject(mesh, m, solid, name, volume->worldToVolume());
   }

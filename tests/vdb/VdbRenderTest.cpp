@@ -162,7 +162,7 @@ struct BallScene {
 };
 
 TEST(VdbRender, SparseBallSamplesOnlyCellsWithAllCornersActive) {
-  const VdbVolume vdb(BallScene::grid());
+  const VdbVolume vdb(BallScene::grid(), "", VdbInactive::NoData);
   ASSERT_EQ(vdb.lattice().nodeCount(0), 256);
   CountingVolume counting(vdb);
   SceneFixture f;
@@ -275,6 +275,99 @@ TEST(VdbRender, ImageOfInactiveSpaceTakesNoSamples) {
   EXPECT_GT(img.at(12, 8).a, 0.9f);
 }
 
+// Under volume.inactive: value (the default) a sparse grid is the field OpenVDB's samplers see:
+// every node holds its stored value, active or not. So it must render like that field
+// densified by hand (probeValue at every node, whatever the active state) into a ScalarField
+// on the same lattice: the brick table, the brick node cache and the cell path read the tree's
+// leaves and tiles, the reference reads one voxel at a time. The data is 0 near the lattice's
+// boundary, where the dense field's one-sided differences and the grid's central ones (with
+// the background beyond) would otherwise differ.
+TEST(VdbRender, InactiveVoxelsAsValuesRenderLikeTheGridDensified) {
+  // A smooth ball of active voxels, a shell of inactive voxels with stored values around it
+  // and, unshaded only, an inactive 8^3 tile of value 0.4 beside it (a constant region has no
+  // gradient direction: the grid's is exactly 0, emission only, while the dense field's
+  // non-uniform differences leave ~1e-16 and a random normal, so shading is not comparable
+  // there), in a 57^3 box spanned by two marker voxels of value 0.
+  const auto makeGrid = [](bool tile) {
+    FloatGrid::Ptr g = FloatGrid::create(0.0f);
+    g->setTransform(axisAlignedTransform(0.05, {1, -2, 0.5}));
+    FloatGrid::Accessor acc = g->getAccessor();
+    for (int k = 8; k <= 40; ++k)
+      for (int j = 8; j <= 40; ++j)
+        for (int i = 8; i <= 40; ++i) {
+          const double x = i - 24, y = j - 24, z = k - 24;
+          const double r2 = x * x + y * y + z * z;
+          if (r2 <= 12.0 * 12.0)
+            acc.setValueOn(Coord(i, j, k), float(0.55 + 0.3 * std::sin(0.4 * i) * std::cos(0.3 * j) + 0.01 * k));
+          else if (r2 <= 14.0 * 14.0 && (i + j + k) % 3 == 0)
+            acc.setValueOff(Coord(i, j, k), 0.3f);  // inactive, with a stored value
+        }
+    acc.setValueOn(Coord(0, 0, 0), 0.0f);
+    acc.setValueOn(Coord(56, 56, 56), 0.0f);
+    if (tile) g->tree().addTile(1, Coord(40, 16, 16), 0.4f, false);
+    return g;
+  };
+  constexpr int kNodes = 57;
+  TransferFunctionDesc tf;
+  tf.points = {{0.0, {1, 0.5, 0}, 0.0f}, {0.25, {1, 0.5, 0}, 0.05f}, {0.9, {0.2, 0.4, 1}, 0.5f}};
+  tf.tableSize = 128;
+  for (const bool shaded : {false, true}) {
+    const FloatGrid::Ptr g = makeGrid(!shaded);
+    const VdbVolume vdb(g);
+    ASSERT_EQ(vdb.lattice().nodeCount(0), kNodes);
+    // The reference: every node probed one voxel at a time, active or not, into a dense field
+    // on the same nodes in world space (the map is axis-aligned: world = 0.05 index + offset).
+    const Affine3 toWorld = vdb.volumeToWorld();
+    std::vector<double> axes[3];
+    for (int a = 0; a < 3; ++a)
+      for (int i = 0; i < kNodes; ++i) {
+        Vec3 p{};
+        p[std::size_t(a)] = double(vdb.origin()[a] + i);
+        axes[a].push_back(toWorld.apply(p)[std::size_t(a)]);
+      }
+    std::vector<float> values;
+    const auto acc = g->getConstAccessor();
+    for (int k = 0; k < kNodes; ++k)
+      for (int j = 0; j < kNodes; ++j)
+        for (int i = 0; i < kNodes; ++i) values.push_back(acc.getValue(vdb.origin() + Coord(i, j, k)));
+    const ScalarField dense(Lattice(axes[0], axes[1], axes[2]), values);
+    const VdbVolume none(g, "", VdbInactive::NoData);
+
+    const auto render = [&](const Volume& v) {
+      SceneFixture s;
+      s.scene.transferFunction = TransferFunction(tf);
+      s.scene.volumeShading.enabled = shaded;
+      s.scene.lighting.lights = {{normalize(Vec3{1, 1, 2}), {1, 1, 1}}};
+      s.scene.volume = &v;
+      s.scene.surfaces = &s.surfaces;
+      s.accel = SurfaceAccel::build(&v.lattice(), s.surfaces, IndexBuilder::Exact);
+      s.scene.accel = &s.accel;
+      s.settings.width = 48;
+      s.settings.height = 40;
+      s.settings.step = 0.021;
+      CameraDesc cam;
+      cam.lookAt = toWorld.apply(Vec3{24, 24, 24});
+      cam.position = cam.lookAt + Vec3{1.3, -1.1, 2.2};
+      cam.fovYDegrees = 40;
+      return renderImage(s.scene, cam, s.settings);
+    };
+    const Image a = render(vdb), b = render(dense), c = render(none);
+    double maxDiff = 0, maxAlpha = 0, diffNone = 0;
+    for (int y = 0; y < a.height; ++y)
+      for (int x = 0; x < a.width; ++x) {
+        const Rgba p = a.at(x, y), q = b.at(x, y);
+        maxDiff = std::max({maxDiff, double(std::abs(p.r - q.r)), double(std::abs(p.g - q.g)),
+                            double(std::abs(p.b - q.b)), double(std::abs(p.a - q.a))});
+        maxAlpha = std::max(maxAlpha, double(q.a));
+        diffNone = std::max(diffNone, double(std::abs(p.a - c.at(x, y).a)));
+      }
+    EXPECT_LT(maxDiff, 2e-6) << (shaded ? "shaded" : "unshaded");
+    EXPECT_GT(maxAlpha, 0.3) << "the image must show the volume";
+    // The inactive shell (and tile) carry values the transfer function shows: no_data differs.
+    EXPECT_GT(diffNone, 1e-2) << "inactive values must matter under value";
+  }
+}
+
 TEST(VdbRender, DenseGridRendersLikeTheRectilinearField) {
   const Coord lo(-3, 5, 2), hi(6, 12, 13);
   const double h = 0.1;
@@ -283,7 +376,8 @@ TEST(VdbRender, DenseGridRendersLikeTheRectilinearField) {
     return float(0.5 + 0.3 * std::sin(0.7 * c.x()) * std::cos(0.5 * c.y()) + 0.02 * c.z());
   };
   const FloatGrid::Ptr grid = gridFrom(CoordBBox(lo, hi), f, axisAlignedTransform(h, toVdb(t)));
-  const VdbVolume vdb(grid);
+  // no_data: one-sided differences at the grid's faces, as the ScalarField takes them.
+  const VdbVolume vdb(grid, "", VdbInactive::NoData);
   std::vector<double> axes[3];
   std::vector<float> values;
   for (int a = 0; a < 3; ++a)
@@ -330,11 +424,12 @@ TEST(VdbRender, DenseGridRendersLikeTheRectilinearField) {
 
 TEST(VdbRender, SmallActiveRegionInAHugeIndexBoxStaysSmall) {
   // 32^3 active voxels at index 1e5 and one stray voxel at -1e5: the lattice spans 200032
-  // nodes per axis (8e15 cells), none of it densified.
+  // nodes per axis (8e15 cells), none of it densified. Under no_data the box ends sharply at
+  // its outer voxel centres, which the closed form below assumes.
   const double h = 0.1;
   FloatGrid::Ptr g = boxGrid(Coord(100000), Coord(100031), 0.5f, axisAlignedTransform(h, {}));
   g->tree().setValueOn(Coord(-100000), 0.5f);
-  VdbScene s(g);
+  VdbScene s(g, VdbInactive::NoData);
   const VdbVolumeStats& st = s.volume->stats();
   const double denseBytes = std::pow(200032.0, 3) * sizeof(float);
   std::cout << "[ sparse   ] active " << st.activeVoxels << " voxels, grid " << st.gridBytes << " B, lattice "

@@ -73,7 +73,7 @@ TEST(VdbVolume, CornerValuesAreTheStoredVoxelsAndAnyInactiveCornerMeansNoData) {
   FloatGrid::Ptr g =
       gridFrom(CoordBBox(Coord(1, 2, 3), Coord(4, 5, 6)), f, axisAlignedTransform(0.5, {1, 2, 3}));
   g->tree().setValueOff(Coord(3, 4, 5));
-  const VdbVolume v(g);
+  const VdbVolume v(g, "", VdbInactive::NoData);
   const auto acc = v.makeAccessor();
   int withData = 0;
   for (int k = 0; k < 3; ++k)
@@ -121,7 +121,7 @@ TEST(VdbVolume, GradientOfALinearFieldIsExactAndMapsToWorldWithTheTransposedMap)
   const auto f = [&](const Coord& c) {
     return float(1 + gIndex.x * c.x() + gIndex.y * c.y() + gIndex.z * c.z());
   };
-  const VdbVolume v(gridFrom(CoordBBox(Coord(-2, 0, 1), Coord(3, 4, 5)), f, xf));
+  const VdbVolume v(gridFrom(CoordBBox(Coord(-2, 0, 1), Coord(3, 4, 5)), f, xf), "", VdbInactive::NoData);
   const Vec3 expectWorld = v.worldToVolume().linearTransposed(gIndex);
   // Independently: the world gradient of f(worldToIndex(p)) by central differences through
   // OpenVDB's own inverse map (f is linear, so this is exact up to rounding).
@@ -148,8 +148,9 @@ TEST(VdbVolume, GradientIsCentralInsideAndOneSidedNextToInactiveVoxels) {
   // f = i^2 on x in [0, 4]: central difference at i is 2i; at the last active voxel (i = 4)
   // the +x neighbour is inactive, so the backward difference f(4) - f(3) = 7.
   const VdbVolume v(gridFrom(
-      CoordBBox(Coord(0, 0, 0), Coord(4, 1, 1)), [](const Coord& c) { return float(c.x() * c.x()); },
-      axisAlignedTransform(1.0, {})));
+                        CoordBBox(Coord(0, 0, 0), Coord(4, 1, 1)),
+                        [](const Coord& c) { return float(c.x() * c.x()); }, axisAlignedTransform(1.0, {})),
+                    "", VdbInactive::NoData);
   const auto acc = v.makeAccessor();
   CellData d;
   ASSERT_TRUE(v.loadCell({2, 0, 0}, d, acc.get()));
@@ -162,6 +163,54 @@ TEST(VdbVolume, GradientIsCentralInsideAndOneSidedNextToInactiveVoxels) {
   EXPECT_EQ(d.gradient[0].y, 0.0f);  // constant in y: one-sided differences are 0
 }
 
+TEST(VdbVolume, InactiveVoxelsHoldTheBackgroundUnderValueSoGradientsStayCentral) {
+  // The same f = i^2 on x in [0, 4], y, z in [0, 1], in a grid whose background is 0. Under
+  // Value (the default) the inactive neighbours hold 0, as OpenVDB's samplers read them, so
+  // every difference is central: node 4 sees f(5) = 0, node 0 sees f(-1) = 0.
+  const VdbVolume v(gridFrom(
+      CoordBBox(Coord(0, 0, 0), Coord(4, 1, 1)), [](const Coord& c) { return float(c.x() * c.x()); },
+      axisAlignedTransform(1.0, {})));
+  ASSERT_EQ(v.inactive(), VdbInactive::Value);
+  const auto acc = v.makeAccessor();
+  CellData d;
+  ASSERT_TRUE(v.loadCell({2, 0, 0}, d, acc.get()));
+  EXPECT_EQ(d.gradient[0].x, 4.0f);  // node 2: (9 - 1) / 2, as before
+  EXPECT_EQ(d.gradient[0].y, 2.0f);  // node (2,0,0): (f(2,1) - f(2,-1)) / 2 = (4 - 0) / 2
+  ASSERT_TRUE(v.loadCell({3, 0, 0}, d, acc.get()));
+  EXPECT_EQ(d.gradient[1].x, -4.5f);  // node 4: (0 - 9) / 2, no longer one-sided
+  ASSERT_TRUE(v.loadCell({0, 0, 0}, d, acc.get()));
+  EXPECT_EQ(d.gradient[0].x, 0.5f);  // node 0: (1 - 0) / 2
+  // Outside the active voxels but inside the lattice is impossible here (the lattice is the
+  // active bbox); a point between an active voxel and the background blends them.
+  FloatGrid::Ptr g = boxGrid(Coord(0, 0, 0), Coord(2, 2, 2), 2.0f, axisAlignedTransform(1.0, {}));
+  g->tree().setValueOff(Coord(2, 2, 2), 7.0f);  // inactive, but its stored value is 7
+  const VdbVolume w(g);
+  EXPECT_FLOAT_EQ(w.valueAt({1.5, 1.5, 1.5}, nullptr), (7 * 2.0f + 7.0f) / 8);
+  ASSERT_TRUE(w.loadCell({1, 1, 1}, d, w.makeAccessor().get()));
+  EXPECT_EQ(d.value[7], 7.0f);
+  const VdbVolume none(g, "", VdbInactive::NoData);
+  EXPECT_FALSE(none.loadCell({1, 1, 1}, d, none.makeAccessor().get()));
+}
+
+TEST(VdbVolume, InactiveTilesHoldTheirValueUnderValue) {
+  // An inactive tile's value (e.g. a level set's -background inside) is what the cell sees.
+  FloatGrid::Ptr g = FloatGrid::create(0.0f);
+  g->sparseFill(CoordBBox(Coord(0, 0, 0), Coord(7, 7, 7)), -3.0f, false);  // inactive tile
+  g->sparseFill(CoordBBox(Coord(8, 0, 0), Coord(15, 7, 7)), 5.0f, true);   // active tile
+  ASSERT_EQ(g->tree().leafCount(), 0u);
+  const VdbVolume v(g);
+  // The lattice spans the active tile only; its first cell's lower corners sit at x = 8, so
+  // reach the inactive tile through a gradient: at x = 8 the -x neighbour is the -3 tile.
+  const auto acc = v.makeAccessor();
+  CellData d;
+  ASSERT_TRUE(v.loadCell({0, 2, 2}, d, acc.get()));
+  EXPECT_EQ(d.value[0], 5.0f);
+  EXPECT_EQ(d.gradient[0].x, 4.0f);  // (5 - (-3)) / 2
+  const VdbVolume none(g, "", VdbInactive::NoData);
+  ASSERT_TRUE(none.loadCell({0, 2, 2}, d, none.makeAccessor().get()));
+  EXPECT_EQ(d.gradient[0].x, 0.0f);  // one-sided forward difference 5 - 5
+}
+
 TEST(VdbVolume, ValueAtIsTrilinearInIndexSpaceAndNaNOutsideActiveVoxels) {
   const auto f = [](const Coord& c) {
     return float(1 + 2 * c.x() - c.y() + 3 * c.z() + 0.5 * c.x() * c.y() * c.z());
@@ -169,7 +218,7 @@ TEST(VdbVolume, ValueAtIsTrilinearInIndexSpaceAndNaNOutsideActiveVoxels) {
   const auto exact = [](const Vec3& p) { return 1 + 2 * p.x - p.y + 3 * p.z + 0.5 * p.x * p.y * p.z; };
   FloatGrid::Ptr g = gridFrom(CoordBBox(Coord(0, 0, 0), Coord(5, 5, 5)), f, rotatedScaledTransform());
   g->tree().setValueOff(Coord(5, 5, 5));
-  const VdbVolume v(g);
+  const VdbVolume v(g, "", VdbInactive::NoData);
   const auto acc = v.makeAccessor();
   // Trilinear reproduces a trilinear function exactly (per cell: xyz is trilinear).
   std::mt19937 rng(5);
@@ -203,7 +252,9 @@ TEST(VdbVolume, ActiveTilesAreDataLikeVoxels) {
 }
 
 TEST(VdbVolume, EmptyGridIsAnEmptyVolumeWithoutData) {
-  const VdbVolume v(FloatGrid::create(0.0f));
+  // Whatever the inactive policy: with no active voxel the one-cell lattice is arbitrary.
+  const VdbVolume v(FloatGrid::create(1.0f));
+  EXPECT_EQ(v.inactive(), VdbInactive::NoData);
   EXPECT_TRUE(v.empty());
   EXPECT_EQ(v.lattice().totalCells(), 1u);
   CellData d;
@@ -220,12 +271,13 @@ namespace voxsurf::test {
 namespace {
 
 // The brute force every VdbVolume block query must agree with: the block's nodes probed one
-// voxel at a time (the data rule: active and finite).
+// voxel at a time (the data rule: finite, and active under NoData).
 struct NodeScan {
   BlockRange r;
   float gLo = INFINITY, gHi = -INFINITY;
 };
 NodeScan scanBlock(const VdbVolume& v, const CellIndex& first, const CellIndex& end, int grow) {
+  const bool inactiveHolds = v.inactive() == VdbInactive::Value;
   NodeScan s;
   const auto acc = v.grid().getConstAccessor();
   s.r.allData = true;
@@ -234,7 +286,8 @@ NodeScan scanBlock(const VdbVolume& v, const CellIndex& first, const CellIndex& 
       for (int i = first[0] - grow; i <= end[0] + grow; ++i) {
         const Coord ijk = v.origin() + Coord(i, j, k);
         float f = 0;
-        const bool data = acc.probeValue(ijk, f) && std::isfinite(f);
+        const bool on = acc.probeValue(ijk, f);
+        const bool data = (on || inactiveHolds) && std::isfinite(f);
         const bool inner =
             i >= first[0] && i <= end[0] && j >= first[1] && j <= end[1] && k >= first[2] && k <= end[2];
         if (data) {
@@ -270,7 +323,8 @@ TEST(VdbVolume, BlockRangeMatchesANodeByNodeScanOverLeavesAndTiles) {
     auto acc = grid->getAccessor();
     for (int n = 0; n < 3000; ++n) acc.setValueOn(Coord(pos(rng), pos(rng), pos(rng)), val(rng));
     for (int n = 0; n < 300; ++n) acc.setValueOff(Coord(pos(rng), pos(rng), pos(rng)));
-    const VdbVolume v(grid);
+    for (const VdbInactive mode : {VdbInactive::Value, VdbInactive::NoData}) {
+    const VdbVolume v(grid, "", mode);
     const auto va = v.makeAccessor();
     for (int b = 0; b < 60; ++b) {
       CellIndex first{}, end{};
@@ -294,6 +348,7 @@ TEST(VdbVolume, BlockRangeMatchesANodeByNodeScanOverLeavesAndTiles) {
           EXPECT_EQ(r.maxGradient, 0.0f);
         }
       }
+    }
     }
   }
 }
