@@ -1,9 +1,16 @@
 #include "field/Volume.h"
 
+#include <atomic>
+
 #include <algorithm>
 #include <cmath>
 
 namespace voxsurf {
+
+std::uint64_t Volume::nextUid() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
 
 bool Volume::loadCellValues(const CellIndex& c, float value[8], VolumeAccessor* accessor) const {
   CellData d;

@@ -6,6 +6,7 @@
 // Cells are the boxes between 8 neighbouring lattice nodes; corner order is di + 2 dj + 4 dk.
 #include <cstddef>
 #include <limits>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -48,7 +49,17 @@ struct DenseNodes {
 
 class Volume {
  public:
+  Volume() : m_uid(nextUid()) {}
+  /// A copy is another volume: it gets its own uid (its data may change independently).
+  Volume(const Volume&) : m_uid(nextUid()) {}
+  Volume& operator=(const Volume&) {
+    m_uid = nextUid();
+    return *this;
+  }
   virtual ~Volume() = default;
+  /// Unique for the process's lifetime, never reused (unlike an address): per-thread caches of
+  /// node data that outlive a render (BrickNodeCache) key their contents by it.
+  std::uint64_t uid() const { return m_uid; }
   /// The lattice rays walk, in volume space.
   virtual const Lattice& lattice() const = 0;
   /// World -> volume-space map (identity for rectilinear volumes).
@@ -78,6 +89,10 @@ class Volume {
   virtual const std::string& name() const = 0;
   /// Resident memory of the volume's data, bytes (for plans and the pipeline's resident limit).
   virtual std::size_t memoryBytes() const { return 0; }
+
+ private:
+  static std::uint64_t nextUid();
+  std::uint64_t m_uid;
 };
 
 }  // namespace voxsurf

@@ -6,6 +6,8 @@
 // the same bricks, load each brick once.
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <memory>
 #include <vector>
 
 #include "field/Volume.h"
@@ -22,14 +24,23 @@ struct BrickNodes {
 
 class BrickNodeCache {
  public:
-  /// A tile's rays cross ~50-150 bricks of a dense volume, and the next tile most of them again:
-  /// 1024 slots (2.9 KB of values each, 8.7 KB more with gradients) keep them.
-  static constexpr int kSlots = 1024;
+  /// A tile's rays cross ~50-150 bricks of a dense volume, and the tiles after it (in Hilbert
+  /// order, Renderer.cpp) most of them again, a thin shell's grazing rays many more. 4096
+  /// slots (2.9 KB of values each, 8.7 KB more with gradients) keep them: on the peer bench's
+  /// shell, 1024 direct-mapped slots loaded each brick 4 times, 4096 slots 1.1 times. The
+  /// storage is left uninitialised, so only the slots a render fills take memory.
+  static constexpr int kSlots = 4096;
   static constexpr int kNodesPerAxis = 9;  // BrickTable::kSize + 1
   static constexpr int kNodes = kNodesPerAxis * kNodesPerAxis * kNodesPerAxis;
 
+  /// The calling thread's cache. It outlives renders, so the next render of the same volume
+  /// (the error estimate's pixels, the next frame of a static volume, the other stereo eye)
+  /// finds its bricks loaded and its pages touched. Contents are keyed by Volume::uid().
+  static BrickNodeCache& forThisThread();
+
   /// The nodes of the cells [first, first + cells) (cells <= 8 per axis) of brick `brickId`;
-  /// false when the volume has no data at one of them.
+  /// false when the volume has no data at one of them. The pointers in `out` stay valid until
+  /// the next get() on this cache.
   bool get(const Volume& volume, VolumeAccessor* accessor, std::size_t brickId, const CellIndex& first,
            const CellIndex& cells, bool withGradient, BrickNodes& out);
 
@@ -40,9 +51,15 @@ class BrickNodeCache {
     bool data = false;
     bool gradients = false;
   };
+  struct Free {
+    void operator()(void* p) const { std::free(p); }
+  };
+  std::uint64_t m_owner = 0;  ///< Volume::uid() of the volume the slots hold (0: none)
   std::vector<Slot> m_slots;
-  std::vector<float> m_values;
-  std::vector<Vec3f> m_gradients;
+  // kSlots * kNodes each, from malloc so nothing is written before a fill (float and Vec3f are
+  // implicit-lifetime types); the gradients are allocated on the first gradient fill.
+  std::unique_ptr<float[], Free> m_values;
+  std::unique_ptr<Vec3f[], Free> m_gradients;
 };
 
 }  // namespace voxsurf

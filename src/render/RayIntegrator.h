@@ -47,7 +47,9 @@ struct RayScratch {
   std::uint64_t samples = 0;  ///< volume samples taken (statistics)
   std::uint64_t triangleTests = 0;
   std::uint64_t cellsVisited = 0;  ///< walk steps (a crossed empty or sampled brick counts once)
-  BrickNodeCache brickNodes;       ///< for sparse volumes' Full bricks
+  /// For sparse volumes' Full bricks: the thread's own cache (BrickNodeCache::forThisThread),
+  /// shared by every scratch on the thread and kept between renders.
+  BrickNodeCache& brickNodes = BrickNodeCache::forThisThread();
 
   void prepare(std::size_t triangles, std::size_t objects, const Volume* volume) {
     if (volume != accessorOwner) {

@@ -1,6 +1,10 @@
 #include "render/Renderer.h"
 
+#include <algorithm>
 #include <atomic>
+#include <cstdint>
+#include <utility>
+#include <vector>
 #include <chrono>
 #include <string>
 
@@ -32,6 +36,42 @@ void runParallel(const RenderSettings& settings, F&& run) {
   }
 }
 
+// Position of (x, y) along a Hilbert curve over a 2^order square (the classic rotate-and-flip
+// walk): neighbouring positions are neighbouring tiles, so the rays of consecutive tiles cross
+// the same bricks and each thread's BrickNodeCache (which takes a contiguous run of the curve)
+// loads a brick about once instead of once per row of tiles.
+std::uint64_t hilbertIndex(std::uint32_t order, std::uint32_t x, std::uint32_t y) {
+  std::uint64_t d = 0;
+  for (std::uint32_t s = 1u << (order - 1); s > 0; s >>= 1) {
+    const std::uint32_t rx = (x & s) ? 1 : 0, ry = (y & s) ? 1 : 0;
+    d += std::uint64_t(s) * s * ((3 * rx) ^ ry);
+    if (ry == 0) {
+      if (rx == 1) {
+        x = s - 1 - (x & (s - 1)) + (x & ~(s - 1));
+        y = s - 1 - (y & (s - 1)) + (y & ~(s - 1));
+      }
+      std::swap(x, y);
+    }
+  }
+  return d;
+}
+
+/// The tiles of a tilesX x tilesY grid (index y * tilesX + x) in Hilbert order.
+std::vector<int> tileOrder(int tilesX, int tilesY) {
+  std::uint32_t order = 1;
+  while ((1 << order) < std::max(tilesX, tilesY)) ++order;
+  std::vector<std::pair<std::uint64_t, int>> keyed;
+  keyed.reserve(std::size_t(tilesX) * std::size_t(tilesY));
+  for (int y = 0; y < tilesY; ++y)
+    for (int x = 0; x < tilesX; ++x)
+      keyed.emplace_back(hilbertIndex(order, std::uint32_t(x), std::uint32_t(y)), y * tilesX + x);
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<int> tiles;
+  tiles.reserve(keyed.size());
+  for (const auto& k : keyed) tiles.push_back(k.second);
+  return tiles;
+}
+
 void sumStats(const tbb::enumerable_thread_specific<RayScratch>& scratches, RenderStats& stats) {
   stats.samples = 0;
   stats.triangleTests = 0;
@@ -54,12 +94,14 @@ Image renderImage(const RenderScene& scene, const CameraDesc& cameraDesc, const 
   const int tilesX = (settings.width + tile - 1) / tile;
   const int tilesY = (settings.height + tile - 1) / tile;
   const int tiles = tilesX * tilesY;
+  const std::vector<int> order = tileOrder(tilesX, tilesY);
   tbb::enumerable_thread_specific<RayScratch> scratches;
   std::atomic<int> done{0};
 
   auto body = [&](const tbb::blocked_range<int>& r) {
     RayScratch& scratch = scratches.local();
-    for (int t = r.begin(); t != r.end(); ++t) {
+    for (int i = r.begin(); i != r.end(); ++i) {
+      const int t = order[std::size_t(i)];
       const int x0 = (t % tilesX) * tile, y0 = (t / tilesX) * tile;
       const int x1 = std::min(x0 + tile, settings.width), y1 = std::min(y0 + tile, settings.height);
       for (int y = y0; y < y1; ++y)
@@ -101,6 +143,23 @@ std::vector<Rgba> renderPixels(const RenderScene& scene, const CameraDesc& camer
                         ") is outside the " + std::to_string(settings.width) + "x" +
                         std::to_string(settings.height) + " image");
   std::vector<Rgba> out(pixels.size());
+  // Traced in the Hilbert order of their 64 x 64-pixel tiles, so that the pixels one thread
+  // takes in a row lie close together and share bricks (see tileOrder); written back in place.
+  const int tile = 64, tilesX = (settings.width + tile - 1) / tile, tilesY = (settings.height + tile - 1) / tile;
+  std::vector<int> rank(std::size_t(tilesX) * std::size_t(tilesY));
+  {
+    const std::vector<int> order = tileOrder(tilesX, tilesY);
+    for (std::size_t i = 0; i < order.size(); ++i) rank[std::size_t(order[i])] = int(i);
+  }
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> visit;
+  visit.reserve(pixels.size());
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    const PixelXY& p = pixels[i];
+    const std::uint64_t key = std::uint64_t(rank[std::size_t((p.y / tile) * tilesX + p.x / tile)]) << 32 |
+                              std::uint64_t(p.y % tile) << 16 | std::uint64_t(p.x % tile);
+    visit.emplace_back(key, std::uint32_t(i));
+  }
+  std::sort(visit.begin(), visit.end());
   tbb::enumerable_thread_specific<RayScratch> scratches;
   const int n = int(pixels.size()), chunk = 64;
   auto run = [&] {
@@ -110,10 +169,11 @@ std::vector<Rgba> renderPixels(const RenderScene& scene, const CameraDesc& camer
           RayScratch& scratch = scratches.local();
           for (int c = r.begin(); c != r.end(); ++c)
             for (int i = c * chunk; i < std::min(n, (c + 1) * chunk); ++i) {
-              const PixelXY& p = pixels[std::size_t(i)];
+              const std::uint32_t at = visit[std::size_t(i)].second;
+              const PixelXY& p = pixels[at];
               Vec3 o, d;
               camera.ray(p.x + 0.5, p.y + 0.5, o, d);
-              out[std::size_t(i)] = integrator.trace(o, d, camera.nearClip(), scratch).color;
+              out[at] = integrator.trace(o, d, camera.nearClip(), scratch).color;
             }
         },
         tbb::simple_partitioner());

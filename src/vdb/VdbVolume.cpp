@@ -278,57 +278,69 @@ template <typename Acc>
 bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,
                               Acc& acc) const {
   // The block's voxels, grown by one voxel for the gradients' neighbours, read leaf by leaf
-  // into a local box (NaN: no data), then the same differences as nodeGradient.
+  // (straight from each leaf's buffer and value mask) into a local box, x fastest (NaN: no
+  // data), then the same differences as nodeGradient.
   const int grow = gradients ? 1 : 0;
   const openvdb::Coord lo = m_origin + openvdb::Coord(first[0], first[1], first[2]);
   const openvdb::Coord glo = lo.offsetBy(-grow);
   const int n[3] = {count[0] + 2 * grow, count[1] + 2 * grow, count[2] + 2 * grow};
   const openvdb::Coord ghi = glo + openvdb::Coord(n[0] - 1, n[1] - 1, n[2] - 1);
+  const std::ptrdiff_t sy = n[0], sz = std::ptrdiff_t(n[0]) * n[1];
   thread_local std::vector<float> box;
-  box.assign(std::size_t(n[0]) * std::size_t(n[1]) * std::size_t(n[2]), kNaN);
-  const auto at = [&](int x, int y, int z) -> float& {
-    return box[std::size_t(x - glo.x()) +
-               std::size_t(n[0]) * (std::size_t(y - glo.y()) + std::size_t(n[1]) * std::size_t(z - glo.z()))];
+  box.assign(std::size_t(sz) * std::size_t(n[2]), kNaN);
+  const auto index = [&](int x, int y, int z) {
+    return std::ptrdiff_t(x - glo.x()) + sy * std::ptrdiff_t(y - glo.y()) + sz * std::ptrdiff_t(z - glo.z());
   };
+  const bool inactiveHolds = m_inactive == VdbInactive::Value;
   constexpr int L = openvdb::FloatTree::LeafNodeType::DIM;
+  static_assert(L == 8, "leaf offsets below assume 8^3 leaves");
   for (int bx = glo.x() & ~(L - 1); bx <= ghi.x(); bx += L)
     for (int by = glo.y() & ~(L - 1); by <= ghi.y(); by += L)
       for (int bz = glo.z() & ~(L - 1); bz <= ghi.z(); bz += L) {
         const openvdb::Coord origin(bx, by, bz);
+        const int x0 = std::max(bx, glo.x()), x1 = std::min(bx + L - 1, ghi.x());
+        const int y0 = std::max(by, glo.y()), y1 = std::min(by + L - 1, ghi.y());
+        const int z0 = std::max(bz, glo.z()), z1 = std::min(bz + L - 1, ghi.z());
         const auto* leaf = acc.probeConstLeaf(origin);
-        float tileValue = 0;
-        const bool tileOn = leaf ? false : acc.probeValue(origin, tileValue);
-        if (!leaf && !hasData(tileOn, tileValue)) continue;  // stays NaN
-        // x, y, z: a leaf's own memory order (z fastest), so each leaf is read in one sweep.
-        for (int x = std::max(bx, glo.x()); x <= std::min(bx + L - 1, ghi.x()); ++x)
-          for (int y = std::max(by, glo.y()); y <= std::min(by + L - 1, ghi.y()); ++y)
-            for (int z = std::max(bz, glo.z()); z <= std::min(bz + L - 1, ghi.z()); ++z) {
-              if (!leaf) {
-                at(x, y, z) = tileValue;
-                continue;
-              }
-              const auto off = leaf->coordToOffset(openvdb::Coord(x, y, z));
-              const float v = leaf->getValue(off);
-              if (hasData(leaf->isValueOn(off), v)) at(x, y, z) = v;
+        if (!leaf) {
+          float tileValue = 0;
+          const bool tileOn = acc.probeValue(origin, tileValue);
+          if (!hasData(tileOn, tileValue)) continue;  // stays NaN
+          for (int z = z0; z <= z1; ++z)
+            for (int y = y0; y <= y1; ++y) std::fill_n(&box[std::size_t(index(x0, y, z))], x1 - x0 + 1, tileValue);
+          continue;
+        }
+        const float* buffer = leaf->buffer().data();
+        const auto& mask = leaf->getValueMask();
+        for (int x = x0; x <= x1; ++x)
+          for (int y = y0; y <= y1; ++y) {
+            const int row = ((x & (L - 1)) << 6) | ((y & (L - 1)) << 3);
+            float* out = &box[std::size_t(index(x, y, z0))];
+            for (int z = z0; z <= z1; ++z, out += sz) {
+              const int off = row | (z & (L - 1));
+              const float v = buffer[off];
+              if ((inactiveHolds || mask.isOn(openvdb::Index(off))) && std::isfinite(v)) *out = v;
             }
+          }
       }
   std::size_t out = 0;
   for (int k = 0; k < count[2]; ++k)
-    for (int j = 0; j < count[1]; ++j)
-      for (int i = 0; i < count[0]; ++i, ++out) {
-        const int x = lo.x() + i, y = lo.y() + j, z = lo.z() + k;
-        const float f = at(x, y, z);
+    for (int j = 0; j < count[1]; ++j) {
+      const float* b = &box[std::size_t(index(lo.x(), lo.y() + j, lo.z() + k))];
+      for (int i = 0; i < count[0]; ++i, ++out, ++b) {
+        const float f = *b;
         if (std::isnan(f)) return false;
         values[out] = f;
         if (!gradients) continue;
+        const std::ptrdiff_t stride[3] = {1, sy, sz};
         Vec3 g;
-        for (int a = 0; a < 3; ++a) {
-          const int dx = a == 0, dy = a == 1, dz = a == 2;
-          const float vlo = at(x - dx, y - dy, z - dz), vhi = at(x + dx, y + dy, z + dz);
-          g[std::size_t(a)] = nodeDifference(!std::isnan(vlo), vlo, !std::isnan(vhi), vhi, double(f));
+        for (std::size_t a = 0; a < 3; ++a) {
+          const float vlo = b[-stride[a]], vhi = b[stride[a]];
+          g[a] = nodeDifference(!std::isnan(vlo), vlo, !std::isnan(vhi), vhi, double(f));
         }
         gradients[out] = Vec3f(m_worldToIndex.linearTransposed(g));
       }
+    }
   return true;
 }
 
