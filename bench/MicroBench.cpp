@@ -7,6 +7,8 @@
 //  - TransferFunction::lookup / evaluate per call (figure-6-like table + 3 iso contours)
 //  - the voxel-polygon index build (exact, minmax) of a closed 1 M-triangle sphere on a 256^3
 //    lattice, with 1 and 2 threads
+//  - loading a closed 1 M-triangle binary PLY (double vertices, uchar/int faces) through
+//    loadMeshWithInfo, the scene's route (closedness and normals included), with 1 and 2 threads
 // Per-item times are the "time_per_item" counter (seconds per item, inverse rate, SI prefix);
 // items_per_second is the rate.
 // Inputs are generated with a fixed seed so runs compare.
@@ -14,13 +16,19 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <random>
+#include <string>
+#include <unistd.h>
 #include <vector>
 
 #include "field/CellRaySampler.h"
 #include "field/ScalarField.h"
 #include "lattice/CellWalker.h"
 #include "lattice/Lattice.h"
+#include "meshio/MeshLoader.h"
 #include "shading/TransferFunction.h"
 #include "surface/RayTriangle.h"
 #include "surface/SurfaceIndex.h"
@@ -371,5 +379,69 @@ BENCHMARK(BM_IndexBuild1M)
     ->Args({0, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// ---- binary PLY load ------------------------------------------------------------------------
+// A torus grid of 1000 x 500 quads, two triangles each (1 M triangles, 500 000 vertices), closed
+// and consistently oriented, written once as binary little-endian PLY with double x y z and
+// `list uchar int vertex_indices` faces into a temporary directory (removed at exit).
+const std::filesystem::path& torusPly1M() {
+  struct File {
+    std::filesystem::path dir, path;
+    File() {
+      dir = std::filesystem::temp_directory_path() / ("voxsurf_microbench_" + std::to_string(::getpid()));
+      std::filesystem::create_directories(dir);
+      path = dir / "torus1M.ply";
+      const int nu = 1000, nv = 500;
+      const double R = 100, r = 30;
+      std::ofstream out(path, std::ios::binary);
+      out << "ply\nformat binary_little_endian 1.0\nelement vertex " << nu * nv
+          << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << 2 * nu * nv
+          << "\nproperty list uchar int vertex_indices\nend_header\n";
+      std::vector<char> buf;
+      auto put = [&](const auto& v) {
+        const char* b = reinterpret_cast<const char*>(&v);
+        buf.insert(buf.end(), b, b + sizeof(v));
+      };
+      for (int v = 0; v < nv; ++v)
+        for (int u = 0; u < nu; ++u) {
+          const double ph = 2 * M_PI * u / nu, th = 2 * M_PI * v / nv;
+          put((R + r * std::cos(th)) * std::cos(ph));
+          put((R + r * std::cos(th)) * std::sin(ph));
+          put(r * std::sin(th));
+        }
+      auto at = [&](int v, int u) { return std::int32_t((v % nv) * nu + (u % nu)); };
+      for (int v = 0; v < nv; ++v)
+        for (int u = 0; u < nu; ++u) {
+          const std::uint8_t three = 3;
+          put(three), put(at(v, u)), put(at(v, u + 1)), put(at(v + 1, u + 1));
+          put(three), put(at(v, u)), put(at(v + 1, u + 1)), put(at(v + 1, u));
+        }
+      out.write(buf.data(), std::streamsize(buf.size()));
+    }
+    ~File() {
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);
+    }
+  };
+  static const File file;
+  return file.path;
+}
+
+void BM_PlyLoad1M(benchmark::State& state) {
+  const std::filesystem::path& file = torusPly1M();
+  const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
+                                    std::size_t(state.range(0)));
+  std::size_t triangles = 0;
+  bool closed = false;
+  for (auto _ : state) {
+    const MeshLoadResult r = loadMeshWithInfo(file);
+    triangles = r.mesh.triangleCount();
+    closed = r.mesh.closed;
+    benchmark::DoNotOptimize(triangles);
+  }
+  if (!closed || triangles != 1000000) state.SkipWithError("the torus did not load as 1 M closed triangles");
+  state.counters["triangles"] = double(triangles);
+}
+BENCHMARK(BM_PlyLoad1M)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();
