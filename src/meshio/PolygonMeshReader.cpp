@@ -4,11 +4,13 @@
 #include <cctype>
 #include <cmath>
 #include <optional>
+#include <utility>
 
 #include "base/Error.h"
 #include "meshio/FilePositions.h"
 #include "meshio/MeshFileChecks.h"
 #include "meshio/OpenMeshLog.h"
+#include "meshio/PlyDirectReader.h"
 #include "meshio/RecordingImporter.h"
 
 namespace voxsurf::detail {
@@ -66,7 +68,9 @@ void useFilePositions(const fs::path& file, PolygonSoup& soup) {
 
 const char* supportedMeshExtensions() { return ".obj, .off, .ply, .stl, .om"; }
 
-PolygonSoup readPolygonMesh(const fs::path& file) {
+PolygonSoup readPolygonMesh(const fs::path& file) { return readPolygonMesh(file, MeshReadRoute::Fastest); }
+
+PolygonSoup readPolygonMesh(const fs::path& file, MeshReadRoute route) {
   PolygonSoup soup;
   soup.format = formatForExtension(file.extension().string());
   if (soup.format.empty()) {
@@ -79,6 +83,9 @@ PolygonSoup readPolygonMesh(const fs::path& file) {
   if (!fs::exists(file, ec)) throw InputError(quoted(file) + ": file not found");
   if (!fs::is_regular_file(file, ec)) throw InputError(quoted(file) + ": not a regular file");
 
+  if (route == MeshReadRoute::Fastest && soup.format == "PLY") {
+    if (std::optional<PolygonSoup> direct = readPlyDirect(file)) return std::move(*direct);
+  }
   const std::optional<std::size_t> records = checkFile(file, soup.format);
 
   OmMesh mesh;

@@ -60,4 +60,9 @@ struct PolygonSoup {
 /// crash, hang or print. An empty mesh is returned as such (the caller decides).
 PolygonSoup readPolygonMesh(const std::filesystem::path& file);
 
+/// Fastest: binary PLY in the common layout goes through the direct reader (PlyDirectReader.h)
+/// when it gives the same soup; OpenMesh: always OpenMesh's route (for tests comparing the two).
+enum class MeshReadRoute { Fastest, OpenMesh };
+PolygonSoup readPolygonMesh(const std::filesystem::path& file, MeshReadRoute route);
+
 }  // namespace voxsurf::detail
