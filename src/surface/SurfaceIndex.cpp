@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <utility>
+#include <span>
 
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
@@ -13,14 +14,49 @@
 namespace voxsurf {
 
 namespace {
-// Cell range [lo, hi] along `axis` overlapped by the closed interval [a, b] (clamped).
-std::pair<int, int> cellRange(const Lattice& L, int axis, double a, double b) {
-  const auto& c = L.coords(axis);
-  // Cells i with c[i] <= b and c[i+1] >= a (closed, so touching counts).
-  const int lo = int(std::lower_bound(c.begin(), c.end(), a) - c.begin()) - 1;
-  const int hi = int(std::upper_bound(c.begin(), c.end(), b) - c.begin()) - 1;
-  return {std::clamp(lo, 0, L.cellCount(axis) - 1), std::clamp(hi, 0, L.cellCount(axis) - 1)};
+/// First index in [0, n] whose coordinate satisfies `after` (monotone: false then true), as
+/// std::partition_point, starting from `guess` in [0, n): a few steps from a good guess, else a
+/// binary search of the rest. The same index as std::lower_bound / upper_bound.
+template <typename After>
+int firstAfter(const double* c, int n, int guess, After after) {
+  int i = guess;
+  const auto before = [&](double x) { return !after(x); };
+  if (after(c[i])) {
+    for (int s = 0; s < 4; ++s, --i)
+      if (i == 0 || !after(c[i - 1])) return i;
+    return int(std::partition_point(c, c + i, before) - c);
+  }
+  for (int s = 0; s < 4; ++s) {
+    ++i;
+    if (i == n || after(c[i])) return i;
+  }
+  return int(std::partition_point(c + i, c + n, before) - c);
 }
+
+/// One axis of the lattice, searched from a guess by the average spacing.
+struct AxisSearch {
+  const double* c = nullptr;
+  int nodes = 0;
+  double c0 = 0, inverseSpacing = 0;
+  AxisSearch(const Lattice& L, int axis)
+      : c(L.coords(axis).data()),
+        nodes(L.nodeCount(axis)),
+        c0(c[0]),
+        inverseSpacing(double(nodes - 1) / (c[nodes - 1] - c[0])) {}
+  int guess(double x) const {
+    const double g = (x - c0) * inverseSpacing;
+    if (!(g > 0)) return 0;
+    if (g >= double(nodes - 1)) return nodes - 1;
+    return int(g);
+  }
+  /// Cell range [lo, hi] overlapped by the closed interval [a, b] (clamped): cells i with
+  /// c[i] <= b and c[i+1] >= a (closed, so touching counts).
+  std::pair<int, int> cellRange(double a, double b) const {
+    const int lo = firstAfter(c, nodes, guess(a), [a](double x) { return !(x < a); }) - 1;
+    const int hi = firstAfter(c, nodes, guess(b), [b](double x) { return b < x; }) - 1;
+    return {std::clamp(lo, 0, nodes - 2), std::clamp(hi, 0, nodes - 2)};
+  }
+};
 
 double relativeMargin(const Vec3& lo, const Vec3& hi) {
   const double scale = std::max(
@@ -31,31 +67,57 @@ double relativeMargin(const Vec3& lo, const Vec3& hi) {
 
 constexpr std::size_t kBlock = 4096;  ///< triangles per parallel task
 
+/// Per axis, what relativeMargin needs of each cell: its extent and its largest absolute
+/// coordinate (max is exact, so the margins are the same doubles as relativeMargin's).
+struct CellMargins {
+  std::vector<double> extent[3], absMax[3];
+  AxisSearch axis[3];
+  explicit CellMargins(const Lattice& L) : axis{AxisSearch(L, 0), AxisSearch(L, 1), AxisSearch(L, 2)} {
+    for (int a = 0; a < 3; ++a) {
+      const auto& c = L.coords(a);
+      for (std::size_t i = 0; i + 1 < c.size(); ++i) {
+        extent[a].push_back(c[i + 1] - c[i]);
+        absMax[a].push_back(std::max(std::abs(c[i]), std::abs(c[i + 1])));
+      }
+    }
+  }
+};
+
 /// Calls emit(cellId) for every cell the builder lists triangle `t` in, by ascending cell id.
 template <typename Emit>
-void forEachCandidateCell(const Lattice& L, const SurfaceTriangle& t, IndexBuilder builder, Emit&& emit) {
+void forEachCandidateCell(const Lattice& L, const CellMargins& cm, const SurfaceTriangle& t,
+                          IndexBuilder builder, Emit&& emit) {
   const Vec3 lo = cwiseMin(t.v0, cwiseMin(t.v1, t.v2));
   const Vec3 hi = cwiseMax(t.v0, cwiseMax(t.v1, t.v2));
   const double m = relativeMargin(lo, hi);
   int r[3][2];
   for (int a = 0; a < 3; ++a) {
-    const auto [l, h] = cellRange(L, a, lo[std::size_t(a)] - m, hi[std::size_t(a)] + m);
+    const auto [l, h] = cm.axis[a].cellRange(lo[std::size_t(a)] - m, hi[std::size_t(a)] + m);
     r[a][0] = l;
     r[a][1] = h;
   }
+  const double* cx = L.coords(0).data();
+  const double* cy = L.coords(1).data();
+  const double* cz = L.coords(2).data();
+  const std::size_t nx = std::size_t(L.cellCount(0)), ny = std::size_t(L.cellCount(1));
   for (int k = r[2][0]; k <= r[2][1]; ++k)
-    for (int j = r[1][0]; j <= r[1][1]; ++j)
-      for (int i = r[0][0]; i <= r[0][1]; ++i) {
-        if (builder == IndexBuilder::Exact) {
-          Vec3 blo{L.coord(0, i), L.coord(1, j), L.coord(2, k)};
-          Vec3 bhi{L.coord(0, i + 1), L.coord(1, j + 1), L.coord(2, k + 1)};
-          const double bm = relativeMargin(blo, bhi);
-          blo -= Vec3{bm, bm, bm};
-          bhi += Vec3{bm, bm, bm};
-          if (!triangleOverlapsBox(t.v0, t.v1, t.v2, blo, bhi)) continue;
-        }
-        emit(std::uint64_t(L.cellId({i, j, k})));
+    for (int j = r[1][0]; j <= r[1][1]; ++j) {
+      const std::size_t row = nx * (std::size_t(j) + ny * std::size_t(k));
+      if (builder != IndexBuilder::Exact) {
+        for (int i = r[0][0]; i <= r[0][1]; ++i) emit(std::uint64_t(row + std::size_t(i)));
+        continue;
       }
+      const double extJK = std::max(cm.extent[1][std::size_t(j)], cm.extent[2][std::size_t(k)]);
+      const double absJK = std::max(cm.absMax[1][std::size_t(j)], cm.absMax[2][std::size_t(k)]);
+      for (int i = r[0][0]; i <= r[0][1]; ++i) {
+        // relativeMargin(cell lo, cell hi), from the tables.
+        const double bm = 1e-9 * std::max(cm.extent[0][std::size_t(i)], extJK) +
+                          4e-16 * std::max(cm.absMax[0][std::size_t(i)], absJK);
+        const Vec3 blo{cx[i] - bm, cy[j] - bm, cz[k] - bm};
+        const Vec3 bhi{cx[i + 1] + bm, cy[j + 1] + bm, cz[k + 1] + bm};
+        if (triangleOverlapsBox(t.v0, t.v1, t.v2, blo, bhi)) emit(std::uint64_t(row + std::size_t(i)));
+      }
+    }
 }
 
 /// The blocks' vectors one after the other (each freed once copied).
@@ -72,44 +134,68 @@ std::vector<T> concatenate(std::vector<std::vector<T>>& parts) {
   return all;
 }
 
-/// Stable LSD radix sort of `keys` by bits [32, 32 + bits) (the cell of a packed key), in passes
-/// of up to 12 bits. Each pass splits the keys into chunks counted and scattered in parallel;
-/// a chunk's share of each bucket follows the chunks before it, so the result is the one
-/// stable order whatever the number of chunks.
-void stableRadixSortByHighBits(std::vector<std::uint64_t>& keys, int bits) {
-  if (keys.size() < 2 || bits == 0) return;
-  constexpr int kPassBits = 12;
-  constexpr std::size_t kChunk = std::size_t(1) << 18;
-  const std::size_t n = keys.size();
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  std::vector<std::uint64_t> buffer(n);
-  std::vector<std::uint32_t> counts;
-  for (int shift = 0; shift < bits; shift += kPassBits) {
-    const int passBits = std::min(kPassBits, bits - shift);
-    const std::size_t buckets = std::size_t(1) << passBits;
-    const int s = 32 + shift;
-    const std::uint64_t mask = buckets - 1;
-    counts.assign(chunks * buckets, 0);
-    tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-      std::uint32_t* count = counts.data() + c * buckets;
-      const std::size_t end = std::min(n, (c + 1) * kChunk);
-      for (std::size_t p = c * kChunk; p < end; ++p) ++count[(keys[p] >> s) & mask];
-    });
-    // Exclusive prefix over (bucket, chunk), bucket-major.
-    std::uint32_t sum = 0;
-    for (std::size_t b = 0; b < buckets; ++b)
-      for (std::size_t c = 0; c < chunks; ++c) {
-        const std::uint32_t k = counts[c * buckets + b];
-        counts[c * buckets + b] = sum;
-        sum += k;
-      }
-    tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-      std::uint32_t* next = counts.data() + c * buckets;
-      const std::size_t end = std::min(n, (c + 1) * kChunk);
-      for (std::size_t p = c * kChunk; p < end; ++p) buffer[next[(keys[p] >> s) & mask]++] = keys[p];
-    });
-    keys.swap(buffer);
+constexpr std::size_t kChunk = std::size_t(1) << 18;  ///< keys per parallel radix task
+
+/// One stable counting pass over `parts` (in order) by bits [shift, shift + passBits), into
+/// `out`. The parts are grouped into runs of about kChunk keys, counted and scattered in
+/// parallel; a run's share of each bucket follows the runs before it, so the result is the one
+/// stable order whatever the grouping or the number of threads.
+void radixPass(const std::vector<std::span<const std::uint64_t>>& parts, std::uint64_t* out, int shift,
+               int passBits) {
+  const std::size_t buckets = std::size_t(1) << passBits;
+  const std::uint64_t mask = buckets - 1;
+  std::vector<std::size_t> runStart{0};
+  std::size_t inRun = 0;
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    inRun += parts[p].size();
+    if (inRun >= kChunk) {
+      runStart.push_back(p + 1);
+      inRun = 0;
+    }
   }
+  if (runStart.back() != parts.size()) runStart.push_back(parts.size());
+  const std::size_t runs = runStart.size() - 1;
+  std::vector<std::uint32_t> counts(runs * buckets, 0);
+  tbb::parallel_for(std::size_t(0), runs, [&](std::size_t r) {
+    std::uint32_t* count = counts.data() + r * buckets;
+    for (std::size_t p = runStart[r]; p < runStart[r + 1]; ++p)
+      for (const std::uint64_t k : parts[p]) ++count[(k >> shift) & mask];
+  });
+  std::uint32_t sum = 0;  // exclusive prefix over (bucket, run), bucket-major
+  for (std::size_t b = 0; b < buckets; ++b)
+    for (std::size_t r = 0; r < runs; ++r) {
+      const std::uint32_t k = counts[r * buckets + b];
+      counts[r * buckets + b] = sum;
+      sum += k;
+    }
+  tbb::parallel_for(std::size_t(0), runs, [&](std::size_t r) {
+    std::uint32_t* next = counts.data() + r * buckets;
+    for (std::size_t p = runStart[r]; p < runStart[r + 1]; ++p)
+      for (const std::uint64_t k : parts[p]) out[next[(k >> shift) & mask]++] = k;
+  });
+}
+
+/// The blocks' packed keys (cell << 32 | triangle, blocks in triangle order) stably sorted by
+/// the cell's low `bits` bits: LSD radix in passes of up to 12 bits, the first straight from the
+/// blocks (freed after it).
+std::vector<std::uint64_t> sortByCell(std::vector<std::vector<std::uint64_t>>& blocks, int bits) {
+  std::size_t n = 0;
+  for (const auto& b : blocks) n += b.size();
+  bits = std::max(bits, 1);
+  const int passes = (bits + 11) / 12, passBits = (bits + passes - 1) / passes;
+  std::vector<std::uint64_t> a(n), b;
+  std::vector<std::span<const std::uint64_t>> parts;
+  for (const auto& block : blocks) parts.emplace_back(block);
+  radixPass(parts, a.data(), 32, passBits);
+  std::vector<std::vector<std::uint64_t>>().swap(blocks);
+  for (int pass = 1; pass < passes; ++pass) {
+    b.resize(n);
+    parts.clear();
+    for (std::size_t p = 0; p < n; p += kChunk) parts.emplace_back(a.data() + p, std::min(kChunk, n - p));
+    radixPass(parts, b.data(), 32 + pass * passBits, std::min(passBits, bits - pass * passBits));
+    a.swap(b);
+  }
+  return a;
 }
 
 /// Builds the CSR arrays from `n` pairs sorted by (cell, triangle).
@@ -147,6 +233,7 @@ SurfaceIndex SurfaceIndex::build(const SurfaceSet& surfaces, const IndexGrid& gr
     // stable sort by cell then orders them by (cell, triangle), which is the one total order
     // of the pairs: the index does not depend on the thread count.
     const std::size_t blocks = (tris.size() + kBlock - 1) / kBlock;
+    const CellMargins margins(L);
     if (L.totalCells() <= (std::uint64_t(1) << 32)) {
       // Packed keys (cell << 32 | triangle), radix-sorted on the cell bits only.
       std::vector<std::vector<std::uint64_t>> blockKeys(blocks);
@@ -155,13 +242,12 @@ SurfaceIndex SurfaceIndex::build(const SurfaceSet& surfaces, const IndexGrid& gr
         out.reserve(kBlock * 4);
         const std::size_t end = std::min(tris.size(), (b + 1) * kBlock);
         for (std::size_t ti = b * kBlock; ti < end; ++ti)
-          forEachCandidateCell(L, tris[ti], builder,
+          forEachCandidateCell(L, margins, tris[ti], builder,
                                [&](std::uint64_t cell) { out.push_back(cell << 32 | std::uint64_t(ti)); });
       });
-      std::vector<std::uint64_t> keys = concatenate(blockKeys);
       int bits = 0;
       while (bits < 32 && (std::uint64_t(1) << bits) < L.totalCells()) ++bits;
-      stableRadixSortByHighBits(keys, bits);
+      const std::vector<std::uint64_t> keys = sortByCell(blockKeys, bits);
       fillCsr(
           keys.size(), [&](std::size_t p) { return keys[p] >> 32; },
           [&](std::size_t p) { return std::uint32_t(keys[p]); }, index.m_cells, index.m_offsets,
@@ -174,7 +260,7 @@ SurfaceIndex SurfaceIndex::build(const SurfaceSet& surfaces, const IndexGrid& gr
         out.reserve(kBlock * 4);
         const std::size_t end = std::min(tris.size(), (b + 1) * kBlock);
         for (std::size_t ti = b * kBlock; ti < end; ++ti)
-          forEachCandidateCell(L, tris[ti], builder,
+          forEachCandidateCell(L, margins, tris[ti], builder,
                                [&](std::uint64_t cell) { out.emplace_back(cell, std::uint32_t(ti)); });
       });
       std::vector<Pair> pairs = concatenate(blockPairs);

@@ -501,3 +501,126 @@ TEST(SurfaceIndex, ParallelBuildIsIdenticalWithOneAndManyThreads) {
 
 }  // namespace
 }  // namespace voxsurf
+
+namespace voxsurf {
+namespace {
+
+// The index as the first parallel builder defined it, written plainly: per triangle, the cell
+// range of its bounding box grown by relativeMargin (binary search per axis), each cell box grown
+// by its own relativeMargin and tested with the generic 13-axis separating-axis loop; lists by
+// ascending triangle. The optimised build (table margins, guessed searches, written-out edge
+// axes, radix sort) must give exactly these lists.
+double referenceMargin(const Vec3& lo, const Vec3& hi) {
+  const double scale = std::max(
+      {std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x), std::abs(hi.y), std::abs(hi.z)});
+  const Vec3 e = hi - lo;
+  return 1e-9 * std::max({e.x, e.y, e.z}) + 4e-16 * scale;
+}
+
+bool referenceSeparated(const Vec3& axis, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& h) {
+  const double pa = dot(axis, a), pb = dot(axis, b), pc = dot(axis, c);
+  const double r = h.x * std::abs(axis.x) + h.y * std::abs(axis.y) + h.z * std::abs(axis.z);
+  return std::min({pa, pb, pc}) > r || std::max({pa, pb, pc}) < -r;
+}
+
+bool referenceOverlap(const Vec3& v0, const Vec3& v1, const Vec3& v2, const Vec3& lo, const Vec3& hi) {
+  const Vec3 centre = (lo + hi) * 0.5, h = (hi - lo) * 0.5;
+  const Vec3 a = v0 - centre, b = v1 - centre, c = v2 - centre;
+  for (std::size_t k = 0; k < 3; ++k)
+    if (std::min({a[k], b[k], c[k]}) > h[k] || std::max({a[k], b[k], c[k]}) < -h[k]) return false;
+  const Vec3 e0 = b - a, e1 = c - b, e2 = a - c;
+  if (referenceSeparated(cross(e0, e1), a, b, c, h)) return false;
+  const Vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (const Vec3& e : {e0, e1, e2})
+    for (const Vec3& u : axes) {
+      const Vec3 ax = cross(e, u);
+      if (!(ax == Vec3{}) && referenceSeparated(ax, a, b, c, h)) return false;
+    }
+  return true;
+}
+
+std::vector<std::vector<std::uint32_t>> referenceLists(const SurfaceSet& set, const Lattice& L, bool exact) {
+  std::vector<std::vector<std::uint32_t>> lists(L.totalCells());
+  for (std::size_t ti = 0; ti < set.size(); ++ti) {
+    const SurfaceTriangle& t = set.triangles()[ti];
+    const Vec3 lo = cwiseMin(t.v0, cwiseMin(t.v1, t.v2)), hi = cwiseMax(t.v0, cwiseMax(t.v1, t.v2));
+    const double m = referenceMargin(lo, hi);
+    int r[3][2];
+    for (int a = 0; a < 3; ++a) {
+      const auto& c = L.coords(a);
+      const int l = int(std::lower_bound(c.begin(), c.end(), lo[std::size_t(a)] - m) - c.begin()) - 1;
+      const int h = int(std::upper_bound(c.begin(), c.end(), hi[std::size_t(a)] + m) - c.begin()) - 1;
+      r[a][0] = std::clamp(l, 0, L.cellCount(a) - 1);
+      r[a][1] = std::clamp(h, 0, L.cellCount(a) - 1);
+    }
+    for (int k = r[2][0]; k <= r[2][1]; ++k)
+      for (int j = r[1][0]; j <= r[1][1]; ++j)
+        for (int i = r[0][0]; i <= r[0][1]; ++i) {
+          if (exact) {
+            Vec3 blo{L.coord(0, i), L.coord(1, j), L.coord(2, k)};
+            Vec3 bhi{L.coord(0, i + 1), L.coord(1, j + 1), L.coord(2, k + 1)};
+            const double bm = referenceMargin(blo, bhi);
+            blo -= Vec3{bm, bm, bm};
+            bhi += Vec3{bm, bm, bm};
+            if (!referenceOverlap(t.v0, t.v1, t.v2, blo, bhi)) continue;
+          }
+          lists[L.cellId({i, j, k})].push_back(std::uint32_t(ti));
+        }
+  }
+  return lists;
+}
+
+// Sinh-stretched axes (non-uniform, so the guessed searches walk and fall back), 40 x 36 x 44
+// cells (two radix passes), 150 000 triangles snapped in part to the nodes (triangles on cell
+// faces), far from the origin: well over one radix run of keys.
+TEST(SurfaceIndex, BuildEqualsThePlainReferenceBuilderOnAManyKeyNonUniformCase) {
+  const auto axis = [](int cells, double len, double strength, double offset) {
+    std::vector<double> c;
+    for (int i = 0; i <= cells; ++i) {
+      const double s = 2.0 * i / cells - 1.0;
+      c.push_back(offset + 0.5 * len * (1.0 + std::sinh(strength * s) / std::sinh(strength)));
+    }
+    return c;
+  };
+  const Lattice L(axis(40, 3.0, 2.5, 1e5), axis(36, 2.0, 1.5, -2e3), axis(44, 4.0, 3.0, 0.0));
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::uniform_int_distribution<int> node(0, 36);
+  const Box3 b = L.bounds();
+  std::vector<Tri> tris;
+  while (tris.size() < 150000) {
+    const double size = u(rng) < 0.05 ? 0.5 : 0.04;
+    const Vec3 c{b.lo.x + (b.hi.x - b.lo.x) * u(rng), b.lo.y + (b.hi.y - b.lo.y) * u(rng),
+                 b.lo.z + (b.hi.z - b.lo.z) * u(rng)};
+    Tri t;
+    for (auto& v : t) v = c + Vec3{u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5} * size;
+    if (u(rng) < 0.3) {  // one coordinate of every corner on a node plane
+      const int a = int(u(rng) * 3) % 3;
+      const double plane = L.coord(a, node(rng));
+      for (auto& v : t) v[std::size_t(a)] = plane;
+    }
+    if (length(cross(t[1] - t[0], t[2] - t[0])) < 1e-6) continue;
+    tris.push_back(t);
+  }
+  const SurfaceSet set = makeSet(tris);
+  const IndexGrid g = gridOf(L);
+  for (const IndexBuilder builder : {IndexBuilder::Exact, IndexBuilder::MinMax}) {
+    const auto expected = referenceLists(set, L, builder == IndexBuilder::Exact);
+    for (const int threads : {1, 2, 3}) {
+      const tbb::global_control c(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+      const SurfaceIndex index = SurfaceIndex::build(set, g, builder);
+      ASSERT_GT(index.stats().entries, 300000u);  // more than one radix run (2^18 keys)
+      std::size_t entries = 0;
+      for (std::size_t cell = 0; cell < expected.size(); ++cell) {
+        const auto got = index.trianglesIn(cell);
+        ASSERT_TRUE(std::equal(got.begin(), got.end(), expected[cell].begin(), expected[cell].end()))
+            << toString(builder) << ", " << threads << " thread(s), cell " << cell;
+        entries += got.size();
+      }
+      EXPECT_EQ(entries, index.stats().entries);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace voxsurf
