@@ -14,6 +14,7 @@
 // Inputs are generated with a fixed seed so runs compare.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -21,6 +22,7 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <sys/resource.h>
 #include <unistd.h>
 #include <vector>
 
@@ -39,6 +41,22 @@
 using namespace voxsurf;
 
 namespace {
+
+/// CPU seconds of the whole process (every thread, user + system) so far: less disturbed by
+/// other load on the machine than wall time.
+double processCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+/// Peak resident set size of the process so far, in bytes.
+double peakRssBytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) * 1024.0;
+}
 
 void perItem(benchmark::State& state, double itemsTotal) {
   state.SetItemsProcessed(std::int64_t(itemsTotal));
@@ -361,11 +379,14 @@ void BM_IndexBuild1M(benchmark::State& state) {
                                     std::size_t(state.range(1)));
   const IndexBuilder builder = state.range(0) ? IndexBuilder::Exact : IndexBuilder::MinMax;
   std::size_t entries = 0;
+  const double cpu0 = processCpuSeconds();
   for (auto _ : state) {
     const SurfaceIndex index = SurfaceIndex::build(set, grid, builder);
     entries = index.stats().entries;
     benchmark::DoNotOptimize(entries);
   }
+  // Milliseconds of CPU, all threads, per build.
+  state.counters["cpu_ms_all_threads"] = 1e3 * (processCpuSeconds() - cpu0) / double(state.iterations());
   state.counters["triangles"] = double(set.size());
   state.counters["entries"] = double(entries);
   state.counters["index_bytes_per_triangle"] =
@@ -433,12 +454,18 @@ void BM_PlyLoad1M(benchmark::State& state) {
                                     std::size_t(state.range(0)));
   std::size_t triangles = 0;
   bool closed = false;
+  const double cpu0 = processCpuSeconds(), rss0 = peakRssBytes();
   for (auto _ : state) {
     const MeshLoadResult r = loadMeshWithInfo(file);
     triangles = r.mesh.triangleCount();
     closed = r.mesh.closed;
     benchmark::DoNotOptimize(triangles);
   }
+  state.counters["cpu_ms_all_threads"] = 1e3 * (processCpuSeconds() - cpu0) / double(state.iterations());
+  // How far the peak resident size rose during the loads, per triangle (meaningful on the first
+  // benchmark of a run, before an earlier load has raised the peak).
+  state.counters["peak_rss_growth_bytes_per_triangle"] =
+      (peakRssBytes() - rss0) / double(std::max<std::size_t>(triangles, 1));
   if (!closed || triangles != 1000000) state.SkipWithError("the torus did not load as 1 M closed triangles");
   state.counters["triangles"] = double(triangles);
 }

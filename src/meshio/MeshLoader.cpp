@@ -2,10 +2,15 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <numbers>
 #include <span>
 #include <utility>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include "base/Error.h"
 #include "meshio/PolygonMeshReader.h"
@@ -31,35 +36,76 @@ struct Triangulation {
   std::vector<std::array<std::uint32_t, 3>> triangleCorners;
 };
 
+/// Polygons per parallel task of the loader's per-polygon loops.
+constexpr std::size_t kPolygonBlock = 16384;
+
 Triangulation triangulateAll(const detail::PolygonSoup& soup, MeshLoadInfo& info) {
   Triangulation out;
   const std::size_t polygons = soup.polygonCount();
   out.polygonNormal.resize(polygons);
   out.polygonArea.resize(polygons, 0.0);
-  std::vector<Vec3> points;
-  for (std::size_t p = 0; p < polygons; ++p) {
-    const std::uint32_t first = soup.polygonStart[p], end = soup.polygonStart[p + 1];
-    points.clear();
-    for (std::uint32_t c = first; c < end; ++c) points.push_back(soup.positions[soup.cornerVertex[c]]);
-    const PolygonTriangles t = triangulatePolygon(points);
-    switch (t.defect) {
-      case PolygonDefect::None:
-        break;
-      case PolygonDefect::NonFinite:
-        ++info.nonFinitePolygons;
-        continue;
-      case PolygonDefect::TooFewVertices:
-      case PolygonDefect::ZeroArea:
-        ++info.zeroAreaPolygons;
-        continue;
+  // Fixed blocks of polygons in parallel, each with its own triangles and counts, joined in
+  // block order: the same triangles in the same order as one pass over the polygons.
+  struct Block {
+    std::vector<std::uint32_t> trianglePolygon;
+    std::vector<std::array<std::uint32_t, 3>> triangleCorners;
+    std::size_t nonFinite = 0, zeroArea = 0, degenerate = 0;
+  };
+  const std::size_t blocks = (polygons + kPolygonBlock - 1) / kPolygonBlock;
+  std::vector<Block> parts(blocks);
+  tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
+    Block& part = parts[b];
+    const std::size_t end = std::min(polygons, (b + 1) * kPolygonBlock);
+    part.trianglePolygon.reserve(end - b * kPolygonBlock);
+    part.triangleCorners.reserve(end - b * kPolygonBlock);
+    std::vector<Vec3> points;
+    for (std::size_t p = b * kPolygonBlock; p < end; ++p) {
+      const std::uint32_t first = soup.polygonStart[p], last = soup.polygonStart[p + 1];
+      points.clear();
+      for (std::uint32_t c = first; c < last; ++c) points.push_back(soup.positions[soup.cornerVertex[c]]);
+      PolygonTriangles t;
+      if (points.size() == 3) {  // a triangle is its own triangulation when it has no defect
+        t.defect = polygonDefect(points, t.normal);
+        if (t.defect == PolygonDefect::None) {
+          part.trianglePolygon.push_back(std::uint32_t(p));
+          part.triangleCorners.push_back({first, first + 1, first + 2});
+        }
+      } else {
+        t = triangulatePolygon(points);
+      }
+      switch (t.defect) {
+        case PolygonDefect::None:
+          break;
+        case PolygonDefect::NonFinite:
+          ++part.nonFinite;
+          continue;
+        case PolygonDefect::TooFewVertices:
+        case PolygonDefect::ZeroArea:
+          ++part.zeroArea;
+          continue;
+      }
+      part.degenerate += t.degenerateTriangles;
+      out.polygonNormal[p] = normalize(t.normal);
+      out.polygonArea[p] = 0.5 * length(t.normal);
+      for (const auto& tri : t.triangles) {
+        part.trianglePolygon.push_back(std::uint32_t(p));
+        part.triangleCorners.push_back({first + tri[0], first + tri[1], first + tri[2]});
+      }
     }
-    info.degenerateTriangles += t.degenerateTriangles;
-    out.polygonNormal[p] = normalize(t.normal);
-    out.polygonArea[p] = 0.5 * length(t.normal);
-    for (const auto& tri : t.triangles) {
-      out.trianglePolygon.push_back(std::uint32_t(p));
-      out.triangleCorners.push_back({first + tri[0], first + tri[1], first + tri[2]});
-    }
+  });
+  std::size_t triangles = 0;
+  for (const Block& part : parts) triangles += part.triangleCorners.size();
+  out.trianglePolygon.reserve(triangles);
+  out.triangleCorners.reserve(triangles);
+  for (Block& part : parts) {
+    info.nonFinitePolygons += part.nonFinite;
+    info.zeroAreaPolygons += part.zeroArea;
+    info.degenerateTriangles += part.degenerate;
+    out.trianglePolygon.insert(out.trianglePolygon.end(), part.trianglePolygon.begin(),
+                               part.trianglePolygon.end());
+    out.triangleCorners.insert(out.triangleCorners.end(), part.triangleCorners.begin(),
+                               part.triangleCorners.end());
+    part = Block{};
   }
   return out;
 }
@@ -108,28 +154,33 @@ std::vector<Vec3f> cornerNormals(const detail::PolygonSoup& soup, const Triangul
   const bool useFile = options.useFileNormals && !soup.cornerNormals.empty();
   std::vector<Vec3f> normals(soup.cornerVertex.size());
   fromFile.assign(soup.cornerVertex.size(), 0);
-  for (std::size_t p = 0; p < polygons; ++p) {
-    if (t.polygonArea[p] <= 0) continue;
-    const Vec3& own = t.polygonNormal[p];
-    for (std::uint32_t c = soup.polygonStart[p]; c < soup.polygonStart[p + 1]; ++c) {
-      if (useFile) {
-        const Vec3 n = normalize(soup.cornerNormals[c]);
-        if (isFinite(n) && dot(n, n) > 0.5) {
-          normals[c] = Vec3f(n);
-          fromFile[c] = 1;
-          continue;
-        }
-      }
-      const std::uint32_t v = soup.cornerVertex[c];
-      Vec3 sum{};
-      for (std::uint32_t k = rowStart[v]; k < rowStart[v + 1]; ++k) {
-        const std::uint32_t g = around[k];
-        if (dot(t.polygonNormal[g], own) >= cosCrease) sum += t.polygonNormal[g] * t.polygonArea[g];
-      }
-      const Vec3 n = normalize(sum);
-      normals[c] = Vec3f(isFinite(n) && dot(n, n) > 0.5 ? n : own);
-    }
-  }
+  // Each polygon writes only its own corners: in parallel, the same values as in sequence.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, polygons, kPolygonBlock),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t p = range.begin(); p < range.end(); ++p) {
+                        if (t.polygonArea[p] <= 0) continue;
+                        const Vec3& own = t.polygonNormal[p];
+                        for (std::uint32_t c = soup.polygonStart[p]; c < soup.polygonStart[p + 1]; ++c) {
+                          if (useFile) {
+                            const Vec3 n = normalize(soup.cornerNormals[c]);
+                            if (isFinite(n) && dot(n, n) > 0.5) {
+                              normals[c] = Vec3f(n);
+                              fromFile[c] = 1;
+                              continue;
+                            }
+                          }
+                          const std::uint32_t v = soup.cornerVertex[c];
+                          Vec3 sum{};
+                          for (std::uint32_t k = rowStart[v]; k < rowStart[v + 1]; ++k) {
+                            const std::uint32_t g = around[k];
+                            if (dot(t.polygonNormal[g], own) >= cosCrease)
+                              sum += t.polygonNormal[g] * t.polygonArea[g];
+                          }
+                          const Vec3 n = normalize(sum);
+                          normals[c] = Vec3f(isFinite(n) && dot(n, n) > 0.5 ? n : own);
+                        }
+                      }
+                    });
   return normals;
 }
 
@@ -210,20 +261,29 @@ MeshLoadResult loadMeshWithInfo(const fs::path& file, const MeshLoadOptions& opt
   }
   const bool colored = !soup.polygonColorsSrgb.empty();
   info.fileColors = colored;
-  mesh.triangles.reserve(t.triangleCorners.size());
-  mesh.cornerNormals.reserve(t.triangleCorners.size());
-  for (std::size_t i = 0; i < t.triangleCorners.size(); ++i) {
-    const auto& c = t.triangleCorners[i];
-    mesh.triangles.push_back(
-        {remap[soup.cornerVertex[c[0]]], remap[soup.cornerVertex[c[1]]], remap[soup.cornerVertex[c[2]]]});
-    mesh.cornerNormals.push_back({normals[c[0]], normals[c[1]], normals[c[2]]});
-    info.fileNormalCorners +=
-        std::size_t(fromFile[c[0]]) + std::size_t(fromFile[c[1]]) + std::size_t(fromFile[c[2]]);
-    if (colored) {
-      const Rgb& s = soup.polygonColorsSrgb[t.trianglePolygon[i]];
-      mesh.faceColors.push_back({srgbToLinear(s.r), srgbToLinear(s.g), srgbToLinear(s.b)});
-    }
-  }
+  const std::size_t triangles = t.triangleCorners.size();
+  mesh.triangles.resize(triangles);
+  mesh.cornerNormals.resize(triangles);
+  if (colored) mesh.faceColors.resize(triangles);
+  // Each triangle writes only its own entries; the count is a sum of integers.
+  info.fileNormalCorners = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, triangles, kPolygonBlock), std::size_t(0),
+      [&](const tbb::blocked_range<std::size_t>& range, std::size_t fileCorners) {
+        for (std::size_t i = range.begin(); i < range.end(); ++i) {
+          const auto& c = t.triangleCorners[i];
+          mesh.triangles[i] = {remap[soup.cornerVertex[c[0]]], remap[soup.cornerVertex[c[1]]],
+                               remap[soup.cornerVertex[c[2]]]};
+          mesh.cornerNormals[i] = {normals[c[0]], normals[c[1]], normals[c[2]]};
+          fileCorners +=
+              std::size_t(fromFile[c[0]]) + std::size_t(fromFile[c[1]]) + std::size_t(fromFile[c[2]]);
+          if (colored) {
+            const Rgb& s = soup.polygonColorsSrgb[t.trianglePolygon[i]];
+            mesh.faceColors[i] = {srgbToLinear(s.r), srgbToLinear(s.g), srgbToLinear(s.b)};
+          }
+        }
+        return fileCorners;
+      },
+      std::plus<>());
   addWarnings(file, soup, info);
   return result;
 }

@@ -9,6 +9,11 @@
 #include <limits>
 #include <utility>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -31,22 +36,6 @@ T load(const char* at, bool swap) {
   T v;
   std::memcpy(&v, b, sizeof(T));
   return v;
-}
-
-/// A list count or vertex index of one of the accepted types, as a 64-bit value.
-std::int64_t loadInteger(Type type, const char* at, bool swap) {
-  switch (type) {
-    case Type::UInt8:
-      return std::uint8_t(*at);
-    case Type::UInt16:
-      return load<std::uint16_t>(at, swap);
-    case Type::Int32:
-      return load<std::int32_t>(at, swap);
-    case Type::UInt32:
-      return load<std::uint32_t>(at, swap);
-    default:
-      return -1;
-  }
 }
 
 struct Layout {
@@ -123,30 +112,104 @@ bool readVertices(const Layout& l, const char* body, std::vector<Vec3>& position
   return ok;
 }
 
-bool readFaces(const Layout& l, const char* at, const char* end, PolygonSoup& soup) {
-  const std::size_t countBytes = ply::sizeOf(l.countType), indexBytes = ply::sizeOf(l.indexType);
-  soup.polygonStart.reserve(std::size_t(l.faces) + 1);
-  soup.cornerVertex.reserve(std::size_t(std::min<std::uint64_t>(l.faces * 3, std::uint64_t(end - at) / 4)));
-  std::uint32_t corners[kMaxCorners];
-  for (std::uint64_t f = 0; f < l.faces; ++f) {
-    if (std::size_t(end - at) < countBytes) return false;
-    const std::int64_t n = loadInteger(l.countType, at, l.swap);
-    at += countBytes;
-    if (n < 3 || std::uint64_t(n) > kMaxCorners || std::uint64_t(end - at) < std::uint64_t(n) * indexBytes)
-      return false;
-    for (std::int64_t k = 0; k < n; ++k, at += indexBytes) {
-      const std::int64_t index = loadInteger(l.indexType, at, l.swap);
-      if (index < 0 || std::uint64_t(index) >= l.vertices) return false;
-      corners[k] = std::uint32_t(index);
-      for (std::int64_t j = 0; j < k; ++j)
-        if (corners[j] == corners[k]) return false;  // OpenMesh refuses the face
-    }
-    if (soup.cornerVertex.size() + std::size_t(n) > std::numeric_limits<std::uint32_t>::max()) return false;
-    soup.cornerVertex.insert(soup.cornerVertex.end(), corners, corners + n);
-    soup.polygonStart.push_back(std::uint32_t(soup.cornerVertex.size()));
+template <typename T, bool Swap>
+T loadAs(const char* at) {
+  T v;
+  std::memcpy(&v, at, sizeof(T));
+  if constexpr (Swap && sizeof(T) > 1) {
+    char b[sizeof(T)];
+    std::memcpy(b, &v, sizeof(T));
+    std::reverse(b, b + sizeof(T));
+    std::memcpy(&v, b, sizeof(T));
   }
+  return v;
+}
+
+/// The face records with list count type `Count` and index type `Index`: false at anything the
+/// OpenMesh route must handle (a short file, < 3 or > kMaxCorners corners, an index out of range,
+/// a repeated corner).
+template <typename Count, typename Index, bool Swap>
+bool readFacesAs(const Layout& l, const char* at, const char* end, PolygonSoup& soup) {
+  constexpr std::size_t kCount = sizeof(Count), kIndex = sizeof(Index);
+  const std::uint64_t faces = l.faces, vertices = l.vertices;
+  soup.polygonStart.resize(std::size_t(faces) + 1);
+  soup.polygonStart[0] = 0;
+  std::vector<std::uint32_t>& corners = soup.cornerVertex;
+  corners.resize(std::size_t(std::min<std::uint64_t>(faces * 3, std::uint64_t(end - at) / kIndex)));
+  std::size_t used = 0;
+  for (std::uint64_t f = 0; f < faces; ++f) {
+    if (std::size_t(end - at) < kCount) return false;
+    const std::int64_t n = std::int64_t(loadAs<Count, Swap>(at));
+    at += kCount;
+    if (n < 3 || std::uint64_t(n) > kMaxCorners || std::uint64_t(end - at) < std::uint64_t(n) * kIndex)
+      return false;
+    if (used + std::size_t(n) > corners.size()) {
+      if (used + std::size_t(n) > std::numeric_limits<std::uint32_t>::max()) return false;
+      corners.resize(std::max(used + std::size_t(n), corners.size() * 2));
+    }
+    std::uint32_t* out = corners.data() + used;
+    for (std::int64_t k = 0; k < n; ++k, at += kIndex) {
+      const std::int64_t index = std::int64_t(loadAs<Index, Swap>(at));
+      if (index < 0 || std::uint64_t(index) >= vertices) return false;
+      out[k] = std::uint32_t(index);
+      for (std::int64_t j = 0; j < k; ++j)
+        if (out[j] == out[k]) return false;  // OpenMesh refuses the face
+    }
+    used += std::size_t(n);
+    soup.polygonStart[std::size_t(f) + 1] = std::uint32_t(used);
+  }
+  corners.resize(used);
   return true;
 }
+
+bool readFaces(const Layout& l, const char* at, const char* end, PolygonSoup& soup) {
+  const auto bySwap = [&]<typename Count, typename Index>() {
+    return l.swap ? readFacesAs<Count, Index, true>(l, at, end, soup)
+                  : readFacesAs<Count, Index, false>(l, at, end, soup);
+  };
+  const auto byIndex = [&]<typename Count>() {
+    return l.indexType == Type::Int32 ? bySwap.template operator()<Count, std::int32_t>()
+                                      : bySwap.template operator()<Count, std::uint32_t>();
+  };
+  return l.countType == Type::UInt8 ? byIndex.template operator()<std::uint8_t>()
+                                    : byIndex.template operator()<std::int32_t>();
+}
+
+/// The whole file, mapped read-only (pages read ahead), or read into memory where mapping fails.
+class FileBytes {
+ public:
+  FileBytes(const fs::path& file, std::uint64_t size) : m_size(std::size_t(size)) {
+    if (m_size == 0) return;
+    const int fd = ::open(file.c_str(), O_RDONLY);
+    if (fd < 0) return;
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || std::uint64_t(st.st_size) != size) {  // changed since sized
+      ::close(fd);
+      return;
+    }
+    void* p = ::mmap(nullptr, m_size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    ::close(fd);
+    if (p != MAP_FAILED) {
+      m_mapped = static_cast<const char*>(p);
+      return;
+    }
+    std::ifstream in(file, std::ios::binary);
+    m_copy.resize(m_size);
+    if (!in.read(m_copy.data(), std::streamsize(m_size))) m_copy.clear();
+  }
+  ~FileBytes() {
+    if (m_mapped) ::munmap(const_cast<char*>(m_mapped), m_size);
+  }
+  FileBytes(const FileBytes&) = delete;
+  FileBytes& operator=(const FileBytes&) = delete;
+  /// Null when the file could not be read whole.
+  const char* data() const { return m_mapped ? m_mapped : (m_copy.empty() ? nullptr : m_copy.data()); }
+
+ private:
+  std::size_t m_size;
+  const char* m_mapped = nullptr;
+  std::vector<char> m_copy;
+};
 
 }  // namespace
 
@@ -227,17 +290,13 @@ std::optional<PolygonSoup> readPlyDirect(const fs::path& file) {
   const std::uint64_t vertexBytes = l.vertices * l.vertexBytes;
   if (vertexBytes + l.faces * ply::sizeOf(l.countType) > bodyBytes) return std::nullopt;
 
-  std::vector<char> body(static_cast<std::size_t>(bodyBytes));
-  {
-    std::ifstream in(file, std::ios::binary);
-    in.seekg(std::streamoff(l.bodyOffset));
-    if (!in.read(body.data(), std::streamsize(body.size()))) return std::nullopt;
-  }
+  const FileBytes bytes(file, size);
+  if (!bytes.data()) return std::nullopt;
+  const char* body = bytes.data() + l.bodyOffset;
   PolygonSoup soup;
   soup.format = "PLY";
-  if (!readVertices(l, body.data(), soup.positions)) return std::nullopt;
-  if (!readFaces(l, body.data() + vertexBytes, body.data() + body.size(), soup)) return std::nullopt;
-  std::vector<char>().swap(body);
+  if (!readVertices(l, body, soup.positions)) return std::nullopt;
+  if (!readFaces(l, body + vertexBytes, body + bodyBytes, soup)) return std::nullopt;
   if (!isClosedOrientedManifold(soup)) return std::nullopt;
   soup.faceRecords = std::size_t(l.faces);
   return soup;

@@ -128,34 +128,36 @@ Vec3 newellNormal(std::span<const Vec3> polygon) {
   return n;
 }
 
-PolygonTriangles triangulatePolygon(std::span<const Vec3> polygon) {
-  PolygonTriangles out;
-  const std::size_t n = polygon.size();
-  if (n < 3) {
-    out.defect = PolygonDefect::TooFewVertices;
-    return out;
-  }
+PolygonDefect polygonDefect(std::span<const Vec3> polygon, Vec3& normal) {
+  normal = Vec3{};
+  if (polygon.size() < 3) return PolygonDefect::TooFewVertices;
   Box3 bounds;
   for (const Vec3& p : polygon) {
-    if (!isFinite(p)) {
-      out.defect = PolygonDefect::NonFinite;
-      return out;
-    }
+    if (!isFinite(p)) return PolygonDefect::NonFinite;
     bounds.extend(p);
   }
   const Vec3 diagonal = bounds.hi - bounds.lo;
   const double areaTolerance = kRelativeAreaEpsilon * dot(diagonal, diagonal);  // on twice the area
-  const Vec3 normal = newellNormal(polygon);
-  out.normal = normal;
-  const double twiceArea = length(normal);
-  if (!(twiceArea > areaTolerance)) {
-    out.defect = PolygonDefect::ZeroArea;
-    return out;
-  }
+  normal = newellNormal(polygon);
+  if (!(length(normal) > areaTolerance)) return PolygonDefect::ZeroArea;
+  return PolygonDefect::None;
+}
+
+PolygonTriangles triangulatePolygon(std::span<const Vec3> polygon) {
+  PolygonTriangles out;
+  const std::size_t n = polygon.size();
+  out.defect = polygonDefect(polygon, out.normal);
+  if (out.defect != PolygonDefect::None) return out;
   if (n == 3) {  // most of any mesh: its projected area is its area, already checked
     out.triangles.push_back({0, 1, 2});
     return out;
   }
+  Box3 bounds;
+  for (const Vec3& p : polygon) bounds.extend(p);
+  const Vec3 diagonal = bounds.hi - bounds.lo;
+  const double areaTolerance = kRelativeAreaEpsilon * dot(diagonal, diagonal);  // on twice the area
+  const Vec3 normal = out.normal;
+  const double twiceArea = length(normal);
 
   // Orthonormal (u, v) with u x v = unit normal, so the projected polygon winds CCW.
   const Vec3 w = normal / twiceArea;

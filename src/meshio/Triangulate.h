@@ -39,6 +39,11 @@ struct PolygonTriangles {
   std::size_t degenerateTriangles = 0;
 };
 
+/// The first step of triangulatePolygon: its `defect` (None, TooFewVertices, NonFinite or
+/// ZeroArea) and, for finite corners, its Newell `normal` (else zero). A triangle without a
+/// defect triangulates to itself, {0, 1, 2}, so callers can skip triangulatePolygon for it.
+PolygonDefect polygonDefect(std::span<const Vec3> polygon, Vec3& normal);
+
 /// Triangulates a simple polygon (convex or concave; collinear and repeated corners allowed)
 /// into at most n-2 triangles whose areas sum to the polygon's area. Self-intersecting input
 /// still terminates and yields consistently wound triangles, but they may overlap.
