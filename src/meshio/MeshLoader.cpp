@@ -1,5 +1,6 @@
 #include "meshio/MeshLoader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -127,62 +128,63 @@ void reverseWinding(Triangulation& t) {
   for (Vec3& n : t.polygonNormal) n = -n;
 }
 
-/// Unit normal per corner of every kept polygon (indexed like soup.cornerVertex): the
-/// file's where usable, else the area-weighted average of the faces around the vertex within
-/// the crease angle of the corner's own face, else that face's normal.
-std::vector<Vec3f> cornerNormals(const detail::PolygonSoup& soup, const Triangulation& t,
-                                 const MeshLoadOptions& options, std::vector<char>& fromFile) {
-  // Kept polygons around each vertex, compressed rows.
-  const std::size_t polygons = soup.polygonCount();
-  std::vector<std::uint32_t> rowStart(soup.positions.size() + 1, 0);
-  for (std::size_t p = 0; p < polygons; ++p) {
-    if (t.polygonArea[p] <= 0) continue;
-    for (std::uint32_t c = soup.polygonStart[p]; c < soup.polygonStart[p + 1]; ++c)
-      ++rowStart[soup.cornerVertex[c] + 1];
-  }
-  for (std::size_t v = 0; v < soup.positions.size(); ++v) rowStart[v + 1] += rowStart[v];
-  std::vector<std::uint32_t> around(rowStart.back());
-  std::vector<std::uint32_t> fill(rowStart.begin(), rowStart.end() - 1);
-  for (std::size_t p = 0; p < polygons; ++p) {
-    if (t.polygonArea[p] <= 0) continue;
-    for (std::uint32_t c = soup.polygonStart[p]; c < soup.polygonStart[p + 1]; ++c)
-      around[fill[soup.cornerVertex[c]]++] = std::uint32_t(p);
+/// Unit normal of a corner of a kept polygon: the file's where usable, else the area-weighted
+/// average of the faces around the vertex within the crease angle of the corner's own face,
+/// else that face's normal. Evaluated per triangle corner (a const method, so in parallel).
+class CornerNormals {
+ public:
+  CornerNormals(const detail::PolygonSoup& soup, const Triangulation& t, const MeshLoadOptions& options)
+      : m_soup(soup),
+        m_t(t),
+        // A hair of slack so exactly coplanar neighbours count despite rounding (crease 0 = flat).
+        m_cosCrease(std::cos(options.creaseAngleDegrees * std::numbers::pi / 180.0) - 1e-9),
+        m_useFile(options.useFileNormals && !soup.cornerNormals.empty()) {
+    // Kept polygons around each vertex, compressed rows.
+    const std::size_t polygons = soup.polygonCount();
+    m_rowStart.assign(soup.positions.size() + 1, 0);
+    for (std::size_t p = 0; p < polygons; ++p) {
+      if (t.polygonArea[p] <= 0) continue;
+      for (std::uint32_t c = soup.polygonStart[p]; c < soup.polygonStart[p + 1]; ++c)
+        ++m_rowStart[soup.cornerVertex[c] + 1];
+    }
+    for (std::size_t v = 0; v < soup.positions.size(); ++v) m_rowStart[v + 1] += m_rowStart[v];
+    m_around.resize(m_rowStart.back());
+    std::vector<std::uint32_t> fill(m_rowStart.begin(), m_rowStart.end() - 1);
+    for (std::size_t p = 0; p < polygons; ++p) {
+      if (t.polygonArea[p] <= 0) continue;
+      for (std::uint32_t c = soup.polygonStart[p]; c < soup.polygonStart[p + 1]; ++c)
+        m_around[fill[soup.cornerVertex[c]]++] = std::uint32_t(p);
+    }
   }
 
-  // A hair of slack so exactly coplanar neighbours count despite rounding (crease 0 = flat).
-  const double cosCrease = std::cos(options.creaseAngleDegrees * std::numbers::pi / 180.0) - 1e-9;
-  const bool useFile = options.useFileNormals && !soup.cornerNormals.empty();
-  std::vector<Vec3f> normals(soup.cornerVertex.size());
-  fromFile.assign(soup.cornerVertex.size(), 0);
-  // Each polygon writes only its own corners: in parallel, the same values as in sequence.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, polygons, kPolygonBlock),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      for (std::size_t p = range.begin(); p < range.end(); ++p) {
-                        if (t.polygonArea[p] <= 0) continue;
-                        const Vec3& own = t.polygonNormal[p];
-                        for (std::uint32_t c = soup.polygonStart[p]; c < soup.polygonStart[p + 1]; ++c) {
-                          if (useFile) {
-                            const Vec3 n = normalize(soup.cornerNormals[c]);
-                            if (isFinite(n) && dot(n, n) > 0.5) {
-                              normals[c] = Vec3f(n);
-                              fromFile[c] = 1;
-                              continue;
-                            }
-                          }
-                          const std::uint32_t v = soup.cornerVertex[c];
-                          Vec3 sum{};
-                          for (std::uint32_t k = rowStart[v]; k < rowStart[v + 1]; ++k) {
-                            const std::uint32_t g = around[k];
-                            if (dot(t.polygonNormal[g], own) >= cosCrease)
-                              sum += t.polygonNormal[g] * t.polygonArea[g];
-                          }
-                          const Vec3 n = normalize(sum);
-                          normals[c] = Vec3f(isFinite(n) && dot(n, n) > 0.5 ? n : own);
-                        }
-                      }
-                    });
-  return normals;
-}
+  /// Corner c (index into soup.cornerVertex) of kept polygon p; fromFile says whose it is.
+  Vec3f at(std::uint32_t p, std::uint32_t c, bool& fromFile) const {
+    fromFile = false;
+    if (m_useFile) {
+      const Vec3 n = normalize(m_soup.cornerNormals[c]);
+      if (isFinite(n) && dot(n, n) > 0.5) {
+        fromFile = true;
+        return Vec3f(n);
+      }
+    }
+    const Vec3& own = m_t.polygonNormal[p];
+    const std::uint32_t v = m_soup.cornerVertex[c];
+    Vec3 sum{};
+    for (std::uint32_t k = m_rowStart[v]; k < m_rowStart[v + 1]; ++k) {
+      const std::uint32_t g = m_around[k];
+      if (dot(m_t.polygonNormal[g], own) >= m_cosCrease) sum += m_t.polygonNormal[g] * m_t.polygonArea[g];
+    }
+    const Vec3 n = normalize(sum);
+    return Vec3f(isFinite(n) && dot(n, n) > 0.5 ? n : own);
+  }
+
+ private:
+  const detail::PolygonSoup& m_soup;
+  const Triangulation& m_t;
+  double m_cosCrease;
+  bool m_useFile;
+  std::vector<std::uint32_t> m_rowStart, m_around;
+};
 
 void addWarnings(const fs::path& file, const detail::PolygonSoup& soup, MeshLoadInfo& info) {
   auto warn = [&](std::size_t count, const std::string& what) {
@@ -213,7 +215,7 @@ MeshLoadResult loadMeshWithInfo(const fs::path& file, const MeshLoadOptions& opt
     throw InputError(quoted(file) + ": crease angle " + std::to_string(options.creaseAngleDegrees) +
                      " degrees is outside [0, 180]");
   }
-  const detail::PolygonSoup soup = detail::readPolygonMesh(file);
+  detail::PolygonSoup soup = detail::readPolygonMesh(file);
   MeshLoadResult result;
   MeshLoadInfo& info = result.info;
   info.format = soup.format;
@@ -245,20 +247,29 @@ MeshLoadResult loadMeshWithInfo(const fs::path& file, const MeshLoadOptions& opt
     reverseWinding(t);
     info.flippedInsideOut = true;
   }
-  std::vector<char> fromFile;
-  const std::vector<Vec3f> normals = cornerNormals(soup, t, options, fromFile);
+  const CornerNormals normals(soup, t, options);
 
   // Keep only used vertices, in file order.
   std::vector<char> used(soup.positions.size(), 0);
   for (const auto& c : t.triangleCorners) {
     for (const std::uint32_t k : c) used[soup.cornerVertex[k]] = 1;
   }
-  std::vector<std::uint32_t> remap(soup.positions.size(), 0);  // file vertex -> mesh vertex
-  for (std::size_t v = 0; v < used.size(); ++v) {
-    if (!used[v]) continue;
-    remap[v] = std::uint32_t(mesh.positions.size());
-    mesh.positions.push_back(soup.positions[v]);
+  const bool allUsed = std::find(used.begin(), used.end(), char(0)) == used.end();
+  std::vector<std::uint32_t> remap;  // file vertex -> mesh vertex; empty when all are used
+  if (allUsed) {
+    mesh.positions = std::move(soup.positions);  // not read below
+  } else {
+    remap.assign(soup.positions.size(), 0);
+    for (std::size_t v = 0; v < used.size(); ++v) {
+      if (!used[v]) continue;
+      remap[v] = std::uint32_t(mesh.positions.size());
+      mesh.positions.push_back(soup.positions[v]);
+    }
   }
+  const auto meshVertex = [&](std::uint32_t corner) {
+    const std::uint32_t v = soup.cornerVertex[corner];
+    return allUsed ? v : remap[v];
+  };
   const bool colored = !soup.polygonColorsSrgb.empty();
   info.fileColors = colored;
   const std::size_t triangles = t.triangleCorners.size();
@@ -271,11 +282,11 @@ MeshLoadResult loadMeshWithInfo(const fs::path& file, const MeshLoadOptions& opt
       [&](const tbb::blocked_range<std::size_t>& range, std::size_t fileCorners) {
         for (std::size_t i = range.begin(); i < range.end(); ++i) {
           const auto& c = t.triangleCorners[i];
-          mesh.triangles[i] = {remap[soup.cornerVertex[c[0]]], remap[soup.cornerVertex[c[1]]],
-                               remap[soup.cornerVertex[c[2]]]};
-          mesh.cornerNormals[i] = {normals[c[0]], normals[c[1]], normals[c[2]]};
-          fileCorners +=
-              std::size_t(fromFile[c[0]]) + std::size_t(fromFile[c[1]]) + std::size_t(fromFile[c[2]]);
+          mesh.triangles[i] = {meshVertex(c[0]), meshVertex(c[1]), meshVertex(c[2])};
+          const std::uint32_t p = t.trianglePolygon[i];
+          bool f0 = false, f1 = false, f2 = false;
+          mesh.cornerNormals[i] = {normals.at(p, c[0], f0), normals.at(p, c[1], f1), normals.at(p, c[2], f2)};
+          fileCorners += std::size_t(f0) + std::size_t(f1) + std::size_t(f2);
           if (colored) {
             const Rgb& s = soup.polygonColorsSrgb[t.trianglePolygon[i]];
             mesh.faceColors[i] = {srgbToLinear(s.r), srgbToLinear(s.g), srgbToLinear(s.b)};
