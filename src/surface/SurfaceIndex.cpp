@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <utility>
 #include <span>
 
@@ -178,22 +179,28 @@ void radixPass(const std::vector<std::span<const std::uint64_t>>& parts, std::ui
 /// The blocks' packed keys (cell << 32 | triangle, blocks in triangle order) stably sorted by
 /// the cell's low `bits` bits: LSD radix in passes of up to 12 bits, the first straight from the
 /// blocks (freed after it).
-std::vector<std::uint64_t> sortByCell(std::vector<std::vector<std::uint64_t>>& blocks, int bits) {
+struct SortedKeys {
+  std::unique_ptr<std::uint64_t[]> keys;  ///< default-initialised: every entry is written once
+  std::size_t size = 0;
+};
+
+SortedKeys sortByCell(std::vector<std::vector<std::uint64_t>>& blocks, int bits) {
   std::size_t n = 0;
   for (const auto& b : blocks) n += b.size();
   bits = std::max(bits, 1);
   const int passes = (bits + 11) / 12, passBits = (bits + passes - 1) / passes;
-  std::vector<std::uint64_t> a(n), b;
+  SortedKeys a{std::unique_ptr<std::uint64_t[]>(new std::uint64_t[n]), n};
+  std::unique_ptr<std::uint64_t[]> b;
   std::vector<std::span<const std::uint64_t>> parts;
   for (const auto& block : blocks) parts.emplace_back(block);
-  radixPass(parts, a.data(), 32, passBits);
+  radixPass(parts, a.keys.get(), 32, passBits);
   std::vector<std::vector<std::uint64_t>>().swap(blocks);
   for (int pass = 1; pass < passes; ++pass) {
-    b.resize(n);
+    if (!b) b.reset(new std::uint64_t[n]);
     parts.clear();
-    for (std::size_t p = 0; p < n; p += kChunk) parts.emplace_back(a.data() + p, std::min(kChunk, n - p));
-    radixPass(parts, b.data(), 32 + pass * passBits, std::min(passBits, bits - pass * passBits));
-    a.swap(b);
+    for (std::size_t p = 0; p < n; p += kChunk) parts.emplace_back(a.keys.get() + p, std::min(kChunk, n - p));
+    radixPass(parts, b.get(), 32 + pass * passBits, std::min(passBits, bits - pass * passBits));
+    a.keys.swap(b);
   }
   return a;
 }
@@ -202,6 +209,10 @@ std::vector<std::uint64_t> sortByCell(std::vector<std::vector<std::uint64_t>>& b
 template <typename CellOf, typename TriangleOf>
 void fillCsr(std::size_t n, CellOf&& cellOf, TriangleOf&& triangleOf, std::vector<std::uint64_t>& cells,
              std::vector<std::uint32_t>& offsets, std::vector<std::uint32_t>& triangles) {
+  std::size_t occupied = 0;
+  for (std::size_t p = 0; p < n; ++p) occupied += p == 0 || cellOf(p) != cellOf(p - 1);
+  cells.reserve(occupied);
+  offsets.reserve(occupied + 1);
   triangles.resize(n);
   for (std::size_t p = 0; p < n; ++p) {
     const std::uint64_t cell = cellOf(p);
@@ -247,9 +258,10 @@ SurfaceIndex SurfaceIndex::build(const SurfaceSet& surfaces, const IndexGrid& gr
       });
       int bits = 0;
       while (bits < 32 && (std::uint64_t(1) << bits) < L.totalCells()) ++bits;
-      const std::vector<std::uint64_t> keys = sortByCell(blockKeys, bits);
+      const SortedKeys sorted = sortByCell(blockKeys, bits);
+      const std::uint64_t* keys = sorted.keys.get();
       fillCsr(
-          keys.size(), [&](std::size_t p) { return keys[p] >> 32; },
+          sorted.size, [&](std::size_t p) { return keys[p] >> 32; },
           [&](std::size_t p) { return std::uint32_t(keys[p]); }, index.m_cells, index.m_offsets,
           index.m_triangles);
     } else {
