@@ -14,6 +14,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include "base/Error.h"
+#include "base/HugePages.h"
 #include "meshio/PolygonMeshReader.h"
 #include "meshio/Triangulate.h"
 
@@ -43,8 +44,8 @@ constexpr std::size_t kPolygonBlock = 16384;
 Triangulation triangulateAll(const detail::PolygonSoup& soup, MeshLoadInfo& info) {
   Triangulation out;
   const std::size_t polygons = soup.polygonCount();
-  out.polygonNormal.resize(polygons);
-  out.polygonArea.resize(polygons, 0.0);
+  resizeHuge(out.polygonNormal, polygons);
+  resizeHuge(out.polygonArea, polygons);
   // Fixed blocks of polygons in parallel, each with its own triangles and counts, joined in
   // block order: the same triangles in the same order as one pass over the polygons.
   struct Block {
@@ -96,8 +97,8 @@ Triangulation triangulateAll(const detail::PolygonSoup& soup, MeshLoadInfo& info
   });
   std::size_t triangles = 0;
   for (const Block& part : parts) triangles += part.triangleCorners.size();
-  out.trianglePolygon.reserve(triangles);
-  out.triangleCorners.reserve(triangles);
+  reserveHuge(out.trianglePolygon, triangles);
+  reserveHuge(out.triangleCorners, triangles);
   for (Block& part : parts) {
     info.nonFinitePolygons += part.nonFinite;
     info.zeroAreaPolygons += part.zeroArea;
@@ -148,7 +149,7 @@ class CornerNormals {
         ++m_rowStart[soup.cornerVertex[c] + 1];
     }
     for (std::size_t v = 0; v < soup.positions.size(); ++v) m_rowStart[v + 1] += m_rowStart[v];
-    m_around.resize(m_rowStart.back());
+    resizeHuge(m_around, m_rowStart.back());
     std::vector<std::uint32_t> fill(m_rowStart.begin(), m_rowStart.end() - 1);
     for (std::size_t p = 0; p < polygons; ++p) {
       if (t.polygonArea[p] <= 0) continue;
@@ -273,9 +274,9 @@ MeshLoadResult loadMeshWithInfo(const fs::path& file, const MeshLoadOptions& opt
   const bool colored = !soup.polygonColorsSrgb.empty();
   info.fileColors = colored;
   const std::size_t triangles = t.triangleCorners.size();
-  mesh.triangles.resize(triangles);
-  mesh.cornerNormals.resize(triangles);
-  if (colored) mesh.faceColors.resize(triangles);
+  resizeHuge(mesh.triangles, triangles);
+  resizeHuge(mesh.cornerNormals, triangles);
+  if (colored) resizeHuge(mesh.faceColors, triangles);
   // Each triangle writes only its own entries; the count is a sum of integers.
   info.fileNormalCorners = tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, triangles, kPolygonBlock), std::size_t(0),

@@ -17,6 +17,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "base/HugePages.h"
 #include "meshio/PlyHeader.h"
 
 namespace voxsurf::detail {
@@ -89,7 +90,7 @@ std::optional<Layout> layoutOf(const ply::Header& h) {
 }
 
 bool readVertices(const Layout& l, const char* body, std::vector<Vec3>& positions) {
-  positions.resize(std::size_t(l.vertices));
+  resizeHuge(positions, std::size_t(l.vertices));
   std::atomic<bool> ok{true};
   const double floatMax = std::numeric_limits<float>::max();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, positions.size(), 16384),
@@ -132,10 +133,11 @@ template <typename Count, typename Index, bool Swap>
 bool readFacesAs(const Layout& l, const char* at, const char* end, PolygonSoup& soup) {
   constexpr std::size_t kCount = sizeof(Count), kIndex = sizeof(Index);
   const std::uint64_t faces = l.faces, vertices = l.vertices;
-  soup.polygonStart.resize(std::size_t(faces) + 1);
+  soup.polygonStart.clear();
+  resizeHuge(soup.polygonStart, std::size_t(faces) + 1);
   soup.polygonStart[0] = 0;
   std::vector<std::uint32_t>& corners = soup.cornerVertex;
-  corners.resize(std::size_t(std::min<std::uint64_t>(faces * 3, std::uint64_t(end - at) / kIndex)));
+  resizeHuge(corners, std::size_t(std::min<std::uint64_t>(faces * 3, std::uint64_t(end - at) / kIndex)));
   std::size_t used = 0;
   for (std::uint64_t f = 0; f < faces; ++f) {
     if (std::size_t(end - at) < kCount) return false;
@@ -222,7 +224,8 @@ bool isClosedOrientedManifold(const PolygonSoup& soup) {
   std::vector<std::uint32_t> start(nv + 1, 0);
   for (const std::uint32_t v : soup.cornerVertex) ++start[v + 1];
   for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs(soup.cornerVertex.size());
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs;
+  resizeHuge(arcs, soup.cornerVertex.size());
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
     for (std::size_t p = 0; p < polygons; ++p) {

@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 
+#include "base/HugePages.h"
 #include "surface/TriangleBoxOverlap.h"
 
 namespace voxsurf {
@@ -190,13 +191,17 @@ SortedKeys sortByCell(std::vector<std::vector<std::uint64_t>>& blocks, int bits)
   bits = std::max(bits, 1);
   const int passes = (bits + 11) / 12, passBits = (bits + passes - 1) / passes;
   SortedKeys a{std::unique_ptr<std::uint64_t[]>(new std::uint64_t[n]), n};
+  adviseHugePages(a.keys.get(), n * sizeof(std::uint64_t));
   std::unique_ptr<std::uint64_t[]> b;
   std::vector<std::span<const std::uint64_t>> parts;
   for (const auto& block : blocks) parts.emplace_back(block);
   radixPass(parts, a.keys.get(), 32, passBits);
   std::vector<std::vector<std::uint64_t>>().swap(blocks);
   for (int pass = 1; pass < passes; ++pass) {
-    if (!b) b.reset(new std::uint64_t[n]);
+    if (!b) {
+      b.reset(new std::uint64_t[n]);
+      adviseHugePages(b.get(), n * sizeof(std::uint64_t));
+    }
     parts.clear();
     for (std::size_t p = 0; p < n; p += kChunk) parts.emplace_back(a.keys.get() + p, std::min(kChunk, n - p));
     radixPass(parts, b.get(), 32 + pass * passBits, std::min(passBits, bits - pass * passBits));
@@ -211,9 +216,9 @@ void fillCsr(std::size_t n, CellOf&& cellOf, TriangleOf&& triangleOf, std::vecto
              std::vector<std::uint32_t>& offsets, std::vector<std::uint32_t>& triangles) {
   std::size_t occupied = 0;
   for (std::size_t p = 0; p < n; ++p) occupied += p == 0 || cellOf(p) != cellOf(p - 1);
-  cells.reserve(occupied);
-  offsets.reserve(occupied + 1);
-  triangles.resize(n);
+  reserveHuge(cells, occupied);
+  reserveHuge(offsets, occupied + 1);
+  resizeHuge(triangles, n);
   for (std::size_t p = 0; p < n; ++p) {
     const std::uint64_t cell = cellOf(p);
     if (p == 0 || cell != cellOf(p - 1)) {
