@@ -3,30 +3,231 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <utility>
+#include <span>
 
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 
+#include "base/HugePages.h"
 #include "surface/TriangleBoxOverlap.h"
 
 namespace voxsurf {
 
 namespace {
-// Cell range [lo, hi] along `axis` overlapped by the closed interval [a, b] (clamped).
-std::pair<int, int> cellRange(const Lattice& L, int axis, double a, double b) {
-  const auto& c = L.coords(axis);
-  // Cells i with c[i] <= b and c[i+1] >= a (closed, so touching counts).
-  const int lo = int(std::lower_bound(c.begin(), c.end(), a) - c.begin()) - 1;
-  const int hi = int(std::upper_bound(c.begin(), c.end(), b) - c.begin()) - 1;
-  return {std::clamp(lo, 0, L.cellCount(axis) - 1), std::clamp(hi, 0, L.cellCount(axis) - 1)};
+/// First index in [0, n] whose coordinate satisfies `after` (monotone: false then true), as
+/// std::partition_point, starting from `guess` in [0, n): a few steps from a good guess, else a
+/// binary search of the rest. The same index as std::lower_bound / upper_bound.
+template <typename After>
+int firstAfter(const double* c, int n, int guess, After after) {
+  int i = guess;
+  const auto before = [&](double x) { return !after(x); };
+  if (after(c[i])) {
+    for (int s = 0; s < 4; ++s, --i)
+      if (i == 0 || !after(c[i - 1])) return i;
+    return int(std::partition_point(c, c + i, before) - c);
+  }
+  for (int s = 0; s < 4; ++s) {
+    ++i;
+    if (i == n || after(c[i])) return i;
+  }
+  return int(std::partition_point(c + i, c + n, before) - c);
 }
+
+/// One axis of the lattice, searched from a guess by the average spacing.
+struct AxisSearch {
+  const double* c = nullptr;
+  int nodes = 0;
+  double c0 = 0, inverseSpacing = 0;
+  AxisSearch(const Lattice& L, int axis)
+      : c(L.coords(axis).data()),
+        nodes(L.nodeCount(axis)),
+        c0(c[0]),
+        inverseSpacing(double(nodes - 1) / (c[nodes - 1] - c[0])) {}
+  int guess(double x) const {
+    const double g = (x - c0) * inverseSpacing;
+    if (!(g > 0)) return 0;
+    if (g >= double(nodes - 1)) return nodes - 1;
+    return int(g);
+  }
+  /// Cell range [lo, hi] overlapped by the closed interval [a, b] (clamped): cells i with
+  /// c[i] <= b and c[i+1] >= a (closed, so touching counts).
+  std::pair<int, int> cellRange(double a, double b) const {
+    const int lo = firstAfter(c, nodes, guess(a), [a](double x) { return !(x < a); }) - 1;
+    const int hi = firstAfter(c, nodes, guess(b), [b](double x) { return b < x; }) - 1;
+    return {std::clamp(lo, 0, nodes - 2), std::clamp(hi, 0, nodes - 2)};
+  }
+};
 
 double relativeMargin(const Vec3& lo, const Vec3& hi) {
   const double scale = std::max(
       {std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x), std::abs(hi.y), std::abs(hi.z)});
   const Vec3 e = hi - lo;
   return 1e-9 * std::max({e.x, e.y, e.z}) + 4e-16 * scale;
+}
+
+constexpr std::size_t kBlock = 4096;  ///< triangles per parallel task
+
+/// Per axis, what relativeMargin needs of each cell: its extent and its largest absolute
+/// coordinate (max is exact, so the margins are the same doubles as relativeMargin's).
+struct CellMargins {
+  std::vector<double> extent[3], absMax[3];
+  AxisSearch axis[3];
+  explicit CellMargins(const Lattice& L) : axis{AxisSearch(L, 0), AxisSearch(L, 1), AxisSearch(L, 2)} {
+    for (int a = 0; a < 3; ++a) {
+      const auto& c = L.coords(a);
+      for (std::size_t i = 0; i + 1 < c.size(); ++i) {
+        extent[a].push_back(c[i + 1] - c[i]);
+        absMax[a].push_back(std::max(std::abs(c[i]), std::abs(c[i + 1])));
+      }
+    }
+  }
+};
+
+/// Calls emit(cellId) for every cell the builder lists triangle `t` in, by ascending cell id.
+template <typename Emit>
+void forEachCandidateCell(const Lattice& L, const CellMargins& cm, const SurfaceTriangle& t,
+                          IndexBuilder builder, Emit&& emit) {
+  const Vec3 lo = cwiseMin(t.v0, cwiseMin(t.v1, t.v2));
+  const Vec3 hi = cwiseMax(t.v0, cwiseMax(t.v1, t.v2));
+  const double m = relativeMargin(lo, hi);
+  int r[3][2];
+  for (int a = 0; a < 3; ++a) {
+    const auto [l, h] = cm.axis[a].cellRange(lo[std::size_t(a)] - m, hi[std::size_t(a)] + m);
+    r[a][0] = l;
+    r[a][1] = h;
+  }
+  const double* cx = L.coords(0).data();
+  const double* cy = L.coords(1).data();
+  const double* cz = L.coords(2).data();
+  const std::size_t nx = std::size_t(L.cellCount(0)), ny = std::size_t(L.cellCount(1));
+  for (int k = r[2][0]; k <= r[2][1]; ++k)
+    for (int j = r[1][0]; j <= r[1][1]; ++j) {
+      const std::size_t row = nx * (std::size_t(j) + ny * std::size_t(k));
+      if (builder != IndexBuilder::Exact) {
+        for (int i = r[0][0]; i <= r[0][1]; ++i) emit(std::uint64_t(row + std::size_t(i)));
+        continue;
+      }
+      const double extJK = std::max(cm.extent[1][std::size_t(j)], cm.extent[2][std::size_t(k)]);
+      const double absJK = std::max(cm.absMax[1][std::size_t(j)], cm.absMax[2][std::size_t(k)]);
+      for (int i = r[0][0]; i <= r[0][1]; ++i) {
+        // relativeMargin(cell lo, cell hi), from the tables.
+        const double bm = 1e-9 * std::max(cm.extent[0][std::size_t(i)], extJK) +
+                          4e-16 * std::max(cm.absMax[0][std::size_t(i)], absJK);
+        const Vec3 blo{cx[i] - bm, cy[j] - bm, cz[k] - bm};
+        const Vec3 bhi{cx[i + 1] + bm, cy[j + 1] + bm, cz[k + 1] + bm};
+        if (triangleOverlapsBox(t.v0, t.v1, t.v2, blo, bhi)) emit(std::uint64_t(row + std::size_t(i)));
+      }
+    }
+}
+
+/// The blocks' vectors one after the other (each freed once copied).
+template <typename T>
+std::vector<T> concatenate(std::vector<std::vector<T>>& parts) {
+  std::size_t total = 0;
+  for (const auto& v : parts) total += v.size();
+  std::vector<T> all;
+  all.reserve(total);
+  for (auto& v : parts) {
+    all.insert(all.end(), v.begin(), v.end());
+    std::vector<T>().swap(v);
+  }
+  return all;
+}
+
+constexpr std::size_t kChunk = std::size_t(1) << 18;  ///< keys per parallel radix task
+
+/// One stable counting pass over `parts` (in order) by bits [shift, shift + passBits), into
+/// `out`. The parts are grouped into runs of about kChunk keys, counted and scattered in
+/// parallel; a run's share of each bucket follows the runs before it, so the result is the one
+/// stable order whatever the grouping or the number of threads.
+void radixPass(const std::vector<std::span<const std::uint64_t>>& parts, std::uint64_t* out, int shift,
+               int passBits) {
+  const std::size_t buckets = std::size_t(1) << passBits;
+  const std::uint64_t mask = buckets - 1;
+  std::vector<std::size_t> runStart{0};
+  std::size_t inRun = 0;
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    inRun += parts[p].size();
+    if (inRun >= kChunk) {
+      runStart.push_back(p + 1);
+      inRun = 0;
+    }
+  }
+  if (runStart.back() != parts.size()) runStart.push_back(parts.size());
+  const std::size_t runs = runStart.size() - 1;
+  std::vector<std::uint32_t> counts(runs * buckets, 0);
+  tbb::parallel_for(std::size_t(0), runs, [&](std::size_t r) {
+    std::uint32_t* count = counts.data() + r * buckets;
+    for (std::size_t p = runStart[r]; p < runStart[r + 1]; ++p)
+      for (const std::uint64_t k : parts[p]) ++count[(k >> shift) & mask];
+  });
+  std::uint32_t sum = 0;  // exclusive prefix over (bucket, run), bucket-major
+  for (std::size_t b = 0; b < buckets; ++b)
+    for (std::size_t r = 0; r < runs; ++r) {
+      const std::uint32_t k = counts[r * buckets + b];
+      counts[r * buckets + b] = sum;
+      sum += k;
+    }
+  tbb::parallel_for(std::size_t(0), runs, [&](std::size_t r) {
+    std::uint32_t* next = counts.data() + r * buckets;
+    for (std::size_t p = runStart[r]; p < runStart[r + 1]; ++p)
+      for (const std::uint64_t k : parts[p]) out[next[(k >> shift) & mask]++] = k;
+  });
+}
+
+/// The blocks' packed keys (cell << 32 | triangle, blocks in triangle order) stably sorted by
+/// the cell's low `bits` bits: LSD radix in passes of up to 12 bits, the first straight from the
+/// blocks (freed after it).
+struct SortedKeys {
+  std::unique_ptr<std::uint64_t[]> keys;  ///< default-initialised: every entry is written once
+  std::size_t size = 0;
+};
+
+SortedKeys sortByCell(std::vector<std::vector<std::uint64_t>>& blocks, int bits) {
+  std::size_t n = 0;
+  for (const auto& b : blocks) n += b.size();
+  bits = std::max(bits, 1);
+  const int passes = (bits + 11) / 12, passBits = (bits + passes - 1) / passes;
+  SortedKeys a{std::unique_ptr<std::uint64_t[]>(new std::uint64_t[n]), n};
+  adviseHugePages(a.keys.get(), n * sizeof(std::uint64_t));
+  std::unique_ptr<std::uint64_t[]> b;
+  std::vector<std::span<const std::uint64_t>> parts;
+  for (const auto& block : blocks) parts.emplace_back(block);
+  radixPass(parts, a.keys.get(), 32, passBits);
+  std::vector<std::vector<std::uint64_t>>().swap(blocks);
+  for (int pass = 1; pass < passes; ++pass) {
+    if (!b) {
+      b.reset(new std::uint64_t[n]);
+      adviseHugePages(b.get(), n * sizeof(std::uint64_t));
+    }
+    parts.clear();
+    for (std::size_t p = 0; p < n; p += kChunk) parts.emplace_back(a.keys.get() + p, std::min(kChunk, n - p));
+    radixPass(parts, b.get(), 32 + pass * passBits, std::min(passBits, bits - pass * passBits));
+    a.keys.swap(b);
+  }
+  return a;
+}
+
+/// Builds the CSR arrays from `n` pairs sorted by (cell, triangle).
+template <typename CellOf, typename TriangleOf>
+void fillCsr(std::size_t n, CellOf&& cellOf, TriangleOf&& triangleOf, std::vector<std::uint64_t>& cells,
+             std::vector<std::uint32_t>& offsets, std::vector<std::uint32_t>& triangles) {
+  std::size_t occupied = 0;
+  for (std::size_t p = 0; p < n; ++p) occupied += p == 0 || cellOf(p) != cellOf(p - 1);
+  reserveHuge(cells, occupied);
+  reserveHuge(offsets, occupied + 1);
+  resizeHuge(triangles, n);
+  for (std::size_t p = 0; p < n; ++p) {
+    const std::uint64_t cell = cellOf(p);
+    if (p == 0 || cell != cellOf(p - 1)) {
+      cells.push_back(cell);
+      offsets.push_back(std::uint32_t(p));
+    }
+    triangles[p] = triangleOf(p);
+  }
+  offsets.push_back(std::uint32_t(n));
 }
 }  // namespace
 
@@ -43,60 +244,48 @@ SurfaceIndex SurfaceIndex::build(const SurfaceSet& surfaces, const IndexGrid& gr
     index.m_stats.entries = tris.size();
     index.m_stats.maxListSize = tris.size();
   } else {
-    // Candidate (cell, triangle) pairs, in parallel over blocks of triangles; sorting the pairs
-    // (a total order: each pair is unique) makes the index independent of the thread count.
-    using Pair = std::pair<std::uint64_t, std::uint32_t>;
-    constexpr std::size_t kBlock = 4096;
+    // Candidate (cell, triangle) pairs, in parallel over fixed blocks of triangles. Each block
+    // lists its pairs by ascending triangle, so the blocks in order list them by triangle; a
+    // stable sort by cell then orders them by (cell, triangle), which is the one total order
+    // of the pairs: the index does not depend on the thread count.
     const std::size_t blocks = (tris.size() + kBlock - 1) / kBlock;
-    std::vector<std::vector<Pair>> blockPairs(blocks);
-    tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
-      std::vector<Pair>& out = blockPairs[b];
-      out.reserve(kBlock * 4);
-      const std::size_t end = std::min(tris.size(), (b + 1) * kBlock);
-      for (std::size_t ti = b * kBlock; ti < end; ++ti) {
-        const SurfaceTriangle& t = tris[ti];
-        const Vec3 lo = cwiseMin(t.v0, cwiseMin(t.v1, t.v2));
-        const Vec3 hi = cwiseMax(t.v0, cwiseMax(t.v1, t.v2));
-        const double m = relativeMargin(lo, hi);
-        int r[3][2];
-        for (int a = 0; a < 3; ++a) {
-          const auto [l, h] = cellRange(L, a, lo[std::size_t(a)] - m, hi[std::size_t(a)] + m);
-          r[a][0] = l;
-          r[a][1] = h;
-        }
-        for (int k = r[2][0]; k <= r[2][1]; ++k)
-          for (int j = r[1][0]; j <= r[1][1]; ++j)
-            for (int i = r[0][0]; i <= r[0][1]; ++i) {
-              if (builder == IndexBuilder::Exact) {
-                Vec3 blo{L.coord(0, i), L.coord(1, j), L.coord(2, k)};
-                Vec3 bhi{L.coord(0, i + 1), L.coord(1, j + 1), L.coord(2, k + 1)};
-                const double bm = relativeMargin(blo, bhi);
-                blo -= Vec3{bm, bm, bm};
-                bhi += Vec3{bm, bm, bm};
-                if (!triangleOverlapsBox(t.v0, t.v1, t.v2, blo, bhi)) continue;
-              }
-              out.emplace_back(L.cellId({i, j, k}), std::uint32_t(ti));
-            }
-      }
-    });
-    std::size_t total = 0;
-    for (const auto& v : blockPairs) total += v.size();
-    std::vector<Pair> pairs;
-    pairs.reserve(total);
-    for (auto& v : blockPairs) {
-      pairs.insert(pairs.end(), v.begin(), v.end());
-      std::vector<Pair>().swap(v);
+    const CellMargins margins(L);
+    if (L.totalCells() <= (std::uint64_t(1) << 32)) {
+      // Packed keys (cell << 32 | triangle), radix-sorted on the cell bits only.
+      std::vector<std::vector<std::uint64_t>> blockKeys(blocks);
+      tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
+        std::vector<std::uint64_t>& out = blockKeys[b];
+        out.reserve(kBlock * 4);
+        const std::size_t end = std::min(tris.size(), (b + 1) * kBlock);
+        for (std::size_t ti = b * kBlock; ti < end; ++ti)
+          forEachCandidateCell(L, margins, tris[ti], builder,
+                               [&](std::uint64_t cell) { out.push_back(cell << 32 | std::uint64_t(ti)); });
+      });
+      int bits = 0;
+      while (bits < 32 && (std::uint64_t(1) << bits) < L.totalCells()) ++bits;
+      const SortedKeys sorted = sortByCell(blockKeys, bits);
+      const std::uint64_t* keys = sorted.keys.get();
+      fillCsr(
+          sorted.size, [&](std::size_t p) { return keys[p] >> 32; },
+          [&](std::size_t p) { return std::uint32_t(keys[p]); }, index.m_cells, index.m_offsets,
+          index.m_triangles);
+    } else {
+      using Pair = std::pair<std::uint64_t, std::uint32_t>;
+      std::vector<std::vector<Pair>> blockPairs(blocks);
+      tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
+        std::vector<Pair>& out = blockPairs[b];
+        out.reserve(kBlock * 4);
+        const std::size_t end = std::min(tris.size(), (b + 1) * kBlock);
+        for (std::size_t ti = b * kBlock; ti < end; ++ti)
+          forEachCandidateCell(L, margins, tris[ti], builder,
+                               [&](std::uint64_t cell) { out.emplace_back(cell, std::uint32_t(ti)); });
+      });
+      std::vector<Pair> pairs = concatenate(blockPairs);
+      tbb::parallel_sort(pairs.begin(), pairs.end());
+      fillCsr(
+          pairs.size(), [&](std::size_t p) { return pairs[p].first; },
+          [&](std::size_t p) { return pairs[p].second; }, index.m_cells, index.m_offsets, index.m_triangles);
     }
-    tbb::parallel_sort(pairs.begin(), pairs.end());
-    index.m_triangles.reserve(pairs.size());
-    for (std::size_t p = 0; p < pairs.size(); ++p) {
-      if (p == 0 || pairs[p].first != pairs[p - 1].first) {
-        index.m_cells.push_back(pairs[p].first);
-        index.m_offsets.push_back(std::uint32_t(index.m_triangles.size()));
-      }
-      index.m_triangles.push_back(pairs[p].second);
-    }
-    index.m_offsets.push_back(std::uint32_t(index.m_triangles.size()));
     index.m_stats.occupiedCells = index.m_cells.size();
     index.m_stats.entries = index.m_triangles.size();
     for (std::size_t c = 0; c + 1 < index.m_offsets.size(); ++c)
