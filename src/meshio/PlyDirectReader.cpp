@@ -9,14 +9,11 @@
 #include <limits>
 #include <utility>
 
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "base/FileBytes.h"
 #include "base/HugePages.h"
 #include "meshio/PlyHeader.h"
 
@@ -177,42 +174,6 @@ bool readFaces(const Layout& l, const char* at, const char* end, PolygonSoup& so
                                     : byIndex.template operator()<std::int32_t>();
 }
 
-/// The whole file, mapped read-only (pages read ahead), or read into memory where mapping fails.
-class FileBytes {
- public:
-  FileBytes(const fs::path& file, std::uint64_t size) : m_size(std::size_t(size)) {
-    if (m_size == 0) return;
-    const int fd = ::open(file.c_str(), O_RDONLY);
-    if (fd < 0) return;
-    struct stat st {};
-    if (::fstat(fd, &st) != 0 || std::uint64_t(st.st_size) != size) {  // changed since sized
-      ::close(fd);
-      return;
-    }
-    void* p = ::mmap(nullptr, m_size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-    ::close(fd);
-    if (p != MAP_FAILED) {
-      m_mapped = static_cast<const char*>(p);
-      return;
-    }
-    std::ifstream in(file, std::ios::binary);
-    m_copy.resize(m_size);
-    if (!in.read(m_copy.data(), std::streamsize(m_size))) m_copy.clear();
-  }
-  ~FileBytes() {
-    if (m_mapped) ::munmap(const_cast<char*>(m_mapped), m_size);
-  }
-  FileBytes(const FileBytes&) = delete;
-  FileBytes& operator=(const FileBytes&) = delete;
-  /// Null when the file could not be read whole.
-  const char* data() const { return m_mapped ? m_mapped : (m_copy.empty() ? nullptr : m_copy.data()); }
-
- private:
-  std::size_t m_size;
-  const char* m_mapped = nullptr;
-  std::vector<char> m_copy;
-};
-
 }  // namespace
 
 bool isClosedOrientedManifold(const PolygonSoup& soup) {
@@ -285,17 +246,23 @@ std::optional<PolygonSoup> readPlyDirect(const fs::path& file) {
   }
   if (!layout) return std::nullopt;
   const Layout& l = *layout;
-  std::error_code ec;
-  const std::uint64_t size = fs::file_size(file, ec);
-  if (ec || size < l.bodyOffset) return std::nullopt;
+  // Read, not mapped: a mapped file truncated in place meanwhile would kill us with SIGBUS
+  // (base/FileBytes.h). A file that changed since its header was parsed reads short or long
+  // and fails the size checks below; OpenMesh's route then reports it.
+  std::optional<FileBytes> bytes;
+  try {
+    bytes.emplace(file, "a .ply file");
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  const std::uint64_t size = bytes->bytes().size();
+  if (size < l.bodyOffset) return std::nullopt;
   const std::uint64_t bodyBytes = size - l.bodyOffset;
   // The smallest body the counts need (as the pre-check's checkCounts).
   const std::uint64_t vertexBytes = l.vertices * l.vertexBytes;
   if (vertexBytes + l.faces * ply::sizeOf(l.countType) > bodyBytes) return std::nullopt;
 
-  const FileBytes bytes(file, size);
-  if (!bytes.data()) return std::nullopt;
-  const char* body = bytes.data() + l.bodyOffset;
+  const char* body = bytes->bytes().data() + l.bodyOffset;
   PolygonSoup soup;
   soup.format = "PLY";
   if (!readVertices(l, body, soup.positions)) return std::nullopt;

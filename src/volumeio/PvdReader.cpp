@@ -10,7 +10,7 @@
 
 #include "base/Error.h"
 #include "base/FormatNumber.h"
-#include "volumeio/FileBytes.h"
+#include "base/FileBytes.h"
 #include "volumeio/VtkText.h"
 #include "volumeio/VtrXml.h"
 
@@ -65,7 +65,7 @@ Located parseDataSet(const detail::XmlSource& src, const detail::XmlElement& e,
 }  // namespace
 
 std::vector<PvdEntry> readPvd(const std::filesystem::path& file) {
-  const detail::FileBytes bytes(file, "a .pvd file");
+  const FileBytes bytes(file, "a .pvd file");
   const detail::XmlSource src(bytes.bytes(), file);
   if (detail::trimmed(bytes.bytes()).empty())
     src.fail("the file is empty; expected a ParaView collection (.pvd)");

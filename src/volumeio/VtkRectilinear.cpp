@@ -6,7 +6,7 @@
 
 #include "base/Error.h"
 #include "volumeio/CellToNodes.h"
-#include "volumeio/FileBytes.h"
+#include "base/FileBytes.h"
 #include "volumeio/NodeCoordinates.h"
 #include "volumeio/VtkRectilinearParser.h"
 #include "volumeio/VtkText.h"
@@ -229,7 +229,7 @@ void RectilinearParser::expectTokens(const Tokens& t, std::size_t n, const char*
 }  // namespace detail
 
 ScalarField readVtkRectilinear(const std::filesystem::path& file, const std::string& arrayName) {
-  const detail::FileBytes bytes(file, "a .vtk file");
+  const FileBytes bytes(file, "a .vtk file");
   return detail::RectilinearParser(file, bytes.bytes(), arrayName).parse();
 }
 

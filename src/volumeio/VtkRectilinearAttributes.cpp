@@ -1,7 +1,8 @@
 // Legacy VTK attribute sections (POINT_DATA / CELL_DATA): selecting the wanted point array
 // and stepping over every other kind of array.
 #include "base/Error.h"
-#include "volumeio/FileBytes.h"
+#include "base/FileBytes.h"
+#include "base/HugePages.h"
 #include "volumeio/VtkRectilinearParser.h"
 #include "volumeio/VtkText.h"
 

@@ -7,7 +7,7 @@
 
 #include "base/Error.h"
 #include "volumeio/CellToNodes.h"
-#include "volumeio/FileBytes.h"
+#include "base/FileBytes.h"
 #include "volumeio/NodeCoordinates.h"
 #include "volumeio/VtkText.h"
 #include "volumeio/VtrDataArray.h"
@@ -300,7 +300,7 @@ class VtrParser {
 }  // namespace detail
 
 ScalarField readVtr(const std::filesystem::path& file, const std::string& arrayName) {
-  const detail::FileBytes bytes(file, "a .vtr file");
+  const FileBytes bytes(file, "a .vtr file");
   return detail::VtrParser(file, bytes.bytes(), arrayName).parse();
 }
 

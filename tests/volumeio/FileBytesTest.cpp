@@ -1,6 +1,6 @@
 // FileBytes: the bytes of any file, read into memory; its messages name the file and what the
 // caller expected, never a format of its own.
-#include "volumeio/FileBytes.h"
+#include "base/FileBytes.h"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,7 +15,6 @@
 namespace voxsurf {
 namespace {
 
-using detail::FileBytes;
 using test::expectInputError;
 using test::testDir;
 using test::writeFile;

@@ -1,7 +1,6 @@
-#include "volumeio/FileBytes.h"
+#include "base/FileBytes.h"
 
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -12,8 +11,9 @@
 #include <system_error>
 
 #include "base/Error.h"
+#include "base/HugePages.h"
 
-namespace voxsurf::detail {
+namespace voxsurf {
 
 namespace {
 struct Fd {
@@ -71,16 +71,5 @@ FileBytes::FileBytes(const std::filesystem::path& file, std::string_view kind) {
   }
 }
 
-void adviseHugePages(void* data, std::size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t kHuge = std::uintptr_t(1) << 21;
-  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
-  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
-  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-  (void)data;
-  (void)bytes;
-#endif
-}
 
-}  // namespace voxsurf::detail
+}  // namespace voxsurf

@@ -1,5 +1,5 @@
 #pragma once
-// Internal to volumeio: a whole input file as read-only bytes, read into memory.
+// A whole input file as read-only bytes, read into memory (the volume and mesh readers).
 //
 // The file is read, not memory-mapped: a mapped file that another process truncates in place
 // (a simulation rewriting its output, a copy still in progress) kills the reader with SIGBUS
@@ -12,7 +12,7 @@
 #include <memory>
 #include <string_view>
 
-namespace voxsurf::detail {
+namespace voxsurf {
 
 class FileBytes {
  public:
@@ -30,8 +30,5 @@ class FileBytes {
   std::size_t m_size = 0;
 };
 
-/// Asks the OS to back [data, data + bytes) with huge pages (Linux; a no-op elsewhere). Call on
-/// freshly reserved, not yet touched memory: it makes the first touch of big arrays far cheaper.
-void adviseHugePages(void* data, std::size_t bytes);
 
-}  // namespace voxsurf::detail
+}  // namespace voxsurf
