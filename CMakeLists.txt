@@ -10,7 +10,9 @@ endif()
 
 option(VOXSURF_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(VOXSURF_BUILD_BENCHMARKS "Build the benchmarks" ON)
-option(VOXSURF_SANITIZE "Build with ASan + UBSan" OFF)
+# VOXSURF_SANITIZE: sanitizers for every target, as -fsanitize takes them (ON = address,undefined);
+# UBSan never recovers, so a finding fails the test that hit it (docs/sanitizers.md).
+set(VOXSURF_SANITIZE "OFF" CACHE STRING "Sanitizers, e.g. address,undefined (ON = address,undefined; OFF = none)")
 option(VOXSURF_FUZZ "Build the libFuzzer targets in fuzz/ (clang; every library instrumented)" OFF)
 
 include(cmake/VoxsurfModule.cmake)
@@ -51,17 +53,28 @@ endif()
 # Warnings as an INTERFACE target so every module and test shares them.
 add_library(voxsurf_warnings INTERFACE)
 target_compile_options(voxsurf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
+# Sanitizers. The fuzz targets need ASan + UBSan too, so VOXSURF_FUZZ implies them; one clang
+# build with VOXSURF_FUZZ=ON and the tests on serves both the fuzz runs and the sanitized test
+# suite (.ci/run, docs/sanitizers.md).
+set(voxsurf_sanitizers "")
+if(VOXSURF_SANITIZE STREQUAL "ON")
+  set(voxsurf_sanitizers "address,undefined")
+elseif(VOXSURF_SANITIZE)
+  set(voxsurf_sanitizers "${VOXSURF_SANITIZE}")
+endif()
+if(VOXSURF_FUZZ AND NOT voxsurf_sanitizers)
+  set(voxsurf_sanitizers "address,undefined")
+endif()
 if(VOXSURF_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "VOXSURF_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  target_compile_options(voxsurf_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
-                                                    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  target_link_options(voxsurf_warnings INTERFACE -fsanitize=address,undefined)
+  target_compile_options(voxsurf_warnings INTERFACE -fsanitize=fuzzer-no-link)
 endif()
-if(VOXSURF_SANITIZE)
-  target_compile_options(voxsurf_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
-  target_link_options(voxsurf_warnings INTERFACE -fsanitize=address,undefined)
+if(voxsurf_sanitizers)
+  target_compile_options(voxsurf_warnings INTERFACE -fsanitize=${voxsurf_sanitizers}
+                                                    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(voxsurf_warnings INTERFACE -fsanitize=${voxsurf_sanitizers})
 endif()
 
 # Modules in data-flow order. Each is src/<name>/ (one static library) with its tests in

@@ -27,6 +27,10 @@ InterpolatedVolume::InterpolatedVolume(std::shared_ptr<const Volume> a, std::sha
     throw InputError(
         "volume.interpolation: linear needs time steps on the same lattice and transform; these two "
         "steps differ (use 'hold' or 'nearest')");
+  if (m_a->piecewiseConstant() != m_b->piecewiseConstant())
+    throw InputError(
+        "volume.interpolation: linear needs time steps of one kind; one of these two steps is constant per "
+        "cell (volume.cell_data: constant) and the other is not (use 'hold' or 'nearest')");
 }
 
 std::unique_ptr<VolumeAccessor> InterpolatedVolume::makeAccessor() const {

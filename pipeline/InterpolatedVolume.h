@@ -17,6 +17,8 @@ class InterpolatedVolume : public Volume {
   const Lattice& lattice() const override { return m_a->lattice(); }
   const Affine3& worldToVolume() const override { return m_a->worldToVolume(); }
   std::unique_ptr<VolumeAccessor> makeAccessor() const override;
+  /// A blend of two cell-constant steps is constant per cell too.
+  bool piecewiseConstant() const override { return m_a->piecewiseConstant() || m_b->piecewiseConstant(); }
   bool loadCell(const CellIndex& c, CellData& out, VolumeAccessor* accessor) const override;
   bool loadCellValues(const CellIndex& c, float value[8], VolumeAccessor* accessor) const override;
   bool loadNodes(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,

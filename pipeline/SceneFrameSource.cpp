@@ -33,7 +33,10 @@ std::shared_ptr<const Volume> SceneFrameSource::loadStep(int step) {
   ++m_loads;
   std::shared_ptr<const Volume> volume;
   try {
-    volume = loadVolumeFile(f.file, v.grid, v.arrayName);
+    volume = loadVolumeFile(f.file, v.grid, v.arrayName, {v.cellData, v.cellDataGiven});
+  } catch (const CellDataMismatch& e) {
+    const std::string which = m_plan.steps.size() > 1 ? "time step " + std::to_string(step) + ": " : "";
+    throw InputError(v.cellDataLoc.where() + ": volume.cell_data: " + which + e.what());
   } catch (const InputError& e) {
     // "time step N" only where there are steps to tell apart.
     const std::string which = m_plan.steps.size() > 1 ? "time step " + std::to_string(step) + ": " : "";

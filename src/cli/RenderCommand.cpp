@@ -110,7 +110,8 @@ void describeWorkOfFirstStep(const Scene& scene, const AnimationPlan& plan) {
   const StepFile& f = plan.steps.at(std::size_t(plan.neededSteps.front()));
   std::shared_ptr<const Volume> volume;
   try {
-    volume = loadVolumeFile(f.file, scene.animation.volume->grid, scene.animation.volume->arrayName);
+    const AnimatedVolumeDesc& v = *scene.animation.volume;
+    volume = loadVolumeFile(f.file, v.grid, v.arrayName, {v.cellData, v.cellDataGiven});
   } catch (const InputError& e) {
     std::printf("work: unknown, the first step does not load (%s)\n", e.what());
     return;

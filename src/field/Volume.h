@@ -73,6 +73,12 @@ class Volume {
   /// cell; volumes override it with something faster. Thread-safe with per-thread accessors.
   virtual BlockRange blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,
                                 VolumeAccessor* accessor) const;
+  /// True when the field is constant over each cell (cell-centred data read with
+  /// `volume.cell_data: constant`, field/CellConstantField.h). The integrator then cuts every
+  /// ray at every cell face, so each piece lies in one cell and integrates its value exactly,
+  /// and never samples it from node arrays (the brick sampler): the 8 corners loadCell gives
+  /// belong to that cell only.
+  virtual bool piecewiseConstant() const { return false; }
   /// Trilinear value at a volume-space point (NaN outside the data).
   virtual float valueAt(const Vec3& volumePoint, VolumeAccessor* accessor) const = 0;
   virtual const std::string& name() const = 0;

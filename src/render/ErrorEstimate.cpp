@@ -9,6 +9,7 @@
 
 #include "base/Error.h"
 #include "render/RayIntegrator.h"
+#include "render/WorkEstimate.h"
 
 namespace voxsurf {
 
@@ -153,7 +154,7 @@ ErrorEstimate estimateError(const RenderScene& scene, const CameraDesc& camera,
 }
 
 StepChoiceResult chooseStep(const RenderScene& scene, const CameraDesc& camera,
-                            const RenderSettings& settings, double startStep) {
+                            const RenderSettings& settings, double startStep, int views) {
   const auto t0 = std::chrono::steady_clock::now();
   const ErrorControl& ec = settings.error;
   StepChoiceResult best;
@@ -163,15 +164,48 @@ StepChoiceResult chooseStep(const RenderScene& scene, const CameraDesc& camera,
     return best;
   }
   const double base = baseStep(scene, settings);
-  const double hMin = base / ec.sampleBudget, hMax = 16.0 * base;
+  const double budgetMin = base / ec.sampleBudget, hMax = 16.0 * base;
   const double target = ec.targetError;
   RenderSettings s = settings;
   s.stepScale = 1;  // every step tried is the step itself
+  // The work bound (render.max_samples) on every step tried: the finest step it allows, found by
+  // bisection (in log) on the work estimate, raises the budget's finest step.
+  const auto overBound = [&](double step) {
+    RenderSettings w = s;
+    w.step = step;
+    return !workBoundViolation(estimateWork(*scene.volume, w, views), w).empty();
+  };
+  double workMin = 0;  // 0: the bound allows every step in [budgetMin, hMax]
+  if (settings.maxSamples > 0 && overBound(budgetMin)) {
+    if (overBound(hMax)) {
+      const WorkEstimate w = [&] {
+        RenderSettings t = s;
+        t.step = hMax;
+        return estimateWork(*scene.volume, t, views);
+      }();
+      throw InputError("render.target_error " + num(target) + ": even the coarsest step it may choose, " +
+                       num(hMax) + " (16 x the base step " + num(base) + "), needs about " +
+                       num(w.samplesPerFrame) + " volume samples per frame, above render.max_samples " +
+                       num(settings.maxSamples) + "; raise render.max_samples (0: no bound) or render.step");
+    }
+    double lo = budgetMin, hi = hMax;  // over the bound at lo, within it at hi
+    for (int i = 0; i < 60 && hi > lo * (1 + 1e-9); ++i) {
+      const double mid = std::sqrt(lo * hi);
+      (overBound(mid) ? lo : hi) = mid;
+    }
+    workMin = hi;
+  }
+  const double hMin = std::max(budgetMin, workMin);
   double h = std::clamp(startStep > 0 ? startStep : base, hMin, hMax);
   double failedAt = 0;  // the finest step tried that missed the target (0: none)
   ErrorEstimate finest;
   for (int trial = 0; trial < 8; ++trial) {
     s.step = h;
+    if (settings.maxSamples > 0 && overBound(h))  // the work estimate is not monotonic in the step
+      throw InputError("render.target_error " + num(target) + ": the step " + num(h) +
+                       " the search reached needs more volume samples per frame than render.max_samples " +
+                       num(settings.maxSamples) + " allows; raise render.max_samples (0: no bound), "
+                       "render.target_error or lower render.sample_budget");
     const ErrorEstimate e = estimateError(scene, camera, s);
     ++best.trials;
     best.samples += e.samples;
@@ -199,6 +233,13 @@ StepChoiceResult chooseStep(const RenderScene& scene, const CameraDesc& camera,
   }
   best.seconds = since(t0);
   if (best.step > 0) return best;
+  if (workMin > budgetMin)
+    throw InputError("render.target_error " + num(target) + " (" + metricName(ec.metric) +
+                     ") cannot be met within render.max_samples " + num(settings.maxSamples) +
+                     ": the finest step it allows is " + num(workMin) + " (render.sample_budget " +
+                     num(ec.sampleBudget) + " would allow " + num(budgetMin) + "), and at step " + num(failedAt) +
+                     " the estimated " + metricName(ec.metric) + " is " + num(metricOf(finest, ec.metric)) +
+                     "; raise render.max_samples (0: no bound) or render.target_error");
   throw InputError("render.target_error " + num(target) + " (" + metricName(ec.metric) +
                    ") cannot be met within render.sample_budget " + num(ec.sampleBudget) + ": at step " +
                    num(failedAt) + " (the finest allowed is " + num(hMin) + " = " + num(base) + " / " +

@@ -68,8 +68,11 @@ struct StepChoiceResult {
 /// tried whose estimate is <= the target, aiming at half of it, within [base / sampleBudget,
 /// 16 base] (base = settings.step, or defaultStep). At most 8 steps are tried. Throws
 /// InputError naming render.target_error and render.sample_budget when even the finest allowed
-/// step misses the target, so an unmeetable target is a message, not a hang.
+/// step misses the target, so an unmeetable target is a message, not a hang. The work bound
+/// (settings.maxSamples, render/WorkEstimate.h, for a frame of `views` views) applies to every
+/// step tried: the finest step it allows raises the budget's, and a target that needs a finer one
+/// is an InputError naming render.max_samples.
 StepChoiceResult chooseStep(const RenderScene& scene, const CameraDesc& camera,
-                            const RenderSettings& settings, double startStep = 0);
+                            const RenderSettings& settings, double startStep = 0, int views = 1);
 
 }  // namespace voxsurf

@@ -37,7 +37,7 @@ double defaultStep(const Volume& volume) { return chooseDefaultStep(volume).step
 
 std::shared_ptr<const BrickTable> makeBrickTable(const RenderScene& scene, const RenderSettings& settings) {
   if (!scene.volume || !scene.transferFunction.anyOpacity() || settings.sampling != Sampling::Lattice ||
-      BrickTable::bricksFor(scene.volume->lattice()) > BrickTable::kMaxBricks)
+      scene.volume->piecewiseConstant() || BrickTable::bricksFor(scene.volume->lattice()) > BrickTable::kMaxBricks)
     return nullptr;
   return std::make_shared<BrickTable>(*scene.volume, scene.transferFunction, settings.skipEmpty,
                                       scene.accel->grid, scene.accel->index);
@@ -50,7 +50,8 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
     m_volumeVisible = scene.transferFunction.anyOpacity();
     m_needGradient = scene.transferFunction.hasIsoContours() || scene.volumeShading.enabled;
   }
-  if (settings.sampling == Sampling::Lattice && m_volumeVisible)
+  // A piecewise-constant volume is cut at every cell face (the CellPieces walk), never sampled from nodes.
+  if (settings.sampling == Sampling::Lattice && m_volumeVisible && !scene.volume->piecewiseConstant())
     m_bricks = scene.bricks ? scene.bricks : makeBrickTable(scene, settings);
   if (m_bricks) {
     // Cells narrower than the step along an axis (world units) get their faces cut.

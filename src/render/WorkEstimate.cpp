@@ -74,7 +74,8 @@ WorkEstimate estimateWork(const Volume& volume, const RenderSettings& settings, 
     if (n < 1) continue;
     for (int i = 0; i < n; ++i) {
       const double width = (lattice.coord(a, i + 1) - lattice.coord(a, i)) * scale;
-      if (settings.sampling == Sampling::CellPieces || width < w.step) w.cutCells += 1;
+      if (settings.sampling == Sampling::CellPieces || volume.piecewiseConstant() || width < w.step)
+        w.cutCells += 1;
       if (width < w.narrowest) {
         w.narrowest = width;
         w.narrowestAxis = a;

@@ -15,6 +15,7 @@
 #include "base/Vec3.h"
 #include "meshio/Transform.h"
 #include "shading/Material.h"
+#include "volumeio/RectilinearVolume.h"
 
 namespace voxsurf {
 
@@ -55,6 +56,12 @@ struct AnimatedVolumeDesc {
   std::optional<Format> format;
   std::string grid;                ///< VDB grid name; empty: the first float grid
   std::string arrayName;           ///< VTK array name; empty: the first scalar array
+  /// `volume.cell_data`: what a VTK file's cell-centred array becomes (nodes: averaged to the
+  /// nodes, the default; constant: constant per cell). Given (cellDataGiven), a file whose array
+  /// is point data is refused at load, with cellDataLoc.
+  CellDataMode cellData = CellDataMode::Nodes;
+  bool cellDataGiven = false;
+  SceneFileLocation cellDataLoc;
   double firstStepTime = 0;        ///< Sequence: scene time of the first file found, seconds
   double stepIntervalSeconds = 0;  ///< Sequence: seconds between files; 0: one file per frame (1 / fps)
   Interpolation interpolation = Interpolation::Hold;  ///< between steps

@@ -50,6 +50,16 @@ void readNames(const ParseContext& ctx, MapReader& r, const VolumeDesc& d, const
     }
     s.arrayName = readString(ctx, *array);
   }
+  if (auto cellData = r.find("cell_data")) {
+    if (s.format == Series::Format::Vdb) {
+      ctx.fail(cellData->keyLoc, "volume.cell_data applies only to the cell data of VTK files (.vtk, .vtr), and " +
+                                     describeSource(d, written, *s.format) +
+                                     ", whose grids have values on their voxels' nodes; remove volume.cell_data");
+    }
+    s.cellData = CellDataMode(readEnumIndex(ctx, *cellData, {"nodes", "constant"}));
+    s.cellDataGiven = true;
+    s.cellDataLoc = locate(ctx, cellData->keyLoc);
+  }
 }
 
 /// The time-series keys, each refused where it has no meaning.

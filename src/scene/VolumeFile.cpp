@@ -8,8 +8,7 @@
 
 #include "vdb/VdbIo.h"
 #include "base/Error.h"
-#include "volumeio/VtkRectilinear.h"
-#include "volumeio/VtrReader.h"
+#include "volumeio/RectilinearVolume.h"
 
 namespace voxsurf {
 
@@ -38,15 +37,22 @@ std::size_t vdbGridBytes(const std::filesystem::path& file, const std::string& g
 }  // namespace
 
 std::shared_ptr<const Volume> loadVolumeFile(const std::filesystem::path& file, const std::string& grid,
-                                             const std::string& array) {
+                                             const std::string& array, CellDataChoice cellData) {
   const std::string ext = lowerExtension(file);
-  if (ext == ".vdb") return loadVdbVolume(file, grid);
-  if (ext == ".vtr") return std::make_shared<ScalarField>(readVtr(file, array));
+  if (ext == ".vdb") {
+    if (cellData.given)
+      throw CellDataMismatch(file.string() +
+                             ": is an OpenVDB file, whose grids have values on their voxels' nodes, and "
+                             "volume.cell_data applies only to the cell data of VTK files (.vtk, .vtr); "
+                             "remove volume.cell_data");
+    return loadVdbVolume(file, grid);
+  }
   if (ext == ".pvd")
     throw InputError(file.string() +
                      ": is a ParaView collection (.pvd) of time steps, not one volume; give it as "
                      "volume.pvd, or give one of its data files here");
-  return std::make_shared<ScalarField>(readVtkRectilinear(file, array));
+  return readRectilinearVolume(file, ext == ".vtr" ? RectilinearFormat::Vtr : RectilinearFormat::LegacyVtk, array,
+                               cellData.mode, cellData.given);
 }
 
 std::size_t estimateVolumeBytes(const std::filesystem::path& file, const std::string& grid) {

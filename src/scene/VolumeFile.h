@@ -9,14 +9,23 @@
 #include <string>
 
 #include "field/Volume.h"
+#include "volumeio/RectilinearVolume.h"
 
 namespace voxsurf {
 
+/// The scene's volume.cell_data for loadVolumeFile: what a VTK file's cell-centred array becomes,
+/// and whether the scene gave the key (then a file without cell data is refused).
+struct CellDataChoice {
+  CellDataMode mode = CellDataMode::Nodes;
+  bool given = false;
+};
+
 /// Loads one volume file by its extension (case-insensitive). `grid` names the VDB grid (empty:
-/// the first float grid), `array` the VTK array (empty: the first scalar array). Throws
-/// InputError naming the file.
+/// the first float grid), `array` the VTK array (empty: the first scalar array), `cellData` what
+/// a VTK file's cell data becomes. Throws InputError naming the file; CellDataMismatch when
+/// cellData is given for a .vdb or a VTK file whose array is point data.
 std::shared_ptr<const Volume> loadVolumeFile(const std::filesystem::path& file, const std::string& grid,
-                                             const std::string& array);
+                                             const std::string& array, CellDataChoice cellData = {});
 
 /// Resident bytes a loaded volume will take, estimated without reading its data: for .vdb the
 /// grid's own `file_mem_bytes` metadata (what OpenVDB recorded when it wrote the grid), for VTK

@@ -31,4 +31,13 @@ std::vector<float> cellValuesToNodes(const std::array<int, 3>& nodes, const std:
   return out;
 }
 
+ScalarField nodeField(RectilinearArray&& array) {
+  if (array.cells) {
+    const std::array<int, 3> nodes{array.lattice.nodeCount(0), array.lattice.nodeCount(1),
+                                   array.lattice.nodeCount(2)};
+    array.values = cellValuesToNodes(nodes, array.values);
+  }
+  return ScalarField(std::move(array.lattice), std::move(array.values), std::move(array.name));
+}
+
 }  // namespace voxsurf::detail

@@ -6,11 +6,31 @@
 // all NaN is NaN. A constant field stays exact; a linear one is exact at the interior nodes of
 // a uniform grid, and first order in the cell width at boundary nodes and on non-uniform spacing.
 #include <array>
+#include <filesystem>
+#include <string>
 #include <vector>
+
+#include "field/ScalarField.h"
 
 namespace voxsurf::detail {
 
 /// `cells` holds (nx-1)(ny-1)(nz-1) values, x fastest, for a lattice of `nodes` = {nx, ny, nz}.
 std::vector<float> cellValuesToNodes(const std::array<int, 3>& nodes, const std::vector<float>& cells);
+
+/// The array a rectilinear-grid reader selected, before it becomes a volume: point values
+/// (lattice.totalNodes()) or cell values (lattice.totalCells(), `cells`).
+struct RectilinearArray {
+  Lattice lattice;
+  std::vector<float> values;
+  bool cells = false;
+  std::string name;
+};
+
+/// As a node field: cell values averaged to the nodes (cellValuesToNodes).
+ScalarField nodeField(RectilinearArray&& array);
+
+/// The readers' array before it becomes a volume (VtkRectilinear.cpp, VtrReader.cpp).
+RectilinearArray readVtkRectilinearArray(const std::filesystem::path& file, const std::string& arrayName);
+RectilinearArray readVtrArray(const std::filesystem::path& file, const std::string& arrayName);
 
 }  // namespace voxsurf::detail

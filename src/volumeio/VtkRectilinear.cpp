@@ -17,7 +17,7 @@ namespace {
 constexpr std::array<char, 3> kAxis{'x', 'y', 'z'};
 }  // namespace
 
-ScalarField RectilinearParser::parse() {
+RectilinearArray RectilinearParser::parse() {
   parsePreamble();
   for (;;) {
     const Tokens t = m_in.nextLineTokens();
@@ -46,8 +46,10 @@ ScalarField RectilinearParser::parse() {
     }
   }
   if (!m_selected && !m_cellValues.empty()) {
-    // Cell-centred data (finite-volume output), averaged to the nodes (CellToNodes.h).
-    m_values = cellValuesToNodes(m_dims, m_cellValues);
+    // Cell-centred data (finite-volume output): averaged to the nodes (CellToNodes.h) or
+    // constant per cell, as the caller chooses.
+    m_values = std::move(m_cellValues);
+    m_cells = true;
     m_selected = true;
     m_selectedName = m_cellName;
   }
@@ -187,10 +189,10 @@ void RectilinearParser::skipMetadataIfPresent() {
   skipMetadata();
 }
 
-ScalarField RectilinearParser::build() {
+RectilinearArray RectilinearParser::build() {
   try {
     Lattice lattice(std::move(m_coords[0]), std::move(m_coords[1]), std::move(m_coords[2]));
-    return ScalarField(std::move(lattice), std::move(m_values), m_selectedName);
+    return RectilinearArray{std::move(lattice), std::move(m_values), m_cells, m_selectedName};
   } catch (const InputError& e) {
     throw InputError(path() + ": " + e.what());
   }
@@ -228,9 +230,15 @@ void RectilinearParser::expectTokens(const Tokens& t, std::size_t n, const char*
 
 }  // namespace detail
 
+namespace detail {
+RectilinearArray readVtkRectilinearArray(const std::filesystem::path& file, const std::string& arrayName) {
+  const FileBytes bytes(file, "a .vtk file");
+  return RectilinearParser(file, bytes.bytes(), arrayName).parse();
+}
+}  // namespace detail
+
 ScalarField readVtkRectilinear(const std::filesystem::path& file, const std::string& arrayName) {
-  const detail::FileBytes bytes(file, "a .vtk file");
-  return detail::RectilinearParser(file, bytes.bytes(), arrayName).parse();
+  return detail::nodeField(detail::readVtkRectilinearArray(file, arrayName));
 }
 
 }  // namespace voxsurf

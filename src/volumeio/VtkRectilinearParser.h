@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "field/ScalarField.h"
+#include "volumeio/CellToNodes.h"
 #include "volumeio/VtkCursor.h"
 
 namespace voxsurf::detail {
@@ -23,7 +24,7 @@ class RectilinearParser {
  public:
   RectilinearParser(const std::filesystem::path& file, std::string_view text, std::string wanted)
       : m_in(text, file), m_wanted(std::move(wanted)) {}
-  ScalarField parse();
+  RectilinearArray parse();
 
  private:
   void parsePreamble();
@@ -40,7 +41,7 @@ class RectilinearParser {
   void skipMetadataIfPresent();
   void checkAfterSelection() const;
   [[noreturn]] void failNoArray() const;
-  ScalarField build();
+  RectilinearArray build();
 
   std::size_t parseCount(std::string_view token, const std::string& what) const;
   std::size_t multiply(std::size_t a, std::size_t b, const std::string& what) const;
@@ -63,6 +64,7 @@ class RectilinearParser {
   std::string m_selectedWhat;
   std::vector<float> m_values;
   std::vector<float> m_cellValues;  ///< the CELL_DATA array used when no point array is selected
+  bool m_cells = false;             ///< m_values holds m_cellValues (no point array selected)
   std::string m_cellName;
 };
 

@@ -26,7 +26,7 @@ class VtrParser {
   VtrParser(const std::filesystem::path& file, std::string_view text, std::string wanted)
       : m_src(text, file), m_wanted(std::move(wanted)) {}
 
-  ScalarField parse() {
+  RectilinearArray parse() {
     checkNotLegacy();
     m_doc = parseXml(m_src);
     const XmlElement& grid = parseFileElement();
@@ -49,12 +49,11 @@ class VtrParser {
             std::to_string(n[1]) + " x " + std::to_string(n[2]) + " = " + std::to_string(count) +
             (cells ? " cells" : " points")};
     std::vector<float> values = decoder.readFloats(req);
-    if (cells) values = cellValuesToNodes(m_dims, values);
     std::array<std::vector<double>, 3> coords = readCoordinates(piece, decoder);
     try {
       Lattice lattice(std::move(coords[0]), std::move(coords[1]), std::move(coords[2]));
-      return ScalarField(std::move(lattice), std::move(values),
-                         arrayName(array).empty() ? "scalars" : arrayName(array));
+      return RectilinearArray{std::move(lattice), std::move(values), cells,
+                              arrayName(array).empty() ? "scalars" : arrayName(array)};
     } catch (const InputError& e) {
       m_src.fail(e.what());
     }
@@ -299,9 +298,15 @@ class VtrParser {
 }  // namespace
 }  // namespace detail
 
+namespace detail {
+RectilinearArray readVtrArray(const std::filesystem::path& file, const std::string& arrayName) {
+  const FileBytes bytes(file, "a .vtr file");
+  return VtrParser(file, bytes.bytes(), arrayName).parse();
+}
+}  // namespace detail
+
 ScalarField readVtr(const std::filesystem::path& file, const std::string& arrayName) {
-  const detail::FileBytes bytes(file, "a .vtr file");
-  return detail::VtrParser(file, bytes.bytes(), arrayName).parse();
+  return detail::nodeField(detail::readVtrArray(file, arrayName));
 }
 
 }  // namespace voxsurf

@@ -157,6 +157,15 @@ std::vector<BadInput> badInputCases() {
   add(".vtk CELL_DATA whose count is not the grid's cells", "refuses, names both counts",
       {{"grid.vtk", gridVtk("DIMENSIONS 3 3 3\n", "0 0.5 2", "CELL_DATA 27\n")}}, kRender, 2,
       "the cell count must be (nx-1)*(ny-1)*(nz-1)");
+  add("`volume.cell_data: constant` for a .vtk of POINT_DATA", "refuses at the key's line:col",
+      {{"scene.yaml", scene("volume:\n  file: grid.vtk\n  cell_data: constant\n")}}, kRender, 2,
+      "scene.yaml:3:3: volume.cell_data:");
+  add("`volume.cell_data` for a .vdb", "refuses at the key's line:col",
+      {{"scene.yaml", volumeScene("volume: {file: grid.vdb, cell_data: nodes}\n")}}, kRender, 2,
+      "scene.yaml:1:27: volume.cell_data applies only");
+  add("`volume.cell_data: const` (unknown value)", "refuses, suggests `constant`",
+      {{"scene.yaml", volumeScene("volume: {file: grid.vtk, cell_data: const}\n")}}, kRender, 2,
+      "did you mean 'constant'");
   // --- VTK XML .vtr -----------------------------------------------------------------------
   add(".vtr cut off in the middle", "refuses, names the file",
       {{"v.vtr", vtr("0 1 0 1 0 1", kVtrValues).substr(0, 200)},

@@ -12,6 +12,7 @@
 #include "base/Error.h"
 #include "reference/ReferenceIntegrator.h"
 #include "render/ErrorEstimate.h"
+#include "render/WorkEstimate.h"
 
 namespace voxsurf::test {
 namespace {
@@ -290,6 +291,51 @@ TEST(TargetError, UnmeetableTargetIsAMessageNotAHang) {
               std::string::npos)
         << what;
     EXPECT_NE(what.find("finest allowed is 0.00625"), std::string::npos) << what;
+  }
+}
+
+// render.max_samples bounds every step the search tries, not only the start: with a bound that
+// allows the base step but not the step the target needs, the search stays at or above the
+// finest step the bound allows, and says so naming render.max_samples.
+TEST(TargetError, MaxSamplesBoundsEveryStepTried) {
+  RandomField r;
+  r.f.settings.width = 32;
+  r.f.settings.height = 24;
+  r.f.settings.step = 0.05;
+  r.f.settings.error.targetError = 1e-4;
+  // Unbounded, the target needs a step finer than the base.
+  const StepChoiceResult free = chooseStep(r.f.scene, r.camera, r.f.settings);
+  ASSERT_LT(free.step, 0.05);
+  RenderSettings bounded = r.f.settings;
+  bounded.step = 0.05;
+  bounded.maxSamples = estimateWork(*r.f.scene.volume, bounded, 1).samplesPerFrame * 1.01;
+  try {
+    const StepChoiceResult c = chooseStep(r.f.scene, r.camera, bounded);
+    FAIL() << "chose step " << c.step << ", finer than the bound allows (" << free.step << " unbounded)";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("cannot be met within render.max_samples"), std::string::npos) << what;
+    EXPECT_NE(what.find("render.sample_budget"), std::string::npos) << what;
+  }
+  // A looser target the bound allows is met at a step the bound accepts, for two views too.
+  for (const int views : {1, 2}) {
+    RenderSettings loose = bounded;
+    loose.maxSamples = estimateWork(*r.f.scene.volume, bounded, views).samplesPerFrame * 1.01;
+    loose.error.targetError = 1e-2;
+    const StepChoiceResult c = chooseStep(r.f.scene, r.camera, loose, 0, views);
+    RenderSettings at = loose;
+    at.step = c.step;
+    at.stepScale = 1;
+    EXPECT_LE(estimateWork(*r.f.scene.volume, at, views).samplesPerFrame, loose.maxSamples) << c.step;
+  }
+  // Even the coarsest step the search may take over the bound: refused at once.
+  RenderSettings tiny = bounded;
+  tiny.maxSamples = 10;
+  try {
+    chooseStep(r.f.scene, r.camera, tiny);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("above render.max_samples 10"), std::string::npos) << e.what();
   }
 }
 
