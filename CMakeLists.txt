@@ -130,6 +130,8 @@ if(VOXSURF_BUILD_TESTS)
   voxsurf_module_tests(shading)
   voxsurf_module_tests(render LIBS voxsurf_reference)
   voxsurf_module_tests(volumeio)
+  # Files written by VTK itself (tests/data/vtr/make_vtk_fixtures.py).
+  target_compile_definitions(voxsurf_volumeio_tests PRIVATE VOXSURF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   voxsurf_module_tests(vdb LIBS voxsurf::render)  # renders through the core
   voxsurf_module_tests(meshio)
   voxsurf_module_tests(imageio)

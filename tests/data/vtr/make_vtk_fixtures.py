@@ -1,11 +1,11 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Writes the .vtr fixtures of tests/volumeio/VtkWrittenVtrTest.cpp with VTK's own
 vtkXMLRectilinearGridWriter, so the reader is checked against files VTK really writes.
 
 Needs VTK's Python bindings (Debian: apt-get install python3-vtk9); not a build or CI
 dependency: the generated files are committed. Run from anywhere:
 
-    python3 tests/data/vtr/make_vtk_fixtures.py
+    /usr/bin/python3 tests/data/vtr/make_vtk_fixtures.py
 
 The grid: 5 x 4 x 3 nodes on non-uniform coordinates, a Float32 point array
 `temperature` = i + 10 j + 100 k + 0.25 and a Float32 cell array `pressure` =
@@ -68,7 +68,7 @@ MODES = {
 }
 
 
-def write(name, data, compressor, mode, big_endian=False, uint32=False):
+def write(name, data, compressor, mode, big_endian=False, uint64=False):
     w = vtk.vtkXMLRectilinearGridWriter()
     w.SetInputData(data)
     w.SetFileName(os.path.join(HERE, name))
@@ -76,8 +76,8 @@ def write(name, data, compressor, mode, big_endian=False, uint32=False):
     MODES[mode](w)
     if big_endian:
         w.SetByteOrderToBigEndian()
-    if uint32:
-        w.SetHeaderTypeToUInt32()
+    if uint64:
+        w.SetHeaderTypeToUInt64()
     if not w.Write():
         sys.exit("VTK failed to write " + name)
 
@@ -89,7 +89,8 @@ def main():
         for m in MODES:
             write("vtk_%s_%s.vtr" % (c, m), points, c, m)
         write("vtk_cells_%s.vtr" % c, cells, c, "binary")
-    write("vtk_zlib_binary_bigendian_uint32.vtr", points, "zlib", "binary", big_endian=True, uint32=True)
+    write("vtk_zlib_appended_raw_bigendian_uint64.vtr", points, "zlib", "appended_raw", big_endian=True,
+          uint64=True)
     ascii_writer = vtk.vtkXMLRectilinearGridWriter()
     ascii_writer.SetInputData(points)
     ascii_writer.SetDataModeToAscii()
