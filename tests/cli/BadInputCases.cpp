@@ -123,6 +123,10 @@ std::vector<BadInput> badInputCases() {
       "the step 1e-12 (render.step or --step)");
   add("`render.step: 1e-12` with `info`", "prints the plan and warns (the render would be refused)",
       {{"scene.yaml", scene() + "render: {step: 1e-12}\n"}}, kInfo, 0, "warning:");
+  add("`render.target_error: 1e-7` that needs a step finer than `render.max_samples: 4000` allows",
+      "refuses: the step search never goes finer than the bound, names both keys",
+      {{"scene.yaml", volumeScene("volume: {file: grid.vtk}\n") + "render: {target_error: 1e-7, max_samples: 4000}\n"}},
+      kRender, 2, "cannot be met within render.max_samples");
   add("grid with 1e-9-wide cells along z, automatic step (ran forever)",
       "renders: the thin axis does not set the step, its cells are still sampled",
       {{"grid.vtk", gridVtk("DIMENSIONS 3 3 3\n", "0 0.5 2", "POINT_DATA 27\n", 27, "0 1e-9 2e-9")},
@@ -162,7 +166,7 @@ std::vector<BadInput> badInputCases() {
       "scene.yaml:3:3: volume.cell_data:");
   add("`volume.cell_data` for a .vdb", "refuses at the key's line:col",
       {{"scene.yaml", volumeScene("volume: {file: grid.vdb, cell_data: nodes}\n")}}, kRender, 2,
-      "scene.yaml:1:27: volume.cell_data applies only");
+      "scene.yaml:1:26: volume.cell_data applies only");
   add("`volume.cell_data: const` (unknown value)", "refuses, suggests `constant`",
       {{"scene.yaml", volumeScene("volume: {file: grid.vtk, cell_data: const}\n")}}, kRender, 2,
       "did you mean 'constant'");

@@ -31,7 +31,8 @@ const std::vector<double> kY{-1.0, -0.2, 0.1, 1.0};
 const std::vector<double> kZ{0.5, 0.9, 2.0};
 constexpr int kCx = 4, kCy = 3, kCz = 2;
 
-float cellValue(int i, int j, int k) { return float((7 * i + 5 * j + 11 * k) % 10) / 9.0f; }
+// Tenths: exact in the ASCII file (std::to_string) as in float.
+float cellValue(int i, int j, int k) { return float((7 * i + 5 * j + 11 * k) % 10) / 10.0f; }
 
 std::string vtkWithCells() {
   auto axis = [](const char* name, const std::vector<double>& c) {
