@@ -8,7 +8,8 @@ RenderSettings TargetStep::settingsFor(const RenderScene& scene, const FrameJob&
   const ErrorControl& ec = settings.error;
   if (!(ec.targetError > 0) || job.views.empty()) return s;
   if (!m_step || ec.choice == StepChoice::Frame) {
-    choice = chooseStep(scene, job.views.front().camera, settings, m_step.value_or(0.0), int(job.views.size()));
+    choice =
+        chooseStep(scene, job.views.front().camera, settings, m_step.value_or(0.0), int(job.views.size()));
     m_step = choice.step;
   }
   s.step = *m_step;

@@ -17,8 +17,8 @@ CellConstantField::CellConstantField(Lattice lattice, std::vector<float> cells, 
   if (m_values.size() != m_lattice.totalCells()) {
     std::ostringstream os;
     os << "cell field '" << m_name << "' has " << m_values.size() << " values but its lattice has "
-       << m_lattice.cellCount(0) << " x " << m_lattice.cellCount(1) << " x " << m_lattice.cellCount(2) << " = "
-       << m_lattice.totalCells() << " cells";
+       << m_lattice.cellCount(0) << " x " << m_lattice.cellCount(1) << " x " << m_lattice.cellCount(2)
+       << " = " << m_lattice.totalCells() << " cells";
     throw InputError(os.str());
   }
   for (float& v : m_values) {

@@ -204,7 +204,8 @@ StepChoiceResult chooseStep(const RenderScene& scene, const CameraDesc& camera,
     if (settings.maxSamples > 0 && overBound(h))  // the work estimate is not monotonic in the step
       throw InputError("render.target_error " + num(target) + ": the step " + num(h) +
                        " the search reached needs more volume samples per frame than render.max_samples " +
-                       num(settings.maxSamples) + " allows; raise render.max_samples (0: no bound), "
+                       num(settings.maxSamples) +
+                       " allows; raise render.max_samples (0: no bound), "
                        "render.target_error or lower render.sample_budget");
     const ErrorEstimate e = estimateError(scene, camera, s);
     ++best.trials;
@@ -237,8 +238,9 @@ StepChoiceResult chooseStep(const RenderScene& scene, const CameraDesc& camera,
     throw InputError("render.target_error " + num(target) + " (" + metricName(ec.metric) +
                      ") cannot be met within render.max_samples " + num(settings.maxSamples) +
                      ": the finest step it allows is " + num(workMin) + " (render.sample_budget " +
-                     num(ec.sampleBudget) + " would allow " + num(budgetMin) + "), and at step " + num(failedAt) +
-                     " the estimated " + metricName(ec.metric) + " is " + num(metricOf(finest, ec.metric)) +
+                     num(ec.sampleBudget) + " would allow " + num(budgetMin) + "), and at step " +
+                     num(failedAt) + " the estimated " + metricName(ec.metric) + " is " +
+                     num(metricOf(finest, ec.metric)) +
                      "; raise render.max_samples (0: no bound) or render.target_error");
   throw InputError("render.target_error " + num(target) + " (" + metricName(ec.metric) +
                    ") cannot be met within render.sample_budget " + num(ec.sampleBudget) + ": at step " +

@@ -37,7 +37,8 @@ double defaultStep(const Volume& volume) { return chooseDefaultStep(volume).step
 
 std::shared_ptr<const BrickTable> makeBrickTable(const RenderScene& scene, const RenderSettings& settings) {
   if (!scene.volume || !scene.transferFunction.anyOpacity() || settings.sampling != Sampling::Lattice ||
-      scene.volume->piecewiseConstant() || BrickTable::bricksFor(scene.volume->lattice()) > BrickTable::kMaxBricks)
+      scene.volume->piecewiseConstant() ||
+      BrickTable::bricksFor(scene.volume->lattice()) > BrickTable::kMaxBricks)
     return nullptr;
   return std::make_shared<BrickTable>(*scene.volume, scene.transferFunction, settings.skipEmpty,
                                       scene.accel->grid, scene.accel->index);

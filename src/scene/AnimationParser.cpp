@@ -52,9 +52,10 @@ void readNames(const ParseContext& ctx, MapReader& r, const VolumeDesc& d, const
   }
   if (auto cellData = r.find("cell_data")) {
     if (s.format == Series::Format::Vdb) {
-      ctx.fail(cellData->keyLoc, "volume.cell_data applies only to the cell data of VTK files (.vtk, .vtr), and " +
-                                     describeSource(d, written, *s.format) +
-                                     ", whose grids have values on their voxels' nodes; remove volume.cell_data");
+      ctx.fail(cellData->keyLoc,
+               "volume.cell_data applies only to the cell data of VTK files (.vtk, .vtr), and " +
+                   describeSource(d, written, *s.format) +
+                   ", whose grids have values on their voxels' nodes; remove volume.cell_data");
     }
     s.cellData = CellDataMode(readEnumIndex(ctx, *cellData, {"nodes", "constant"}));
     s.cellDataGiven = true;

@@ -51,8 +51,8 @@ std::shared_ptr<const Volume> loadVolumeFile(const std::filesystem::path& file, 
     throw InputError(file.string() +
                      ": is a ParaView collection (.pvd) of time steps, not one volume; give it as "
                      "volume.pvd, or give one of its data files here");
-  return readRectilinearVolume(file, ext == ".vtr" ? RectilinearFormat::Vtr : RectilinearFormat::LegacyVtk, array,
-                               cellData.mode, cellData.given);
+  return readRectilinearVolume(file, ext == ".vtr" ? RectilinearFormat::Vtr : RectilinearFormat::LegacyVtk,
+                               array, cellData.mode, cellData.given);
 }
 
 std::size_t estimateVolumeBytes(const std::filesystem::path& file, const std::string& grid) {

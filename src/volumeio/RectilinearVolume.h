@@ -27,8 +27,8 @@ class CellDataMismatch : public InputError {
 /// cell data a ScalarField of the averaged values (Nodes) or a CellConstantField (Constant).
 /// With `requireCellData` (the scene gives volume.cell_data) a file whose array is point data is
 /// refused: CellDataMismatch "<file>: the array 'x' is point data ...". Other errors as the readers'.
-std::shared_ptr<const Volume> readRectilinearVolume(const std::filesystem::path& file, RectilinearFormat format,
-                                                    const std::string& arrayName, CellDataMode mode,
-                                                    bool requireCellData);
+std::shared_ptr<const Volume> readRectilinearVolume(const std::filesystem::path& file,
+                                                    RectilinearFormat format, const std::string& arrayName,
+                                                    CellDataMode mode, bool requireCellData);
 
 }  // namespace voxsurf

@@ -125,7 +125,8 @@ std::vector<BadInput> badInputCases() {
       {{"scene.yaml", scene() + "render: {step: 1e-12}\n"}}, kInfo, 0, "warning:");
   add("`render.target_error: 1e-7` that needs a step finer than `render.max_samples: 4000` allows",
       "refuses: the step search never goes finer than the bound, names both keys",
-      {{"scene.yaml", volumeScene("volume: {file: grid.vtk}\n") + "render: {target_error: 1e-7, max_samples: 4000}\n"}},
+      {{"scene.yaml",
+        volumeScene("volume: {file: grid.vtk}\n") + "render: {target_error: 1e-7, max_samples: 4000}\n"}},
       kRender, 2, "cannot be met within render.max_samples");
   add("grid with 1e-9-wide cells along z, automatic step (ran forever)",
       "renders: the thin axis does not set the step, its cells are still sampled",

@@ -201,7 +201,8 @@ TEST(CellDataMode, NodesIsTheTrilinearFieldOfTheCellMeans) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(0, 1);
   for (int n = 0; n < 200; ++n) {
-    const Vec3 p{kX.front() + (kX.back() - kX.front()) * u(rng), kY.front() + (kY.back() - kY.front()) * u(rng),
+    const Vec3 p{kX.front() + (kX.back() - kX.front()) * u(rng),
+                 kY.front() + (kY.back() - kY.front()) * u(rng),
                  kZ.front() + (kZ.back() - kZ.front()) * u(rng)};
     CellIndex c{};
     ASSERT_TRUE(field->locate(p, c));

@@ -58,8 +58,8 @@ TEST(VtkWrittenVtr, EveryCompressorAndLayoutReadsTheSameBits) {
     expectCoordinates(f.lattice());
     EXPECT_TRUE(sameBits(f.values(), expected));
     // The point array wins over the cell array, and so cell_data is refused here.
-    EXPECT_THROW((void)readRectilinearVolume(dataDir() / name, RectilinearFormat::Vtr, "", CellDataMode::Constant,
-                                             true),
+    EXPECT_THROW((void)readRectilinearVolume(dataDir() / name, RectilinearFormat::Vtr, "",
+                                             CellDataMode::Constant, true),
                  CellDataMismatch);
   }
 }
@@ -73,7 +73,8 @@ TEST(VtkWrittenVtr, CellArraysReadConstantAndAveraged) {
   for (const char* c : {"none", "zlib", "lz4", "lzma"}) {
     const fs::path file = dataDir() / (std::string("vtk_cells_") + c + ".vtr");
     SCOPED_TRACE(file.filename().string());
-    const auto constant = readRectilinearVolume(file, RectilinearFormat::Vtr, "", CellDataMode::Constant, true);
+    const auto constant =
+        readRectilinearVolume(file, RectilinearFormat::Vtr, "", CellDataMode::Constant, true);
     const auto* field = dynamic_cast<const CellConstantField*>(constant.get());
     ASSERT_NE(field, nullptr);
     EXPECT_EQ(field->name(), "pressure");
