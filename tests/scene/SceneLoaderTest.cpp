@@ -22,6 +22,7 @@ using test::testDir;
 const char* const kFullScene = R"(volume:
   file: data/booth.vtk
   array: dust
+  cell_data: constant
 transfer_function:
   unit_length: 2.5
   table_size: 256
@@ -157,6 +158,9 @@ TEST(SceneLoader, FullSceneRoundTripsEveryValue) {
   EXPECT_EQ(s.sourceFile, dir / "full.yaml");
   ASSERT_TRUE(s.animation.volume.has_value());
   EXPECT_EQ(s.animation.volume->path, dir / "data/booth.vtk");
+  EXPECT_EQ(s.animation.volume->cellData, CellDataMode::Constant);
+  EXPECT_TRUE(s.animation.volume->cellDataGiven);
+  EXPECT_EQ(s.animation.volume->cellDataLoc.line, 4);
   const auto loaded =
       loadVolumeFile(s.animation.volume->path, s.animation.volume->grid, s.animation.volume->arrayName);
   const auto* volume = dynamic_cast<const ScalarField*>(loaded.get());
