@@ -80,7 +80,7 @@ camera:
   orbit: {center: [0, 0, 0], radius: 2, turns: -1.5}
 )";
 
-inline constexpr std::array<const char*, 3> kAnimationScenes{kSequenceScene, kPvdOrbitScene, kVdbTurnsScene};
+inline const std::array<const char*, 3> kAnimationScenes{kSequenceScene, kPvdOrbitScene, kVdbTurnsScene};
 
 /// The files the animation scenes name directly (the loader reads none of them but the mesh).
 inline void writeAnimationSceneFiles(const std::filesystem::path& dir) {
