@@ -72,8 +72,11 @@ if(VOXSURF_FUZZ)
   target_compile_options(voxsurf_warnings INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 if(voxsurf_sanitizers)
+  # Alignment reports recoverable so that .ci/ubsan.supp can suppress the one in oneTBB's headers
+  # (a suppression needs a recoverable check); with halt_on_error=1 any other one still stops.
   target_compile_options(voxsurf_warnings INTERFACE -fsanitize=${voxsurf_sanitizers}
-                                                    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+                                                    -fno-sanitize-recover=undefined -fsanitize-recover=alignment
+                                                    -fno-omit-frame-pointer)
   target_link_options(voxsurf_warnings INTERFACE -fsanitize=${voxsurf_sanitizers})
 endif()
 
