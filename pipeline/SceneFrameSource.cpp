@@ -34,6 +34,9 @@ std::shared_ptr<const Volume> SceneFrameSource::loadStep(int step) {
   std::shared_ptr<const Volume> volume;
   try {
     volume = loadVolumeFile(f.file, v);
+  } catch (const CellDataMismatch& e) {
+    const std::string which = m_plan.steps.size() > 1 ? "time step " + std::to_string(step) + ": " : "";
+    throw InputError(v.cellDataLoc.where() + ": volume.cell_data: " + which + e.what());
   } catch (const InputError& e) {
     // "time step N" only where there are steps to tell apart.
     const std::string which = m_plan.steps.size() > 1 ? "time step " + std::to_string(step) + ": " : "";

@@ -15,6 +15,7 @@
 #include "base/Vec3.h"
 #include "meshio/Transform.h"
 #include "shading/Material.h"
+#include "volumeio/RectilinearVolume.h"
 
 namespace voxsurf {
 
@@ -56,9 +57,15 @@ struct AnimatedVolumeDesc {
   /// By the extension of the file or pattern (.vdb, .vtr, anything else legacy VTK, case
   /// insensitive); nullopt for a .pvd, whose listed files decide.
   std::optional<Format> format;
-  std::string grid;                ///< VDB grid name; empty: the first float grid
-  std::string arrayName;           ///< VTK array name; empty: the first scalar array
+  std::string grid;       ///< VDB grid name; empty: the first float grid
+  std::string arrayName;  ///< VTK array name; empty: the first scalar array
   Inactive inactive = Inactive::Value;  ///< .vdb: what inactive voxels hold
+  /// `volume.cell_data`: what a VTK file's cell-centred array becomes (nodes: averaged to the
+  /// nodes, the default; constant: constant per cell). Given (cellDataGiven), a file whose array
+  /// is point data is refused at load, with cellDataLoc.
+  CellDataMode cellData = CellDataMode::Nodes;
+  bool cellDataGiven = false;
+  SceneFileLocation cellDataLoc;
   double firstStepTime = 0;        ///< Sequence: scene time of the first file found, seconds
   double stepIntervalSeconds = 0;  ///< Sequence: seconds between files; 0: one file per frame (1 / fps)
   Interpolation interpolation = Interpolation::Hold;  ///< between steps

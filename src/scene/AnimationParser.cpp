@@ -58,6 +58,17 @@ void readNames(const ParseContext& ctx, MapReader& r, const VolumeDesc& d, const
     }
     s.inactive = Series::Inactive(readEnumIndex(ctx, *inactive, {"value", "no_data"}));
   }
+  if (auto cellData = r.find("cell_data")) {
+    if (s.format == Series::Format::Vdb) {
+      ctx.fail(cellData->keyLoc,
+               "volume.cell_data applies only to the cell data of VTK files (.vtk, .vtr), and " +
+                   describeSource(d, written, *s.format) +
+                   ", whose grids have values on their voxels' nodes; remove volume.cell_data");
+    }
+    s.cellData = CellDataMode(readEnumIndex(ctx, *cellData, {"nodes", "constant"}));
+    s.cellDataGiven = true;
+    s.cellDataLoc = locate(ctx, cellData->keyLoc);
+  }
 }
 
 /// The time-series keys, each refused where it has no meaning.

@@ -123,6 +123,11 @@ std::vector<BadInput> badInputCases() {
       "the step 1e-12 (render.step or --step)");
   add("`render.step: 1e-12` with `info`", "prints the plan and warns (the render would be refused)",
       {{"scene.yaml", scene() + "render: {step: 1e-12}\n"}}, kInfo, 0, "warning:");
+  add("`render.target_error: 1e-7` that needs a step finer than `render.max_samples: 4000` allows",
+      "refuses: the step search never goes finer than the bound, names both keys",
+      {{"scene.yaml",
+        volumeScene("volume: {file: grid.vtk}\n") + "render: {target_error: 1e-7, max_samples: 4000}\n"}},
+      kRender, 2, "cannot be met within render.max_samples");
   add("grid with 1e-9-wide cells along z, automatic step (ran forever)",
       "renders: the thin axis does not set the step, its cells are still sampled",
       {{"grid.vtk", gridVtk("DIMENSIONS 3 3 3\n", "0 0.5 2", "POINT_DATA 27\n", 27, "0 1e-9 2e-9")},
@@ -157,6 +162,15 @@ std::vector<BadInput> badInputCases() {
   add(".vtk CELL_DATA whose count is not the grid's cells", "refuses, names both counts",
       {{"grid.vtk", gridVtk("DIMENSIONS 3 3 3\n", "0 0.5 2", "CELL_DATA 27\n")}}, kRender, 2,
       "the cell count must be (nx-1)*(ny-1)*(nz-1)");
+  add("`volume.cell_data: constant` for a .vtk of POINT_DATA", "refuses at the key's line:col",
+      {{"scene.yaml", scene("volume:\n  file: grid.vtk\n  cell_data: constant\n")}}, kRender, 2,
+      "scene.yaml:3:3: volume.cell_data:");
+  add("`volume.cell_data` for a .vdb", "refuses at the key's line:col",
+      {{"scene.yaml", volumeScene("volume: {file: grid.vdb, cell_data: nodes}\n")}}, kRender, 2,
+      "scene.yaml:1:26: volume.cell_data applies only");
+  add("`volume.cell_data: const` (unknown value)", "refuses, suggests `constant`",
+      {{"scene.yaml", volumeScene("volume: {file: grid.vtk, cell_data: const}\n")}}, kRender, 2,
+      "did you mean 'constant'");
   // --- VTK XML .vtr -----------------------------------------------------------------------
   add(".vtr cut off in the middle", "refuses, names the file",
       {{"v.vtr", vtr("0 1 0 1 0 1", kVtrValues).substr(0, 200)},
