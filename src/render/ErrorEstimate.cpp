@@ -71,19 +71,22 @@ std::vector<PixelXY> errorEstimatePixels(int width, int height) {
 }
 
 ErrorEstimate richardsonEstimate(const std::vector<Rgba>& at2h, const std::vector<Rgba>& atH,
-                                 const std::vector<Rgba>& atHalf) {
+                                 const std::vector<Rgba>& atHalf, const std::vector<double>& weights) {
   ErrorEstimate e;
   e.valid = true;
   e.pixels = int(atH.size());
-  // Second moments of the two differences dc = I(2h) - I(h) and df = I(h) - I(h/2) over every
-  // subset pixel and channel, and the largest |df|.
-  double A = 0, B = 0, C = 0, maxDf = 0;
+  // Weighted second moments of the two differences dc = I(2h) - I(h) and df = I(h) - I(h/2)
+  // over every sampled pixel and channel (a pixel's weight is the number of image pixels it
+  // stands for), and the largest |df|.
+  double A = 0, B = 0, C = 0, W = 0, maxDf = 0;
   auto channels = [](const Rgba& c) { return std::array<double, 4>{c.r, c.g, c.b, c.a}; };
   for (std::size_t i = 0; i < atH.size(); ++i) {
+    const double w = weights.empty() ? 1.0 : weights[i];
     const auto a = channels(at2h[i]), b = channels(atH[i]), c = channels(atHalf[i]);
+    W += w;
     for (int k = 0; k < 4; ++k) {
       const double dc = a[k] - b[k], df = b[k] - c[k];
-      A += dc * dc, B += df * df, C += dc * df;
+      A += w * dc * dc, B += w * df * df, C += w * dc * df;
       maxDf = std::max(maxDf, std::abs(df));
     }
   }
@@ -104,13 +107,13 @@ ErrorEstimate richardsonEstimate(const std::vector<Rgba>& at2h, const std::vecto
   const double denominator = 1 - 2 * g / r + 1 / (r * r);
   const double floorDen = (1 - 1 / r) * (1 - 1 / r);  // the g = 1 value: at most Richardson's factor
   const double factor = 1 / std::sqrt(std::max(denominator, floorDen));
-  e.rmse = factor * std::sqrt(B / (4.0 * double(atH.size())));
+  e.rmse = factor * std::sqrt(B / (4.0 * W));
   e.maxAbs = factor * maxDf;
   return e;
 }
 
 namespace {
-// The estimate at settings' step; the subset's values at h come from `image` when given (the
+// The estimate at settings' step; the sampled values at h come from `image` when given (the
 // frame just rendered), else they are rendered too.
 ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, const RenderSettings& settings,
                          const Image* image) {
@@ -121,18 +124,77 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
     return exact;
   }
   const double h = baseStep(scene, settings);
-  const std::vector<PixelXY> pixels = errorEstimatePixels(settings.width, settings.height);
+  const int width = settings.width, height = settings.height;
+  const int stride = errorEstimateStride(width, height);
   std::uint64_t samples = 0;
-  std::vector<Rgba> atH;
-  if (image) {
-    atH.reserve(pixels.size());
-    for (const PixelXY& p : pixels) atH.push_back(image->at(p.x, p.y));
-  } else {
-    atH = renderAt(scene, camera, settings, h, pixels, samples);
+  auto valuesAtH = [&](const std::vector<PixelXY>& px) {
+    if (!image) return renderAt(scene, camera, settings, h, px, samples);
+    std::vector<Rgba> out;
+    out.reserve(px.size());
+    for (const PixelXY& p : px) out.push_back(image->at(p.x, p.y));
+    return out;
+  };
+  auto blockArea = [&](const PixelXY& p) {
+    return double(std::min(stride, width - p.x / stride * stride)) *
+           double(std::min(stride, height - p.y / stride * stride));
+  };
+
+  // Stage 1: the stratified subset, one pixel per block, each standing for its block.
+  std::vector<PixelXY> pixels = errorEstimatePixels(width, height);
+  std::vector<Rgba> atH = valuesAtH(pixels);
+  std::vector<Rgba> atHalf = renderAt(scene, camera, settings, 0.5 * h, pixels, samples);
+  std::vector<Rgba> at2h = renderAt(scene, camera, settings, 2.0 * h, pixels, samples);
+  const std::size_t n1 = pixels.size();
+  std::vector<double> weights(n1);
+  for (std::size_t i = 0; i < n1; ++i) weights[i] = blockArea(pixels[i]);
+
+  // Stage 2 (docs/algorithm.md): the error is concentrated (a few per cent of the pixels hold
+  // most of its square), so the blocks whose stage-1 pixel differs most between the steps are
+  // rendered whole, and their pixels then stand for themselves.
+  const std::size_t refine =
+      stride > 1
+          ? std::min(n1, std::size_t(std::ceil(kRefineShare * double(n1) / double(stride * stride - 1))))
+          : 0;
+  int refinedBlocks = 0;
+  if (refine > 0) {
+    const ErrorEstimate first = richardsonEstimate(at2h, atH, atHalf, weights);
+    const double r2 = std::exp2(2 * first.order);
+    std::vector<double> score(n1);
+    for (std::size_t i = 0; i < n1; ++i) {
+      const Rgba &a = at2h[i], &b = atH[i], &c = atHalf[i];
+      const double dc[4] = {a.r - b.r, a.g - b.g, a.b - b.b, a.a - b.a};
+      const double df[4] = {b.r - c.r, b.g - c.g, b.b - c.b, b.a - c.a};
+      for (int k = 0; k < 4; ++k) score[i] += df[k] * df[k] + dc[k] * dc[k] / r2;
+    }
+    std::vector<std::size_t> order(n1);
+    for (std::size_t i = 0; i < n1; ++i) order[i] = i;
+    std::partial_sort(
+        order.begin(), order.begin() + std::ptrdiff_t(refine), order.end(),
+        [&](std::size_t x, std::size_t y) { return score[x] > score[y] || (score[x] == score[y] && x < y); });
+    std::vector<PixelXY> more;
+    for (std::size_t j = 0; j < refine; ++j) {
+      const std::size_t i = order[j];
+      if (!(score[i] > 0)) break;  // the rest of the blocks agree to the bit at every step
+      ++refinedBlocks;
+      weights[i] = 1;
+      const int x0 = pixels[i].x / stride * stride, y0 = pixels[i].y / stride * stride;
+      for (int y = y0; y < std::min(height, y0 + stride); ++y)
+        for (int x = x0; x < std::min(width, x0 + stride); ++x)
+          if (x != pixels[i].x || y != pixels[i].y) more.push_back({x, y});
+    }
+    if (!more.empty()) {
+      const std::vector<Rgba> mH = valuesAtH(more);
+      const std::vector<Rgba> mHalf = renderAt(scene, camera, settings, 0.5 * h, more, samples);
+      const std::vector<Rgba> m2h = renderAt(scene, camera, settings, 2.0 * h, more, samples);
+      pixels.insert(pixels.end(), more.begin(), more.end());
+      atH.insert(atH.end(), mH.begin(), mH.end());
+      atHalf.insert(atHalf.end(), mHalf.begin(), mHalf.end());
+      at2h.insert(at2h.end(), m2h.begin(), m2h.end());
+      weights.resize(pixels.size(), 1.0);
+    }
   }
-  const std::vector<Rgba> atHalf = renderAt(scene, camera, settings, 0.5 * h, pixels, samples);
-  const std::vector<Rgba> at2h = renderAt(scene, camera, settings, 2.0 * h, pixels, samples);
-  ErrorEstimate e = richardsonEstimate(at2h, atH, atHalf);
+  ErrorEstimate e = richardsonEstimate(at2h, atH, atHalf, weights);
+  e.refinedBlocks = refinedBlocks;
   e.step = h;
   e.samples = samples;
   e.seconds = since(t0);

@@ -28,7 +28,8 @@ struct ErrorEstimate {
   /// Measured correlation of the errors at neighbouring steps, in [-1, 1]: 1 in the asymptotic
   /// range (Richardson), about 0 where the errors change from step to step (pre-asymptotic).
   double correlation = 0;
-  int pixels = 0;             ///< subset size (each rendered at h/2 and 2h)
+  int pixels = 0;             ///< pixels sampled (each rendered at h/2 and 2h), both stages
+  int refinedBlocks = 0;      ///< stage-2 blocks rendered whole
   std::uint64_t samples = 0;  ///< volume samples the estimate cost
   double seconds = 0;         ///< wall time the estimate cost
 };
@@ -36,6 +37,9 @@ struct ErrorEstimate {
 /// The measured order is clamped to [kMinOrder, kMaxOrder] before extrapolating: below it the
 /// pair of differences is pre-asymptotic or noise, and 2^p/(2^p-1) would blow up.
 constexpr double kMinOrder = 0.75, kMaxOrder = 3.0;
+/// Stage 2 renders whole blocks, chosen by their stage-1 differences, for about this share of
+/// the stage-1 subset's pixels (extra cost: the same share of stage 1's).
+constexpr double kRefineShare = 0.5;
 
 /// The subset for a width x height image: one pixel per block of errorEstimateStride() pixels
 /// square, at a fixed pseudo-random position inside the block (clipped at the image edge).
@@ -45,8 +49,9 @@ std::vector<PixelXY> errorEstimatePixels(int width, int height);
 int errorEstimateStride(int width, int height);
 
 /// The estimate from the subset rendered at 2h, h and h/2 (same order, same size).
+/// `weights` (empty: all 1) is the number of image pixels each sampled pixel stands for.
 ErrorEstimate richardsonEstimate(const std::vector<Rgba>& at2h, const std::vector<Rgba>& atH,
-                                 const std::vector<Rgba>& atHalf);
+                                 const std::vector<Rgba>& atHalf, const std::vector<double>& weights = {});
 
 /// Estimates the error of `image`, which renderImage(scene, camera, settings) made; re-renders
 /// the subset at h/2 and 2h. Exact (0) without a visible volume: nothing is sampled then.
