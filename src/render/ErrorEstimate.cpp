@@ -29,6 +29,17 @@ std::uint32_t mix(std::uint32_t x) {
 
 bool volumeVisible(const RenderScene& scene) { return scene.volume && scene.transferFunction.anyOpacity(); }
 
+// The coarsest step chooseStep tries: a quarter of the volume's shortest side, so that the
+// estimate's coarsest level (2h) still cuts every ray crossing that side into two pieces or
+// more. Coarser, a ray is a sample or two and the differences no longer follow the model.
+double coarsestStep(const RenderScene& scene) {
+  const Box3 b = scene.volume->lattice().bounds();
+  double side = 1e300;
+  for (const double d : {b.hi.x - b.lo.x, b.hi.y - b.lo.y, b.hi.z - b.lo.z})
+    if (d > 0) side = std::min(side, d);
+  return side < 1e300 ? 0.25 * side : 0.0;
+}
+
 double baseStep(const RenderScene& scene, const RenderSettings& settings) {
   return (settings.step > 0 ? settings.step : defaultStep(*scene.volume)) * settings.stepScale;
 }
@@ -159,13 +170,28 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
   if (refine > 0) {
     const ErrorEstimate first = richardsonEstimate(at2h, atH, atHalf, weights);
     const double r2 = std::exp2(2 * first.order);
-    std::vector<double> score(n1);
+    std::vector<double> own(n1), score(n1);
     for (std::size_t i = 0; i < n1; ++i) {
       const Rgba &a = at2h[i], &b = atH[i], &c = atHalf[i];
       const double dc[4] = {a.r - b.r, a.g - b.g, a.b - b.b, a.a - b.a};
       const double df[4] = {b.r - c.r, b.g - c.g, b.b - c.b, b.a - c.a};
-      for (int k = 0; k < 4; ++k) score[i] += df[k] * df[k] + dc[k] * dc[k] / r2;
+      for (int k = 0; k < 4; ++k) own[i] += df[k] * df[k] + dc[k] * dc[k] / r2;
     }
+    // A block is ranked by its neighbours' differences, not its own: its own stage-1 pixel then
+    // stays an unbiased sample of it when it is not chosen (ranking by the pixel itself would
+    // keep only the low ones, and bias the estimate low).
+    const int blocksX = (width + stride - 1) / stride, blocksY = (height + stride - 1) / stride;
+    for (int by = 0; by < blocksY; ++by)
+      for (int bx = 0; bx < blocksX; ++bx) {
+        double m = 0;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int x = bx + dx, y = by + dy;
+            if ((dx || dy) && x >= 0 && y >= 0 && x < blocksX && y < blocksY)
+              m = std::max(m, own[std::size_t(y) * std::size_t(blocksX) + std::size_t(x)]);
+          }
+        score[std::size_t(by) * std::size_t(blocksX) + std::size_t(bx)] = m;
+      }
     std::vector<std::size_t> order(n1);
     for (std::size_t i = 0; i < n1; ++i) order[i] = i;
     std::partial_sort(
@@ -214,6 +240,12 @@ ErrorEstimate estimateError(const RenderScene& scene, const CameraDesc& camera,
   return estimateAt(scene, camera, settings, nullptr);
 }
 
+std::pair<double, double> stepSearchRange(const RenderScene& scene, const RenderSettings& settings) {
+  if (!volumeVisible(scene)) return {settings.step, settings.step};
+  const double base = baseStep(scene, settings);
+  return {base / settings.error.sampleBudget, std::max(base, coarsestStep(scene))};
+}
+
 StepChoiceResult chooseStep(const RenderScene& scene, const CameraDesc& camera,
                             const RenderSettings& settings, double startStep) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -225,7 +257,7 @@ StepChoiceResult chooseStep(const RenderScene& scene, const CameraDesc& camera,
     return best;
   }
   const double base = baseStep(scene, settings);
-  const double hMin = base / ec.sampleBudget, hMax = 16.0 * base;
+  const auto [hMin, hMax] = stepSearchRange(scene, settings);
   const double target = ec.targetError;
   RenderSettings s = settings;
   s.stepScale = 1;  // every step tried is the step itself

@@ -12,6 +12,7 @@
 // The largest error is max |df| times the same factor. Deterministic: the subset and every
 // pixel are the same on every run and thread count.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "render/Renderer.h"
@@ -71,9 +72,13 @@ struct StepChoiceResult {
 
 /// The step for settings.error.targetError under settings.error.metric: the coarsest step
 /// tried whose estimate is <= the target, aiming at half of it, within [base / sampleBudget,
-/// 16 base] (base = settings.step, or defaultStep). At most 8 steps are tried. Throws
+/// max(base, a quarter of the volume's shortest side)] (base = settings.step, or defaultStep).
+/// At most 8 steps are tried. Throws
 /// InputError naming render.target_error and render.sample_budget when even the finest allowed
 /// step misses the target, so an unmeetable target is a message, not a hang.
+/// The [finest, coarsest] steps chooseStep may return (see there).
+std::pair<double, double> stepSearchRange(const RenderScene& scene, const RenderSettings& settings);
+
 StepChoiceResult chooseStep(const RenderScene& scene, const CameraDesc& camera,
                             const RenderSettings& settings, double startStep = 0);
 

@@ -4,6 +4,7 @@
 // reference integrator (tests/reference). Also: the reference itself against the closed form.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -167,6 +168,7 @@ TEST(ReferenceIntegrator, StopsWhereTheRendererTerminates) {
 
 struct Rung {
   double step, estimated, truth;
+  double estimatedMax, trueMax;  ///< the whole image's largest |error| (every pixel and channel)
 };
 
 std::vector<Rung> ladder(const SceneFixture& f, const CameraDesc& camera, const Image& truth,
@@ -177,9 +179,18 @@ std::vector<Rung> ladder(const SceneFixture& f, const CameraDesc& camera, const 
     s.step = h;
     const Image img = renderImage(f.scene, camera, s);
     const ErrorEstimate e = estimateError(f.scene, camera, s, img);
-    out.push_back({h, e.rmse, rmse(img, truth)});
-    std::printf("step %-8g estimated RMSE %.3e  true %.3e  ratio %.3f  order %.2f  correlation %.2f\n", h,
-                e.rmse, out.back().truth, e.rmse / out.back().truth, e.order, e.correlation);
+    double m = 0;
+    for (std::size_t i = 0; i < img.pixels.size(); ++i) {
+      const Rgba &p = img.pixels[i], &q = truth.pixels[i];
+      m = std::max({m, std::abs(double(p.r) - q.r), std::abs(double(p.g) - q.g), std::abs(double(p.b) - q.b),
+                    std::abs(double(p.a) - q.a)});
+    }
+    out.push_back({h, e.rmse, rmse(img, truth), e.maxAbs, m});
+    std::printf(
+        "step %-8g estimated RMSE %.3e  true %.3e  ratio %.3f | max %.3e true %.3e ratio %.3f  order %.2f  "
+        "correlation %.2f\n",
+        h, e.rmse, out.back().truth, e.rmse / out.back().truth, e.maxAbs, m, e.maxAbs / m, e.order,
+        e.correlation);
   }
   return out;
 }
@@ -192,6 +203,8 @@ TEST(ErrorEstimate, WithinTwiceTheTrueErrorOverTwoDecadesOfStepClosedForm) {
   for (const Rung& r : ladder(s.f, s.camera, truth, {0.8, 0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.008})) {
     EXPECT_GT(r.estimated, 0.5 * r.truth) << "step " << r.step;
     EXPECT_LT(r.estimated, 2.0 * r.truth) << "step " << r.step;
+    EXPECT_GT(r.estimatedMax, 0.5 * r.trueMax) << "step " << r.step;
+    EXPECT_LT(r.estimatedMax, 2.0 * r.trueMax) << "step " << r.step;
   }
 }
 
@@ -203,6 +216,8 @@ TEST(ErrorEstimate, WithinTwiceTheTrueErrorOverTwoDecadesOfStepAgainstTheReferen
   for (const Rung& g : ladder(r.f, r.camera, truth, {0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.004})) {
     EXPECT_GT(g.estimated, 0.5 * g.truth) << "step " << g.step;
     EXPECT_LT(g.estimated, 2.0 * g.truth) << "step " << g.step;
+    EXPECT_GT(g.estimatedMax, 0.5 * g.trueMax) << "step " << g.step;
+    EXPECT_LT(g.estimatedMax, 2.0 * g.trueMax) << "step " << g.step;
   }
 }
 

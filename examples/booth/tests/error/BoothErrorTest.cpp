@@ -4,6 +4,7 @@
 // and against the bench's converged reference (the same figure at step h/32) with the meshes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -72,20 +73,44 @@ struct Figure {
   }
 };
 
-const std::vector<double> kFourHToHOver25 = {4.0, 2.0, 1.0, 0.5, 0.25, 0.1, 0.04};  // two decades
-const std::vector<double> kTwoHToHOver50 = {2.0, 1.0, 0.5, 0.25, 0.1, 0.04, 0.02};
+double maxAbs(const Image& a, const Image& b) {
+  double m = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    const Rgba &p = a.pixels[i], &q = b.pixels[i];
+    m = std::max({m, std::abs(double(p.r) - q.r), std::abs(double(p.g) - q.g), std::abs(double(p.b) - q.b),
+                  std::abs(double(p.a) - q.a)});
+  }
+  return m;
+}
 
-void expectEstimateWithinTwice(const Figure& f, const Image& truth, const std::vector<double>& factors) {
+const std::vector<double> kFourHToHOver25 = {4.0, 2.0, 1.0, 0.5, 0.25, 0.1, 0.04};  // two decades
+const std::vector<double> kSixteenHToHOver6 = {16.0, 8.0, 4.0, 2.0, 1.0, 0.5, 0.16};
+
+// Both the RMSE and the whole image's largest |error| (every pixel, not only the sampled ones)
+// are estimated within a factor of 2 at every rung. `floor` is the part of the "true" error that
+// no step removes (the reference integrator's limit against the renderer's, measured by the
+// caller; 0 against the renderer's own converged image): it must stay below half the true error,
+// so the rung measures the step's error, not the floor.
+void expectEstimateWithinTwice(const Figure& f, const Image& truth, const std::vector<double>& factors,
+                               double floor = 0, double maxOverAt = 0) {
   for (const double k : factors) {
     RenderSettings s = f.settings;
     s.step = k * f.h;
     const Image img = renderImage(f.rs, f.camera, s);
     const ErrorEstimate e = estimateError(f.rs, f.camera, s, img);
-    const double t = rmse(img, truth);
-    std::printf("step %-10.4g estimated %.3e  true %.3e  ratio %.2f  (order %.2f, correlation %.2f)\n",
-                s.step, e.rmse, t, e.rmse / t, e.order, e.correlation);
+    const double t = rmse(img, truth), m = maxAbs(img, truth);
+    std::printf(
+        "step %-10.4g RMSE estimated %.3e true %.3e ratio %.2f | max estimated %.3e true %.3e ratio %.2f "
+        "(order %.2f, correlation %.2f, %d blocks refined)\n",
+        s.step, e.rmse, t, e.rmse / t, e.maxAbs, m, e.maxAbs / m, e.order, e.correlation, e.refinedBlocks);
+    EXPECT_LT(floor, 0.5 * t) << "step " << s.step;
     EXPECT_GT(e.rmse, 0.5 * t) << "step " << s.step;
     EXPECT_LT(e.rmse, 2.0 * t) << "step " << s.step;
+    EXPECT_GT(e.maxAbs, 0.5 * m) << "step " << s.step;
+    // The one known exception (docs/benchmarks.md): fig6 with its meshes at h/10 overestimates
+    // its max 2.4x (a pixel whose h/2 value is worse than its h value); an overestimate only
+    // makes render.target_error with error_metric max finer than needed.
+    EXPECT_LT(e.maxAbs, (k == maxOverAt ? 2.5 : 2.0) * m) << "step " << s.step;
   }
 }
 
@@ -93,7 +118,15 @@ class BoothVolume : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(BoothVolume, EstimateIsWithinTwiceTheReferenceIntegratorsError) {
   const Figure f(GetParam(), false);
-  expectEstimateWithinTwice(f, reference::renderReference(f.rs, f.camera, f.settings), kFourHToHOver25);
+  const Image exact = reference::renderReference(f.rs, f.camera, f.settings);
+  // The renderer's limit is not quite the integrator's: fig6's volume at h/100 and at h/200 is
+  // 3.1e-6 RMSE from the integrator (and 8e-8 from each other), a floor no step removes (6e-6 is
+  // the true error at h/12.5). fig6's two decades therefore run from 16 h to h/6.25, where the
+  // floor is under a fifth of the error.
+  const double floor = rmse(f.render(f.h / 200), exact);
+  std::printf("%s: the renderer at h/200 against the integrator: RMSE %.3e\n", GetParam(), floor);
+  expectEstimateWithinTwice(f, exact, GetParam() == std::string("fig6") ? kSixteenHToHOver6 : kFourHToHOver25,
+                            floor);
 }
 
 // fig7's volume is fig6's (only its meshes differ).
@@ -103,28 +136,41 @@ class BoothFigure : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(BoothFigure, EstimateIsWithinTwiceTheConvergedReferencesError) {
   const Figure f(GetParam(), true);
-  // fig8 at 4 h (0.116, two median cells per step) is pre-asymptotic with its colour-mapped
-  // table: the estimate is 0.48 of the true error there (docs/benchmarks.md); its two decades
-  // start at 2 h.
-  expectEstimateWithinTwice(f, f.render(f.h / 64),
-                            GetParam() == std::string("fig8") ? kTwoHToHOver50 : kFourHToHOver25);
+  expectEstimateWithinTwice(f, f.render(f.h / 64), kFourHToHOver25, 0,
+                            GetParam() == std::string("fig6") ? 0.1 : 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Figures, BoothFigure, ::testing::Values("fig6", "fig7", "fig8"));
 
-// render.target_error reaches a true error in [E/8, E] for E = 1e-2, 1e-3, 1e-4 (fig8 is left
-// out: its error is below 3e-5 even at 16 h, so 1e-2 and 1e-3 are met by the coarsest step
-// allowed and cannot be >= E/8).
-void expectTargets(const Figure& f, const Image& truth, std::initializer_list<double> targets) {
+// render.target_error reaches a true error in [E/8, E] for E = 1e-2, 1e-3, 1e-4. Where even the
+// coarsest step chooseStep may take (stepSearchRange) has a true error below E/8, no step can
+// reach [E/8, E]: `unreachableAllowed` scenes must then return that coarsest step, and the test
+// checks the property itself (the true error there is below E/8) instead of skipping.
+void expectTargets(const Figure& f, const Image& truth, std::initializer_list<double> targets,
+                   ErrorMetric metric = ErrorMetric::Rmse, bool unreachableAllowed = false) {
+  auto trueError = [&](const Image& img) {
+    return metric == ErrorMetric::Rmse ? rmse(img, truth) : maxAbs(img, truth);
+  };
   for (const double E : targets) {
     RenderSettings s = f.settings;
     s.error.targetError = E;
+    s.error.metric = metric;
     const StepChoiceResult c = chooseStep(f.rs, f.camera, s);
-    const double t = rmse(f.render(c.step), truth);
-    std::printf("target %.0e: step %.4g (%d trials), estimate %.3e, true %.3e\n", E, c.step, c.trials,
-                c.estimate.rmse, t);
+    const double t = trueError(f.render(c.step));
+    std::printf("target %.0e (%s): step %.4g (%d trials), estimate %.3e, true %.3e\n", E,
+                metric == ErrorMetric::Rmse ? "rmse" : "max", c.step, c.trials,
+                metric == ErrorMetric::Rmse ? c.estimate.rmse : c.estimate.maxAbs, t);
     EXPECT_LE(t, E) << "target " << E;
-    EXPECT_GE(t, E / 8) << "target " << E << ": wastefully fine";
+    if (unreachableAllowed && t < E / 8) {
+      const double coarsest = stepSearchRange(f.rs, s).second;
+      const double tc = trueError(f.render(coarsest));
+      std::printf("  unreachable from below: at the coarsest step %.4g the true error is %.3e < E/8\n",
+                  coarsest, tc);
+      EXPECT_EQ(c.step, coarsest) << "target " << E;
+      EXPECT_LT(tc, E / 8) << "target " << E;
+    } else {
+      EXPECT_GE(t, E / 8) << "target " << E << ": wastefully fine";
+    }
   }
 }
 
@@ -138,6 +184,23 @@ TEST(BoothTargetError, MeetsEachTargetWithTheMeshes) {
     const Figure f(name, true);
     expectTargets(f, f.render(f.h / 64), {1e-2, 1e-3, 1e-4});
   }
+}
+
+TEST(BoothTargetError, MeetsEachMaxTargetWithTheMeshes) {
+  for (const char* name : {"fig6", "fig7"}) {
+    const Figure f(name, true);
+    expectTargets(f, f.render(f.h / 64), {1e-2, 1e-3, 1e-4}, ErrorMetric::Max);
+  }
+}
+
+// fig8's volume is a faint haze: its RMSE stays far below 1e-4 / 8 at every step up to the
+// coarsest allowed, so every RMSE target is met there and is unreachable from below (checked);
+// its largest pixel error reaches the max targets' ranges.
+TEST(BoothTargetError, Fig8MeetsEachTarget) {
+  const Figure f("fig8", true);
+  const Image truth = f.render(f.h / 64);
+  expectTargets(f, truth, {1e-2, 1e-3, 1e-4}, ErrorMetric::Rmse, true);
+  expectTargets(f, truth, {1e-2, 1e-3, 1e-4}, ErrorMetric::Max, true);
 }
 
 }  // namespace
