@@ -125,9 +125,9 @@ void writeErrorReport(const ErrorReportInput& in) {
       << "## f. Estimated against true error (" << in.settings.width << "x" << in.settings.height
       << ", render.error_estimate; true = against the reference at step " << fmt("%.6g", in.referenceStep)
       << ")\n\n| step | estimated RMSE | true RMSE | est / true | estimated max | true max | est / true "
-         "| order | correlation | estimate ms | render ms | overhead "
+         "| order | correlation | refined | estimate ms | render ms | overhead "
          "|\n|---|---:|---:|---:|---:|---:|---:|---:|"
-         "---:|---:|---:|---:|\n";
+         "---:|---:|---:|---:|---:|\n";
   std::vector<Point> rmsePts, maxPts;
   for (const LadderRung& r : in.rungs) {
     const RenderSettings s = at(in.settings, r.step);
@@ -143,17 +143,21 @@ void writeErrorReport(const ErrorReportInput& in) {
     std::cout << "| " << r.label << " = " << fmt("%.6g", r.step) << " | " << sci(e.rmse) << " | "
               << sci(truth.rmse) << " | " << fmt("%.2f", e.rmse / truth.rmse) << " | " << sci(e.maxAbs)
               << " | " << sci(truth.maxAbs) << " | " << fmt("%.2f", e.maxAbs / truth.maxAbs) << " | "
-              << fmt("%.2f", e.order) << " | " << fmt("%.2f", e.correlation) << " | "
-              << fmt("%.1f", median(t) * 1e3) << " | " << fmt("%.1f", r.seconds * 1e3) << " | "
-              << fmt("%.1f %%", 100 * median(t) / r.seconds) << " |\n";
+              << fmt("%.2f", e.order) << " | " << fmt("%.2f", e.correlation) << " | " << e.refinedBlocks
+              << ", " << e.pixels << " | " << fmt("%.1f", median(t) * 1e3) << " | "
+              << fmt("%.1f", r.seconds * 1e3) << " | " << fmt("%.1f %%", 100 * median(t) / r.seconds)
+              << " |\n";
   }
-  std::cout << "\nThe estimate re-renders "
-            << errorEstimatePixels(in.settings.width, in.settings.height).size() << " pixels (one per "
-            << errorEstimateStride(in.settings.width, in.settings.height) << "x"
-            << errorEstimateStride(in.settings.width, in.settings.height)
-            << " block) at h/2 and 2h; estimate ms is the median of " << in.repeat
-            << " (wall time, this machine's load; callgrind counts are in docs/benchmarks.md). The max is "
-               "estimated on those pixels only.\n\n";
+  std::cout
+      << "\nThe estimate re-renders at h/2 and 2h "
+      << errorEstimatePixels(in.settings.width, in.settings.height).size() << " pixels (one per "
+      << errorEstimateStride(in.settings.width, in.settings.height) << "x"
+      << errorEstimateStride(in.settings.width, in.settings.height)
+      << " block), then the whole of the blocks next to the largest differences (refined: blocks, "
+         "pixels in all); estimate ms is the median of "
+      << in.repeat
+      << " (wall time, this machine's load; callgrind counts are in docs/benchmarks.md). True max: over "
+         "every pixel of the image.\n\n";
 
   // ---- g. render.target_error against the best fixed step --------------------------------------
   const double eMax = compare(*in.rungs.front().image, ref).rmse,
