@@ -153,8 +153,10 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
   // Stage 1: the stratified subset, one pixel per block, each standing for its block.
   std::vector<PixelXY> pixels = errorEstimatePixels(width, height);
   std::vector<Rgba> atH = valuesAtH(pixels);
+  const std::uint64_t beforeStage1 = samples;
   std::vector<Rgba> atHalf = renderAt(scene, camera, settings, 0.5 * h, pixels, samples);
   std::vector<Rgba> at2h = renderAt(scene, camera, settings, 2.0 * h, pixels, samples);
+  const std::uint64_t stage1Samples = samples - beforeStage1;  // at h/2 and 2h
   const std::size_t n1 = pixels.size();
   std::vector<double> weights(n1);
   for (std::size_t i = 0; i < n1; ++i) weights[i] = blockArea(pixels[i]);
@@ -163,9 +165,7 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
   // most of its square), so the blocks whose stage-1 pixel differs most between the steps are
   // rendered whole, and their pixels then stand for themselves.
   const std::size_t refine =
-      stride > 1
-          ? std::min(n1, std::size_t(std::ceil(kRefineShare * double(n1) / double(stride * stride - 1))))
-          : 0;
+      stride > 1 ? std::min(n1, std::size_t(std::ceil(0.5 * double(n1) / double(stride * stride - 1)))) : 0;
   int refinedBlocks = 0;
   if (refine > 0) {
     const ErrorEstimate first = richardsonEstimate(at2h, atH, atHalf, weights);
@@ -197,21 +197,34 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
     std::partial_sort(
         order.begin(), order.begin() + std::ptrdiff_t(refine), order.end(),
         [&](std::size_t x, std::size_t y) { return score[x] > score[y] || (score[x] == score[y] && x < y); });
-    std::vector<PixelXY> more;
-    for (std::size_t j = 0; j < refine; ++j) {
-      const std::size_t i = order[j];
-      if (!(score[i] > 0)) break;  // the rest of the blocks agree to the bit at every step
-      ++refinedBlocks;
-      weights[i] = 1;
-      const int x0 = pixels[i].x / stride * stride, y0 = pixels[i].y / stride * stride;
-      for (int y = y0; y < std::min(height, y0 + stride); ++y)
-        for (int x = x0; x < std::min(width, x0 + stride); ++x)
-          if (x != pixels[i].x || y != pixels[i].y) more.push_back({x, y});
-    }
-    if (!more.empty()) {
+    // In ranked order, a few blocks at a time, until stage 2 has cost kRefineShare of stage 1's
+    // samples (or the pixel cap `refine` is reached): the refined blocks are often the costly
+    // rays (long paths through dense volume, iso shells), so a pixel count would not bound it.
+    const std::uint64_t budget = std::uint64_t(kRefineShare * double(stage1Samples));
+    std::uint64_t spent = 0;
+    std::size_t j = 0;
+    while (j < refine && spent < budget) {
+      std::vector<PixelXY> more;
+      for (int b = 0; b < kRefineBatch && j < refine; ++b, ++j) {
+        const std::size_t i = order[j];
+        if (!(score[i] > 0)) {  // the rest of the blocks agree to the bit at every step
+          j = refine;
+          break;
+        }
+        ++refinedBlocks;
+        weights[i] = 1;
+        const int x0 = pixels[i].x / stride * stride, y0 = pixels[i].y / stride * stride;
+        for (int y = y0; y < std::min(height, y0 + stride); ++y)
+          for (int x = x0; x < std::min(width, x0 + stride); ++x)
+            if (x != pixels[i].x || y != pixels[i].y) more.push_back({x, y});
+      }
+      if (more.empty()) break;
+      const std::uint64_t before = samples;
       const std::vector<Rgba> mH = valuesAtH(more);
+      const std::uint64_t atHCost = samples - before;  // 0 when the frame's image is given
       const std::vector<Rgba> mHalf = renderAt(scene, camera, settings, 0.5 * h, more, samples);
       const std::vector<Rgba> m2h = renderAt(scene, camera, settings, 2.0 * h, more, samples);
+      spent += samples - before - atHCost;
       pixels.insert(pixels.end(), more.begin(), more.end());
       atH.insert(atH.end(), mH.begin(), mH.end());
       atHalf.insert(atHalf.end(), mHalf.begin(), mHalf.end());

@@ -38,9 +38,11 @@ struct ErrorEstimate {
 /// The measured order is clamped to [kMinOrder, kMaxOrder] before extrapolating: below it the
 /// pair of differences is pre-asymptotic or noise, and 2^p/(2^p-1) would blow up.
 constexpr double kMinOrder = 0.75, kMaxOrder = 3.0;
-/// Stage 2 renders whole blocks, chosen by their stage-1 differences, for about this share of
-/// the stage-1 subset's pixels (extra cost: the same share of stage 1's).
-constexpr double kRefineShare = 0.5;
+/// Stage 2 renders whole blocks, ranked by their neighbours' stage-1 differences, kRefineBatch
+/// at a time, until it has cost this share of stage 1's volume samples (at most one batch
+/// more), and at most half of stage 1's pixel count.
+constexpr double kRefineShare = 1.0 / 3.0;
+constexpr int kRefineBatch = 4;
 
 /// The subset for a width x height image: one pixel per block of errorEstimateStride() pixels
 /// square, at a fixed pseudo-random position inside the block (clipped at the image edge).
