@@ -165,7 +165,9 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
   // most of its square), so the blocks whose stage-1 pixel differs most between the steps are
   // rendered whole, and their pixels then stand for themselves.
   const std::size_t refine =
-      stride > 1 ? std::min(n1, std::size_t(std::ceil(0.5 * double(n1) / double(stride * stride - 1)))) : 0;
+      stride > 1
+          ? std::min(n1, std::size_t(std::ceil(kRefinePixels * double(n1) / double(stride * stride - 1))))
+          : 0;
   int refinedBlocks = 0;
   if (refine > 0) {
     const ErrorEstimate first = richardsonEstimate(at2h, atH, atHalf, weights);

@@ -39,9 +39,10 @@ struct ErrorEstimate {
 /// pair of differences is pre-asymptotic or noise, and 2^p/(2^p-1) would blow up.
 constexpr double kMinOrder = 0.75, kMaxOrder = 3.0;
 /// Stage 2 renders whole blocks, ranked by their neighbours' stage-1 differences, kRefineBatch
-/// at a time, until it has cost this share of stage 1's volume samples (at most one batch
-/// more), and at most half of stage 1's pixel count.
-constexpr double kRefineShare = 1.0 / 3.0;
+/// at a time, until it has cost kRefineShare of stage 1's volume samples (at most one batch
+/// more) or rendered kRefinePixels of stage 1's pixel count: samples bound the cost where the
+/// refined rays sample a lot (fig6), pixels where per-ray costs dominate (fig8).
+constexpr double kRefineShare = 1.0 / 3.0, kRefinePixels = 0.2;
 constexpr int kRefineBatch = 4;
 
 /// The subset for a width x height image: one pixel per block of errorEstimateStride() pixels

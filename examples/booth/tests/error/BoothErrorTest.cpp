@@ -1,7 +1,7 @@
 // The per-frame error estimate and render.target_error on the paper's booth figures 6-8, small:
 // against the independent reference integrator (tests/reference) on each figure's volume (its
 // transfer function, iso contours, shading, lighting and camera; the integrator has no surfaces),
-// and against the bench's converged reference (the same figure at step h/32) with the meshes.
+// and against the bench's converged reference (the same figure at step h/64) with the meshes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
