@@ -66,7 +66,7 @@ std::string num(double v) {
 
 int errorEstimateStride(int width, int height) {
   const double pixels = double(width) * double(height);
-  return std::clamp(int(std::sqrt(pixels / 1024.0)), 1, 8);
+  return std::clamp(int(std::sqrt(pixels / 1024.0)), 1, kMaxStride);
 }
 
 std::vector<PixelXY> errorEstimatePixels(int width, int height) {

@@ -48,8 +48,11 @@ constexpr int kRefineBatch = 4;
 /// The subset for a width x height image: one pixel per block of errorEstimateStride() pixels
 /// square, at a fixed pseudo-random position inside the block (clipped at the image edge).
 std::vector<PixelXY> errorEstimatePixels(int width, int height);
-/// 8 (1/64 of the pixels) for images of 256 x 256 pixels or more; smaller images get a finer
-/// stride so that the subset keeps about 1024 pixels (every pixel for images under 32 x 32).
+/// kMaxStride (1/100 of the pixels) for images of 320 x 320 pixels or more; smaller images get
+/// a finer stride so that the subset keeps about 1024 pixels (every pixel under 32 x 32). With
+/// stage 2 the estimate costs at most about (2 + 1/2) / 100 x (1 + kRefineShare) = 3.3 % of the
+/// frame's samples.
+constexpr int kMaxStride = 10;
 int errorEstimateStride(int width, int height);
 
 /// The estimate from the subset rendered at 2h, h and h/2 (same order, same size).

@@ -121,22 +121,22 @@ TEST(RenderPixels, AreBitIdenticalToTheImage) {
 }
 
 TEST(ErrorEstimatePixels, OnePerBlockDeterministicAndInside) {
-  EXPECT_EQ(errorEstimateStride(1280, 720), 8);
+  EXPECT_EQ(errorEstimateStride(1280, 720), 10);
   EXPECT_EQ(errorEstimateStride(20, 20), 1);
   const auto a = errorEstimatePixels(1280, 720), b = errorEstimatePixels(1280, 720);
-  ASSERT_EQ(a.size(), std::size_t(160 * 90));
-  std::vector<int> perBlock(160 * 90, 0);
+  ASSERT_EQ(a.size(), std::size_t(128 * 72));
+  std::vector<int> perBlock(128 * 72, 0);
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].x, b[i].x);
     EXPECT_EQ(a[i].y, b[i].y);
     ASSERT_TRUE(a[i].x >= 0 && a[i].x < 1280 && a[i].y >= 0 && a[i].y < 720);
-    ++perBlock[std::size_t(a[i].y / 8 * 160 + a[i].x / 8)];
+    ++perBlock[std::size_t(a[i].y / 10 * 128 + a[i].x / 10)];
   }
   for (int n : perBlock) EXPECT_EQ(n, 1);
   // Not the same place in every block (a fixed offset would alias with regular structure).
   int distinct = 0;
   for (std::size_t i = 1; i < a.size(); ++i)
-    distinct += (a[i].x % 8 != a[0].x % 8) || (a[i].y % 8 != a[0].y % 8);
+    distinct += (a[i].x % 10 != a[0].x % 10) || (a[i].y % 10 != a[0].y % 10);
   EXPECT_GT(distinct, int(a.size()) / 2);
   // Edge blocks of an image that is not a multiple of the stride stay inside.
   for (const PixelXY& p : errorEstimatePixels(301, 299)) EXPECT_TRUE(p.x < 301 && p.y < 299);
