@@ -43,7 +43,7 @@ constexpr double kMinOrder = 0.75, kMaxOrder = 3.0;
 /// more) or rendered kRefinePixels of stage 1's pixel count: samples bound the cost where the
 /// refined rays sample a lot (fig6), pixels where per-ray costs dominate (fig8).
 constexpr double kRefineShare = 1.0 / 3.0, kRefinePixels = 0.2;
-constexpr int kRefineBatch = 4;
+constexpr int kRefineBatch = 1;
 
 /// The subset for a width x height image: one pixel per block of errorEstimateStride() pixels
 /// square, at a fixed pseudo-random position inside the block (clipped at the image edge).
