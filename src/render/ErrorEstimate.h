@@ -12,6 +12,7 @@
 // The largest error is max |df| times the same factor. Deterministic: the subset and every
 // pixel are the same on every run and thread count.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "render/Renderer.h"
@@ -28,7 +29,8 @@ struct ErrorEstimate {
   /// Measured correlation of the errors at neighbouring steps, in [-1, 1]: 1 in the asymptotic
   /// range (Richardson), about 0 where the errors change from step to step (pre-asymptotic).
   double correlation = 0;
-  int pixels = 0;             ///< subset size (each rendered at h/2 and 2h)
+  int pixels = 0;             ///< pixels sampled (each rendered at h/2 and 2h), both stages
+  int refinedBlocks = 0;      ///< stage-2 blocks rendered whole
   std::uint64_t samples = 0;  ///< volume samples the estimate cost
   double seconds = 0;         ///< wall time the estimate cost
 };
@@ -36,17 +38,27 @@ struct ErrorEstimate {
 /// The measured order is clamped to [kMinOrder, kMaxOrder] before extrapolating: below it the
 /// pair of differences is pre-asymptotic or noise, and 2^p/(2^p-1) would blow up.
 constexpr double kMinOrder = 0.75, kMaxOrder = 3.0;
+/// Stage 2 renders whole blocks, ranked by their neighbours' stage-1 differences, kRefineBatch
+/// at a time, until it has cost kRefineShare of stage 1's volume samples (at most one batch
+/// more) or rendered kRefinePixels of stage 1's pixel count: samples bound the cost where the
+/// refined rays sample a lot (fig6), pixels where per-ray costs dominate (fig8).
+constexpr double kRefineShare = 1.0 / 3.0, kRefinePixels = 0.2;
+constexpr int kRefineBatch = 1;
 
 /// The subset for a width x height image: one pixel per block of errorEstimateStride() pixels
 /// square, at a fixed pseudo-random position inside the block (clipped at the image edge).
 std::vector<PixelXY> errorEstimatePixels(int width, int height);
-/// 8 (1/64 of the pixels) for images of 256 x 256 pixels or more; smaller images get a finer
-/// stride so that the subset keeps about 1024 pixels (every pixel for images under 32 x 32).
+/// kMaxStride (1/100 of the pixels) for images of 320 x 320 pixels or more; smaller images get
+/// a finer stride so that the subset keeps about 1024 pixels (every pixel under 32 x 32). With
+/// stage 2 the estimate costs at most about (2 + 1/2) / 100 x (1 + kRefineShare) = 3.3 % of the
+/// frame's samples.
+constexpr int kMaxStride = 10;
 int errorEstimateStride(int width, int height);
 
 /// The estimate from the subset rendered at 2h, h and h/2 (same order, same size).
+/// `weights` (empty: all 1) is the number of image pixels each sampled pixel stands for.
 ErrorEstimate richardsonEstimate(const std::vector<Rgba>& at2h, const std::vector<Rgba>& atH,
-                                 const std::vector<Rgba>& atHalf);
+                                 const std::vector<Rgba>& atHalf, const std::vector<double>& weights = {});
 
 /// Estimates the error of `image`, which renderImage(scene, camera, settings) made; re-renders
 /// the subset at h/2 and 2h. Exact (0) without a visible volume: nothing is sampled then.
@@ -66,12 +78,16 @@ struct StepChoiceResult {
 
 /// The step for settings.error.targetError under settings.error.metric: the coarsest step
 /// tried whose estimate is <= the target, aiming at half of it, within [base / sampleBudget,
-/// 16 base] (base = settings.step, or defaultStep). At most 8 steps are tried. Throws
+/// max(base, a quarter of the volume's shortest side)] (base = settings.step, or defaultStep).
+/// At most 8 steps are tried. Throws
 /// InputError naming render.target_error and render.sample_budget when even the finest allowed
 /// step misses the target, so an unmeetable target is a message, not a hang. The work bound
 /// (settings.maxSamples, render/WorkEstimate.h, for a frame of `views` views) applies to every
 /// step tried: the finest step it allows raises the budget's, and a target that needs a finer one
 /// is an InputError naming render.max_samples.
+
+/// The [finest, coarsest] steps chooseStep may return before the work bound (see there).
+std::pair<double, double> stepSearchRange(const RenderScene& scene, const RenderSettings& settings);
 StepChoiceResult chooseStep(const RenderScene& scene, const CameraDesc& camera,
                             const RenderSettings& settings, double startStep = 0, int views = 1);
 

@@ -4,6 +4,7 @@
 // reference integrator (tests/reference). Also: the reference itself against the closed form.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -121,22 +122,22 @@ TEST(RenderPixels, AreBitIdenticalToTheImage) {
 }
 
 TEST(ErrorEstimatePixels, OnePerBlockDeterministicAndInside) {
-  EXPECT_EQ(errorEstimateStride(1280, 720), 8);
+  EXPECT_EQ(errorEstimateStride(1280, 720), 10);
   EXPECT_EQ(errorEstimateStride(20, 20), 1);
   const auto a = errorEstimatePixels(1280, 720), b = errorEstimatePixels(1280, 720);
-  ASSERT_EQ(a.size(), std::size_t(160 * 90));
-  std::vector<int> perBlock(160 * 90, 0);
+  ASSERT_EQ(a.size(), std::size_t(128 * 72));
+  std::vector<int> perBlock(128 * 72, 0);
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].x, b[i].x);
     EXPECT_EQ(a[i].y, b[i].y);
     ASSERT_TRUE(a[i].x >= 0 && a[i].x < 1280 && a[i].y >= 0 && a[i].y < 720);
-    ++perBlock[std::size_t(a[i].y / 8 * 160 + a[i].x / 8)];
+    ++perBlock[std::size_t(a[i].y / 10 * 128 + a[i].x / 10)];
   }
   for (int n : perBlock) EXPECT_EQ(n, 1);
   // Not the same place in every block (a fixed offset would alias with regular structure).
   int distinct = 0;
   for (std::size_t i = 1; i < a.size(); ++i)
-    distinct += (a[i].x % 8 != a[0].x % 8) || (a[i].y % 8 != a[0].y % 8);
+    distinct += (a[i].x % 10 != a[0].x % 10) || (a[i].y % 10 != a[0].y % 10);
   EXPECT_GT(distinct, int(a.size()) / 2);
   // Edge blocks of an image that is not a multiple of the stride stay inside.
   for (const PixelXY& p : errorEstimatePixels(301, 299)) EXPECT_TRUE(p.x < 301 && p.y < 299);
@@ -168,6 +169,7 @@ TEST(ReferenceIntegrator, StopsWhereTheRendererTerminates) {
 
 struct Rung {
   double step, estimated, truth;
+  double estimatedMax, trueMax;  ///< the whole image's largest |error| (every pixel and channel)
 };
 
 std::vector<Rung> ladder(const SceneFixture& f, const CameraDesc& camera, const Image& truth,
@@ -178,9 +180,18 @@ std::vector<Rung> ladder(const SceneFixture& f, const CameraDesc& camera, const 
     s.step = h;
     const Image img = renderImage(f.scene, camera, s);
     const ErrorEstimate e = estimateError(f.scene, camera, s, img);
-    out.push_back({h, e.rmse, rmse(img, truth)});
-    std::printf("step %-8g estimated RMSE %.3e  true %.3e  ratio %.3f  order %.2f  correlation %.2f\n", h,
-                e.rmse, out.back().truth, e.rmse / out.back().truth, e.order, e.correlation);
+    double m = 0;
+    for (std::size_t i = 0; i < img.pixels.size(); ++i) {
+      const Rgba &p = img.pixels[i], &q = truth.pixels[i];
+      m = std::max({m, std::abs(double(p.r) - q.r), std::abs(double(p.g) - q.g), std::abs(double(p.b) - q.b),
+                    std::abs(double(p.a) - q.a)});
+    }
+    out.push_back({h, e.rmse, rmse(img, truth), e.maxAbs, m});
+    std::printf(
+        "step %-8g estimated RMSE %.3e  true %.3e  ratio %.3f | max %.3e true %.3e ratio %.3f  order %.2f  "
+        "correlation %.2f\n",
+        h, e.rmse, out.back().truth, e.rmse / out.back().truth, e.maxAbs, m, e.maxAbs / m, e.order,
+        e.correlation);
   }
   return out;
 }
@@ -193,6 +204,8 @@ TEST(ErrorEstimate, WithinTwiceTheTrueErrorOverTwoDecadesOfStepClosedForm) {
   for (const Rung& r : ladder(s.f, s.camera, truth, {0.8, 0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.008})) {
     EXPECT_GT(r.estimated, 0.5 * r.truth) << "step " << r.step;
     EXPECT_LT(r.estimated, 2.0 * r.truth) << "step " << r.step;
+    EXPECT_GT(r.estimatedMax, 0.5 * r.trueMax) << "step " << r.step;
+    EXPECT_LT(r.estimatedMax, 2.0 * r.trueMax) << "step " << r.step;
   }
 }
 
@@ -204,6 +217,8 @@ TEST(ErrorEstimate, WithinTwiceTheTrueErrorOverTwoDecadesOfStepAgainstTheReferen
   for (const Rung& g : ladder(r.f, r.camera, truth, {0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.004})) {
     EXPECT_GT(g.estimated, 0.5 * g.truth) << "step " << g.step;
     EXPECT_LT(g.estimated, 2.0 * g.truth) << "step " << g.step;
+    EXPECT_GT(g.estimatedMax, 0.5 * g.trueMax) << "step " << g.step;
+    EXPECT_LT(g.estimatedMax, 2.0 * g.trueMax) << "step " << g.step;
   }
 }
 
