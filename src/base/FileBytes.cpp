@@ -71,5 +71,4 @@ FileBytes::FileBytes(const std::filesystem::path& file, std::string_view kind) {
   }
 }
 
-
 }  // namespace voxsurf

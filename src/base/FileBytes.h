@@ -30,5 +30,4 @@ class FileBytes {
   std::size_t m_size = 0;
 };
 
-
 }  // namespace voxsurf

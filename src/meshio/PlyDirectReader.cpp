@@ -9,7 +9,6 @@
 #include <limits>
 #include <utility>
 
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 

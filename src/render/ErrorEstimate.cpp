@@ -295,9 +295,9 @@ StepChoiceResult chooseStep(const RenderScene& scene, const CameraDesc& camera,
         return estimateWork(*scene.volume, t, views);
       }();
       throw InputError("render.target_error " + num(target) + ": even the coarsest step it may choose, " +
-                       num(hMax) + " (the coarsest step searched), needs about " +
-                       num(w.samplesPerFrame) + " volume samples per frame, above render.max_samples " +
-                       num(settings.maxSamples) + "; raise render.max_samples (0: no bound) or render.step");
+                       num(hMax) + " (the coarsest step searched), needs about " + num(w.samplesPerFrame) +
+                       " volume samples per frame, above render.max_samples " + num(settings.maxSamples) +
+                       "; raise render.max_samples (0: no bound) or render.step");
     }
     double lo = budgetMin, hi = hMax;  // over the bound at lo, within it at hi
     for (int i = 0; i < 60 && hi > lo * (1 + 1e-9); ++i) {

@@ -145,7 +145,8 @@ std::vector<Rgba> renderPixels(const RenderScene& scene, const CameraDesc& camer
   std::vector<Rgba> out(pixels.size());
   // Traced in the Hilbert order of their 64 x 64-pixel tiles, so that the pixels one thread
   // takes in a row lie close together and share bricks (see tileOrder); written back in place.
-  const int tile = 64, tilesX = (settings.width + tile - 1) / tile, tilesY = (settings.height + tile - 1) / tile;
+  const int tile = 64, tilesX = (settings.width + tile - 1) / tile,
+            tilesY = (settings.height + tile - 1) / tile;
   std::vector<int> rank(std::size_t(tilesX) * std::size_t(tilesY));
   {
     const std::vector<int> order = tileOrder(tilesX, tilesY);

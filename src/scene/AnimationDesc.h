@@ -57,8 +57,8 @@ struct AnimatedVolumeDesc {
   /// By the extension of the file or pattern (.vdb, .vtr, anything else legacy VTK, case
   /// insensitive); nullopt for a .pvd, whose listed files decide.
   std::optional<Format> format;
-  std::string grid;       ///< VDB grid name; empty: the first float grid
-  std::string arrayName;  ///< VTK array name; empty: the first scalar array
+  std::string grid;                     ///< VDB grid name; empty: the first float grid
+  std::string arrayName;                ///< VTK array name; empty: the first scalar array
   Inactive inactive = Inactive::Value;  ///< .vdb: what inactive voxels hold
   /// `volume.cell_data`: what a VTK file's cell-centred array becomes (nodes: averaged to the
   /// nodes, the default; constant: constant per cell). Given (cellDataGiven), a file whose array

@@ -52,9 +52,10 @@ void readNames(const ParseContext& ctx, MapReader& r, const VolumeDesc& d, const
   }
   if (auto inactive = r.find("inactive")) {
     if (s.format && *s.format != Series::Format::Vdb) {
-      ctx.fail(inactive->keyLoc, "volume.inactive applies only to OpenVDB (.vdb) files, whose voxels can be "
-                                 "inactive, and " + describeSource(d, written, *s.format) +
-                                 "; remove volume.inactive");
+      ctx.fail(inactive->keyLoc,
+               "volume.inactive applies only to OpenVDB (.vdb) files, whose voxels can be "
+               "inactive, and " +
+                   describeSource(d, written, *s.format) + "; remove volume.inactive");
     }
     s.inactive = Series::Inactive(readEnumIndex(ctx, *inactive, {"value", "no_data"}));
   }

@@ -17,7 +17,7 @@ K kRoot[] = {"animation",      "volume",    "transfer_function",
              "lighting",       "camera",    "stereo",
              "image",          "render",    "output"};
 K kAnimation[] = {"fps", "frames", "time_offset", "resident_steps"};
-K kVolume[] = {"file",      "sequence",        "pvd",           "grid",          "array",    "inactive",
+K kVolume[] = {"file",      "sequence",        "pvd",           "grid",          "array",       "inactive",
                "cell_data", "first_step_time", "step_interval", "interpolation", "sequence_end"};
 K kTransferFunction[] = {"preset",     "colormap", "range",       "unit_length",
                          "table_size", "points",   "iso_contours"};

@@ -46,7 +46,8 @@ std::shared_ptr<const Volume> loadVolumeFile(const std::filesystem::path& file, 
   return loadVolumeFile(file, desc);
 }
 
-std::shared_ptr<const Volume> loadVolumeFile(const std::filesystem::path& file, const AnimatedVolumeDesc& desc) {
+std::shared_ptr<const Volume> loadVolumeFile(const std::filesystem::path& file,
+                                             const AnimatedVolumeDesc& desc) {
   const std::string ext = lowerExtension(file);
   if (ext == ".vdb") {
     if (desc.cellDataGiven)
@@ -54,9 +55,9 @@ std::shared_ptr<const Volume> loadVolumeFile(const std::filesystem::path& file, 
                              ": is an OpenVDB file, whose grids have values on their voxels' nodes, and "
                              "volume.cell_data applies only to the cell data of VTK files (.vtk, .vtr); "
                              "remove volume.cell_data");
-    return loadVdbVolume(file, desc.grid, EmptyGridPolicy::Error,
-                         desc.inactive == AnimatedVolumeDesc::Inactive::NoData ? VdbInactive::NoData
-                                                                               : VdbInactive::Value);
+    return loadVdbVolume(
+        file, desc.grid, EmptyGridPolicy::Error,
+        desc.inactive == AnimatedVolumeDesc::Inactive::NoData ? VdbInactive::NoData : VdbInactive::Value);
   }
   if (ext == ".pvd")
     throw InputError(file.string() +

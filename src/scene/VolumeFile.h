@@ -29,7 +29,8 @@ std::shared_ptr<const Volume> loadVolumeFile(const std::filesystem::path& file, 
                                              const std::string& array, CellDataChoice cellData = {});
 /// The same with every reading option of the scene's volume: grid, array, cell data, and what a
 /// VDB grid's inactive voxels hold (volume.inactive).
-std::shared_ptr<const Volume> loadVolumeFile(const std::filesystem::path& file, const AnimatedVolumeDesc& desc);
+std::shared_ptr<const Volume> loadVolumeFile(const std::filesystem::path& file,
+                                             const AnimatedVolumeDesc& desc);
 
 /// Resident bytes a loaded volume will take, estimated without reading its data: for .vdb the
 /// grid's own `file_mem_bytes` metadata (what OpenVDB recorded when it wrote the grid), for VTK
