@@ -70,6 +70,10 @@ class VtrParser {
           "legacy reader (readVtkRectilinear) reads it");
     }
     const std::size_t first = t.find_first_not_of(std::string(kSpaceChars) + "\xEF\xBB\xBF");  // BOM
+    if (first == std::string_view::npos)  // white space and BOM bytes only (found by fuzzing)
+      m_src.fail(
+          "the file holds only white space and byte-order-mark bytes; expected a VTK XML "
+          "RectilinearGrid file (.vtr)");
     if (t[first] != '<')
       m_src.fail("not a VTK XML file: it starts with " + quoteForMessage(t.substr(first, 20)) +
                  ", expected '<?xml' or '<VTKFile'");

@@ -47,6 +47,10 @@ TEST(VtrReaderErrors, FileKind) {
   expectVtrError("", {"the file is empty"});
   expectVtrError("# vtk DataFile Version 3.0\nx\nASCII\n", {"legacy VTK file", "readVtkRectilinear"});
   expectVtrError("hello", {"not a VTK XML file"});
+  // Bytes of a byte-order mark and white space only: read past the end before (fuzzing found
+  // "\xBF", an out-of-bounds index under UBSan).
+  for (const char* text : {"\xBF", "\xEF\xBB\xBF", " \xEF\xBB\xBF\n", "\xBB\xBF \t"})
+    expectVtrError(text, {"only white space and byte-order-mark bytes"});
   expectVtrError("<?xml version=\"1.0\"?>\n<Other/>\n", {"line 2", "root element is <Other>"});
   expectVtrError(replaced(handVtr(kAscii), "type=\"RectilinearGrid\"", "type=\"ImageData\""),
                  {"'ImageData' data set, but only RectilinearGrid"});
