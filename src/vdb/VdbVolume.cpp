@@ -307,7 +307,8 @@ bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, fl
           const bool tileOn = acc.probeValue(origin, tileValue);
           if (!hasData(tileOn, tileValue)) continue;  // stays NaN
           for (int z = z0; z <= z1; ++z)
-            for (int y = y0; y <= y1; ++y) std::fill_n(&box[std::size_t(index(x0, y, z))], x1 - x0 + 1, tileValue);
+            for (int y = y0; y <= y1; ++y)
+              std::fill_n(&box[std::size_t(index(x0, y, z))], x1 - x0 + 1, tileValue);
           continue;
         }
         const float* buffer = leaf->buffer().data();

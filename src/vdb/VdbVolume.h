@@ -95,7 +95,9 @@ class VdbVolume : public Volume {
     const bool on = acc.probeValue(ijk, v);
     return (on || m_inactive == VdbInactive::Value) && std::isfinite(v);
   }
-  bool hasData(bool on, float v) const { return (on || m_inactive == VdbInactive::Value) && std::isfinite(v); }
+  bool hasData(bool on, float v) const {
+    return (on || m_inactive == VdbInactive::Value) && std::isfinite(v);
+  }
   template <typename Acc>
   bool loadCellWith(const CellIndex& c, CellData& out, Acc& acc) const;
   template <typename Acc>

@@ -395,7 +395,8 @@ TEST_F(AnimationKeys, GridAndArrayBelongToTheirFileKinds) {
             "inactive, and volume.file 'grid.vtk' is a legacy VTK file; remove volume.inactive");
   EXPECT_EQ(parse(std::string("volume: {file: grids/smoke.vdb}\n") + kCamera).animation.volume->inactive,
             Series::Inactive::Value);
-  const std::string bad = errorOf(std::string("volume:\n  file: grids/smoke.vdb\n  inactive: zero\n") + kCamera);
+  const std::string bad =
+      errorOf(std::string("volume:\n  file: grids/smoke.vdb\n  inactive: zero\n") + kCamera);
   EXPECT_NE(bad.find("scene.yaml:3:13"), std::string::npos) << bad;
   EXPECT_NE(bad.find("no_data"), std::string::npos) << bad;
 }

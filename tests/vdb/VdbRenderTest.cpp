@@ -298,7 +298,8 @@ TEST(VdbRender, InactiveVoxelsAsValuesRenderLikeTheGridDensified) {
           const double x = i - 24, y = j - 24, z = k - 24;
           const double r2 = x * x + y * y + z * z;
           if (r2 <= 12.0 * 12.0)
-            acc.setValueOn(Coord(i, j, k), float(0.55 + 0.3 * std::sin(0.4 * i) * std::cos(0.3 * j) + 0.01 * k));
+            acc.setValueOn(Coord(i, j, k),
+                           float(0.55 + 0.3 * std::sin(0.4 * i) * std::cos(0.3 * j) + 0.01 * k));
           else if (r2 <= 14.0 * 14.0 && (i + j + k) % 3 == 0)
             acc.setValueOff(Coord(i, j, k), 0.3f);  // inactive, with a stored value
         }

@@ -324,31 +324,31 @@ TEST(VdbVolume, BlockRangeMatchesANodeByNodeScanOverLeavesAndTiles) {
     for (int n = 0; n < 3000; ++n) acc.setValueOn(Coord(pos(rng), pos(rng), pos(rng)), val(rng));
     for (int n = 0; n < 300; ++n) acc.setValueOff(Coord(pos(rng), pos(rng), pos(rng)));
     for (const VdbInactive mode : {VdbInactive::Value, VdbInactive::NoData}) {
-    const VdbVolume v(grid, "", mode);
-    const auto va = v.makeAccessor();
-    for (int b = 0; b < 60; ++b) {
-      CellIndex first{}, end{};
-      for (std::size_t a = 0; a < 3; ++a) {
-        first[a] = std::min(pos(rng), v.lattice().cellCount(int(a)) - 1);
-        end[a] = std::min(first[a] + len(rng), v.lattice().cellCount(int(a)));
+      const VdbVolume v(grid, "", mode);
+      const auto va = v.makeAccessor();
+      for (int b = 0; b < 60; ++b) {
+        CellIndex first{}, end{};
+        for (std::size_t a = 0; a < 3; ++a) {
+          first[a] = std::min(pos(rng), v.lattice().cellCount(int(a)) - 1);
+          end[a] = std::min(first[a] + len(rng), v.lattice().cellCount(int(a)));
+        }
+        for (const bool withGradient : {false, true}) {
+          const BlockRange r = v.blockRange(first, end, withGradient, va.get());
+          const NodeScan s = scanBlock(v, first, end, withGradient ? 1 : 0);
+          EXPECT_EQ(r.anyData, s.r.anyData) << g << " " << b;
+          EXPECT_EQ(r.allData, s.r.allData) << g << " " << b;
+          if (s.r.anyData) {
+            EXPECT_EQ(r.lo, s.r.lo);
+            EXPECT_EQ(r.hi, s.r.hi);
+          }
+          if (withGradient && s.gHi > s.gLo) {
+            EXPECT_GT(r.maxGradient, 0.0f);
+          }
+          if (withGradient && !(s.gHi >= s.gLo)) {
+            EXPECT_EQ(r.maxGradient, 0.0f);
+          }
+        }
       }
-      for (const bool withGradient : {false, true}) {
-        const BlockRange r = v.blockRange(first, end, withGradient, va.get());
-        const NodeScan s = scanBlock(v, first, end, withGradient ? 1 : 0);
-        EXPECT_EQ(r.anyData, s.r.anyData) << g << " " << b;
-        EXPECT_EQ(r.allData, s.r.allData) << g << " " << b;
-        if (s.r.anyData) {
-          EXPECT_EQ(r.lo, s.r.lo);
-          EXPECT_EQ(r.hi, s.r.hi);
-        }
-        if (withGradient && s.gHi > s.gLo) {
-          EXPECT_GT(r.maxGradient, 0.0f);
-        }
-        if (withGradient && !(s.gHi >= s.gLo)) {
-          EXPECT_EQ(r.maxGradient, 0.0f);
-        }
-      }
-    }
     }
   }
 }
