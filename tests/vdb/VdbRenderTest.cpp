@@ -275,6 +275,43 @@ TEST(VdbRender, ImageOfInactiveSpaceTakesNoSamples) {
   EXPECT_GT(img.at(12, 8).a, 0.9f);
 }
 
+// A volume-only scene over `v` (transfer function `tf`, one white light, volume shading on or
+// off), rendered at w x h with `step` from `cam`.
+Image renderLitVolume(const Volume& v, const TransferFunctionDesc& tf, bool shaded, int w, int h, double step,
+                      const CameraDesc& cam) {
+  SceneFixture s;
+  s.scene.transferFunction = TransferFunction(tf);
+  s.scene.volumeShading.enabled = shaded;
+  s.scene.lighting.lights = {{normalize(Vec3{1, 1, 2}), {1, 1, 1}}};
+  s.scene.volume = &v;
+  s.scene.surfaces = &s.surfaces;
+  s.accel = SurfaceAccel::build(&v.lattice(), s.surfaces, IndexBuilder::Exact);
+  s.scene.accel = &s.accel;
+  s.settings.width = w;
+  s.settings.height = h;
+  s.settings.step = step;
+  return renderImage(s.scene, cam, s.settings);
+}
+
+// The largest |difference| over every pixel and channel of two images of one size.
+double maxAbsDiff(const Image& a, const Image& b) {
+  double d = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const Rgba p = a.at(x, y), q = b.at(x, y);
+      d = std::max({d, double(std::abs(p.r - q.r)), double(std::abs(p.g - q.g)), double(std::abs(p.b - q.b)),
+                    double(std::abs(p.a - q.a))});
+    }
+  return d;
+}
+
+double maxAlphaOf(const Image& a) {
+  double m = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) m = std::max(m, double(a.at(x, y).a));
+  return m;
+}
+
 // Under volume.inactive: value (the default) a sparse grid is the field OpenVDB's samplers see:
 // every node holds its stored value, active or not. So it must render like that field
 // densified by hand (probeValue at every node, whatever the active state) into a ScalarField
@@ -334,34 +371,18 @@ TEST(VdbRender, InactiveVoxelsAsValuesRenderLikeTheGridDensified) {
     const ScalarField dense(Lattice(axes[0], axes[1], axes[2]), values);
     const VdbVolume none(g, "", VdbInactive::NoData);
 
-    const auto render = [&](const Volume& v) {
-      SceneFixture s;
-      s.scene.transferFunction = TransferFunction(tf);
-      s.scene.volumeShading.enabled = shaded;
-      s.scene.lighting.lights = {{normalize(Vec3{1, 1, 2}), {1, 1, 1}}};
-      s.scene.volume = &v;
-      s.scene.surfaces = &s.surfaces;
-      s.accel = SurfaceAccel::build(&v.lattice(), s.surfaces, IndexBuilder::Exact);
-      s.scene.accel = &s.accel;
-      s.settings.width = 48;
-      s.settings.height = 40;
-      s.settings.step = 0.021;
-      CameraDesc cam;
-      cam.lookAt = toWorld.apply(Vec3{24, 24, 24});
-      cam.position = cam.lookAt + Vec3{1.3, -1.1, 2.2};
-      cam.fovYDegrees = 40;
-      return renderImage(s.scene, cam, s.settings);
-    };
+    CameraDesc cam;
+    cam.lookAt = toWorld.apply(Vec3{24, 24, 24});
+    cam.position = cam.lookAt + Vec3{1.3, -1.1, 2.2};
+    cam.fovYDegrees = 40;
+    const auto render = [&](const Volume& v) { return renderLitVolume(v, tf, shaded, 48, 40, 0.021, cam); };
     const Image a = render(vdb), b = render(dense), c = render(none);
-    double maxDiff = 0, maxAlpha = 0, diffNone = 0;
+    const double maxDiff = maxAbsDiff(a, b), maxAlpha = maxAlphaOf(b);
+    // Alpha only: the inactive shell (and tile) carry values the transfer function shows.
+    double diffNone = 0;
     for (int y = 0; y < a.height; ++y)
-      for (int x = 0; x < a.width; ++x) {
-        const Rgba p = a.at(x, y), q = b.at(x, y);
-        maxDiff = std::max({maxDiff, double(std::abs(p.r - q.r)), double(std::abs(p.g - q.g)),
-                            double(std::abs(p.b - q.b)), double(std::abs(p.a - q.a))});
-        maxAlpha = std::max(maxAlpha, double(q.a));
-        diffNone = std::max(diffNone, double(std::abs(p.a - c.at(x, y).a)));
-      }
+      for (int x = 0; x < a.width; ++x)
+        diffNone = std::max(diffNone, double(std::abs(a.at(x, y).a - c.at(x, y).a)));
     EXPECT_LT(maxDiff, 2e-6) << (shaded ? "shaded" : "unshaded");
     EXPECT_GT(maxAlpha, 0.3) << "the image must show the volume";
     // The inactive shell (and tile) carry values the transfer function shows: no_data differs.
@@ -392,33 +413,13 @@ TEST(VdbRender, DenseGridRendersLikeTheRectilinearField) {
   tf.points = {{0.2, {1, 0.5, 0}, 0.1f}, {0.8, {0.2, 0.4, 1}, 0.9f}};
   tf.isoContours = {{0.55, {1, 1, 1}, 0.8f, 0.05}};
   tf.tableSize = 64;
-  const auto render = [&](const Volume& v) {
-    SceneFixture s;
-    s.scene.transferFunction = TransferFunction(tf);
-    s.scene.volumeShading.enabled = true;
-    s.scene.lighting.lights = {{normalize(Vec3{1, 1, 2}), {1, 1, 1}}};
-    s.scene.volume = &v;
-    s.scene.surfaces = &s.surfaces;
-    s.accel = SurfaceAccel::build(&v.lattice(), s.surfaces, IndexBuilder::Exact);
-    s.scene.accel = &s.accel;
-    s.settings.width = 40;
-    s.settings.height = 32;
-    s.settings.step = 0.013;
-    CameraDesc cam;
-    cam.position = {2.5, -2.5, 2.6};
-    cam.lookAt = {0.55, 0.65, 1.75};
-    cam.fovYDegrees = 35;
-    return renderImage(s.scene, cam, s.settings);
-  };
-  const Image a = render(vdb), b = render(field);
-  double maxDiff = 0, maxAlpha = 0;
-  for (int y = 0; y < a.height; ++y)
-    for (int x = 0; x < a.width; ++x) {
-      const Rgba p = a.at(x, y), q = b.at(x, y);
-      maxDiff = std::max({maxDiff, double(std::abs(p.r - q.r)), double(std::abs(p.g - q.g)),
-                          double(std::abs(p.b - q.b)), double(std::abs(p.a - q.a))});
-      maxAlpha = std::max(maxAlpha, double(q.a));
-    }
+  CameraDesc cam;
+  cam.position = {2.5, -2.5, 2.6};
+  cam.lookAt = {0.55, 0.65, 1.75};
+  cam.fovYDegrees = 35;
+  const Image a = renderLitVolume(vdb, tf, true, 40, 32, 0.013, cam);
+  const Image b = renderLitVolume(field, tf, true, 40, 32, 0.013, cam);
+  const double maxDiff = maxAbsDiff(a, b), maxAlpha = maxAlphaOf(b);
   EXPECT_LT(maxDiff, 1e-6);
   EXPECT_GT(maxAlpha, 0.5) << "the image must show the volume";
 }
