@@ -146,13 +146,23 @@ std::vector<Image> renderViews(const FrameJob& job, InFlight& m, FrameSource& so
   const RenderSettings settings = target.settingsFor(scene, job, source.settings(), r.stepChoice);
   std::vector<Image> images;
   const ProgressFn progress = tileCallback(options);
+  // The estimate's first stage is traced with the frame, tile by tile (render/Renderer.h,
+  // SideRender); its share of the render's time is moved to the estimate's seconds.
+  std::vector<SideRender> stage1(job.views.size());
   for (int rep = 0; rep < std::max(1, options.repeat); ++rep) {
     images.clear();
     r.render = RenderStats{};
     double seconds = 0;
-    for (const ViewJob& v : job.views) {
+    for (std::size_t vi = 0; vi < job.views.size(); ++vi) {
+      const ViewJob& v = job.views[vi];
       RenderStats st;
-      images.push_back(renderImage(scene, v.camera, settings, &st, progress));
+      SideRender* side = nullptr;
+      if (settings.error.estimate) {
+        stage1[vi] = errorEstimateSide(scene, settings);
+        if (!stage1[vi].pixels.empty()) side = &stage1[vi];
+      }
+      images.push_back(renderImage(scene, v.camera, settings, &st, progress, side));
+      if (side) st.seconds = std::max(0.0, st.seconds - side->threadSeconds / std::max(1, side->threads));
       seconds += st.seconds;
       r.render.seconds += st.seconds;
       r.render.rays += st.rays;
@@ -167,7 +177,8 @@ std::vector<Image> renderViews(const FrameJob& job, InFlight& m, FrameSource& so
   r.errors.clear();
   for (std::size_t v = 0; v < job.views.size(); ++v) {
     ErrorEstimate e;
-    if (settings.error.estimate) e = estimateError(scene, job.views[v].camera, settings, images[v]);
+    if (settings.error.estimate)
+      e = estimateError(scene, job.views[v].camera, settings, images[v], stage1[v]);
     e.step = r.render.step;
     r.errors.push_back(e);
   }

@@ -128,7 +128,7 @@ namespace {
 // The estimate at settings' step; the sampled values at h come from `image` when given (the
 // frame just rendered), else they are rendered too.
 ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, const RenderSettings& settings,
-                         const Image* image) {
+                         const Image* image, const SideRender* stage1 = nullptr) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!volumeVisible(scene)) {
     ErrorEstimate exact;
@@ -136,11 +136,16 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
     return exact;
   }
   const double h = baseStep(scene, settings);
+  // The three levels cut the faces of the same cells, those thinner than the frame's step:
+  // they then differ in the step alone, as the model assumes, and the 2h level of a grid with
+  // cells of about h keeps the brick sampler instead of cutting every face (3x the cost).
+  RenderSettings levels = settings;
+  if (!(levels.thinStep > 0)) levels.thinStep = h;
   const int width = settings.width, height = settings.height;
   const int stride = errorEstimateStride(width, height);
   std::uint64_t samples = 0;
   auto valuesAtH = [&](const std::vector<PixelXY>& px) {
-    if (!image) return renderAt(scene, camera, settings, h, px, samples);
+    if (!image) return renderAt(scene, camera, levels, h, px, samples);
     std::vector<Rgba> out;
     out.reserve(px.size());
     for (const PixelXY& p : px) out.push_back(image->at(p.x, p.y));
@@ -155,8 +160,20 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
   std::vector<PixelXY> pixels = errorEstimatePixels(width, height);
   std::vector<Rgba> atH = valuesAtH(pixels);
   const std::uint64_t beforeStage1 = samples;
-  std::vector<Rgba> atHalf = renderAt(scene, camera, settings, 0.5 * h, pixels, samples);
-  std::vector<Rgba> at2h = renderAt(scene, camera, settings, 2.0 * h, pixels, samples);
+  std::vector<Rgba> atHalf, at2h;
+  double stage1Seconds = 0;  // when rendered with the frame (its threads' time / their number)
+  if (stage1) {
+    if (stage1->pixels.size() != pixels.size() || stage1->values.size() != 2 ||
+        stage1->steps != std::vector<double>{0.5 * h, 2.0 * h})
+      throw RenderError("estimateError: the side render is not this frame's stage 1 (errorEstimateSide)");
+    atHalf = stage1->values[0];
+    at2h = stage1->values[1];
+    samples += stage1->samples;
+    stage1Seconds = stage1->threadSeconds / std::max(1, stage1->threads);
+  } else {
+    atHalf = renderAt(scene, camera, levels, 0.5 * h, pixels, samples);
+    at2h = renderAt(scene, camera, levels, 2.0 * h, pixels, samples);
+  }
   const std::uint64_t stage1Samples = samples - beforeStage1;  // at h/2 and 2h
   const std::size_t n1 = pixels.size();
   std::vector<double> weights(n1);
@@ -225,8 +242,8 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
       const std::uint64_t before = samples;
       const std::vector<Rgba> mH = valuesAtH(more);
       const std::uint64_t atHCost = samples - before;  // 0 when the frame's image is given
-      const std::vector<Rgba> mHalf = renderAt(scene, camera, settings, 0.5 * h, more, samples);
-      const std::vector<Rgba> m2h = renderAt(scene, camera, settings, 2.0 * h, more, samples);
+      const std::vector<Rgba> mHalf = renderAt(scene, camera, levels, 0.5 * h, more, samples);
+      const std::vector<Rgba> m2h = renderAt(scene, camera, levels, 2.0 * h, more, samples);
       spent += samples - before - atHCost;
       pixels.insert(pixels.end(), more.begin(), more.end());
       atH.insert(atH.end(), mH.begin(), mH.end());
@@ -239,10 +256,27 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
   e.refinedBlocks = refinedBlocks;
   e.step = h;
   e.samples = samples;
-  e.seconds = since(t0);
+  e.seconds = since(t0) + stage1Seconds;
   return e;
 }
 }  // namespace
+
+SideRender errorEstimateSide(const RenderScene& scene, const RenderSettings& settings) {
+  SideRender side;
+  if (!volumeVisible(scene)) return side;
+  const double h = baseStep(scene, settings);
+  side.pixels = errorEstimatePixels(settings.width, settings.height);
+  side.steps = {0.5 * h, 2.0 * h};
+  return side;
+}
+
+ErrorEstimate estimateError(const RenderScene& scene, const CameraDesc& camera,
+                            const RenderSettings& settings, const Image& image, const SideRender& stage1) {
+  if (image.width != settings.width || image.height != settings.height)
+    throw RenderError("estimateError: the image is not settings.width x settings.height");
+  if (stage1.pixels.empty()) return estimateAt(scene, camera, settings, &image);
+  return estimateAt(scene, camera, settings, &image, &stage1);
+}
 
 ErrorEstimate estimateError(const RenderScene& scene, const CameraDesc& camera,
                             const RenderSettings& settings, const Image& image) {

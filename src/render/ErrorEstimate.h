@@ -64,6 +64,16 @@ ErrorEstimate richardsonEstimate(const std::vector<Rgba>& at2h, const std::vecto
 /// the subset at h/2 and 2h. Exact (0) without a visible volume: nothing is sampled then.
 ErrorEstimate estimateError(const RenderScene& scene, const CameraDesc& camera,
                             const RenderSettings& settings, const Image& image);
+/// The first stage's side render (render/Renderer.h) for a frame rendered with `settings`: the
+/// subset at h/2 and 2h, traced by renderImage tile by tile while the tile's bricks are loaded.
+/// No pixels when nothing is sampled (no visible volume).
+SideRender errorEstimateSide(const RenderScene& scene, const RenderSettings& settings);
+/// estimateError(scene, camera, settings, image), bit-identical, with the first stage's values
+/// taken from `stage1` (errorEstimateSide's, filled by the renderImage that made `image`); only
+/// the second stage is rendered here. The estimate's seconds count stage 1 as its threads'
+/// time divided by their number.
+ErrorEstimate estimateError(const RenderScene& scene, const CameraDesc& camera,
+                            const RenderSettings& settings, const Image& image, const SideRender& stage1);
 /// The same without the image: the subset is also rendered at h (used by chooseStep).
 ErrorEstimate estimateError(const RenderScene& scene, const CameraDesc& camera,
                             const RenderSettings& settings);

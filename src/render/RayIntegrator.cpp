@@ -55,7 +55,8 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
   if (settings.sampling == Sampling::Lattice && m_volumeVisible && !scene.volume->piecewiseConstant())
     m_bricks = scene.bricks ? scene.bricks : makeBrickTable(scene, settings);
   if (m_bricks) {
-    // Cells narrower than the step along an axis (world units) get their faces cut.
+    // Cells narrower than the step (or settings.thinStep) along an axis, world units, get their faces cut.
+    const double thin = settings.thinStep > 0 ? settings.thinStep : m_step;
     const Lattice& L = scene.volume->lattice();
     const Affine3 toWorld = scene.volume->worldToVolume().inverse();
     for (int a = 0; a < 3; ++a) {
@@ -67,7 +68,7 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
       m_invWidth[a].resize(std::size_t(L.cellCount(a)));
       for (int i = 0; i < L.cellCount(a); ++i) {
         m_invWidth[a][std::size_t(i)] = 1.0 / (L.coord(a, i + 1) - L.coord(a, i));
-        m_thin[a][std::size_t(i)] = (L.coord(a, i + 1) - L.coord(a, i)) * worldPerUnit < m_step ? 1 : 0;
+        m_thin[a][std::size_t(i)] = (L.coord(a, i + 1) - L.coord(a, i)) * worldPerUnit < thin ? 1 : 0;
         m_thinBrick[a][std::size_t(i / BrickTable::kSize)] |= m_thin[a][std::size_t(i)];
       }
     }

@@ -17,8 +17,12 @@ enum class Sampling {
 struct RenderSettings {
   int width = 640;
   int height = 360;
-  double step = 0.0;                  ///< volume sampling distance, world units; 0 = defaultStep()
-  double stepScale = 1.0;             ///< multiplies the step (given or default): quality presets
+  double step = 0.0;       ///< volume sampling distance, world units; 0 = defaultStep()
+  double stepScale = 1.0;  ///< multiplies the step (given or default): quality presets
+  /// Cells narrower than this (world units) have their faces cut (RayIntegrator.h); 0 = the
+  /// step. The error estimate renders its levels h/2 and 2h with the frame's h here, so that
+  /// the three levels cut the same faces and differ only in the step (ErrorEstimate.h).
+  double thinStep = 0.0;
   bool showVolumeInside = false;      ///< sample the volume inside solids too (paper's INflag variation)
   Rgb background{0, 0, 0};            ///< composited under the image only for previews; EXR alpha stays
   float terminationOpacity = 0.999f;  ///< early ray termination threshold

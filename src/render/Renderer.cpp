@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 #include <chrono>
+#include <memory>
 #include <string>
 
 #include <tbb/blocked_range.h>
@@ -82,8 +83,53 @@ void sumStats(const tbb::enumerable_thread_specific<RayScratch>& scratches, Rend
 }
 }  // namespace
 
+namespace {
+// The side render's pixels grouped by tile (compressed rows: the pixels of tile t are
+// pixel[first[t] .. first[t + 1])), and one integrator per side step.
+struct SideWork {
+  std::vector<std::uint32_t> first, pixel;
+  std::vector<std::unique_ptr<RayIntegrator>> integrators;
+};
+
+SideWork prepareSide(const RenderScene& scene, const RenderSettings& settings, double frameStep,
+                     SideRender& side, int tilesX, int tiles) {
+  SideWork w;
+  const int tile = settings.tileSize;
+  w.first.assign(std::size_t(tiles) + 1, 0);
+  for (const PixelXY& p : side.pixels) {
+    if (p.x < 0 || p.y < 0 || p.x >= settings.width || p.y >= settings.height)
+      throw RenderError("renderImage: side pixel (" + std::to_string(p.x) + "," + std::to_string(p.y) +
+                        ") is outside the image");
+    ++w.first[std::size_t((p.y / tile) * tilesX + p.x / tile) + 1];
+  }
+  for (int t = 0; t < tiles; ++t) w.first[std::size_t(t) + 1] += w.first[std::size_t(t)];
+  w.pixel.resize(side.pixels.size());
+  std::vector<std::uint32_t> fill(w.first.begin(), w.first.end() - 1);
+  for (std::size_t i = 0; i < side.pixels.size(); ++i) {
+    const PixelXY& p = side.pixels[i];
+    w.pixel[fill[std::size_t((p.y / tile) * tilesX + p.x / tile)]++] = std::uint32_t(i);
+  }
+  for (const double step : side.steps) {
+    if (!(step > 0)) throw RenderError("renderImage: a side render's step must be > 0");
+    RenderSettings s = settings;
+    s.step = step;
+    s.stepScale = 1;
+    if (!(s.thinStep > 0)) s.thinStep = frameStep;
+    w.integrators.push_back(std::make_unique<RayIntegrator>(scene, s));
+  }
+  side.values.assign(side.steps.size(), std::vector<Rgba>(side.pixels.size()));
+  return w;
+}
+
+// Per-thread totals of the side render, kept apart from the frame's statistics.
+struct SideTally {
+  std::uint64_t samples = 0;
+  double seconds = 0;
+};
+}  // namespace
+
 Image renderImage(const RenderScene& scene, const CameraDesc& cameraDesc, const RenderSettings& settings,
-                  RenderStats* stats, const ProgressFn& progress) {
+                  RenderStats* stats, const ProgressFn& progress, SideRender* side) {
   checkScene(scene, settings);
   const auto start = std::chrono::steady_clock::now();
   const Camera camera(cameraDesc, settings.width, settings.height);
@@ -96,7 +142,31 @@ Image renderImage(const RenderScene& scene, const CameraDesc& cameraDesc, const 
   const int tiles = tilesX * tilesY;
   const std::vector<int> order = tileOrder(tilesX, tilesY);
   tbb::enumerable_thread_specific<RayScratch> scratches;
+  tbb::enumerable_thread_specific<SideTally> sideTallies;
+  const SideWork sideWork =
+      side ? prepareSide(scene, settings, integrator.step(), *side, tilesX, tiles) : SideWork{};
   std::atomic<int> done{0};
+
+  // Tile t's side pixels at every side step, after its own pixels (see SideRender).
+  auto traceSide = [&](int t, RayScratch& scratch) {
+    const std::uint32_t b = sideWork.first[std::size_t(t)], e = sideWork.first[std::size_t(t) + 1];
+    if (b == e) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::uint64_t before = scratch.samples, testsBefore = scratch.triangleTests;
+    for (std::size_t s = 0; s < sideWork.integrators.size(); ++s)
+      for (std::uint32_t k = b; k < e; ++k) {
+        const std::uint32_t at = sideWork.pixel[k];
+        const PixelXY& p = side->pixels[at];
+        Vec3 o, d;
+        camera.ray(p.x + 0.5, p.y + 0.5, o, d);
+        side->values[s][at] = sideWork.integrators[s]->trace(o, d, camera.nearClip(), scratch).color;
+      }
+    SideTally& tally = sideTallies.local();
+    tally.samples += scratch.samples - before;
+    scratch.samples = before;
+    scratch.triangleTests = testsBefore;
+    tally.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
 
   auto body = [&](const tbb::blocked_range<int>& r) {
     RayScratch& scratch = scratches.local();
@@ -112,14 +182,26 @@ Image renderImage(const RenderScene& scene, const CameraDesc& cameraDesc, const 
           image.at(x, y) = rr.color;
           image.depthAt(x, y) = rr.depth;
         }
+      if (side) traceSide(t, scratch);
       const int n = ++done;
       if (progress) progress(double(n) / double(tiles));
     }
   };
+  int threads = 1;
   auto run = [&] {
+    threads = tbb::this_task_arena::max_concurrency();
     tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), body, tbb::simple_partitioner());
   };
   runParallel(settings, run);
+  if (side) {
+    side->samples = 0;
+    side->threadSeconds = 0;
+    for (const SideTally& t : sideTallies) {
+      side->samples += t.samples;
+      side->threadSeconds += t.seconds;
+    }
+    side->threads = threads;
+  }
 
   if (stats) {
     stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -23,13 +23,31 @@ struct RenderStats {
 /// Called from worker threads with the fraction of tiles done; must be thread-safe.
 using ProgressFn = std::function<void(double fraction)>;
 
-Image renderImage(const RenderScene& scene, const CameraDesc& camera, const RenderSettings& settings,
-                  RenderStats* stats = nullptr, const ProgressFn& progress = {});
-
 /// A pixel of a settings.width x settings.height image, (0,0) the top-left one.
 struct PixelXY {
   int x = 0, y = 0;
 };
+
+/// Pixels a render also traces at other steps: the error estimate's first stage
+/// (render/ErrorEstimate.h). Each is traced right after the tile that holds it, on the same
+/// thread, while the bricks that tile's rays crossed are still in the thread's BrickNodeCache;
+/// traced on their own afterwards, one ray per block of pixels, they load most bricks again
+/// (about 10 % of a shaded sparse-VDB frame). They are traced with the frame's thin-cell set
+/// (RenderSettings::thinStep: the frame's, unless set), and bit-identical to renderPixels' with
+/// the same settings.
+struct SideRender {
+  std::vector<PixelXY> pixels;            ///< in: inside the image
+  std::vector<double> steps;              ///< in: the steps, world units (settings.stepScale does not apply)
+  std::vector<std::vector<Rgba>> values;  ///< out: values[s][i], pixels[i] at steps[s]
+  std::uint64_t samples = 0;              ///< out: the volume samples they cost (not in RenderStats)
+  /// out: the time spent on them, summed over the threads (RenderStats::seconds includes it).
+  double threadSeconds = 0;
+  int threads = 1;  ///< out: the threads the render ran on
+};
+
+/// Renders the image; with `side`, also side->pixels at side->steps (see SideRender).
+Image renderImage(const RenderScene& scene, const CameraDesc& camera, const RenderSettings& settings,
+                  RenderStats* stats = nullptr, const ProgressFn& progress = {}, SideRender* side = nullptr);
 
 /// The colours renderImage gives `pixels` (in that order), each bit-identical to it: the same
 /// primary ray through the pixel centre and the same integrator. For the error estimate and

@@ -222,6 +222,101 @@ TEST(ErrorEstimate, WithinTwiceTheTrueErrorOverTwoDecadesOfStepAgainstTheReferen
   }
 }
 
+bool sameBits(const Rgba& a, const Rgba& b) { return a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a; }
+
+// The first stage traced with the frame (SideRender, tile by tile) changes neither the image nor
+// the estimate: the same values, bit for bit, at any tile size and thread count.
+TEST(ErrorEstimate, StageOneTracedWithTheFrameChangesNothing) {
+  RandomField r;
+  r.f.settings.width = 96;
+  r.f.settings.height = 72;
+  r.f.settings.step = 0.05;
+  const Image plain = renderImage(r.f.scene, r.camera, r.f.settings);
+  const ErrorEstimate alone = estimateError(r.f.scene, r.camera, r.f.settings, plain);
+  ASSERT_GT(alone.rmse, 0.0);
+  for (const int threads : {1, 2})
+    for (const int tile : {16, 5}) {
+      RenderSettings s = r.f.settings;
+      s.threads = threads;
+      s.tileSize = tile;
+      SideRender side = errorEstimateSide(r.f.scene, s);
+      ASSERT_EQ(side.steps.size(), 2u);
+      ASSERT_FALSE(side.pixels.empty());
+      RenderStats withSide, without;
+      const Image img = renderImage(r.f.scene, r.camera, s, &withSide, {}, &side);
+      renderImage(r.f.scene, r.camera, s, &without);
+      EXPECT_EQ(withSide.samples, without.samples) << "the side render's samples are its own";
+      EXPECT_GT(side.samples, 0u);
+      for (std::size_t i = 0; i < img.pixels.size(); ++i)
+        ASSERT_TRUE(sameBits(img.pixels[i], plain.pixels[i])) << "pixel " << i;
+      for (std::size_t k = 0; k < side.steps.size(); ++k) {
+        RenderSettings at = s;
+        at.step = side.steps[k];
+        at.thinStep = s.step;  // the side render cuts the frame's thin cells
+        const std::vector<Rgba> direct = renderPixels(r.f.scene, r.camera, at, side.pixels);
+        for (std::size_t i = 0; i < direct.size(); ++i)
+          ASSERT_TRUE(sameBits(side.values[k][i], direct[i])) << "step " << side.steps[k] << " pixel " << i;
+      }
+      const ErrorEstimate fused = estimateError(r.f.scene, r.camera, s, img, side);
+      EXPECT_EQ(fused.rmse, alone.rmse) << threads << " threads, tile " << tile;
+      EXPECT_EQ(fused.maxAbs, alone.maxAbs);
+      EXPECT_EQ(fused.order, alone.order);
+      EXPECT_EQ(fused.correlation, alone.correlation);
+      EXPECT_EQ(fused.pixels, alone.pixels);
+      EXPECT_EQ(fused.refinedBlocks, alone.refinedBlocks);
+      EXPECT_EQ(fused.samples, alone.samples);
+    }
+}
+
+// RenderSettings::thinStep: the estimate's 2h level of a grid whose cells are about h wide cuts
+// the faces of the cells thinner than h (none here), not of those thinner than 2h (all), so it
+// samples once per 2h, half the frame's samples, instead of once per cell face.
+TEST(ErrorEstimate, TheLevelsCutTheFacesOfTheFramesThinCells) {
+  SceneFixture f;
+  f.setField(Lattice(stretched(0, 16, 16, 1.0), stretched(0, 4, 4, 1.0), stretched(0, 4, 4, 1.0)),
+             [](const Vec3& p) { return 0.5 + 0.4 * std::sin(p.x) * std::cos(p.y + p.z); });
+  f.setTransfer(0.0, 1.0, {0.2f, 0.4f, 0.9f}, {1, 0.6f, 0.1f}, 0.01f, 0.05f);
+  f.finish();
+  f.settings.width = 16;
+  f.settings.height = 16;
+  f.settings.step = 1.0;  // the cell width
+  CameraDesc cam;
+  cam.position = {-3, 2, 2};
+  cam.lookAt = {8, 2, 2};
+  cam.up = {0, 0, 1};
+  cam.fovYDegrees = 10;
+  const std::vector<PixelXY> all = errorEstimatePixels(16, 16);  // every pixel at this size
+  ASSERT_EQ(all.size(), 256u);
+  auto samplesAt = [&](double step, double thinStep) {
+    RenderSettings s = f.settings;
+    s.step = step;
+    s.thinStep = thinStep;
+    RenderStats st;
+    renderPixels(f.scene, cam, s, all, &st);
+    return double(st.samples);
+  };
+  const double atH = samplesAt(1.0, 0), at2h = samplesAt(2.0, 0), at2hThinH = samplesAt(2.0, 1.0);
+  EXPECT_GT(at2h, 0.9 * atH) << "every face of the 1-wide cells is cut at step 2";
+  EXPECT_LT(at2hThinH, 0.6 * atH) << "only the step lattice at step 2 with the faces of cells < 1";
+  EXPECT_GT(at2hThinH, 0.4 * atH);
+  const Image img = renderImage(f.scene, cam, f.settings);
+  const ErrorEstimate e = estimateError(f.scene, cam, f.settings, img);
+  EXPECT_NEAR(double(e.samples), samplesAt(0.5, 1.0) + at2hThinH, 1.0)
+      << "the estimate's levels use the frame's thin cells";
+}
+
+TEST(ErrorEstimate, AStageOneOfAnotherStepIsRefused) {
+  RandomField r;
+  r.f.settings.width = 32;
+  r.f.settings.height = 24;
+  r.f.settings.step = 0.05;
+  SideRender side = errorEstimateSide(r.f.scene, r.f.settings);
+  const Image img = renderImage(r.f.scene, r.camera, r.f.settings, nullptr, {}, &side);
+  RenderSettings other = r.f.settings;
+  other.step = 0.1;
+  EXPECT_THROW(estimateError(r.f.scene, r.camera, other, img, side), RenderError);
+}
+
 TEST(ErrorEstimate, ExactWithoutAVisibleVolume) {
   SceneFixture f;
   f.surfaces.addObject(sheetX(1.0, -3, 3, -3, 3), flatMaterial({0.5f, 0.5f, 0.5f}), false, "sheet");
