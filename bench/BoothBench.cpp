@@ -586,7 +586,7 @@ int main(int argc, char** argv) try {
           RenderSettings s = ls;
           s.step = h * f;
           s.sampling = kinds[k];
-          configs.push_back([&, s](RenderStats& st) { return renderOnce(rsSkip, cam, s, st); });
+          configs.push_back([&, s](RenderStats& stats) { return renderOnce(rsSkip, cam, s, stats); });
         }
       const std::string load0 = peer::loadAverage();
       const std::vector<Timed> runs = renderInterleaved(configs, N);

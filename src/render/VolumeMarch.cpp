@@ -19,6 +19,22 @@ inline double opacityOf(double x) {
 }
 }  // namespace
 
+// Inlined into both samplers (their per-sample loop): the call was 6-9 % of a fog render.
+__attribute__((always_inline)) inline void RayIntegrator::addSample(RayState& s, float value,
+                                                                    const Vec3f& grad, double len,
+                                                                    double mid) const {
+  const TransferFunction& tf = m_scene.transferFunction;
+  // The gradient's length matters only to iso contours (Levoy's shells).
+  const TfSample ts = tf.hasIsoContours() ? tf.evaluate(value, length(grad)) : tf.lookup(value);
+  if (!(ts.sigma > 0)) return;
+  const double alpha = opacityOf(ts.sigma * len);
+  const Rgb color = m_scene.volumeShading.enabled
+                        ? m_shader.shadeVolume(ts.color, grad, s.viewDir, mid, m_scene.volumeShading)
+                        : ts.color;  // (shadeVolume's own first test, without the call)
+  s.composite(color, alpha, mid);
+  if (s.transmittance <= 1.0 - double(m_settings.terminationOpacity) || s.transmittance <= 0.0) s.done = true;
+}
+
 bool RayIntegrator::thinCell(const CellIndex& vc) const {
   return m_thin[0][std::size_t(vc[0])] | m_thin[1][std::size_t(vc[1])] | m_thin[2][std::size_t(vc[2])];
 }
@@ -117,17 +133,6 @@ void RayIntegrator::samplePiece(RayState& s, double p0, double p1) const {
       return;
   }
   addSample(s, value, grad, len, mid);
-}
-
-void RayIntegrator::addSample(RayState& s, float value, const Vec3f& grad, double len, double mid) const {
-  const TransferFunction& tf = m_scene.transferFunction;
-  // The gradient's length matters only to iso contours (Levoy's shells).
-  const TfSample ts = tf.hasIsoContours() ? tf.evaluate(value, length(grad)) : tf.lookup(value);
-  if (!(ts.sigma > 0)) return;
-  const double alpha = opacityOf(ts.sigma * len);
-  const Rgb color = m_shader.shadeVolume(ts.color, grad, s.viewDir, mid, m_scene.volumeShading);
-  s.composite(color, alpha, mid);
-  if (s.transmittance <= 1.0 - double(m_settings.terminationOpacity) || s.transmittance <= 0.0) s.done = true;
 }
 
 bool RayIntegrator::brickNodes(RayScratch& scratch, std::size_t brickId, const CellIndex& first,

@@ -40,8 +40,9 @@ class TransferFunction {
   /// Throws InputError on unsorted points, a non-positive unit length or a bad table size.
   explicit TransferFunction(const TransferFunctionDesc& desc);
 
-  /// Table look-up only (colour and sigma from the value). Inline: once per volume sample.
-  TfSample lookup(float value) const {
+  /// Table look-up only (colour and sigma from the value). Always inlined: once per volume
+  /// sample, and GCC kept it out of line (5-10 % of a fog render in the call).
+  [[gnu::always_inline]] TfSample lookup(float value) const {
     if (std::isnan(value)) return {};
     // m_scale == 0 (no or one control point): constant table; avoids +-inf * 0 = NaN.
     const double x =
