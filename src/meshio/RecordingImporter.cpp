@@ -120,6 +120,22 @@ void RecordingImporter::set_status(FaceHandle fh, const Status& s) {
   if (acceptFace(fh, "a face status")) ImporterT::set_status(fh, s);
 }
 
+namespace {
+// A float colour as OpenMesh may convert it: each channel in [0, 1], NaN as 0. OpenMesh's
+// color_cast turns float channels into unsigned char by x * 255 without a range check, which is
+// undefined behaviour for a channel of a malformed file such as 5100.5 (found by UBSan on a
+// mutated OFF). The mesh's own colours are not used for rendering (faceColors are), so clamping
+// changes no image.
+template <typename V>
+V unitChannels(const V& c) {
+  V out = c;
+  for (std::size_t k = 0; k < V::size(); ++k) out[k] = c[k] >= 0.0f ? std::min(c[k], 1.0f) : 0.0f;
+  return out;
+}
+OpenMesh::Vec3uc unitChannels(const OpenMesh::Vec3uc& c) { return c; }
+OpenMesh::Vec4uc unitChannels(const OpenMesh::Vec4uc& c) { return c; }
+}  // namespace
+
 template <typename C>
 void RecordingImporter::colorFace(FaceHandle fh, const C& c, float fullScale) {
   if (!acceptFace(fh, "a face colour")) return;  // the OFF/PLY readers colour refused faces too
@@ -131,7 +147,7 @@ void RecordingImporter::colorFace(FaceHandle fh, const C& c, float fullScale) {
   auto channel = [&](int k) { return std::clamp(float(c[k]) / fullScale, 0.0f, 1.0f); };
   faceColors[i] = Rgb{channel(0), channel(1), channel(2)};
   faceHasColor[i] = 1;
-  ImporterT::set_color(fh, c);
+  ImporterT::set_color(fh, unitChannels(c));
 }
 
 void RecordingImporter::set_color(FaceHandle fh, const OpenMesh::Vec3uc& c) { colorFace(fh, c, 255.0f); }
@@ -169,11 +185,11 @@ void RecordingImporter::set_color(VertexHandle vh, const OpenMesh::Vec4uc& c) {
 }
 void RecordingImporter::set_color(VertexHandle vh, const OpenMesh::Vec3f& c) {
   requireVertex(vh, "a vertex colour");
-  ImporterT::set_color(vh, c);
+  ImporterT::set_color(vh, unitChannels(c));
 }
 void RecordingImporter::set_color(VertexHandle vh, const OpenMesh::Vec4f& c) {
   requireVertex(vh, "a vertex colour");
-  ImporterT::set_color(vh, c);
+  ImporterT::set_color(vh, unitChannels(c));
 }
 void RecordingImporter::set_texcoord(VertexHandle vh, const OpenMesh::Vec2f& t) {
   requireVertex(vh, "a texture coordinate");
@@ -241,11 +257,11 @@ void RecordingImporter::set_color(EdgeHandle eh, const OpenMesh::Vec4uc& c) {
 }
 void RecordingImporter::set_color(EdgeHandle eh, const OpenMesh::Vec3f& c) {
   requireEdge(eh, "an edge colour");
-  ImporterT::set_color(eh, c);
+  ImporterT::set_color(eh, unitChannels(c));
 }
 void RecordingImporter::set_color(EdgeHandle eh, const OpenMesh::Vec4f& c) {
   requireEdge(eh, "an edge colour");
-  ImporterT::set_color(eh, c);
+  ImporterT::set_color(eh, unitChannels(c));
 }
 void RecordingImporter::set_status(EdgeHandle eh, const Status& s) {
   requireEdge(eh, "an edge status");

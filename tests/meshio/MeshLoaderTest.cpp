@@ -400,6 +400,19 @@ TEST(MeshLoader, OffFaceColoursAreLinearisedForEveryTriangleOfAPolygon) {
   EXPECT_FLOAT_EQ(r.mesh.faceColors[2].b, 0.5775804404296506f);
 }
 
+// A float colour far outside [0, 1] (a mutated OFF) was handed on to OpenMesh, whose cast to
+// unsigned char is undefined behaviour for it (UBSan aborted the sanitized suite); the channels
+// clamp to [0, 1] like those of any other colour.
+TEST(MeshLoader, OffFloatColoursOutsideTheUnitRangeClamp) {
+  const std::string text = "COFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 5100.5 -3.5 1e30\n";
+  const MeshLoadResult r = loadMeshWithInfo(writeText("wild-colors.off", text));
+  ASSERT_EQ(r.mesh.triangleCount(), 1u);
+  ASSERT_EQ(r.mesh.faceColors.size(), 1u);
+  EXPECT_EQ(r.mesh.faceColors[0].r, 1.0f);
+  EXPECT_EQ(r.mesh.faceColors[0].g, 0.0f);
+  EXPECT_EQ(r.mesh.faceColors[0].b, 1.0f);
+}
+
 TEST(MeshLoader, PlyFaceColoursAreLinearised) {
   const std::string text =
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
