@@ -1,8 +1,26 @@
 #include "render/BrickNodeCache.h"
 
+#include <cstdlib>
 #include <new>
 
+#include "base/HugePages.h"
+
 namespace voxsurf {
+
+namespace {
+// Storage for `bytes` that is never initialised, in 2 MiB-aligned huge pages where the kernel
+// gives them (transparent huge pages on madvise): the slots a render fills are scattered over
+// 12 MB of values and 36 MB of gradients per thread, and with 4 KiB pages their first touch
+// cost a page fault each, 9 % of a shaded shell render on this virtual machine.
+void* allocateSlots(std::size_t bytes) {
+  constexpr std::size_t kHuge = std::size_t(1) << 21;
+  bytes = (bytes + kHuge - 1) / kHuge * kHuge;  // aligned_alloc wants a multiple of the alignment
+  void* p = std::aligned_alloc(kHuge, bytes);
+  if (!p) throw std::bad_alloc();
+  adviseHugePages(p, bytes);
+  return p;
+}
+}  // namespace
 
 BrickNodeCache& BrickNodeCache::forThisThread() {
   static thread_local BrickNodeCache cache;
@@ -17,12 +35,10 @@ bool BrickNodeCache::get(const Volume& volume, VolumeAccessor* accessor, std::si
   }
   if (m_slots.empty()) {
     m_slots.resize(kSlots);
-    m_values.reset(static_cast<float*>(std::malloc(sizeof(float) * std::size_t(kSlots) * kNodes)));
-    if (!m_values) throw std::bad_alloc();
+    m_values.reset(static_cast<float*>(allocateSlots(sizeof(float) * std::size_t(kSlots) * kNodes)));
   }
   if (withGradient && !m_gradients) {
-    m_gradients.reset(static_cast<Vec3f*>(std::malloc(sizeof(Vec3f) * std::size_t(kSlots) * kNodes)));
-    if (!m_gradients) throw std::bad_alloc();
+    m_gradients.reset(static_cast<Vec3f*>(allocateSlots(sizeof(Vec3f) * std::size_t(kSlots) * kNodes)));
   }
   // Fibonacci hashing: brick ids of a ray's neighbours differ by powers of two (the brick
   // counts), which a plain modulo would send to one slot.

@@ -28,7 +28,9 @@ class BrickNodeCache {
   /// order, Renderer.cpp) most of them again, a thin shell's grazing rays many more. 4096
   /// slots (2.9 KB of values each, 8.7 KB more with gradients) keep them: on the peer bench's
   /// shell, 1024 direct-mapped slots loaded each brick 4 times, 4096 slots 1.1 times. The
-  /// storage is left uninitialised, so only the slots a render fills take memory.
+  /// storage is left uninitialised, so only the slots a render fills take memory, and it is
+  /// in 2 MiB transparent huge pages where the kernel gives them (BrickNodeCache.cpp), so
+  /// memory is taken 2 MiB at a time: at most 12 MB of values and 36 MB of gradients per thread.
   static constexpr int kSlots = 4096;
   static constexpr int kNodesPerAxis = 9;  // BrickTable::kSize + 1
   static constexpr int kNodes = kNodesPerAxis * kNodesPerAxis * kNodesPerAxis;
@@ -56,8 +58,8 @@ class BrickNodeCache {
   };
   std::uint64_t m_owner = 0;  ///< Volume::uid() of the volume the slots hold (0: none)
   std::vector<Slot> m_slots;
-  // kSlots * kNodes each, from malloc so nothing is written before a fill (float and Vec3f are
-  // implicit-lifetime types); the gradients are allocated on the first gradient fill.
+  // kSlots * kNodes each, from aligned_alloc so nothing is written before a fill (float and
+  // Vec3f are implicit-lifetime types); the gradients are allocated on the first gradient fill.
   std::unique_ptr<float[], Free> m_values;
   std::unique_ptr<Vec3f[], Free> m_gradients;
 };
