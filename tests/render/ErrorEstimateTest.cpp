@@ -222,8 +222,6 @@ TEST(ErrorEstimate, WithinTwiceTheTrueErrorOverTwoDecadesOfStepAgainstTheReferen
   }
 }
 
-bool sameBits(const Rgba& a, const Rgba& b) { return a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a; }
-
 // The first stage traced with the frame (SideRender, tile by tile) changes neither the image nor
 // the estimate: the same values, bit for bit, at any tile size and thread count.
 TEST(ErrorEstimate, StageOneTracedWithTheFrameChangesNothing) {
@@ -248,14 +246,14 @@ TEST(ErrorEstimate, StageOneTracedWithTheFrameChangesNothing) {
       EXPECT_EQ(withSide.samples, without.samples) << "the side render's samples are its own";
       EXPECT_GT(side.samples, 0u);
       for (std::size_t i = 0; i < img.pixels.size(); ++i)
-        ASSERT_TRUE(sameBits(img.pixels[i], plain.pixels[i])) << "pixel " << i;
+        ASSERT_EQ(img.pixels[i], plain.pixels[i]) << "pixel " << i;
       for (std::size_t k = 0; k < side.steps.size(); ++k) {
         RenderSettings at = s;
         at.step = side.steps[k];
         at.thinStep = s.step;  // the side render cuts the frame's thin cells
         const std::vector<Rgba> direct = renderPixels(r.f.scene, r.camera, at, side.pixels);
         for (std::size_t i = 0; i < direct.size(); ++i)
-          ASSERT_TRUE(sameBits(side.values[k][i], direct[i])) << "step " << side.steps[k] << " pixel " << i;
+          ASSERT_EQ(side.values[k][i], direct[i]) << "step " << side.steps[k] << " pixel " << i;
       }
       const ErrorEstimate fused = estimateError(r.f.scene, r.camera, s, img, side);
       EXPECT_EQ(fused.rmse, alone.rmse) << threads << " threads, tile " << tile;
