@@ -176,21 +176,24 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
     const std::ptrdiff_t n0 =
         (cell[0] - nodes.base[0]) + sy * (cell[1] - nodes.base[1]) + sz * (cell[2] - nodes.base[2]);
     const double u = w[0], vv = w[1], ww = w[2];
-    const double c00 = v[n0] * (1 - u) + v[n0 + 1] * u;
-    const double c10 = v[n0 + sy] * (1 - u) + v[n0 + sy + 1] * u;
-    const double c01 = v[n0 + sz] * (1 - u) + v[n0 + sz + 1] * u;
-    const double c11 = v[n0 + sy + sz] * (1 - u) + v[n0 + sy + sz + 1] * u;
-    const float value = float((c00 * (1 - vv) + c10 * vv) * (1 - ww) + (c01 * (1 - vv) + c11 * vv) * ww);
+    // The trilinear blend of the cell's 8 corners, corner(n) for node n0 + n: x, then y, then z.
+    const auto blend = [&](auto corner) __attribute__((always_inline)) {
+      const double c00 = corner(0) * (1 - u) + corner(1) * u;
+      const double c10 = corner(sy) * (1 - u) + corner(sy + 1) * u;
+      const double c01 = corner(sz) * (1 - u) + corner(sz + 1) * u;
+      const double c11 = corner(sy + sz) * (1 - u) + corner(sy + sz + 1) * u;
+      return (c00 * (1 - vv) + c10 * vv) * (1 - ww) + (c01 * (1 - vv) + c11 * vv) * ww;
+    };
+    const float* vn = v + n0;
+    const float value = float(blend([&](std::ptrdiff_t n) { return double(vn[n]); }));
     Vec3f grad{};
     if (m_needGradient) {
-      Vec3 g;
-      for (int dk = 0; dk < 2; ++dk)
-        for (int dj = 0; dj < 2; ++dj)
-          for (int di = 0; di < 2; ++di) {
-            const double wt = (di ? u : 1 - u) * (dj ? vv : 1 - vv) * (dk ? ww : 1 - ww);
-            g += Vec3(nodes.gradients[n0 + di + sy * dj + sz * dk]) * wt;
-          }
-      grad = Vec3f(g);
+      // Per component, in the value's form: a third of the instructions of a weighted sum of
+      // Vec3 corners (each weight a product of three factors).
+      const Vec3f* gn = nodes.gradients + n0;
+      grad.x = float(blend([&](std::ptrdiff_t n) { return double(gn[n].x); }));
+      grad.y = float(blend([&](std::ptrdiff_t n) { return double(gn[n].y); }));
+      grad.z = float(blend([&](std::ptrdiff_t n) { return double(gn[n].z); }));
     }
     ++s.scratch->samples;
     addSample(s, value, grad, len, mid);

@@ -12,6 +12,8 @@
 //  - The specular term is multiplied by the colour as eq. (1)/(4) are written in the paper.
 //  - t in 1 / (k1 + k2 t) is the world distance from the eye.
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include "base/Color.h"
 #include "base/Vec3.h"
@@ -22,12 +24,47 @@ namespace voxsurf {
 
 class Shader {
  public:
-  explicit Shader(const Lighting& lighting) : m_lighting(lighting) {}
+  explicit Shader(const Lighting& lighting) : m_lighting(lighting) {
+    for (const DirectionalLight& l : m_lighting.lights)
+      m_floatLights.push_back({Vec3f(l.toLight), l.intensity});
+  }
+
+  /// x^n for x in [0, 1]: by repeated squaring when n is a whole number up to 256 (the usual
+  /// Phong exponents; about 8 multiplies instead of powf's log and exp, equal to within a few
+  /// ulp), else std::pow. 0^0 = 1, as std::pow gives it.
+  static float specularPower(float x, float n) {
+    if (n >= 0 && n <= 256 && n == float(int(n))) {
+      unsigned e = unsigned(n);
+      float result = 1.0f, base = x;
+      while (e) {
+        if (e & 1u) result *= base;
+        base *= base;
+        e >>= 1u;
+      }
+      return result;
+    }
+    return std::pow(x, n);
+  }
 
   /// sum_j [Kd (N . L_j) I_j + Ks (R_j . V)^n I_j] with N, V unit (N already facing V).
   Rgb lightSum(const Vec3f& n, const Vec3f& v, float kd, float ks, float shininess) const;
   /// The two-sided, sign-free form used for volume samples: |N . L| and R = 2 (N . L) N - L.
-  Rgb lightSumTwoSided(const Vec3f& n, const Vec3f& v, float kd, float ks, float shininess) const;
+  /// Inline, as shadeVolume: once per shaded volume sample (out of line, the two calls and the
+  /// light loop's set-up were ~240 instructions a sample, a third of a shaded fog render).
+  [[gnu::always_inline]] Rgb lightSumTwoSided(const Vec3f& n, const Vec3f& v, float kd, float ks,
+                                              float shininess) const {
+    Rgb sum;
+    const auto addLight = [&](const Vec3f& l, const Rgb& intensity) __attribute__((always_inline)) {
+      const float nl = dot(n, l);
+      const Vec3f r = n * (2.0f * nl) - l;  // reflection of L about the line of N: even in N
+      const float rv = std::max(0.0f, dot(r, v));
+      const float spec = ks > 0 ? ks * specularPower(rv, shininess) : 0.0f;
+      sum += intensity * (kd * std::abs(nl) + spec);
+    };
+    for (const FloatLight& light : m_floatLights) addLight(light.toLight, light.intensity);
+    if (m_lighting.headlight) addLight(v, m_lighting.headlightIntensity);
+    return sum;
+  }
   /// 1 / (k1 + k2 t), at most 1e30: with k1 = 0 a point at t ~ 1e-39 from the eye would
   /// otherwise get an infinite factor (and 0 * inf = NaN in an unlit channel).
   float depthCue(double t) const {
@@ -37,8 +74,22 @@ class Shader {
 
   /// Eq. (1): C = c Ke + c / (k1 + k2 t) * lightSum. `gradient` need not be normalised; a zero
   /// or non-finite gradient (flat data, no direction) gives emission only, C = c Ke.
-  Rgb shadeVolume(const Rgb& c, const Vec3f& gradient, const Vec3f& viewDir, double t,
-                  const VolumeShading& vs) const;
+  [[gnu::always_inline]] Rgb shadeVolume(const Rgb& c, const Vec3f& gradient, const Vec3f& viewDir, double t,
+                                         const VolumeShading& vs) const {
+    if (!vs.enabled) return c;
+    Rgb C = c * vs.emission;
+    // Normalised in double: in float, |g|^2 of a gradient near 1e-22 is a denormal with few
+    // bits (a "unit" normal of length 1.2, whose specular power overflows) and 1/|g| can
+    // overflow. No direction (zero, or a non-finite component): emission only, the documented
+    // fallback.
+    const Vec3 g(gradient);
+    const double len = length(g);
+    if (len > 0 && std::isfinite(len)) {
+      const Vec3f n(g / len);
+      C += c * lightSumTwoSided(n, viewDir, vs.diffuse, vs.specular, vs.shininess) * depthCue(t);
+    }
+    return C;
+  }
   /// Eq. (4) with the surface colour c (material, face or colour-mapped).
   Rgb shadeSurface(const Rgb& c, const Vec3f& normal, const Vec3f& viewDir, double t,
                    const Material& m) const;
@@ -46,7 +97,12 @@ class Shader {
   static float surfaceAlpha(const Material& m, const Vec3f& normal, const Vec3f& viewDir);
 
  private:
+  struct FloatLight {
+    Vec3f toLight;  ///< DirectionalLight::toLight, converted once rather than per sample
+    Rgb intensity;
+  };
   Lighting m_lighting;
+  std::vector<FloatLight> m_floatLights;
 };
 
 }  // namespace voxsurf
