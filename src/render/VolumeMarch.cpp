@@ -10,6 +10,10 @@
 namespace voxsurf {
 
 namespace {
+// Two doubles in one SSE2 register (GCC's vector extension; lowered to scalar code on other
+// targets).
+typedef double Pair __attribute__((vector_size(16)));
+
 // 1 - exp(-x) for x > 0 (+inf: 1): exp is several times cheaper than expm1, and its
 // cancellation for small x costs at most ~1e-16 absolute, far below a float pixel's resolution;
 // below 1e-5 a Taylor polynomial keeps the relative accuracy (error < x^4 / 24).
@@ -156,6 +160,7 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
   const double* inv[3] = {m_invWidth[0].data(), m_invWidth[1].data(), m_invWidth[2].data()};
   const float* v = nodes.values;
   const std::ptrdiff_t sy = nodes.strideY, sz = nodes.strideZ;
+  const double o[3] = {s.origin.x, s.origin.y, s.origin.z}, d[3] = {s.dir.x, s.dir.y, s.dir.z};
   // One piece: the cell holding its midpoint (tracked per axis; the points move monotonically
   // along the ray), then ScalarField::sampleValue's blend on the real corner coordinates
   // (with the cell widths' reciprocals precomputed).
@@ -163,37 +168,42 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
     const double len = p1 - p0;
     if (!(len > 0)) return;
     const double mid = 0.5 * (p0 + p1);
-    const Vec3 p = s.origin + s.dir * mid;
-    double w[3];
-    for (std::size_t a = 0; a < 3; ++a) {
+    // Per axis, unrolled on plain arrays: through Vec3's operator[] the loop over the axes cost
+    // ~100 instructions a sample in selects.
+    const auto weight = [&](std::size_t a) __attribute__((always_inline)) {
+      const double p = o[a] + d[a] * mid;
       int i = cell[a];
       const double* c = coord[a];
-      while (i + 1 < hi[a] && p[a] >= c[i + 1]) ++i;
-      while (i > lo[a] && p[a] < c[i]) --i;
+      while (i + 1 < hi[a] && p >= c[i + 1]) ++i;
+      while (i > lo[a] && p < c[i]) --i;
       cell[a] = i;
-      w[a] = std::clamp((p[a] - c[i]) * inv[a][i], 0.0, 1.0);
-    }
+      return std::clamp((p - c[i]) * inv[a][i], 0.0, 1.0);
+    };
+    const double u = weight(0), vv = weight(1), ww = weight(2);
     const std::ptrdiff_t n0 =
         (cell[0] - nodes.base[0]) + sy * (cell[1] - nodes.base[1]) + sz * (cell[2] - nodes.base[2]);
-    const double u = w[0], vv = w[1], ww = w[2];
     // The trilinear blend of the cell's 8 corners, corner(n) for node n0 + n: x, then y, then z.
     const auto blend = [&](auto corner) __attribute__((always_inline)) {
-      const double c00 = corner(0) * (1 - u) + corner(1) * u;
-      const double c10 = corner(sy) * (1 - u) + corner(sy + 1) * u;
-      const double c01 = corner(sz) * (1 - u) + corner(sz + 1) * u;
-      const double c11 = corner(sy + sz) * (1 - u) + corner(sy + sz + 1) * u;
+      const auto c00 = corner(0) * (1 - u) + corner(1) * u;
+      const auto c10 = corner(sy) * (1 - u) + corner(sy + 1) * u;
+      const auto c01 = corner(sz) * (1 - u) + corner(sz + 1) * u;
+      const auto c11 = corner(sy + sz) * (1 - u) + corner(sy + sz + 1) * u;
       return (c00 * (1 - vv) + c10 * vv) * (1 - ww) + (c01 * (1 - vv) + c11 * vv) * ww;
     };
     const float* vn = v + n0;
-    const float value = float(blend([&](std::ptrdiff_t n) { return double(vn[n]); }));
+    float value;
     Vec3f grad{};
     if (m_needGradient) {
-      // Per component, in the value's form: a third of the instructions of a weighted sum of
-      // Vec3 corners (each weight a product of three factors).
+      // Two lanes at a time (GCC vector types: SSE2 on x86-64, plain code elsewhere): the value
+      // with the gradient's z, then its x and y. Each lane does the scalar blend's operations in
+      // its order, so the result is the same to the bit, in half the instructions.
       const Vec3f* gn = nodes.gradients + n0;
-      grad.x = float(blend([&](std::ptrdiff_t n) { return double(gn[n].x); }));
-      grad.y = float(blend([&](std::ptrdiff_t n) { return double(gn[n].y); }));
-      grad.z = float(blend([&](std::ptrdiff_t n) { return double(gn[n].z); }));
+      const Pair vz = blend([&](std::ptrdiff_t n) { return Pair{double(vn[n]), double(gn[n].z)}; });
+      const Pair xy = blend([&](std::ptrdiff_t n) { return Pair{double(gn[n].x), double(gn[n].y)}; });
+      value = float(vz[0]);
+      grad = Vec3f{float(xy[0]), float(xy[1]), float(vz[1])};
+    } else {
+      value = float(blend([&](std::ptrdiff_t n) { return double(vn[n]); }));
     }
     ++s.scratch->samples;
     addSample(s, value, grad, len, mid);

@@ -73,6 +73,9 @@ TransferFunction::TransferFunction(const TransferFunctionDesc& desc)
   for (std::size_t i = 0; i < m_sigma.size(); ++i)
     m_positivePrefix[i + 1] = m_positivePrefix[i] + (m_sigma[i] > 0);
   for (const auto& iso : m_iso) m_anyOpacity = m_anyOpacity || iso.opacity > 0;
+  m_lastEntry = double(m_sigma.size() - 1);
+  m_lastSegment = m_sigma.size() - 2;
+  m_anyInfinite = std::any_of(m_sigma.begin(), m_sigma.end(), [](double s) { return std::isinf(s); });
 }
 
 void TransferFunction::buildMappedTable(const TransferFunctionDesc& desc, const ColorMap& map) {

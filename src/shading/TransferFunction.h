@@ -45,15 +45,14 @@ class TransferFunction {
   [[gnu::always_inline]] TfSample lookup(float value) const {
     if (std::isnan(value)) return {};
     // m_scale == 0 (no or one control point): constant table; avoids +-inf * 0 = NaN.
-    const double x =
-        m_scale > 0 ? std::clamp((double(value) - m_v0) * m_scale, 0.0, double(m_sigma.size() - 1)) : 0.0;
-    const std::size_t i = std::min(std::size_t(x), m_sigma.size() - 2);
+    const double x = m_scale > 0 ? std::clamp((double(value) - m_v0) * m_scale, 0.0, m_lastEntry) : 0.0;
+    const std::size_t i = std::min(std::size_t(x), m_lastSegment);
     const double u = x - double(i);
     TfSample s;
     s.color = m_color[i] * float(1 - u) + m_color[i + 1] * float(u);
     const double s0 = m_sigma[i], s1 = m_sigma[i + 1];
     // Keep +inf exact at an opacity-1 entry instead of inf*0 = NaN.
-    if (std::isinf(s0) || std::isinf(s1))
+    if (m_anyInfinite && (std::isinf(s0) || std::isinf(s1)))
       s.sigma = (u == 0 ? s0 : (u == 1 ? s1 : std::numeric_limits<double>::infinity()));
     else
       s.sigma = s0 * (1 - u) + s1 * u;
@@ -83,7 +82,12 @@ class TransferFunction {
   std::vector<IsoContour> m_iso;
   double m_unitLength = 1;
   bool m_anyOpacity = false;
-  std::vector<int> m_positivePrefix{0, 0, 0};  ///< m_positivePrefix[i] = #entries < i with sigma > 0
+  std::vector<int> m_positivePrefix{0, 0, 0};
+  // Per-sample constants of lookup(), set with the table (finish()).
+  double m_lastEntry = 1;         ///< m_sigma.size() - 1
+  std::size_t m_lastSegment = 0;  ///< m_sigma.size() - 2
+  bool m_anyInfinite = false;     ///< some entry has sigma = +inf (opacity 1)  ///< m_positivePrefix[i] =
+                                  ///< #entries < i with sigma > 0
 };
 
 }  // namespace voxsurf
