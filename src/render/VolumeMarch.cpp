@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/ExpNegative.h"
 #include "field/VolumeSampling.h"
 #include "render/RayState.h"
 
@@ -14,12 +15,12 @@ namespace {
 // targets).
 typedef double Pair __attribute__((vector_size(16)));
 
-// 1 - exp(-x) for x > 0 (+inf: 1): exp is several times cheaper than expm1, and its
-// cancellation for small x costs at most ~1e-16 absolute, far below a float pixel's resolution;
-// below 1e-5 a Taylor polynomial keeps the relative accuracy (error < x^4 / 24).
+// 1 - exp(-x) for x > 0 (+inf: 1). Below 1e-5 a Taylor polynomial keeps the relative accuracy
+// (error < x^4 / 24); above, exp's cancellation costs at most ~1e-16 absolute, far below a float
+// pixel's resolution (expm1 would avoid it at several times the cost).
 inline double opacityOf(double x) {
   if (x < 1e-5) return x * (1.0 - x * (0.5 - x * (1.0 / 6.0)));
-  return 1.0 - std::exp(-x);
+  return 1.0 - expNegative(x);
 }
 }  // namespace
 
