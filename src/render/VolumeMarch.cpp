@@ -165,7 +165,7 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
   // One piece: the cell holding its midpoint (tracked per axis; the points move monotonically
   // along the ray), then ScalarField::sampleValue's blend on the real corner coordinates
   // (with the cell widths' reciprocals precomputed).
-  auto piece = [&](double p0, double p1) {
+  const auto piece = [&](double p0, double p1) __attribute__((always_inline)) {
     const double len = p1 - p0;
     if (!(len > 0)) return;
     const double mid = 0.5 * (p0 + p1);
@@ -212,17 +212,20 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
   // The pieces of march(s, pend, b, true): at the global step lattice, closed at b.
   const double step = m_step;
   double k = std::floor((s.pend - s.tStart) / step);
+  // One call site, so that the piece is inlined here and the loop's state stays in registers
+  // (out of line, every captured value was reloaded through the closure for every sample).
   while (!s.done) {
-    const double p1 = s.tStart + (k + 1) * step;
+    double p1 = s.tStart + (k + 1) * step;
     k += 1;
     if (p1 <= s.pend) continue;  // rounding at a lattice point
-    if (p1 > b) break;
+    const bool last = p1 > b;
+    if (last) {
+      if (!(b > s.pend)) break;
+      p1 = b;  // the closing piece
+    }
     piece(s.pend, p1);
     s.pend = p1;
-  }
-  if (!s.done && b > s.pend) {
-    piece(s.pend, b);
-    s.pend = b;
+    if (last) break;
   }
 }
 
