@@ -92,6 +92,9 @@ class RayIntegrator {
   void marchBrick(RayState& s, const BrickNodes& nodes, const CellIndex& lo, const CellIndex& hi,
                   CellIndex cell, double b) const;
   /// Transfer function, shading and compositing of one sample (midpoint `mid`, length `len`).
+  struct SampleLight;
+  SampleLight classify(const RayState& s, float value, const Vec3f& grad, double len, double mid) const;
+  void composite(RayState& s, const SampleLight& light, double mid) const;
   void addSample(RayState& s, float value, const Vec3f& grad, double len, double mid) const;
   bool brickNodes(RayScratch& scratch, std::size_t brickId, const CellIndex& first, const CellIndex& cells,
                   BrickNodes& out) const;

@@ -24,20 +24,38 @@ inline double opacityOf(double x) {
 }
 }  // namespace
 
-// Inlined into both samplers (their per-sample loop): the call was 6-9 % of a fog render.
-__attribute__((always_inline)) inline void RayIntegrator::addSample(RayState& s, float value,
-                                                                    const Vec3f& grad, double len,
-                                                                    double mid) const {
+// A volume sample's colour and opacity (alpha 0: it adds nothing), from its value, gradient,
+// piece length and position. Inlined into both samplers (their per-sample loop).
+struct RayIntegrator::SampleLight {
+  Rgb color;
+  double alpha = 0;
+};
+
+__attribute__((always_inline)) inline RayIntegrator::SampleLight RayIntegrator::classify(
+    const RayState& s, float value, const Vec3f& grad, double len, double mid) const {
   const TransferFunction& tf = m_scene.transferFunction;
   // The gradient's length matters only to iso contours (Levoy's shells).
   const TfSample ts = tf.hasIsoContours() ? tf.evaluate(value, length(grad)) : tf.lookup(value);
-  if (!(ts.sigma > 0)) return;
-  const double alpha = opacityOf(ts.sigma * len);
-  const Rgb color = m_scene.volumeShading.enabled
-                        ? m_shader.shadeVolume(ts.color, grad, s.viewDir, mid, m_scene.volumeShading)
-                        : ts.color;  // (shadeVolume's own first test, without the call)
-  s.composite(color, alpha, mid);
+  if (!(ts.sigma > 0)) return {};
+  SampleLight out;
+  out.alpha = opacityOf(ts.sigma * len);
+  out.color = m_scene.volumeShading.enabled
+                  ? m_shader.shadeVolume(ts.color, grad, s.viewDir, mid, m_scene.volumeShading)
+                  : ts.color;  // (shadeVolume's own first test, without the call)
+  return out;
+}
+
+__attribute__((always_inline)) inline void RayIntegrator::composite(RayState& s, const SampleLight& l,
+                                                                    double mid) const {
+  if (!(l.alpha > 0)) return;
+  s.composite(l.color, l.alpha, mid);
   if (s.transmittance <= 1.0 - double(m_settings.terminationOpacity) || s.transmittance <= 0.0) s.done = true;
+}
+
+__attribute__((always_inline)) inline void RayIntegrator::addSample(RayState& s, float value,
+                                                                    const Vec3f& grad, double len,
+                                                                    double mid) const {
+  composite(s, classify(s, value, grad, len, mid), mid);
 }
 
 bool RayIntegrator::thinCell(const CellIndex& vc) const {
@@ -162,13 +180,10 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
   const float* v = nodes.values;
   const std::ptrdiff_t sy = nodes.strideY, sz = nodes.strideZ;
   const double o[3] = {s.origin.x, s.origin.y, s.origin.z}, d[3] = {s.dir.x, s.dir.y, s.dir.z};
-  // One piece: the cell holding its midpoint (tracked per axis; the points move monotonically
-  // along the ray), then ScalarField::sampleValue's blend on the real corner coordinates
-  // (with the cell widths' reciprocals precomputed).
-  const auto piece = [&](double p0, double p1) __attribute__((always_inline)) {
-    const double len = p1 - p0;
-    if (!(len > 0)) return;
-    const double mid = 0.5 * (p0 + p1);
+  // The field at one point t: the cell holding it (tracked per axis; the points move
+  // monotonically along the ray), then ScalarField::sampleValue's blend on the real corner
+  // coordinates (with the cell widths' reciprocals precomputed).
+  const auto field = [&](double mid, float& value, Vec3f& grad) __attribute__((always_inline)) {
     // Per axis, unrolled on plain arrays: through Vec3's operator[] the loop over the axes cost
     // ~100 instructions a sample in selects.
     const auto weight = [&](std::size_t a) __attribute__((always_inline)) {
@@ -192,8 +207,6 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
       return (c00 * (1 - vv) + c10 * vv) * (1 - ww) + (c01 * (1 - vv) + c11 * vv) * ww;
     };
     const float* vn = v + n0;
-    float value;
-    Vec3f grad{};
     if (m_needGradient) {
       // Two lanes at a time (GCC vector types: SSE2 on x86-64, plain code elsewhere): the value
       // with the gradient's z, then its x and y. Each lane does the scalar blend's operations in
@@ -206,26 +219,49 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
     } else {
       value = float(blend([&](std::ptrdiff_t n) { return double(vn[n]); }));
     }
-    ++s.scratch->samples;
-    addSample(s, value, grad, len, mid);
   };
-  // The pieces of march(s, pend, b, true): at the global step lattice, closed at b.
+
+  // The pieces of march(s, pend, b, true): at the global step lattice, closed at b; taken in
+  // batches. Each stage runs over the whole batch before the next (the pieces, their field
+  // values, their colour and opacity), and only the compositing runs sample by sample. The
+  // stages of one sample form a long chain of dependent operations (cell, corners, blend, table,
+  // exp); in a batch the processor overlaps the chains of several samples, where sample by
+  // sample it waited on each. Each sample's arithmetic is unchanged, so is the image; a batch
+  // computes at most kBatch - 1 samples past the one that ends the ray, and drops them.
+  constexpr int kBatch = 8;
+  double mids[kBatch], lens[kBatch], ends[kBatch];
+  float values[kBatch];
+  Vec3f grads[kBatch];
+  SampleLight lights[kBatch];
   const double step = m_step;
   double k = std::floor((s.pend - s.tStart) / step);
-  // One call site, so that the piece is inlined here and the loop's state stays in registers
-  // (out of line, every captured value was reloaded through the closure for every sample).
-  while (!s.done) {
-    double p1 = s.tStart + (k + 1) * step;
-    k += 1;
-    if (p1 <= s.pend) continue;  // rounding at a lattice point
-    const bool last = p1 > b;
-    if (last) {
-      if (!(b > s.pend)) break;
-      p1 = b;  // the closing piece
+  bool last = false;
+  while (!s.done && !last) {
+    int n = 0;
+    double pend = s.pend;
+    while (n < kBatch) {
+      double p1 = s.tStart + (k + 1) * step;
+      k += 1;
+      if (p1 <= pend) continue;  // rounding at a lattice point
+      if (p1 > b) {
+        last = true;
+        if (!(b > pend)) break;
+        p1 = b;  // the closing piece
+      }
+      lens[n] = p1 - pend;
+      mids[n] = 0.5 * (pend + p1);
+      ends[n] = p1;
+      ++n;
+      pend = p1;
+      if (last) break;
     }
-    piece(s.pend, p1);
-    s.pend = p1;
-    if (last) break;
+    for (int j = 0; j < n; ++j) field(mids[j], values[j], grads[j]);
+    for (int j = 0; j < n; ++j) lights[j] = classify(s, values[j], grads[j], lens[j], mids[j]);
+    for (int j = 0; j < n && !s.done; ++j) {
+      ++s.scratch->samples;
+      composite(s, lights[j], mids[j]);
+      s.pend = ends[j];
+    }
   }
 }
 
