@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "base/ExpNegative.h"
 #include "field/VolumeSampling.h"
 #include "render/RayState.h"
 
@@ -17,10 +16,12 @@ typedef double Pair __attribute__((vector_size(16)));
 
 // 1 - exp(-x) for x > 0 (+inf: 1). Below 1e-5 a Taylor polynomial keeps the relative accuracy
 // (error < x^4 / 24); above, exp's cancellation costs at most ~1e-16 absolute, far below a float
-// pixel's resolution (expm1 would avoid it at several times the cost).
+// pixel's resolution (expm1 would avoid it at several times the cost). An inline table-driven
+// exp took 17 fewer instructions a sample but no less time once samples were batched
+// (marchBrick), so libm's stays.
 inline double opacityOf(double x) {
   if (x < 1e-5) return x * (1.0 - x * (0.5 - x * (1.0 / 6.0)));
-  return 1.0 - expNegative(x);
+  return 1.0 - std::exp(-x);
 }
 }  // namespace
 
