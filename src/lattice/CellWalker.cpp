@@ -83,16 +83,36 @@ void CellWalker::jumpTo(double t) {
     m_done = true;
     return;
   }
+  // Per axis, the cell that stepping plane by plane would reach (stepping while the next plane
+  // time is <= t), found without crossing the planes one by one: a guess from the point's
+  // coordinate, then plane-time comparisons in both directions. Plane times are monotonic in
+  // the node index (in floating point too), so those comparisons single out the same cell as
+  // stepping does, and the same next plane time: a jump across a brick costs O(1) divisions on a
+  // uniform axis, not one per cell.
   for (int a = 0; a < 3; ++a) {
+    if (!(m_tNext[a] <= t)) continue;  // m_step[a] == 0 has m_tNext[a] = +inf
     const std::size_t s = std::size_t(a);
-    while (m_tNext[a] <= t) {  // m_step[a] == 0 has m_tNext[a] = +inf
-      m_cell[s] += m_step[a];
-      if (m_cell[s] < 0 || m_cell[s] >= m_lattice->cellCount(a)) {
-        m_done = true;
-        return;
+    // One plane crossed (the common case off the ray's main axis): a step, as cheap as it gets.
+    const int next = m_cell[s] + m_step[a];
+    if (next >= 0 && next < m_lattice->cellCount(a)) {
+      const double tNext = planeT(a, m_step[a] > 0 ? next + 1 : next);
+      if (tNext > t) {
+        m_cell[s] = next;
+        m_tNext[a] = tNext;
+        continue;
       }
-      m_tNext[a] = planeT(a, m_step[a] > 0 ? m_cell[s] + 1 : m_cell[s]);
     }
+    const int guess = m_lattice->locate(a, m_origin[s] + m_dir[s] * t);
+    const auto time = [&](int node) { return planeT(a, node); };
+    const int c = m_step[a] > 0
+                      ? walker_detail::settleForward(time, m_cell[s], m_lattice->cellCount(a), guess, t)
+                      : walker_detail::settleBackward(time, m_cell[s], guess, t);
+    if (c < 0) {
+      m_done = true;
+      return;
+    }
+    m_cell[s] = c;
+    m_tNext[a] = planeT(a, m_step[a] > 0 ? c + 1 : c);
   }
   m_tCur = t;
 }

@@ -19,6 +19,38 @@
 
 namespace voxsurf {
 
+namespace walker_detail {
+// jumpTo's per-axis search, apart so that tests can hand it any guess. `time(node)` is the ray's
+// plane time at a node, non-decreasing in the node index when the ray goes forward along the
+// axis and non-increasing when it goes backward.
+
+/// Forward: the cell that stepping from `cur` reaches (it steps while the cell's upper plane
+/// time is <= t; the caller knows that of `cur` is), from any `guess`; -1 when stepping would
+/// leave the `cells` cells.
+template <typename Time>
+int settleForward(const Time& time, int cur, int cells, int guess, double t) {
+  const int first = cur + 1;
+  if (first >= cells) return -1;
+  int c = guess < first ? first : (guess > cells - 1 ? cells - 1 : guess);
+  while (c > first && time(c) > t) --c;  // the answer is below c
+  while (time(c + 1) <= t)               // ... or above it
+    if (++c >= cells) return -1;
+  return c;
+}
+
+/// Backward: the same while the cell's lower plane time is <= t; -1 below cell 0.
+template <typename Time>
+int settleBackward(const Time& time, int cur, int guess, double t) {
+  const int first = cur - 1;
+  if (first < 0) return -1;
+  int c = guess < 0 ? 0 : (guess > first ? first : guess);
+  while (c < first && time(c + 1) > t) ++c;  // the answer is above c
+  while (time(c) <= t)                       // ... or below it
+    if (--c < 0) return -1;
+  return c;
+}
+}  // namespace walker_detail
+
 struct CellSpan {
   CellIndex cell{};
   double t0 = 0, t1 = 0;
@@ -34,7 +66,8 @@ class CellWalker {
   /// Moves the walk forward to `t` without reporting the cells in between: the next cell
   /// reported starts at t (or the walk ends, if t is at or past the exit). The cells and plane
   /// times are those a walker started at t would have (each axis steps while its next plane
-  /// time is <= t), for the cost of the planes crossed. t before the current position: no-op.
+  /// time is <= t), found in O(1) plane times on a uniform axis. t before the current
+  /// position: no-op.
   void jumpTo(double t);
 
   /// t at which the ray enters / leaves the lattice box (clipped to [tMin, tMax]);

@@ -42,6 +42,17 @@ Lattice::Lattice(std::vector<double> x, std::vector<double> y, std::vector<doubl
     : m_coords{std::move(x), std::move(y), std::move(z)} {
   for (int a = 0; a < 3; ++a)
     if (const auto problem = checkAxis(m_coords[a], a)) throw InputError(describe(*problem));
+  for (int a = 0; a < 3; ++a) {
+    const std::vector<double>& v = m_coords[a];
+    double lo = v[1] - v[0], hi = lo;
+    for (std::size_t i = 1; i + 1 < v.size(); ++i) {
+      lo = std::min(lo, v[i + 1] - v[i]);
+      hi = std::max(hi, v[i + 1] - v[i]);
+    }
+    // Widths within 2x of each other: the guess from the mean width is at most ~2 cells off.
+    const double scale = double(v.size() - 1) / (v.back() - v.front());
+    if (hi <= 2 * lo && std::isfinite(scale)) m_guessScale[std::size_t(a)] = scale;
+  }
 }
 
 std::size_t Lattice::totalNodes() const {
@@ -65,6 +76,15 @@ int Lattice::locate(int axis, double c) const {
   const auto& v = m_coords[axis];
   if (!(c >= v.front())) return -1;  // also NaN
   if (c > v.back()) return cellCount(axis);
+  if (const double scale = m_guessScale[std::size_t(axis)]; scale > 0) {
+    // The cell i with v[i] <= c < v[i + 1] (the last cell also holding its upper face), found
+    // from a guess by the same comparisons as the search below: the same answer.
+    const int last = cellCount(axis) - 1;
+    int i = std::clamp(int((c - v.front()) * scale), 0, last);
+    while (i > 0 && v[std::size_t(i)] > c) --i;
+    while (i < last && v[std::size_t(i) + 1] <= c) ++i;
+    return i;
+  }
   // First node strictly greater than c; the cell is the one before it.
   const auto it = std::upper_bound(v.begin(), v.end(), c);
   const int i = int(it - v.begin()) - 1;

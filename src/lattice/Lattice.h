@@ -48,7 +48,8 @@ class Lattice {
 
   /// Cell along `axis` whose half-open interval [c_i, c_{i+1}) holds `c`; the upper face of
   /// the last cell belongs to the last cell. -1 below the lattice, cellCount(axis) above it.
-  /// Binary search: O(log n).
+  /// O(1) on an axis whose cell widths differ by at most 2x (a guess from the mean width, then
+  /// the comparisons that decide), else a binary search: O(log n).
   int locate(int axis, double c) const;
 
   /// Linear ids, x fastest: node (i,j,k) -> i + nx*(j + ny*k); cells likewise with cell counts.
@@ -63,6 +64,8 @@ class Lattice {
 
  private:
   std::array<std::vector<double>, 3> m_coords;
+  /// Cells per unit length on axes whose widths differ by at most 2x (locate's guess), else 0.
+  std::array<double, 3> m_guessScale{0, 0, 0};
 };
 
 }  // namespace voxsurf

@@ -667,14 +667,22 @@ std::vector<CellSpan> drain(CellWalker& w) {
   return out;
 }
 
-TEST(CellWalker, JumpToContinuesExactlyAsAWalkerStartedThere) {
-  std::mt19937_64 rng(77);
-  std::uniform_int_distribution<int> ncells(1, 16);
+struct JumpCounts {
+  long jumps = 0, onPlanes = 0, compared = 0;
+};
+
+// For `grids` lattices from makeLattice(rng), random rays (some through a vertex, some parallel
+// to an axis): walk a few cells, jump to a plane (a span end) or into a span, and compare the
+// rest of the walk with a fresh walker started at the jump target.
+template <typename MakeLattice>
+void checkJumps(std::mt19937_64& rng, int grids, MakeLattice makeLattice, JumpCounts& n) {
   std::uniform_real_distribution<double> u01(0, 1);
   std::normal_distribution<double> gauss(0, 1);
-  long jumps = 0, onPlanes = 0, compared = 0;
-  for (int g = 0; g < 150; ++g) {
-    const Lattice L(randomAxis(rng, ncells(rng)), randomAxis(rng, ncells(rng)), randomAxis(rng, ncells(rng)));
+  long& jumps = n.jumps;
+  long& onPlanes = n.onPlanes;
+  long& compared = n.compared;
+  for (int g = 0; g < grids; ++g) {
+    const Lattice L = makeLattice(rng);
     const Box3 b = L.bounds();
     for (int r = 0; r < 30; ++r) {
       Vec3 o, d;
@@ -730,9 +738,125 @@ TEST(CellWalker, JumpToContinuesExactlyAsAWalkerStartedThere) {
       }
     }
   }
-  EXPECT_GT(jumps, 2000);
-  EXPECT_GT(onPlanes, 800);
-  EXPECT_GT(compared, 5000);
+}
+
+TEST(CellWalker, JumpToContinuesExactlyAsAWalkerStartedThere) {
+  std::mt19937_64 rng(77);
+  std::uniform_int_distribution<int> ncells(1, 16);
+  JumpCounts n;
+  checkJumps(
+      rng, 150,
+      [&](std::mt19937_64& r) {
+        return Lattice(randomAxis(r, ncells(r)), randomAxis(r, ncells(r)), randomAxis(r, ncells(r)));
+      },
+      n);
+  EXPECT_GT(n.jumps, 2000);
+  EXPECT_GT(n.onPlanes, 800);
+  EXPECT_GT(n.compared, 5000);
+}
+
+// Long jumps, where jumpTo's guess from the point's coordinate (Lattice::locate) decides the
+// cost: uniform axes of up to 400 cells, far from the origin (1e6, where a coordinate's ulp is
+// 1e-10 and the guess can be a cell off), nearly uniform ones (widths within 2x: the guessed
+// path) and wildly non-uniform ones (widths spanning 1e4: the binary-search path).
+TEST(CellWalker, LongJumpsOnLargeUniformAndNonUniformLatticesContinueExactly) {
+  std::mt19937_64 rng(4242);
+  std::uniform_int_distribution<int> ncells(100, 400);
+  std::uniform_real_distribution<double> u01(0, 1);
+  auto axis = [&](std::mt19937_64& r, int kind) {
+    const int cells = ncells(r);
+    const double origin = kind == 0 ? 1e6 * (u01(r) < 0.5 ? 1 : -1) : 10 * u01(r);
+    std::vector<double> c{origin};
+    for (int i = 0; i < cells; ++i) {
+      double w = 1.0;                                 // uniform
+      if (kind == 1) w = 1.0 + 0.9 * u01(r);          // within 2x
+      if (kind == 2) w = std::pow(10.0, 4 * u01(r));  // 1 to 1e4
+      c.push_back(c.back() + w * (kind == 0 ? 0.5 : 1e-3));
+    }
+    return c;
+  };
+  JumpCounts n;
+  checkJumps(
+      rng, 100,
+      [&](std::mt19937_64& r) {
+        const int k = int(u01(r) * 3);
+        return Lattice(axis(r, k), axis(r, (k + 1) % 3), axis(r, (k + 2) % 3));
+      },
+      n);
+  EXPECT_GT(n.jumps, 5000);
+  EXPECT_GT(n.compared, 100000);
+}
+
+// Lattice::locate's guessed path (axes within 2x) against the plain definition, on node
+// coordinates, between them, at the ends and outside.
+TEST(Lattice, LocateMatchesTheDefinitionOnUniformAndNonUniformAxes) {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> u01(0, 1);
+  for (int g = 0; g < 40; ++g) {
+    std::vector<double> c{g % 2 ? 1e6 : -3.0};
+    const int cells = 1 + int(u01(rng) * 300);
+    for (int i = 0; i < cells; ++i) c.push_back(c.back() + (g % 4 < 2 ? 0.25 : 0.25 * (1 + 0.99 * u01(rng))));
+    const Lattice L(c, {0, 1}, {0, 1});
+    auto expected = [&](double x) {
+      if (!(x >= c.front())) return -1;
+      if (x > c.back()) return cells;
+      int i = 0;
+      while (i + 1 < cells && c[std::size_t(i) + 1] <= x) ++i;
+      return i;
+    };
+    for (int i = 0; i <= cells; ++i) {
+      const double x = c[std::size_t(i)];
+      for (double q : {x, std::nextafter(x, -1e300), std::nextafter(x, 1e300), x + 0.1 * u01(rng)})
+        ASSERT_EQ(L.locate(0, q), expected(q)) << "g " << g << " q " << q;
+    }
+    EXPECT_EQ(L.locate(0, std::nan("")), -1);
+  }
+}
+
+}  // namespace
+}  // namespace voxsurf
+
+namespace voxsurf {
+namespace {
+
+// jumpTo's per-axis search from any guess (walker_detail::settleForward / settleBackward)
+// against stepping plane by plane, on monotonic plane times with ties (equal times at distinct
+// nodes, as rounding makes them far from the origin), for every guess from below the lattice to
+// above it and t on, between and beyond the plane times.
+TEST(CellWalker, JumpSearchFromAnyGuessMatchesStepping) {
+  std::mt19937_64 rng(5150);
+  std::uniform_real_distribution<double> u01(0, 1);
+  long checked = 0;
+  for (int g = 0; g < 300; ++g) {
+    const int cells = 1 + int(u01(rng) * 12);
+    std::vector<double> times{-1.0};  // node times, non-decreasing (forward) with some ties
+    for (int i = 0; i < cells; ++i) times.push_back(times.back() + (u01(rng) < 0.3 ? 0.0 : u01(rng)));
+    const auto forward = [&](int node) { return times[std::size_t(node)]; };
+    const auto backward = [&](int node) { return times[std::size_t(cells - node)]; };  // mirrored
+    std::vector<double> ts = {times.front() - 1, times.back() + 1};
+    for (double x : times) ts.insert(ts.end(), {x, x + 1e-3, std::nextafter(x, -1e9)});
+    for (int cur = 0; cur < cells; ++cur)
+      for (double t : ts) {
+        // Forward: only called when the current cell's upper plane time is <= t.
+        if (forward(cur + 1) <= t) {
+          int want = cur;
+          while (want < cells && forward(want + 1) <= t) ++want;
+          if (want >= cells) want = -1;
+          for (int guess = -2; guess <= cells + 1; ++guess, ++checked)
+            ASSERT_EQ(walker_detail::settleForward(forward, cur, cells, guess, t), want)
+                << "g " << g << " cur " << cur << " guess " << guess << " t " << t;
+        }
+        // Backward, on the mirrored times: called when the current cell's lower time is <= t.
+        if (backward(cur) <= t) {
+          int want = cur;
+          while (want >= 0 && backward(want) <= t) --want;
+          for (int guess = -2; guess <= cells + 1; ++guess, ++checked)
+            ASSERT_EQ(walker_detail::settleBackward(backward, cur, guess, t), want)
+                << "g " << g << " cur " << cur << " guess " << guess << " t " << t;
+        }
+      }
+  }
+  EXPECT_GT(checked, 20000);
 }
 
 }  // namespace
