@@ -22,20 +22,28 @@ struct SchemeCurve {
   std::vector<ErrorPoint> points;  ///< any order
 };
 
-/// Time to reach `target` by log-log interpolation between the two rungs around it; nullopt
-/// when no rung reaches it (extrapolation is not trusted).
+/// The least time at which the measured rungs reach `target`: over every rung at or below it,
+/// and every point where the curve crosses it between two rungs adjacent in error (log-log
+/// interpolation). A coarser rung can be slower than a finer one (below the cell width, every
+/// cell face is a cut), so the coarsest rung that meets the target is not necessarily the
+/// quickest. nullopt when no rung reaches it (extrapolation is not trusted).
 inline std::optional<double> timeToError(std::vector<ErrorPoint> pts, double target) {
   std::sort(pts.begin(), pts.end(),
             [](const ErrorPoint& a, const ErrorPoint& b) { return a.error > b.error; });
+  std::optional<double> best;
+  const auto take = [&](double seconds) {
+    if (!best || seconds < *best) best = seconds;
+  };
   for (std::size_t i = 0; i < pts.size(); ++i) {
     if (pts[i].error > target) continue;
-    if (i == 0 || pts[i].error <= 0) return pts[i].seconds;
-    const ErrorPoint& a = pts[i - 1];
+    take(pts[i].seconds);
+    if (i == 0 || pts[i - 1].error <= target || pts[i].error <= 0) continue;
+    const ErrorPoint& a = pts[i - 1];  // above the target
     const ErrorPoint& b = pts[i];
     const double f = std::log(a.error / target) / std::log(a.error / b.error);
-    return std::exp(std::log(a.seconds) + f * (std::log(b.seconds) - std::log(a.seconds)));
+    take(std::exp(std::log(a.seconds) + f * (std::log(b.seconds) - std::log(a.seconds))));
   }
-  return std::nullopt;
+  return best;
 }
 
 /// Writes a log-log plot (x: RMSE, y: seconds) of the curves to `path`.
