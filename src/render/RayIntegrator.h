@@ -113,6 +113,7 @@ class RayIntegrator {
   std::shared_ptr<const BrickTable> m_bricks;  ///< Lattice sampling with a volume
   std::vector<std::uint8_t> m_thin[3];         ///< per axis and cell: narrower than the step
   std::vector<std::uint8_t> m_thinBrick[3];    ///< per axis and brick: holds a thin cell
+  std::vector<double> m_brickMinWidth[3];      ///< per axis and brick: its narrowest cell (world)
   std::vector<double> m_invWidth[3];           ///< per axis and cell: 1 / width (volume space)
   DenseNodes m_dense;                          ///< a dense volume's arrays (values null: sparse)
 };

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "field/VolumeSampling.h"
+#include "render/BrickTable.h"
 #include "render/RayState.h"
 
 namespace voxsurf {
@@ -184,6 +185,20 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
   // The field at one point t: the cell holding it (tracked per axis; the points move
   // monotonically along the ray), then ScalarField::sampleValue's blend on the real corner
   // coordinates (with the cell widths' reciprocals precomputed).
+  // Where several pieces fall in one cell (the step at most half the brick's narrowest cell),
+  // a cell whose corners cannot be visible is skipped, as the cell-by-cell march skips it
+  // (loadMarchCell: the same test on the same corners, so the same image): a visible brick can
+  // hold many such cells around the visible data. Decided once per cell the ray enters, which
+  // costs more than it saves at one piece per cell.
+  const TransferFunction& tf = m_scene.transferFunction;
+  const CellIndex brick{lo[0] / BrickTable::kSize, lo[1] / BrickTable::kSize, lo[2] / BrickTable::kSize};
+  const bool cellCheck =
+      m_settings.skipEmpty && 2 * m_step <= std::min({m_brickMinWidth[0][std::size_t(brick[0])],
+                                                      m_brickMinWidth[1][std::size_t(brick[1])],
+                                                      m_brickMinWidth[2][std::size_t(brick[2])]});
+  std::ptrdiff_t checkedCell = -1;  // n0 of the cell last tested, and its answer
+  bool checkedVisible = true;
+  // Returns false, blending nothing, in a cell skipped so.
   const auto field = [&](double mid, float& value, Vec3f& grad) __attribute__((always_inline)) {
     // Per axis, unrolled on plain arrays: through Vec3's operator[] the loop over the axes cost
     // ~100 instructions a sample in selects.
@@ -208,6 +223,21 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
       return (c00 * (1 - vv) + c10 * vv) * (1 - ww) + (c01 * (1 - vv) + c11 * vv) * ww;
     };
     const float* vn = v + n0;
+    if (cellCheck) {
+      if (n0 != checkedCell) {
+        checkedCell = n0;
+        const std::ptrdiff_t corner[8] = {0, 1, sy, sy + 1, sz, sz + 1, sy + sz, sy + sz + 1};
+        float vlo = vn[0], vhi = vn[0], gmax = 0;
+        for (int c = 1; c < 8; ++c) {
+          vlo = std::min(vlo, vn[corner[c]]);
+          vhi = std::max(vhi, vn[corner[c]]);
+        }
+        if (tf.hasIsoContours())
+          for (int c = 0; c < 8; ++c) gmax = std::max(gmax, length(nodes.gradients[n0 + corner[c]]));
+        checkedVisible = tf.mayBeVisible(vlo, vhi, gmax);
+      }
+      if (!checkedVisible) return false;
+    }
     if (m_needGradient) {
       // Two lanes at a time (GCC vector types: SSE2 on x86-64, plain code elsewhere): the value
       // with the gradient's z, then its x and y. Each lane does the scalar blend's operations in
@@ -220,6 +250,7 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
     } else {
       value = float(blend([&](std::ptrdiff_t n) { return double(vn[n]); }));
     }
+    return true;
   };
 
   // The pieces of march(s, pend, b, true): at the global step lattice, closed at b; taken in
@@ -256,9 +287,13 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
       pend = p1;
       if (last) break;
     }
-    for (int j = 0; j < n; ++j) field(mids[j], values[j], grads[j]);
-    for (int j = 0; j < n; ++j) lights[j] = classify(s, values[j], grads[j], lens[j], mids[j]);
+    bool sampled[kBatch];
+    for (int j = 0; j < n; ++j) sampled[j] = field(mids[j], values[j], grads[j]);
+    for (int j = 0; j < n; ++j)
+      lights[j] = sampled[j] ? classify(s, values[j], grads[j], lens[j], mids[j]) : SampleLight{};
     for (int j = 0; j < n && !s.done; ++j) {
+      // Every piece counts, skipped or not: the error estimate budgets its second stage in these
+      // counts, and counting only the blended pieces changed which blocks it refines.
       ++s.scratch->samples;
       composite(s, lights[j], mids[j]);
       s.pend = ends[j];

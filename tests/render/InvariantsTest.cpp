@@ -171,3 +171,50 @@ TEST(Invariants, EmptySpaceSkippingIsBitIdentical) {
 
 }  // namespace
 }  // namespace voxsurf::test
+
+namespace voxsurf::test {
+namespace {
+
+// The brick sampler's own skip (VolumeMarch.cpp, marchBrick): at steps of at most half a cell,
+// the cells of a visible Full brick whose corners cannot be visible are skipped. A thin
+// spherical shell on a dense 32^3-cell grid puts most cells of the bricks it crosses outside
+// it. Unshaded, shaded and with an iso contour: the same bits as without skipping. (Sample counts
+// do not show this skip, as the brick sampler counts every piece; counting blended pieces only,
+// it removed 80 % of them here. The speed-up is measured in docs/benchmarks.md.)
+TEST(Invariants, TheBrickSamplerSkipsInvisibleCellsOfVisibleBricksExactly) {
+  for (int variant = 0; variant < 3; ++variant) {
+    SceneFixture f;
+    std::vector<double> c;
+    for (int i = 0; i <= 32; ++i) c.push_back(0.125 * i);
+    f.setField(Lattice(c, c, c), [](const Vec3& p) {
+      const double r = length(p - Vec3{2, 2, 2});
+      return std::exp(-std::pow((r - 1.3) / 0.15, 2));
+    });
+    TransferFunctionDesc d;
+    d.points = {{0.0, {0, 0, 1}, 0.0f}, {0.3, {0, 0, 1}, 0.0f}, {1.0, {1, 0.5, 0}, 0.6f}};
+    if (variant == 2) d.isoContours = {{0.8, {1, 1, 0}, 0.7f, 0.05}};
+    d.unitLength = 0.125;
+    f.scene.transferFunction = TransferFunction(d);
+    f.scene.volumeShading.enabled = variant >= 1;
+    f.scene.lighting.lights = {{normalize(Vec3{1, 2, 3}), {1, 1, 1}}};
+    f.settings.width = 40;
+    f.settings.height = 30;
+    f.settings.step = 0.125 / 4;  // four pieces a cell
+    f.finish(IndexBuilder::Exact);
+    CameraDesc cam;
+    cam.position = {-1, -1.5, 4};
+    cam.lookAt = {2, 2, 2};
+    cam.up = {0, 0, 1};
+    cam.fovYDegrees = 40;
+    RenderStats all, skipped;
+    f.settings.skipEmpty = false;
+    const Image full = renderImage(f.scene, cam, f.settings, &all);
+    f.settings.skipEmpty = true;
+    const Image skip = renderImage(f.scene, cam, f.settings, &skipped);
+    EXPECT_GT(coverage(full), 0.2) << "variant " << variant;
+    EXPECT_TRUE(bitIdentical(full, skip)) << "variant " << variant;
+  }
+}
+
+}  // namespace
+}  // namespace voxsurf::test
