@@ -621,7 +621,8 @@ int main(int argc, char** argv) try {
                   << (b ? ms(*b) : "not reached") << " | " << (a && b ? fmt("%.2f", *b / *a) + "x" : "-")
                   << " |\n";
       }
-      std::cout << "\nTime to a target: the least over the rungs that reach it and the log-log interpolated crossings between rungs.\n\n";
+      std::cout << "\nTime to a target: the least over the rungs that reach it and the log-log interpolated "
+                   "crossings between rungs.\n\n";
       if (!opt.svg.empty()) {
         bench::writeErrorPlotSvg(opt.svg, opt.scene + ": time against error", curves);
         std::cout << "Plot: " << opt.svg << "\n\n";
