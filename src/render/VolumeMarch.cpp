@@ -182,9 +182,6 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
   const float* v = nodes.values;
   const std::ptrdiff_t sy = nodes.strideY, sz = nodes.strideZ;
   const double o[3] = {s.origin.x, s.origin.y, s.origin.z}, d[3] = {s.dir.x, s.dir.y, s.dir.z};
-  // The field at one point t: the cell holding it (tracked per axis; the points move
-  // monotonically along the ray), then ScalarField::sampleValue's blend on the real corner
-  // coordinates (with the cell widths' reciprocals precomputed).
   // Where several pieces fall in one cell (the step at most half the brick's narrowest cell),
   // a cell whose corners cannot be visible is skipped, as the cell-by-cell march skips it
   // (loadMarchCell: the same test on the same corners, so the same image): a visible brick can
@@ -198,7 +195,10 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
                                                       m_brickMinWidth[2][std::size_t(brick[2])]});
   std::ptrdiff_t checkedCell = -1;  // n0 of the cell last tested, and its answer
   bool checkedVisible = true;
-  // Returns false, blending nothing, in a cell skipped so.
+  // The field at one point t: the cell holding it (tracked per axis; the points move
+  // monotonically along the ray), then ScalarField::sampleValue's blend on the real corner
+  // coordinates (with the cell widths' reciprocals precomputed). False, blending nothing, in a
+  // cell skipped as above.
   const auto field = [&](double mid, float& value, Vec3f& grad) __attribute__((always_inline)) {
     // Per axis, unrolled on plain arrays: through Vec3's operator[] the loop over the axes cost
     // ~100 instructions a sample in selects.
@@ -263,7 +263,7 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
   constexpr int kBatch = 8;
   double mids[kBatch], lens[kBatch], ends[kBatch];
   float values[kBatch];
-  Vec3f grads[kBatch];
+  Vec3f grads[kBatch]{};  // stay zero when nothing needs gradients
   SampleLight lights[kBatch];
   const double step = m_step;
   double k = std::floor((s.pend - s.tStart) / step);
