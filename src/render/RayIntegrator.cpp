@@ -68,11 +68,12 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
       m_brickMinWidth[a].assign(std::size_t(m_bricks->count(a)), std::numeric_limits<double>::infinity());
       m_invWidth[a].resize(std::size_t(L.cellCount(a)));
       for (int i = 0; i < L.cellCount(a); ++i) {
-        m_invWidth[a][std::size_t(i)] = 1.0 / (L.coord(a, i + 1) - L.coord(a, i));
-        m_thin[a][std::size_t(i)] = (L.coord(a, i + 1) - L.coord(a, i)) * worldPerUnit < thin ? 1 : 0;
-        m_thinBrick[a][std::size_t(i / BrickTable::kSize)] |= m_thin[a][std::size_t(i)];
-        double& w = m_brickMinWidth[a][std::size_t(i / BrickTable::kSize)];
-        w = std::min(w, (L.coord(a, i + 1) - L.coord(a, i)) * worldPerUnit);
+        const double width = L.coord(a, i + 1) - L.coord(a, i);
+        const std::size_t brick = std::size_t(i / BrickTable::kSize);
+        m_invWidth[a][std::size_t(i)] = 1.0 / width;
+        m_thin[a][std::size_t(i)] = width * worldPerUnit < thin ? 1 : 0;
+        m_thinBrick[a][brick] |= m_thin[a][std::size_t(i)];
+        m_brickMinWidth[a][brick] = std::min(m_brickMinWidth[a][brick], width * worldPerUnit);
       }
     }
     if (!scene.volume->denseNodes(m_needGradient, m_dense)) m_dense = DenseNodes{};

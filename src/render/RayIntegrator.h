@@ -91,7 +91,8 @@ class RayIntegrator {
   /// Brick sampler: the pieces of [pend, b] (closed at b) inside the brick of cells [lo, hi).
   void marchBrick(RayState& s, const BrickNodes& nodes, const CellIndex& lo, const CellIndex& hi,
                   CellIndex cell, double b) const;
-  /// Transfer function, shading and compositing of one sample (midpoint `mid`, length `len`).
+  /// One sample (midpoint `mid`, length `len`): classify = transfer function and shading, its
+  /// colour and opacity; composite = onto the ray; addSample = both.
   struct SampleLight;
   SampleLight classify(const RayState& s, float value, const Vec3f& grad, double len, double mid) const;
   void composite(RayState& s, const SampleLight& light, double mid) const;

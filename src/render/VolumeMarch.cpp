@@ -24,6 +24,21 @@ inline double opacityOf(double x) {
   if (x < 1e-5) return x * (1.0 - x * (0.5 - x * (1.0 / 6.0)));
   return 1.0 - std::exp(-x);
 }
+// The exact per-cell skip, as ActiveCells precomputes it: can any point of the trilinear cell
+// whose 8 corners are value(n), gradient(n) (n = 0..7) be visible? The values in the cell lie
+// within the corners' range, and its gradients' length within the largest corner's, which only
+// iso contours need.
+template <typename Value, typename Gradient>
+bool cornersMayBeVisible(const TransferFunction& tf, const Value& value, const Gradient& gradient) {
+  float lo = value(0), hi = value(0), gmax = 0;
+  for (int n = 1; n < 8; ++n) {
+    lo = std::min(lo, value(n));
+    hi = std::max(hi, value(n));
+  }
+  if (tf.hasIsoContours())
+    for (int n = 0; n < 8; ++n) gmax = std::max(gmax, length(gradient(n)));
+  return tf.mayBeVisible(lo, hi, gmax);
+}
 }  // namespace
 
 // A volume sample's colour and opacity (alpha 0: it adds nothing), from its value, gradient,
@@ -121,17 +136,10 @@ void RayIntegrator::loadMarchCell(RayState& s, MarchCell& c) const {
   const bool ok =
       m_needGradient ? volume.loadCell(c.vc, c.data, acc) : volume.loadCellValues(c.vc, c.data.value, acc);
   if (!ok) return;  // no data here
-  if (m_settings.skipEmpty) {
-    // Exact per-cell skip from the corners, as ActiveCells precomputes it.
-    float lo = c.data.value[0], hi = c.data.value[0], gmax = 0;
-    for (int n = 1; n < 8; ++n) {
-      lo = std::min(lo, c.data.value[n]);
-      hi = std::max(hi, c.data.value[n]);
-    }
-    if (m_scene.transferFunction.hasIsoContours())
-      for (int n = 0; n < 8; ++n) gmax = std::max(gmax, length(c.data.gradient[n]));
-    if (!m_scene.transferFunction.mayBeVisible(lo, hi, gmax)) return;
-  }
+  if (m_settings.skipEmpty && !cornersMayBeVisible(
+                                  m_scene.transferFunction, [&](int n) { return c.data.value[n]; },
+                                  [&](int n) { return c.data.gradient[n]; }))
+    return;
   c.field.emplace(volume.lattice(), c.vc, c.data, s.origin, s.dir, c.t0, m_needGradient);
   c.active = true;
 }
@@ -187,7 +195,6 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
   // (loadMarchCell: the same test on the same corners, so the same image): a visible brick can
   // hold many such cells around the visible data. Decided once per cell the ray enters, which
   // costs more than it saves at one piece per cell.
-  const TransferFunction& tf = m_scene.transferFunction;
   const CellIndex brick{lo[0] / BrickTable::kSize, lo[1] / BrickTable::kSize, lo[2] / BrickTable::kSize};
   const bool cellCheck =
       m_settings.skipEmpty && 2 * m_step <= std::min({m_brickMinWidth[0][std::size_t(brick[0])],
@@ -227,14 +234,9 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
       if (n0 != checkedCell) {
         checkedCell = n0;
         const std::ptrdiff_t corner[8] = {0, 1, sy, sy + 1, sz, sz + 1, sy + sz, sy + sz + 1};
-        float vlo = vn[0], vhi = vn[0], gmax = 0;
-        for (int c = 1; c < 8; ++c) {
-          vlo = std::min(vlo, vn[corner[c]]);
-          vhi = std::max(vhi, vn[corner[c]]);
-        }
-        if (tf.hasIsoContours())
-          for (int c = 0; c < 8; ++c) gmax = std::max(gmax, length(nodes.gradients[n0 + corner[c]]));
-        checkedVisible = tf.mayBeVisible(vlo, vhi, gmax);
+        checkedVisible = cornersMayBeVisible(
+            m_scene.transferFunction, [&](int c) { return vn[corner[c]]; },
+            [&](int c) { return nodes.gradients[n0 + corner[c]]; });
       }
       if (!checkedVisible) return false;
     }

@@ -82,12 +82,11 @@ class TransferFunction {
   std::vector<IsoContour> m_iso;
   double m_unitLength = 1;
   bool m_anyOpacity = false;
-  std::vector<int> m_positivePrefix{0, 0, 0};
-  // Per-sample constants of lookup(), set with the table (finish()).
+  std::vector<int> m_positivePrefix{0, 0, 0};  ///< m_positivePrefix[i] = #entries < i with sigma > 0
+  // Per-sample constants of lookup(), set with the table in the constructor.
   double m_lastEntry = 1;         ///< m_sigma.size() - 1
   std::size_t m_lastSegment = 0;  ///< m_sigma.size() - 2
-  bool m_anyInfinite = false;     ///< some entry has sigma = +inf (opacity 1)  ///< m_positivePrefix[i] =
-                                  ///< #entries < i with sigma > 0
+  bool m_anyInfinite = false;     ///< some entry has sigma = +inf (opacity 1)
 };
 
 }  // namespace voxsurf
