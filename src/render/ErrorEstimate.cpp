@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <unordered_map>
 
 #include "base/Error.h"
 #include "render/RayIntegrator.h"
@@ -151,6 +152,70 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
     for (const PixelXY& p : px) out.push_back(image->at(p.x, p.y));
     return out;
   };
+  // Stage 3 (the largest error, docs/algorithm.md): the error of iso-shell rims and grazing rays
+  // sits in clusters of a few pixels that a 1/stride^2 subset mostly misses, and it varies
+  // smoothly enough across a cluster to be climbed. From each of the kSearchSeeds pixels with
+  // the largest |df| (at least a stride apart), a pattern search renders the 8 pixels at
+  // +-d (d = stride/2, halved down to 1) at h/2 only and moves to the largest. The max is then
+  // the fit's factor times the largest |df| seen; these pixels, chosen by their values, stay out
+  // of the RMSE.
+  auto searchLargestDifference = [&](ErrorEstimate& est, const std::vector<PixelXY>& seen,
+                                     const std::vector<Rgba>& seenH, const std::vector<Rgba>& seenHalf) {
+    auto maxChannel = [](const Rgba& a, const Rgba& b) {
+      return std::max({std::abs(double(a.r) - b.r), std::abs(double(a.g) - b.g), std::abs(double(a.b) - b.b),
+                       std::abs(double(a.a) - b.a)});
+    };
+    auto key = [&](int x, int y) { return std::uint64_t(y) * std::uint64_t(width) + std::uint64_t(x); };
+    std::vector<std::pair<double, PixelXY>> all;    // |df| of every pixel rendered at h/2, and where
+    std::unordered_map<std::uint64_t, int> seenAt;  // pixel -> the finest spacing it was expanded at
+    all.reserve(seen.size() + std::size_t(8 * kSearchSeeds * 4));
+    double largest = 0;
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      const double d = maxChannel(seenH[i], seenHalf[i]);
+      all.push_back({d, seen[i]});
+      seenAt[key(seen[i].x, seen[i].y)] = 1 << 30;
+      largest = std::max(largest, d);
+    }
+    if (!(largest > 0)) return 0;
+    const double factor = est.maxAbs / largest;  // the fit's (richardsonEstimate)
+    int searched = 0;
+    for (int d = stride / 2; d >= 1; d /= 2) {
+      // The centres: the largest differences seen so far, at least d apart, not yet expanded at d.
+      std::stable_sort(all.begin(), all.end(),
+                       [](const auto& p, const auto& q) { return p.first > q.first; });
+      std::vector<PixelXY> centre;
+      for (const auto& [v, px] : all) {
+        if (int(centre.size()) == kSearchSeeds || !(v > 0)) break;
+        if (seenAt[key(px.x, px.y)] <= d) continue;
+        bool apart = true;
+        for (const PixelXY& c : centre)
+          apart = apart && std::max(std::abs(c.x - px.x), std::abs(c.y - px.y)) >= d;
+        if (apart) centre.push_back(px);
+      }
+      std::vector<PixelXY> more;
+      for (const PixelXY& c : centre) {
+        seenAt[key(c.x, c.y)] = d;
+        for (int dy = -d; dy <= d; dy += d)
+          for (int dx = -d; dx <= d; dx += d) {
+            const int x = c.x + dx, y = c.y + dy;
+            if (x < 0 || y < 0 || x >= width || y >= height || seenAt.count(key(x, y))) continue;
+            seenAt[key(x, y)] = 1 << 30;
+            more.push_back({x, y});
+          }
+      }
+      if (more.empty()) continue;
+      const std::vector<Rgba> mH = valuesAtH(more);
+      const std::vector<Rgba> mHalf = renderAt(scene, camera, levels, 0.5 * h, more, samples);
+      for (std::size_t i = 0; i < more.size(); ++i) {
+        const double v = maxChannel(mH[i], mHalf[i]);
+        all.push_back({v, more[i]});
+        largest = std::max(largest, v);
+      }
+      searched += int(more.size());
+    }
+    est.maxAbs = factor * largest;
+    return searched;
+  };
   auto blockArea = [&](const PixelXY& p) {
     return double(std::min(stride, width - p.x / stride * stride)) *
            double(std::min(stride, height - p.y / stride * stride));
@@ -254,6 +319,7 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
   }
   ErrorEstimate e = richardsonEstimate(at2h, atH, atHalf, weights);
   e.refinedBlocks = refinedBlocks;
+  if (stride > 1 && e.maxAbs > 0) e.searchPixels = searchLargestDifference(e, pixels, atH, atHalf);
   e.step = h;
   e.samples = samples;
   e.seconds = since(t0) + stage1Seconds;

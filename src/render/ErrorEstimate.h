@@ -31,6 +31,7 @@ struct ErrorEstimate {
   double correlation = 0;
   int pixels = 0;             ///< pixels sampled (each rendered at h/2 and 2h), both stages
   int refinedBlocks = 0;      ///< stage-2 blocks rendered whole
+  int searchPixels = 0;       ///< stage-3 pixels (the largest error's search), rendered at h/2 only
   std::uint64_t samples = 0;  ///< volume samples the estimate cost
   double seconds = 0;         ///< wall time the estimate cost
 };
@@ -44,6 +45,9 @@ constexpr double kMinOrder = 0.75, kMaxOrder = 3.0;
 /// refined rays sample a lot (fig6), pixels where per-ray costs dominate (fig8).
 constexpr double kRefineShare = 1.0 / 3.0, kRefinePixels = 0.2;
 constexpr int kRefineBatch = 1;
+/// Stage 3 climbs from this many of the largest differences (at most 8 pixels per seed and level,
+/// log2(stride) levels: 192 pixels at stride 10) to find the image's largest error.
+constexpr int kSearchSeeds = 8;
 
 /// The subset for a width x height image: one pixel per block of errorEstimateStride() pixels
 /// square, at a fixed pseudo-random position inside the block (clipped at the image edge).

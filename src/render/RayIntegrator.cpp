@@ -55,8 +55,13 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
   if (settings.sampling == Sampling::Lattice && m_volumeVisible && !scene.volume->piecewiseConstant())
     m_bricks = scene.bricks ? scene.bricks : makeBrickTable(scene, settings);
   if (m_bricks) {
-    // Cells narrower than the step (or settings.thinStep) along an axis, world units, get their faces cut.
-    const double thin = settings.thinStep > 0 ? settings.thinStep : m_step;
+    // Cells narrower than the step (or settings.thinStep) along an axis, world units, get their
+    // faces cut, unless they are as wide as the default step (half the typical cell) or wider:
+    // those are the grid's ordinary cells, which a step coarser than the default samples as coarsely
+    // as it was asked to (docs/algorithm.md, "Where else a ray is cut").
+    const double typical = defaultStep(*scene.volume);
+    const double asked = settings.thinStep > 0 ? settings.thinStep : m_step;
+    const double thin = typical > 0 ? std::min(asked, typical) : asked;
     const Lattice& L = scene.volume->lattice();
     const Affine3 toWorld = scene.volume->worldToVolume().inverse();
     for (int a = 0; a < 3; ++a) {

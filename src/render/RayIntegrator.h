@@ -7,7 +7,7 @@
 // integrated with the midpoint rule, alpha = 1 - exp(-sigma(mid) L), with sigma from the
 // trilinear field of the cell that holds the midpoint. Lattice (default): cuts at the global
 // step lattice t = tStart + k*step (never restarted per cell), at surface hits, at brick faces
-// (BrickTable.h), and at the faces of cells that are thinner than the step, lie next to missing
+// (BrickTable.h), and at the faces of cells that are thinner than the step (and the default step), lie next to missing
 // data or outside the volume; so there is about one sample per step, no piece crosses a jump
 // in the data, and thin cells are still sampled. CellPieces: also at every cell face. Partial
 // pieces before a hit or the grid exit are integrated, not dropped (2nd-order convergence).
@@ -112,7 +112,7 @@ class RayIntegrator {
   bool m_anySolid = false;
   bool m_needGradient = false;
   std::shared_ptr<const BrickTable> m_bricks;  ///< Lattice sampling with a volume
-  std::vector<std::uint8_t> m_thin[3];         ///< per axis and cell: narrower than the step
+  std::vector<std::uint8_t> m_thin[3];         ///< per axis and cell: narrower than the step and the default step
   std::vector<std::uint8_t> m_thinBrick[3];    ///< per axis and brick: holds a thin cell
   std::vector<double> m_brickMinWidth[3];      ///< per axis and brick: its narrowest cell (world)
   std::vector<double> m_invWidth[3];           ///< per axis and cell: 1 / width (volume space)

@@ -66,6 +66,9 @@ WorkEstimate estimateWork(const Volume& volume, const RenderSettings& settings, 
     w.step = settings.step;
   }
   w.step *= settings.stepScale;  // a quality preset's step_scale, as RayIntegrator applies it
+  // The faces RayIntegrator cuts: of cells narrower than the step and than the default step.
+  const double typical = chooseDefaultStep(volume).step;
+  const double thin = typical > 0 ? std::min(w.step, typical) : w.step;
   const Lattice& lattice = volume.lattice();
   w.narrowest = INFINITY;
   for (int a = 0; a < 3; ++a) {
@@ -74,7 +77,7 @@ WorkEstimate estimateWork(const Volume& volume, const RenderSettings& settings, 
     if (n < 1) continue;
     for (int i = 0; i < n; ++i) {
       const double width = (lattice.coord(a, i + 1) - lattice.coord(a, i)) * scale;
-      if (settings.sampling == Sampling::CellPieces || volume.piecewiseConstant() || width < w.step)
+      if (settings.sampling == Sampling::CellPieces || volume.piecewiseConstant() || width < thin)
         w.cutCells += 1;
       if (width < w.narrowest) {
         w.narrowest = width;
@@ -122,7 +125,7 @@ std::string workBoundViolation(const WorkEstimate& w, const RenderSettings& sett
   std::string s = why + " needs up to " + approx(w.samplesPerFrame) + " volume samples per frame (" +
                   approx(w.samplesPerRay) + " per ray over the volume's " + approx(w.diagonal) +
                   "-unit diagonal";
-  if (w.cutCells > 0) s += " and " + approx(w.cutCells) + " cells thinner than the step";
+  if (w.cutCells > 0) s += " and " + approx(w.cutCells) + " cells thinner than the step and the default step";
   s += ", " + approx(w.rays) + " rays), above render.max_samples " + approx(settings.maxSamples) +
        "; the narrowest cell is " + axisName(w.narrowestAxis) + " cell " + std::to_string(w.narrowestCell) +
        ", " + approx(w.narrowest) + " wide. Set render.step (world units) to a fraction of the cells " +

@@ -28,7 +28,8 @@ struct WorkEstimate {
   double stepAxisMedian = 0;  ///< automatic: that median width, world units
   double diagonal = 0;        ///< world length of the volume's bounding-box diagonal
   double cutCells = 0;        ///< cells a ray may cross that add a sample of their own (thinner than
-                              ///< the step, or all cells with Sampling::CellPieces), summed over axes
+                              ///< the step and the default step, or all cells with
+                              ///< Sampling::CellPieces), summed over axes
   double narrowest = 0;       ///< the narrowest cell, world units
   int narrowestAxis = 0;
   int narrowestCell = 0;

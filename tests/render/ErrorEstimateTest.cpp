@@ -222,6 +222,25 @@ TEST(ErrorEstimate, WithinTwiceTheTrueErrorOverTwoDecadesOfStepAgainstTheReferen
   }
 }
 
+// At a production stride (8 at 320x240) the largest errors, in clusters of a few pixels on the
+// iso contour's rims, fall between the subset's pixels; stage 3's search finds them, and the
+// whole image's max is within 2x over the same two decades. Stage 2 alone refines a few blocks.
+TEST(ErrorEstimate, TheLargestErrorIsFoundAtAProductionStride) {
+  RandomField r;
+  r.f.settings.width = 320;
+  r.f.settings.height = 240;
+  ASSERT_EQ(errorEstimateStride(320, 240), 8);
+  reference::ReferenceOptions coarser;  // 1e-7 per panel: far below the finest rung's 1e-3 max
+  coarser.tolerance = 1e-7;
+  const Image truth = reference::renderReference(r.f.scene, r.camera, r.f.settings, coarser);
+  for (const Rung& g : ladder(r.f, r.camera, truth, {0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.004})) {
+    EXPECT_GT(g.estimated, 0.5 * g.truth) << "step " << g.step;
+    EXPECT_LT(g.estimated, 2.0 * g.truth) << "step " << g.step;
+    EXPECT_GT(g.estimatedMax, 0.5 * g.trueMax) << "step " << g.step;
+    EXPECT_LT(g.estimatedMax, 2.0 * g.trueMax) << "step " << g.step;
+  }
+}
+
 // The first stage traced with the frame (SideRender, tile by tile) changes neither the image nor
 // the estimate: the same values, bit for bit, at any tile size and thread count.
 TEST(ErrorEstimate, StageOneTracedWithTheFrameChangesNothing) {
@@ -266,23 +285,28 @@ TEST(ErrorEstimate, StageOneTracedWithTheFrameChangesNothing) {
     }
 }
 
-// RenderSettings::thinStep: the estimate's 2h level of a grid whose cells are about h wide cuts
-// the faces of the cells thinner than h (none here), not of those thinner than 2h (all), so it
-// samples once per 2h, half the frame's samples, instead of once per cell face.
+// RenderSettings::thinStep: the estimate's 2h level cuts the faces of the frame's thin cells,
+// not of those thinner than 2h. Along x, 24 cells 1.5 wide, then 25 cells 4 wide (the median:
+// the default step is 2). At the frame's step 1 no cell is thin; at step 2 the 1.5-wide ones
+// are (narrower than the step and than the default step), and each adds samples of its own.
 TEST(ErrorEstimate, TheLevelsCutTheFacesOfTheFramesThinCells) {
+  std::vector<double> x = {0};
+  for (int i = 0; i < 24; ++i) x.push_back(x.back() + 1.5);
+  for (int i = 0; i < 25; ++i) x.push_back(x.back() + 4.0);
   SceneFixture f;
-  f.setField(Lattice(stretched(0, 16, 16, 1.0), stretched(0, 4, 4, 1.0), stretched(0, 4, 4, 1.0)),
-             [](const Vec3& p) { return 0.5 + 0.4 * std::sin(p.x) * std::cos(p.y + p.z); });
-  f.setTransfer(0.0, 1.0, {0.2f, 0.4f, 0.9f}, {1, 0.6f, 0.1f}, 0.01f, 0.05f);
+  f.setField(Lattice(x, {0, 4, 8}, {0, 4, 8}),
+             [](const Vec3& p) { return 0.5 + 0.4 * std::sin(0.3 * p.x) * std::cos(0.3 * (p.y + p.z)); });
+  f.setTransfer(0.0, 1.0, {0.2f, 0.4f, 0.9f}, {1, 0.6f, 0.1f}, 0.001f, 0.005f);
   f.finish();
+  ASSERT_DOUBLE_EQ(defaultStep(*f.scene.volume), 2.0);
   f.settings.width = 16;
   f.settings.height = 16;
-  f.settings.step = 1.0;  // the cell width
+  f.settings.step = 1.0;
   CameraDesc cam;
-  cam.position = {-3, 2, 2};
-  cam.lookAt = {8, 2, 2};
+  cam.position = {-3, 4, 4};
+  cam.lookAt = {80, 4, 4};
   cam.up = {0, 0, 1};
-  cam.fovYDegrees = 10;
+  cam.fovYDegrees = 2;
   const std::vector<PixelXY> all = errorEstimatePixels(16, 16);  // every pixel at this size
   ASSERT_EQ(all.size(), 256u);
   auto samplesAt = [&](double step, double thinStep) {
@@ -294,13 +318,48 @@ TEST(ErrorEstimate, TheLevelsCutTheFacesOfTheFramesThinCells) {
     return double(st.samples);
   };
   const double atH = samplesAt(1.0, 0), at2h = samplesAt(2.0, 0), at2hThinH = samplesAt(2.0, 1.0);
-  EXPECT_GT(at2h, 0.9 * atH) << "every face of the 1-wide cells is cut at step 2";
-  EXPECT_LT(at2hThinH, 0.6 * atH) << "only the step lattice at step 2 with the faces of cells < 1";
-  EXPECT_GT(at2hThinH, 0.4 * atH);
+  // A ray crosses 36 units of 1.5-wide cells and 100 of 4-wide ones: 136 samples at step 1, 68
+  // at step 2 on the step lattice alone, and ~1.75 per thin cell (42) + 50 with their faces cut.
+  EXPECT_GT(at2h, 0.62 * atH) << "the faces of the 1.5-wide cells are cut at step 2";
+  EXPECT_LT(at2hThinH, 0.55 * atH) << "only the step lattice at step 2 with the faces of cells < 1";
+  EXPECT_GT(at2hThinH, 0.45 * atH);
   const Image img = renderImage(f.scene, cam, f.settings);
   const ErrorEstimate e = estimateError(f.scene, cam, f.settings, img);
   EXPECT_NEAR(double(e.samples), samplesAt(0.5, 1.0) + at2hThinH, 1.0)
       << "the estimate's levels use the frame's thin cells";
+}
+
+// Cells at least as wide as the default step (half the median cell) are never thin: a step
+// coarser than the default samples a uniform grid on the step lattice alone, half the samples
+// at twice the step, instead of one per cell face.
+TEST(ErrorEstimate, OrdinaryCellsAreNotCutAtStepsAboveTheDefault) {
+  SceneFixture f;
+  f.setField(Lattice(stretched(0, 32, 32, 1.0), stretched(0, 4, 4, 1.0), stretched(0, 4, 4, 1.0)),
+             [](const Vec3& p) { return 0.5 + 0.4 * std::sin(p.x) * std::cos(p.y + p.z); });
+  f.setTransfer(0.0, 1.0, {0.2f, 0.4f, 0.9f}, {1, 0.6f, 0.1f}, 0.001f, 0.005f);
+  f.finish();
+  ASSERT_DOUBLE_EQ(defaultStep(*f.scene.volume), 0.5);
+  f.settings.width = 16;
+  f.settings.height = 16;
+  CameraDesc cam;
+  cam.position = {-3, 2, 2};
+  cam.lookAt = {16, 2, 2};
+  cam.up = {0, 0, 1};
+  cam.fovYDegrees = 4;
+  const std::vector<PixelXY> all = errorEstimatePixels(16, 16);
+  auto samplesAt = [&](double step) {
+    RenderSettings s = f.settings;
+    s.step = step;
+    RenderStats st;
+    renderPixels(f.scene, cam, s, all, &st);
+    return double(st.samples);
+  };
+  const double at1 = samplesAt(1.0), at2 = samplesAt(2.0), at4 = samplesAt(4.0);
+  // A ray crosses 32 cells in 4 bricks: ~32 + 3 pieces at step 1, ~16 + 3 at step 2, ~8 + 3 at
+  // step 4 (a piece ends at each brick face); cut at every cell face, 32 or more at each step.
+  EXPECT_LT(at2, 0.6 * at1);
+  EXPECT_LT(at4, 0.36 * at1);
+  EXPECT_GT(at4, 0.25 * at1);
 }
 
 TEST(ErrorEstimate, AStageOneOfAnotherStepIsRefused) {

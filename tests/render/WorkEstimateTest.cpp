@@ -49,6 +49,10 @@ TEST(WorkEstimate, OneAxisOfTinyCellsDoesNotSetTheAutomaticStep) {
   const WorkEstimate w = estimateWork(f, s, 1);
   EXPECT_EQ(w.cutCells, 100);
   EXPECT_EQ(w.narrowestAxis, 2);
+  // At a step coarser than the default, the ordinary cells (0.5 and 0.25 wide, at least the
+  // default step) are not cut: only the 1e-9 ones still add a sample each.
+  s.step = 1.0;
+  EXPECT_EQ(estimateWork(f, s, 1).cutCells, 100);
   // An axis within the ratio still counts: 1e-3 of the widest median sets the step.
   const ScalarField g = field(evenly(8, 1.0), evenly(8, 1.0), evenly(8, 1e-3));
   EXPECT_EQ(chooseDefaultStep(g).axis, 2);
