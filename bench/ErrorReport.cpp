@@ -144,7 +144,7 @@ void writeErrorReport(const ErrorReportInput& in) {
               << sci(truth.rmse) << " | " << fmt("%.2f", e.rmse / truth.rmse) << " | " << sci(e.maxAbs)
               << " | " << sci(truth.maxAbs) << " | " << fmt("%.2f", e.maxAbs / truth.maxAbs) << " | "
               << fmt("%.2f", e.order) << " | " << fmt("%.2f", e.correlation) << " | " << e.refinedBlocks
-              << ", " << e.pixels << " | " << fmt("%.1f", median(t) * 1e3) << " | "
+              << ", " << e.pixels << ", " << e.searchPixels << " | " << fmt("%.1f", median(t) * 1e3) << " | "
               << fmt("%.1f", r.seconds * 1e3) << " | " << fmt("%.1f %%", 100 * median(t) / r.seconds)
               << " |\n";
   }
@@ -153,8 +153,9 @@ void writeErrorReport(const ErrorReportInput& in) {
       << errorEstimatePixels(in.settings.width, in.settings.height).size() << " pixels (one per "
       << errorEstimateStride(in.settings.width, in.settings.height) << "x"
       << errorEstimateStride(in.settings.width, in.settings.height)
-      << " block), then the whole of the blocks next to the largest differences (refined: blocks, "
-         "pixels in all); estimate ms is the median of "
+      << " block), then the whole of the blocks next to the largest differences, then searches for the "
+         "largest error at h/2 (refined: stage-2 blocks, pixels at h/2 and 2h in all, stage-3 pixels at "
+         "h/2); estimate ms is the median of "
       << in.repeat
       << " (wall time, this machine's load; callgrind counts are in docs/benchmarks.md). True max: over "
          "every pixel of the image.\n\n";

@@ -193,9 +193,9 @@ TEST(BoothTargetError, MeetsEachMaxTargetWithTheMeshes) {
   }
 }
 
-// fig8's volume is a faint haze: its RMSE stays far below 1e-4 / 8 at every step up to the
-// coarsest allowed, so every RMSE target is met there and is unreachable from below (checked);
-// its largest pixel error reaches the max targets' ranges.
+// fig8's volume is a faint haze: its RMSE stays below 1e-3 / 8 at every step up to the coarsest
+// allowed (1.2e-4 at 0.6, 96x54), so the RMSE targets 1e-2 and 1e-3 are met there and are
+// unreachable from below (checked); 1e-4 and the max targets are reached in [E/8, E].
 TEST(BoothTargetError, Fig8MeetsEachTarget) {
   const Figure f("fig8", true);
   const Image truth = f.render(f.h / 64);
