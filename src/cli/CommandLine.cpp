@@ -32,8 +32,9 @@ render options:
   --no-png             write no PNG preview
   --threads N          worker threads (default: render.threads, 0 = all cores)
   --step S             volume sampling step in world units (overrides render.step; 0 = auto)
-  --target-error E     choose the step so that the estimated error (render.error_metric, RMSE
-                       by default) is <= E (overrides render.target_error; 0 = off)
+  --target-error E     choose the step so that the true error (render.error_metric, RMSE by
+                       default) is <= E: its estimate <= E/2, the estimate's 2x accuracy
+                       (overrides render.target_error; 0 = off)
   --index KIND         voxel-polygon index: exact | minmax | none (overrides render.index)
   --size WxH           image size (overrides image.width / image.height)
   --repeat N           render every frame N times and report the median time (benchmarking)

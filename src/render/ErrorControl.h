@@ -19,7 +19,7 @@ enum class StepChoice {
 
 struct ErrorControl {
   bool estimate = true;    ///< estimate every view's error (a few % of the frame time)
-  double targetError = 0;  ///< > 0: choose the step so that the estimated error is <= this
+  double targetError = 0;  ///< > 0: choose the step so that the estimated error is <= this / 2
   ErrorMetric metric = ErrorMetric::Rmse;
   StepChoice choice = StepChoice::Shot;
   /// The finest step target_error may choose is the base step (render.step, or the default

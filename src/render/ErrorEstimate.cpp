@@ -377,6 +377,10 @@ StepChoiceResult chooseStep(const RenderScene& scene, const CameraDesc& camera,
   const std::pair<double, double> range = stepSearchRange(scene, settings);
   const double budgetMin = range.first, hMax = range.second;
   const double target = ec.targetError;
+  // A step passes when its estimate is at most target / kTargetMargin: the estimate is within
+  // 2x of the true error (tested), so the true error is then at most the target. The search
+  // stops at an estimate in [bound / 2, bound], a true error in [target / 8, target].
+  const double bound = target / kTargetMargin;
   RenderSettings s = settings;
   s.stepScale = 1;  // every step tried is the step itself
   // The work bound (render.max_samples) on every step tried: the finest step it allows, found by
@@ -422,21 +426,22 @@ StepChoiceResult chooseStep(const RenderScene& scene, const CameraDesc& camera,
     ++best.trials;
     best.samples += e.samples;
     const double v = metricOf(e, ec.metric);
-    if (v <= target) {
+    if (v <= bound) {
       if (h > best.step) {
         best.step = h;
         best.estimate = e;
       }
-      if (v >= 0.25 * target || v == 0 || h >= hMax) break;  // close enough (or exact, or coarsest)
+      if (v >= 0.5 * bound || v == 0 || h >= hMax) break;  // close enough (or exact, or coarsest)
     } else {
       failedAt = failedAt > 0 ? std::min(failedAt, h) : h;
       finest = e;
       if (h <= hMin) break;  // the budget's finest step misses
     }
-    // Next: aim at half the target with the measured order, never past a known bound.
-    double next =
-        h * std::clamp(std::pow(0.5 * target / std::max(v, 1e-300), 1.0 / std::max(e.order, kMinOrder)),
-                       1.0 / 16.0, 8.0);
+    // Next: aim at the middle of [bound / 2, bound] (in log) with the measured order, never past
+    // a known pass or failure.
+    double next = h * std::clamp(std::pow(bound / std::sqrt(2.0) / std::max(v, 1e-300),
+                                          1.0 / std::max(e.order, kMinOrder)),
+                                 1.0 / 16.0, 8.0);
     if (best.step > 0 && failedAt > 0 && (next <= best.step || next >= failedAt))
       next = std::sqrt(best.step * failedAt);  // bisect in log between feasible and failed
     next = std::clamp(next, hMin, hMax);
@@ -451,13 +456,16 @@ StepChoiceResult chooseStep(const RenderScene& scene, const CameraDesc& camera,
                      ": the finest step it allows is " + num(workMin) + " (render.sample_budget " +
                      num(ec.sampleBudget) + " would allow " + num(budgetMin) + "), and at step " +
                      num(failedAt) + " the estimated " + metricName(ec.metric) + " is " +
-                     num(metricOf(finest, ec.metric)) +
+                     num(metricOf(finest, ec.metric)) + ", above " + num(bound) +
+                     " (half the target: the margin for the estimate's accuracy)" +
                      "; raise render.max_samples (0: no bound) or render.target_error");
   throw InputError("render.target_error " + num(target) + " (" + metricName(ec.metric) +
                    ") cannot be met within render.sample_budget " + num(ec.sampleBudget) + ": at step " +
                    num(failedAt) + " (the finest allowed is " + num(hMin) + " = " + num(base) + " / " +
                    num(ec.sampleBudget) + ") the estimated " + metricName(ec.metric) + " is " +
-                   num(metricOf(finest, ec.metric)) + "; raise render.target_error or render.sample_budget");
+                   num(metricOf(finest, ec.metric)) + ", above " + num(bound) +
+                   " (half the target: the margin for the estimate's accuracy)" +
+                   "; raise render.target_error or render.sample_budget");
 }
 
 }  // namespace voxsurf

@@ -90,8 +90,13 @@ struct StepChoiceResult {
   double seconds = 0;
 };
 
+/// A step meets render.target_error E when its estimate is at most E / kTargetMargin: the
+/// estimate is within 2x of the true error (tested), so the true error is then at most E.
+constexpr double kTargetMargin = 2.0;
+
 /// The step for settings.error.targetError under settings.error.metric: the coarsest step
-/// tried whose estimate is <= the target, aiming at half of it, within [base / sampleBudget,
+/// tried whose estimate is <= target / kTargetMargin, aiming at the middle of [target / 4,
+/// target / 2] (a true error in [target / 8, target]), within [base / sampleBudget,
 /// max(base, a quarter of the volume's shortest side)] (base = settings.step, or defaultStep).
 /// At most 8 steps are tried. Throws
 /// InputError naming render.target_error and render.sample_budget when even the finest allowed

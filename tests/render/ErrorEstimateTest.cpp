@@ -411,6 +411,10 @@ void expectTargetMet(const SceneFixture& f, const CameraDesc& camera, const Imag
                 metric == ErrorMetric::Rmse ? c.estimate.rmse : c.estimate.maxAbs, trueError);
     EXPECT_LE(trueError, E) << "target " << E;
     EXPECT_GE(trueError, E / 8) << "target " << E << ": wastefully fine";
+    // The chosen step's estimate is within the margin: at most E/2 (the true error is then at
+    // most E wherever the estimate is within 2x of it).
+    EXPECT_LE(metric == ErrorMetric::Rmse ? c.estimate.rmse : c.estimate.maxAbs, E / kTargetMargin)
+        << "target " << E;
   }
 }
 

@@ -161,6 +161,8 @@ void expectTargets(const Figure& f, const Image& truth, std::initializer_list<do
                 metric == ErrorMetric::Rmse ? "rmse" : "max", c.step, c.trials,
                 metric == ErrorMetric::Rmse ? c.estimate.rmse : c.estimate.maxAbs, t);
     EXPECT_LE(t, E) << "target " << E;
+    EXPECT_LE(metric == ErrorMetric::Rmse ? c.estimate.rmse : c.estimate.maxAbs, E / kTargetMargin)
+        << "target " << E << ": the chosen step's estimate is within the margin";
     if (unreachableAllowed && t < E / 8) {
       const double coarsest = stepSearchRange(f.rs, s).second;
       const double tc = trueError(f.render(coarsest));
