@@ -61,6 +61,7 @@ class TransferFunction {
   /// Table plus iso-contours (needs the gradient magnitude at the sample).
   TfSample evaluate(float value, float gradientMagnitude) const;
   bool hasIsoContours() const { return !m_iso.empty(); }
+  const std::vector<IsoContour>& isoContours() const { return m_iso; }
   /// True if some value can have sigma > 0 (else volume sampling can be skipped entirely).
   bool anyOpacity() const { return m_anyOpacity; }
 

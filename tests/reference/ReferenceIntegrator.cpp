@@ -213,6 +213,46 @@ void clipToBox(const Box3& box, const Vec3& o, const Vec3& d, double& t0, double
   }
 }
 
+// The points of [a, b] where Levoy's iso-contour opacity has a kink: where the cell's field
+// crosses a contour's value fv, and the edges of its shell, where |f - fv| = r |grad f|. Beyond
+// an edge the opacity is 0, so a shell that enters a panel by a sliver narrower than the gap
+// between the panel's last Gauss-Legendre node and its end (4.7 % of it; 2.3 % in each half) is
+// missed by the panel and by both its halves, which then agree on zero and end the refinement:
+// fig6's volume lost 7e-4 of its optical depth that way on a rim ray, a floor of 3e-6 RMSE no
+// step removed. Cut at the edges, every panel's opacity is smooth or zero throughout. Found by
+// 64 probes and bisection: within a cell the field along the ray is a cubic in t and a shell
+// spans about 2 r / |d f / d t| >= 2 r, wider than the probes' spacing in any cell of a grid
+// whose cells are less than 128 r long.
+void shellEdges(const TransferFunction& tf, const CellField& f, double a, double b,
+                std::vector<double>& out) {
+  constexpr int kProbe = 64;
+  for (const IsoContour& iso : tf.isoContours()) {
+    // Both signs at t: inside the shell (r |grad f| - |f - fv| > 0) and above the value.
+    const auto signs = [&](double t) {
+      double v;
+      Vec3f g;
+      f.at(t, v, g);
+      return std::array<bool, 2>{iso.thickness * double(length(g)) - std::abs(v - iso.value) > 0,
+                                 v > iso.value};
+    };
+    std::array<bool, 2> prev = signs(a);
+    for (int i = 1; i <= kProbe; ++i) {
+      const double l = a + (b - a) * (i - 1) / kProbe, r = a + (b - a) * i / kProbe;
+      const std::array<bool, 2> now = signs(r);
+      for (std::size_t k = 0; k < 2; ++k) {
+        if (now[k] == prev[k]) continue;
+        double lo = l, hi = r;  // the sign at lo is prev[k], at hi now[k]
+        for (int n = 0; n < 60; ++n) {
+          const double m = 0.5 * (lo + hi);
+          (signs(m)[k] == prev[k] ? lo : hi) = m;
+        }
+        out.push_back(0.5 * (lo + hi));
+      }
+      prev = now;
+    }
+  }
+}
+
 int cellOf(const std::vector<double>& c, double x) {
   const auto it = std::upper_bound(c.begin(), c.end(), x);
   return std::clamp(int(it - c.begin()) - 1, 0, int(c.size()) - 2);
@@ -254,7 +294,12 @@ Rgba traceReference(const RenderScene& scene, const RenderSettings& settings, co
     const CellIndex ci{cellOf(L.coords(0), p.x), cellOf(L.coords(1), p.y), cellOf(L.coords(2), p.z)};
     CellData data;
     if (!volume.loadCell(ci, data, accessor.get())) continue;
-    integrator.integrate(CellField(L, ci, data, o, d), a, b, acc);
+    const CellField field(L, ci, data, o, d);
+    std::vector<double> pieces{a, b};
+    shellEdges(scene.transferFunction, field, a, b, pieces);
+    std::sort(pieces.begin(), pieces.end());
+    for (std::size_t j = 0; j + 1 < pieces.size() && !acc.done; ++j)
+      if (pieces[j + 1] > pieces[j]) integrator.integrate(field, pieces[j], pieces[j + 1], acc);
   }
   out.r = float(acc.c[0]), out.g = float(acc.c[1]), out.b = float(acc.c[2]);
   out.a = float(1.0 - acc.T);

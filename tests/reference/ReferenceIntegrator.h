@@ -5,8 +5,11 @@
 // cell itself, and integrates, cell by cell, the optical depth tau = int sigma dt and the
 // emission int T sigma C dt (T = exp(-tau)) with adaptive Gauss-Legendre quadrature (5 points
 // per panel, a panel split in two until both halves agree with it to `tolerance`). Along a ray
-// inside one cell the trilinear field is a cubic in t, so the only non-smooth points left are
-// the transfer function's table entries, which the adaptive split resolves.
+// inside one cell the trilinear field is a cubic in t. Each cell's segment is first cut where an
+// iso contour's opacity has a kink: its value's crossings and its shell's edges, outside which
+// the opacity is 0 (a shell entering a panel by a sliver between the last node and the panel's
+// end was missed by the panel and both halves alike). The only non-smooth points left are the
+// transfer function's table entries, which the adaptive split resolves.
 //
 // The model is the renderer's own (docs/algorithm.md): sigma and colour from
 // TransferFunction::evaluate (with iso contours, |gradient|) or lookup, the sample colour from

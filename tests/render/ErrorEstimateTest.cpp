@@ -167,6 +167,34 @@ TEST(ReferenceIntegrator, StopsWhereTheRendererTerminates) {
   EXPECT_NEAR(c.r, 0.8 * 0.99, 1e-6);
 }
 
+// An iso shell that enters the ray's only cell by a sliver at its end: v = x on [0, 1], the
+// contour at 1.015 with r = 0.02, so the shell |v - 1.015| <= 0.02 |grad v| covers x in
+// [0.995, 1], the last 0.5 % of the segment, beyond the last Gauss-Legendre node of the panel
+// and of both its halves. The integrator cuts its panels at the shell's edge and gets the
+// optical depth of a brute-force midpoint sum; it returned 0 before (fig6's 3.1e-6 floor).
+TEST(ReferenceIntegrator, SeesAShellThatEntersACellByASliver) {
+  SceneFixture f;
+  f.setField(Lattice({0, 1}, {-1, 1}, {-1, 1}), [](const Vec3& p) { return p.x; });
+  TransferFunctionDesc d;
+  d.points = {{0.0, {0, 0, 0}, 0.0f}, {2.0, {0, 0, 0}, 0.0f}};
+  d.unitLength = 0.01;
+  const IsoContour iso{1.015, {1, 1, 1}, 0.9f, 0.02};
+  d.isoContours = {iso};
+  f.scene.transferFunction = TransferFunction(d);
+  f.settings.terminationOpacity = 1.0f;
+  f.finish();
+  const Rgba c = reference::traceReference(f.scene, f.settings, {-1, 0, 0}, {1, 0, 0}, 0);
+  double tau = 0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double x = 0.99 + 0.01 * (i + 0.5) / n;
+    const double a = TransferFunction::isoAlpha(iso, float(x), 1.0f);
+    if (a > 0) tau += -std::log(1 - a) / d.unitLength * (0.01 / n);
+  }
+  ASSERT_GT(tau, 0.01);
+  EXPECT_NEAR(-std::log(1 - double(c.a)), tau, 1e-5 * tau);
+}
+
 struct Rung {
   double step, estimated, truth;
   double estimatedMax, trueMax;  ///< the whole image's largest |error| (every pixel and channel)

@@ -84,7 +84,6 @@ double maxAbs(const Image& a, const Image& b) {
 }
 
 const std::vector<double> kFourHToHOver25 = {4.0, 2.0, 1.0, 0.5, 0.25, 0.1, 0.04};  // two decades
-const std::vector<double> kSixteenHToHOver6 = {16.0, 8.0, 4.0, 2.0, 1.0, 0.5, 0.16};
 
 // Both the RMSE and the whole image's largest |error| (every pixel, not only the sampled ones)
 // are estimated within a factor of 2 at every rung. `floor` is the part of the "true" error that
@@ -119,14 +118,13 @@ class BoothVolume : public ::testing::TestWithParam<const char*> {};
 TEST_P(BoothVolume, EstimateIsWithinTwiceTheReferenceIntegratorsError) {
   const Figure f(GetParam(), false);
   const Image exact = reference::renderReference(f.rs, f.camera, f.settings);
-  // The renderer's limit is not quite the integrator's: fig6's volume at h/100 and at h/200 is
-  // 3.1e-6 RMSE from the integrator (and 8e-8 from each other), a floor no step removes (6e-6 is
-  // the true error at h/12.5). fig6's two decades therefore run from 16 h to h/6.25, where the
-  // floor is under a fifth of the error.
+  // The renderer's limit is the integrator's: at h/200 the two differ by the step's own error
+  // (fig6 1.8e-8 RMSE, against 8e-8 between h/100 and h/200). Before the integrator cut its
+  // panels at the iso shells' edges it missed shells entering a panel by a sliver, a floor of
+  // 3.1e-6 on fig6 that confined its ladder to 16 h .. h/6.25; the floor check stays.
   const double floor = rmse(f.render(f.h / 200), exact);
   std::printf("%s: the renderer at h/200 against the integrator: RMSE %.3e\n", GetParam(), floor);
-  expectEstimateWithinTwice(f, exact, GetParam() == std::string("fig6") ? kSixteenHToHOver6 : kFourHToHOver25,
-                            floor);
+  expectEstimateWithinTwice(f, exact, kFourHToHOver25, floor);
 }
 
 // fig7's volume is fig6's (only its meshes differ).
