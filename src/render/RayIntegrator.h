@@ -7,15 +7,14 @@
 // integrated with the midpoint rule, alpha = 1 - exp(-sigma(mid) L), with sigma from the
 // trilinear field of the cell that holds the midpoint. Lattice (default): cuts at the global
 // step lattice t = tStart + k*step (never restarted per cell), at surface hits, at brick faces
-// (BrickTable.h), and at the faces of cells that are thinner than the step (and the default step), lie next to missing
-// data or outside the volume; so there is about one sample per step, no piece crosses a jump
-// in the data, and thin cells are still sampled. CellPieces: also at every cell face. Partial
-// pieces before a hit or the grid exit are integrated, not dropped (2nd-order convergence).
-// Bricks that are Empty under the transfer function and hold no triangles are crossed in one
-// step of the walk. A Full brick without triangles or thin cells, met with no hit pending, is
-// also crossed in one step: its pieces (the same cuts) are sampled straight from the brick's
-// nodes (BrickNodeCache.h), trilinearly as ScalarField::sampleValue blends, with no per-cell
-// set-up; the hit history cannot hold a hit inside it, as no triangle overlaps it.
+// (BrickTable.h), and at the faces of cells that are thinner than the step (and the default step), lie next
+// to missing data or outside the volume; so there is about one sample per step, no piece crosses a jump in
+// the data, and thin cells are still sampled. CellPieces: also at every cell face. Partial pieces before a
+// hit or the grid exit are integrated, not dropped (2nd-order convergence). Bricks that are Empty under the
+// transfer function and hold no triangles are crossed in one step of the walk. A Full brick without triangles
+// or thin cells, met with no hit pending, is also crossed in one step: its pieces (the same cuts) are sampled
+// straight from the brick's nodes (BrickNodeCache.h), trilinearly as ScalarField::sampleValue blends, with no
+// per-cell set-up; the hit history cannot hold a hit inside it, as no triangle overlaps it.
 //
 // Inside state: one depth counter per solid object. Rays whose start lies inside the solids'
 // bounding box are extended backwards to outside it; crossings on that unseen prefix only
@@ -112,11 +111,11 @@ class RayIntegrator {
   bool m_anySolid = false;
   bool m_needGradient = false;
   std::shared_ptr<const BrickTable> m_bricks;  ///< Lattice sampling with a volume
-  std::vector<std::uint8_t> m_thin[3];         ///< per axis and cell: narrower than the step and the default step
-  std::vector<std::uint8_t> m_thinBrick[3];    ///< per axis and brick: holds a thin cell
-  std::vector<double> m_brickMinWidth[3];      ///< per axis and brick: its narrowest cell (world)
-  std::vector<double> m_invWidth[3];           ///< per axis and cell: 1 / width (volume space)
-  DenseNodes m_dense;                          ///< a dense volume's arrays (values null: sparse)
+  std::vector<std::uint8_t> m_thin[3];  ///< per axis and cell: narrower than the step and the default step
+  std::vector<std::uint8_t> m_thinBrick[3];  ///< per axis and brick: holds a thin cell
+  std::vector<double> m_brickMinWidth[3];    ///< per axis and brick: its narrowest cell (world)
+  std::vector<double> m_invWidth[3];         ///< per axis and cell: 1 / width (volume space)
+  DenseNodes m_dense;                        ///< a dense volume's arrays (values null: sparse)
 };
 
 /// The brick table the Lattice sampler uses for `scene` under `settings` (null where it uses
