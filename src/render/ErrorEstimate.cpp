@@ -154,11 +154,11 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
   };
   // Stage 3 (the largest error, docs/algorithm.md): the error of iso-shell rims and grazing rays
   // sits in clusters of a few pixels that a 1/stride^2 subset mostly misses, and it varies
-  // smoothly enough across a cluster to be climbed. From each of the kSearchSeeds pixels with
-  // the largest |df| (at least a stride apart), a pattern search renders the 8 pixels at
-  // +-d (d = stride/2, halved down to 1) at h/2 only and moves to the largest. The max is then
-  // the fit's factor times the largest |df| seen; these pixels, chosen by their values, stay out
-  // of the RMSE.
+  // smoothly enough across a cluster to be climbed. At each spacing d (stride/2, halved down to
+  // 1), the kSearchSeeds largest |df| seen so far, at least d apart and not yet expanded at d,
+  // have their 8 neighbours at +-d rendered at h/2 (their h values are the frame's): a beam that
+  // gathers where the differences are largest. The max is then the fit's factor times the
+  // largest |df| seen; these pixels, chosen by their values, stay out of the RMSE.
   auto searchLargestDifference = [&](ErrorEstimate& est, const std::vector<PixelXY>& seen,
                                      const std::vector<Rgba>& seenH, const std::vector<Rgba>& seenHalf) {
     auto maxChannel = [](const Rgba& a, const Rgba& b) {
