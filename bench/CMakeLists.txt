@@ -3,10 +3,17 @@
 #  voxsurf_microbench            Google Benchmark kernels (ray/triangle, CellWalker, sampling, TF)
 #  voxsurf_peer_bench            voxsurf against vdb_render and a bare-kernel floor on generated
 #                                fog files (docs/benchmarks-peer.md); bench/peer/ holds its parts
+#  voxsurf_generate_stretched D  writes the equal-error report's wildly non-uniform grid (cell
+#                                widths spanning 1e4) and its scene into D
 add_executable(voxsurf_bench BoothBench.cpp ErrorReport.cpp peer/Machine.cpp)
 target_include_directories(voxsurf_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(voxsurf_bench PRIVATE voxsurf::pipeline voxsurf_reference CLI11::CLI11 voxsurf_warnings)
 set_target_properties(voxsurf_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The equal-error report's wildly non-uniform grid (cell widths spanning 1e4) and its scene.
+add_executable(voxsurf_generate_stretched GenerateStretched.cpp)
+target_link_libraries(voxsurf_generate_stretched PRIVATE voxsurf::volumeio voxsurf_warnings)
+set_target_properties(voxsurf_generate_stretched PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 add_executable(voxsurf_microbench MicroBench.cpp)
 target_link_libraries(voxsurf_microbench PRIVATE voxsurf::render voxsurf::scene benchmark::benchmark voxsurf_warnings)
@@ -35,10 +42,13 @@ if(VOXSURF_BUILD_TESTS)
   add_test(NAME bench.peerSmoke
            COMMAND voxsurf_peer_bench --scale 0.125 --sizes 64x48 --repeat 1
                    --work ${CMAKE_BINARY_DIR}/test-tmp/peer-bench)
+  # The wildly non-uniform grid: generated, then loaded and rendered by the bench.
+  add_test(NAME bench.stretchedGrid
+           COMMAND sh -c "$<TARGET_FILE:voxsurf_generate_stretched> ${CMAKE_BINARY_DIR}/test-tmp/stretched && $<TARGET_FILE:voxsurf_bench> ${CMAKE_BINARY_DIR}/test-tmp/stretched/stretched.yaml --size 32x18 --repeat 1 --skip-ladder")
   # The error report (sections f-h) end to end at a small size.
   add_test(NAME bench.errorReport
            COMMAND voxsurf_bench ${CMAKE_BINARY_DIR}/examples/booth/fig6.yaml --size 64x36 --repeat 1 --error
                    --check-size 32x18 --ref-div-max 32)
-  set_tests_properties(bench.vdbSequenceScene bench.legacyVtkScene bench.peerSmoke bench.errorReport
+  set_tests_properties(bench.vdbSequenceScene bench.legacyVtkScene bench.peerSmoke bench.errorReport bench.stretchedGrid
                        PROPERTIES LABELS bench TIMEOUT 120)
 endif()
