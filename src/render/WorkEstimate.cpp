@@ -57,18 +57,17 @@ DefaultStepChoice chooseDefaultStep(const Volume& volume) {
 WorkEstimate estimateWork(const Volume& volume, const RenderSettings& settings, int views) {
   WorkEstimate w;
   w.automatic = !(settings.step > 0);
+  const DefaultStepChoice byDefault = chooseDefaultStep(volume);
   if (w.automatic) {
-    const DefaultStepChoice c = chooseDefaultStep(volume);
-    w.step = c.step;
-    w.stepAxis = std::max(c.axis, 0);
-    w.stepAxisMedian = c.median;
+    w.step = byDefault.step;
+    w.stepAxis = std::max(byDefault.axis, 0);
+    w.stepAxisMedian = byDefault.median;
   } else {
     w.step = settings.step;
   }
   w.step *= settings.stepScale;  // a quality preset's step_scale, as RayIntegrator applies it
   // The faces RayIntegrator cuts: of cells narrower than the step and than the default step.
-  const double typical = chooseDefaultStep(volume).step;
-  const double thin = typical > 0 ? std::min(w.step, typical) : w.step;
+  const double thin = byDefault.step > 0 ? std::min(w.step, byDefault.step) : w.step;
   const Lattice& lattice = volume.lattice();
   w.narrowest = INFINITY;
   for (int a = 0; a < 3; ++a) {

@@ -313,6 +313,26 @@ TEST(ErrorEstimate, StageOneTracedWithTheFrameChangesNothing) {
     }
 }
 
+// A 16x16 camera looking along +x from `position` (towards x = `toX` on the same y, z), and the
+// volume samples of every one of its pixels at `step` (thinStep 0: the step's own thin cells).
+CameraDesc alongX(const Vec3& position, double toX, double fovYDegrees) {
+  CameraDesc cam;
+  cam.position = position;
+  cam.lookAt = {toX, position.y, position.z};
+  cam.up = {0, 0, 1};
+  cam.fovYDegrees = fovYDegrees;
+  return cam;
+}
+double samplesOfEveryPixel(const SceneFixture& f, const CameraDesc& cam, double step, double thinStep = 0) {
+  RenderSettings s = f.settings;
+  s.width = s.height = 16;
+  s.step = step;
+  s.thinStep = thinStep;
+  RenderStats st;
+  renderPixels(f.scene, cam, s, errorEstimatePixels(16, 16), &st);  // every pixel at this size
+  return double(st.samples);
+}
+
 // RenderSettings::thinStep: the estimate's 2h level cuts the faces of the frame's thin cells,
 // not of those thinner than 2h. Along x, 24 cells 1.5 wide, then 25 cells 4 wide (the median:
 // the default step is 2). At the frame's step 1 no cell is thin; at step 2 the 1.5-wide ones
@@ -330,22 +350,10 @@ TEST(ErrorEstimate, TheLevelsCutTheFacesOfTheFramesThinCells) {
   f.settings.width = 16;
   f.settings.height = 16;
   f.settings.step = 1.0;
-  CameraDesc cam;
-  cam.position = {-3, 4, 4};
-  cam.lookAt = {80, 4, 4};
-  cam.up = {0, 0, 1};
-  cam.fovYDegrees = 2;
-  const std::vector<PixelXY> all = errorEstimatePixels(16, 16);  // every pixel at this size
-  ASSERT_EQ(all.size(), 256u);
-  auto samplesAt = [&](double step, double thinStep) {
-    RenderSettings s = f.settings;
-    s.step = step;
-    s.thinStep = thinStep;
-    RenderStats st;
-    renderPixels(f.scene, cam, s, all, &st);
-    return double(st.samples);
-  };
-  const double atH = samplesAt(1.0, 0), at2h = samplesAt(2.0, 0), at2hThinH = samplesAt(2.0, 1.0);
+  const CameraDesc cam = alongX({-3, 4, 4}, 80, 2);
+  ASSERT_EQ(errorEstimatePixels(16, 16).size(), 256u);
+  const double atH = samplesOfEveryPixel(f, cam, 1.0), at2h = samplesOfEveryPixel(f, cam, 2.0),
+               at2hThinH = samplesOfEveryPixel(f, cam, 2.0, 1.0);
   // A ray crosses 36 units of 1.5-wide cells and 100 of 4-wide ones: 136 samples at step 1, 68
   // at step 2 on the step lattice alone, and ~1.75 per thin cell (42) + 50 with their faces cut.
   EXPECT_GT(at2h, 0.62 * atH) << "the faces of the 1.5-wide cells are cut at step 2";
@@ -353,7 +361,7 @@ TEST(ErrorEstimate, TheLevelsCutTheFacesOfTheFramesThinCells) {
   EXPECT_GT(at2hThinH, 0.45 * atH);
   const Image img = renderImage(f.scene, cam, f.settings);
   const ErrorEstimate e = estimateError(f.scene, cam, f.settings, img);
-  EXPECT_NEAR(double(e.samples), samplesAt(0.5, 1.0) + at2hThinH, 1.0)
+  EXPECT_NEAR(double(e.samples), samplesOfEveryPixel(f, cam, 0.5, 1.0) + at2hThinH, 1.0)
       << "the estimate's levels use the frame's thin cells";
 }
 
@@ -367,22 +375,9 @@ TEST(ErrorEstimate, OrdinaryCellsAreNotCutAtStepsAboveTheDefault) {
   f.setTransfer(0.0, 1.0, {0.2f, 0.4f, 0.9f}, {1, 0.6f, 0.1f}, 0.001f, 0.005f);
   f.finish();
   ASSERT_DOUBLE_EQ(defaultStep(*f.scene.volume), 0.5);
-  f.settings.width = 16;
-  f.settings.height = 16;
-  CameraDesc cam;
-  cam.position = {-3, 2, 2};
-  cam.lookAt = {16, 2, 2};
-  cam.up = {0, 0, 1};
-  cam.fovYDegrees = 4;
-  const std::vector<PixelXY> all = errorEstimatePixels(16, 16);
-  auto samplesAt = [&](double step) {
-    RenderSettings s = f.settings;
-    s.step = step;
-    RenderStats st;
-    renderPixels(f.scene, cam, s, all, &st);
-    return double(st.samples);
-  };
-  const double at1 = samplesAt(1.0), at2 = samplesAt(2.0), at4 = samplesAt(4.0);
+  const CameraDesc cam = alongX({-3, 2, 2}, 16, 4);
+  const double at1 = samplesOfEveryPixel(f, cam, 1.0), at2 = samplesOfEveryPixel(f, cam, 2.0),
+               at4 = samplesOfEveryPixel(f, cam, 4.0);
   // A ray crosses 32 cells in 4 bricks: ~32 + 3 pieces at step 1, ~16 + 3 at step 2, ~8 + 3 at
   // step 4 (a piece ends at each brick face); cut at every cell face, 32 or more at each step.
   EXPECT_LT(at2, 0.6 * at1);
