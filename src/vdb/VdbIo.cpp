@@ -4,8 +4,11 @@
 #include <mutex>
 #include <sstream>
 #include <system_error>
+#include <vector>
 
 #include <openvdb/io/File.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "base/Error.h"
 
@@ -21,8 +24,11 @@ struct GridInfo {
 
 std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
-// Opens `file` for reading without delayed loading; InputError for a missing or non-VDB file.
-void openForReading(openvdb::io::File& f, const std::filesystem::path& file) {
+// Opens `file` for reading; InputError for a missing or non-VDB file. With `delayLoad` the file
+// is mapped and a grid read from it has its leaf buffers still on disk (loadLeavesInParallel
+// reads them); no private copy of the file is made, as nothing is left unread once the grid is
+// returned.
+void openForReading(openvdb::io::File& f, const std::filesystem::path& file, bool delayLoad = false) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec))
     throw InputError("VDB file " + quoted(file) +
@@ -31,7 +37,8 @@ void openForReading(openvdb::io::File& f, const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file, ec))
     throw InputError("VDB file " + quoted(file) + " is not a regular file");
   try {
-    f.open(/*delayLoad=*/false);
+    if (delayLoad) f.setCopyMaxBytes(0);
+    f.open(delayLoad);
   } catch (const openvdb::Exception& e) {
     throw InputError(quoted(file) + " is not a readable OpenVDB file (" + e.what() + ")");
   }
@@ -114,6 +121,21 @@ const GridInfo& chooseGrid(const std::filesystem::path& file, const std::string&
   return *it;
 }
 
+// Reads every leaf buffer of a grid opened with delayed loading, the leaves in parallel: the
+// decompression, not the disk, bounds a VDB read (0.2 s of a 35 MB fog, on one core), and
+// io::File reads the leaves of a grid one after another. LeafBuffer loads under its own lock,
+// so each leaf is read once whichever thread touches it. Afterwards the grid is fully in
+// memory, as a read without delayed loading leaves it, and the file may change.
+void loadLeavesInParallel(const openvdb::FloatGrid& grid) {
+  std::vector<const openvdb::FloatTree::LeafNodeType*> leaves;
+  leaves.reserve(grid.tree().leafCount());
+  for (auto it = grid.tree().cbeginLeaf(); it; ++it) leaves.push_back(it.getLeaf());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves.size(), 64),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) (void)leaves[i]->buffer().data();
+                    });
+}
+
 }  // namespace
 
 void initializeOpenVdb() {
@@ -136,13 +158,14 @@ std::shared_ptr<VdbVolume> loadVdbVolume(const std::filesystem::path& file, cons
                                          EmptyGridPolicy emptyGrid, VdbInactive inactive) {
   initializeOpenVdb();
   openvdb::io::File f(file.string());
-  openForReading(f, file);
+  openForReading(f, file, /*delayLoad=*/true);
   const std::vector<GridInfo> grids = readGridInfo(f, file);
   const GridInfo& chosen = chooseGrid(file, gridName, grids);
   openvdb::FloatGrid::Ptr grid;
   try {
     grid = openvdb::gridPtrCast<openvdb::FloatGrid>(f.readGrid(chosen.name));
-  } catch (const openvdb::Exception& e) {
+    if (grid) loadLeavesInParallel(*grid);
+  } catch (const std::exception& e) {  // openvdb::Exception, or a read error from a leaf
     throw InputError("cannot read grid '" + chosen.name + "' from " + quoted(file) + " (" + e.what() + ")");
   }
   f.close();

@@ -27,9 +27,9 @@ void initializeOpenVdb();
 std::vector<std::string> listFloatGrids(const std::filesystem::path& file);
 
 /// Reads one float grid, `gridName` or, when empty, the first float grid by name (as listed by
-/// listFloatGrids). Only that grid
-/// is read from the file (io::File::readGrid), fully into memory (no delayed loading, so the
-/// file may change afterwards).
+/// listFloatGrids). Only that grid is read from the file (io::File::readGrid), fully into
+/// memory before this returns, so the file may change afterwards: its leaves are read in
+/// parallel (delayed loading, then every leaf loaded at once).
 std::shared_ptr<VdbVolume> loadVdbVolume(const std::filesystem::path& file, const std::string& gridName = "",
                                          EmptyGridPolicy emptyGrid = EmptyGridPolicy::Error,
                                          VdbInactive inactive = VdbInactive::Value);

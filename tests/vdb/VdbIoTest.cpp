@@ -122,5 +122,26 @@ TEST(VdbIo, LoadedGridNoLongerNeedsTheFile) {
   }
 }
 
+// The leaves are read in parallel from a mapped file (delayed loading, then every leaf at once):
+// none may still be on disk when loadVdbVolume returns. Truncating the file in place (the same
+// inode, so a mapping would see it) would make a leaf read afterwards fail or crash.
+TEST(VdbIo, EveryLeafIsInMemoryWhenTheLoadReturns) {
+  const auto path = tmpPath("leaves.vdb");
+  const auto value = [](const Coord& c) { return 0.25f + 0.001f * float(c.x() + 3 * c.y() + 7 * c.z()); };
+  writeVdb(path, {gridFrom(CoordBBox(Coord(0), Coord(47)), value, axisAlignedTransform(1.0, {}))});
+  const auto v = loadVdbVolume(path);
+  std::ofstream(path, std::ios::trunc) << "truncated";
+  std::size_t leaves = 0, outOfCore = 0;
+  for (auto it = v->grid().tree().cbeginLeaf(); it; ++it, ++leaves) outOfCore += it->buffer().isOutOfCore();
+  EXPECT_EQ(leaves, 216u);  // 48^3 voxels in 8^3 leaves
+  EXPECT_EQ(outOfCore, 0u);
+  const auto acc = v->makeAccessor();
+  CellData d;
+  for (int i = 0; i < 47; i += 5) {
+    ASSERT_TRUE(v->loadCell({i, 46 - i, i / 2}, d, acc.get()));
+    EXPECT_EQ(d.value[0], value(Coord(i, 46 - i, i / 2)));
+  }
+}
+
 }  // namespace
 }  // namespace voxsurf::test
