@@ -50,6 +50,7 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
     m_step = (settings.step > 0 ? settings.step : defaultStep(*scene.volume)) * settings.stepScale;
     m_volumeVisible = scene.transferFunction.anyOpacity();
     m_needGradient = scene.transferFunction.hasIsoContours() || scene.volumeShading.enabled;
+    if (m_step > 0 && std::isfinite(m_step)) m_stepOpacity = StepOpacity(scene.transferFunction, m_step);
   }
   // A piecewise-constant volume is cut at every cell face (the CellPieces walk), never sampled from nodes.
   if (settings.sampling == Sampling::Lattice && m_volumeVisible && !scene.volume->piecewiseConstant())
@@ -167,6 +168,30 @@ void RayIntegrator::shadeHit(RayState& s, const SurfaceHit& h) const {
   if (alpha >= 1.0f || s.transmittance <= 1.0 - double(m_settings.terminationOpacity)) s.done = true;
 }
 
+double RayIntegrator::brickExit(const RayState& s, const CellIndex& vc, int size, int* exitAxis) const {
+  const IndexGrid& grid = m_scene.accel->grid;
+  double t = kInf;
+  int axis = -1;
+  bool tie = false;
+  for (int a = 0; a < 3; ++a) {
+    const std::size_t ax = std::size_t(a);
+    if (s.dir[ax] == 0.0) continue;
+    const int lo = (vc[ax] / size) * size;
+    const int hi = std::min(lo + size, grid.volumeCells[ax]);
+    const int node = (s.dir[ax] > 0 ? hi : lo) + grid.volumeOffset[ax];
+    const double ta = (grid.lattice.coord(a, node) - s.origin[ax]) / s.dir[ax];
+    if (ta < t) {
+      t = ta;
+      axis = a;
+      tie = false;
+    } else if (ta == t) {
+      tie = true;
+    }
+  }
+  if (exitAxis) *exitAxis = tie ? -1 : axis;
+  return t;
+}
+
 RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStart,
                                RayScratch& scratch) const {
   RayResult result;
@@ -240,22 +265,6 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
       scratch.history.insert(h);
     }
   };
-  // The t at which the ray leaves the brick (or coarse block, `size` cells a side) of volume cell vc, from
-  // the index lattice's planes as the walker computes them, so the walker moved there (jumpTo) is in the next
-  // cell.
-  auto brickExit = [&](const CellIndex& vc, int size = BrickTable::kSize) {
-    double t = kInf;
-    for (int a = 0; a < 3; ++a) {
-      const std::size_t ax = std::size_t(a);
-      if (s.dir[ax] == 0.0) continue;
-      const int lo = (vc[ax] / size) * size;
-      const int hi = std::min(lo + size, grid.volumeCells[ax]);
-      const int node = (s.dir[ax] > 0 ? hi : lo) + grid.volumeOffset[ax];
-      t = std::min(t, (grid.lattice.coord(a, node) - s.origin[ax]) / s.dir[ax]);
-    }
-    return t;
-  };
-
   const bool lattice = sampleVolume && m_bricks;
   CellWalker walker(grid.lattice, s.origin, s.dir, tBegin, kInf);
   CellSpan span;
@@ -284,23 +293,10 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
     const std::size_t brickId = inVolume ? m_bricks->id(brickCoord) : SIZE_MAX;
     const BrickTable::Brick* brick = inVolume ? &m_bricks->at(brickId) : nullptr;
     // A Full brick with nothing to hit and no thin cell: sampled from its nodes, crossed in one step.
-    if (brick && brick->state == BrickTable::State::Full && !brick->triangles &&
-        scratch.history.pending() == 0 && (s.solidsInside == 0 || m_settings.showVolumeInside) &&
-        !(m_thinBrick[0][std::size_t(brickCoord[0])] | m_thinBrick[1][std::size_t(brickCoord[1])] |
-          m_thinBrick[2][std::size_t(brickCoord[2])])) {
-      CellIndex first{}, end{}, cells{};
-      for (std::size_t a = 0; a < 3; ++a) {
-        first[a] = brickCoord[a] * BrickTable::kSize;
-        end[a] = std::min(first[a] + BrickTable::kSize, grid.volumeCells[a]);
-        cells[a] = end[a] - first[a];
-      }
+    if (brick && marchableBrick(s, brickCoord)) {
       BrickNodes nodes;
-      if (brickNodes(scratch, brickId, first, cells, nodes)) {
-        if (brickId != lastBrick) closeAt(s, span.t0);  // the cut at the brick face
-        lastBrick = brickId;
-        const double tExit = brickExit(vc);
-        if (std::isnan(s.pend) && tExit > std::max(span.t0, s.tStart)) s.pend = std::max(span.t0, s.tStart);
-        if (!std::isnan(s.pend)) marchBrick(s, nodes, first, end, vc, tExit);
+      if (brickNodes(scratch, brickId, brickCoord, nodes)) {
+        const double tExit = marchBricks(s, nodes, brickCoord, brickId, vc, span.t0, lastBrick);
         s.cur->t1 = s.prev->t1 = -1;  // the cells the Lattice sampler held are behind the ray now
         walkEnd = std::max(span.t1, tExit);
         if (!s.done && tExit > span.t1) walker.jumpTo(tExit);
@@ -330,7 +326,8 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
     if (!s.done && brick && brick->state == BrickTable::State::Empty && !brick->triangles) {
       // ...or its whole coarse block, when every brick of that is empty too.
       const bool block = m_bricks->blockEmpty(BrickTable::blockOf(vc));
-      const double tExit = brickExit(vc, block ? BrickTable::kSize * BrickTable::kSize : BrickTable::kSize);
+      const double tExit =
+          brickExit(s, vc, block ? BrickTable::kSize * BrickTable::kSize : BrickTable::kSize);
       if (tExit > span.t1) {
         walker.jumpTo(tExit);
         s.pend = std::numeric_limits<double>::quiet_NaN();  // the next piece starts at tExit

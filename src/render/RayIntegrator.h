@@ -14,7 +14,11 @@
 // transfer function and hold no triangles are crossed in one step of the walk. A Full brick without triangles
 // or thin cells, met with no hit pending, is also crossed in one step: its pieces (the same cuts) are sampled
 // straight from the brick's nodes (BrickNodeCache.h), trilinearly as ScalarField::sampleValue blends, with no
-// per-cell set-up; the hit history cannot hold a hit inside it, as no triangle overlaps it.
+// per-cell set-up; the hit history cannot hold a hit inside it, as no triangle overlaps it. The sampler goes
+// on into the next brick through the face the ray leaves by while that is such a brick too (marchBricks), and
+// the walker takes over where the run ends or the ray leaves through an edge or a corner: the same cuts and
+// the same image as the walk brick by brick (RenderSettings::brickRuns), without a walker step per brick.
+// Opacity: StepOpacity, the transfer function's table with the step's 1 - exp(-sigma step) baked in.
 //
 // Inside state: one depth counter per solid object. Rays whose start lies inside the solids'
 // bounding box are extended backwards to outside it; crossings on that unseen prefix only
@@ -29,6 +33,7 @@
 #include "render/RenderScene.h"
 #include "render/RenderSettings.h"
 #include "shading/Shader.h"
+#include "shading/StepOpacity.h"
 #include "surface/HitHistory.h"
 
 namespace voxsurf {
@@ -46,6 +51,7 @@ struct RayScratch {
   std::uint64_t samples = 0;  ///< volume samples taken (statistics)
   std::uint64_t triangleTests = 0;
   std::uint64_t cellsVisited = 0;  ///< walk steps (a crossed empty or sampled brick counts once)
+  std::uint64_t bricksInRuns = 0;  ///< Full bricks entered from the one before without the walker
   /// For sparse volumes' Full bricks: the thread's own cache (BrickNodeCache::forThisThread),
   /// shared by every scratch on the thread and kept between renders.
   BrickNodeCache& brickNodes = BrickNodeCache::forThisThread();
@@ -87,17 +93,29 @@ class RayIntegrator {
   void march(RayState& s, double a, double b, bool close) const;
   void closeAt(RayState& s, double t) const;
   void samplePiece(RayState& s, double p0, double p1) const;
-  /// Brick sampler: the pieces of [pend, b] (closed at b) inside the brick of cells [lo, hi).
+  /// Brick sampler: the pieces of [pend, b] (closed at b) inside the brick of cells [lo, hi),
+  /// starting the cell search at `cell`, which is left at the cell of the last sample.
   void marchBrick(RayState& s, const BrickNodes& nodes, const CellIndex& lo, const CellIndex& hi,
-                  CellIndex cell, double b) const;
+                  CellIndex& cell, double b) const;
+  /// A Full brick without triangles or thin cells, with no hit pending and the volume visible:
+  /// the brick sampler crosses it.
+  bool marchableBrick(const RayState& s, const CellIndex& brick) const;
+  /// The run of such bricks the ray crosses from `brick` (its nodes in `nodes`, entered at tIn in
+  /// volume cell vc), face to face, without the walker; returns the t at which it leaves the last.
+  double marchBricks(RayState& s, BrickNodes nodes, CellIndex brick, std::size_t brickId, CellIndex vc,
+                     double tIn, std::size_t& lastBrick) const;
+  /// The t at which the ray leaves the brick (or coarse block, `size` cells a side) of volume
+  /// cell vc, from the index lattice's planes as the walker computes them, so the walker moved
+  /// there (jumpTo) is in the next cell. `exitAxis`: the axis of the face it leaves by, -1 for
+  /// an edge or a corner.
+  double brickExit(const RayState& s, const CellIndex& vc, int size, int* exitAxis = nullptr) const;
   /// One sample (midpoint `mid`, length `len`): classify = transfer function and shading, its
   /// colour and opacity; composite = onto the ray; addSample = both.
   struct SampleLight;
   SampleLight classify(const RayState& s, float value, const Vec3f& grad, double len, double mid) const;
   void composite(RayState& s, const SampleLight& light, double mid) const;
   void addSample(RayState& s, float value, const Vec3f& grad, double len, double mid) const;
-  bool brickNodes(RayScratch& scratch, std::size_t brickId, const CellIndex& first, const CellIndex& cells,
-                  BrickNodes& out) const;
+  bool brickNodes(RayScratch& scratch, std::size_t brickId, const CellIndex& brick, BrickNodes& out) const;
   void loadMarchCell(RayState& s, MarchCell& c) const;
   bool thinCell(const CellIndex& volumeCell) const;
   void shadeHit(RayState& s, const SurfaceHit& h) const;
@@ -106,6 +124,7 @@ class RayIntegrator {
   RenderSettings m_settings;
   Shader m_shader;
   double m_step = 0;
+  StepOpacity m_stepOpacity;  ///< the transfer function at pieces of length m_step
   bool m_volumeVisible = false;
   Box3 m_solidBounds;
   bool m_anySolid = false;

@@ -33,6 +33,10 @@ struct RenderSettings {
   /// opacity are not sampled (RenderScene::activeCells when built, else tested per visit);
   /// false samples every cell (the reference for the bit-identity test).
   bool skipEmpty = true;
+  /// A run of Full bricks (RayIntegrator.h) is crossed face to face by the brick sampler without
+  /// the walker; false: brick by brick through the walker (the reference for the bit-identity
+  /// test).
+  bool brickRuns = true;
   int threads = 0;  ///< 0 = all hardware threads
   Sampling sampling = Sampling::Lattice;
   /// The work bound (render/WorkEstimate.h): a frame whose estimated volume samples exceed it

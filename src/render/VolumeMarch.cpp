@@ -7,6 +7,7 @@
 #include "field/VolumeSampling.h"
 #include "render/BrickTable.h"
 #include "render/RayState.h"
+#include "shading/StepOpacity.h"
 
 namespace voxsurf {
 
@@ -15,15 +16,6 @@ namespace {
 // targets).
 typedef double Pair __attribute__((vector_size(16)));
 
-// 1 - exp(-x) for x > 0 (+inf: 1). Below 1e-5 a Taylor polynomial keeps the relative accuracy
-// (error < x^4 / 24); above, exp's cancellation costs at most ~1e-16 absolute, far below a float
-// pixel's resolution (expm1 would avoid it at several times the cost). An inline table-driven
-// exp took 17 fewer instructions a sample but no less time once samples were batched
-// (marchBrick), so libm's stays.
-inline double opacityOf(double x) {
-  if (x < 1e-5) return x * (1.0 - x * (0.5 - x * (1.0 / 6.0)));
-  return 1.0 - std::exp(-x);
-}
 // The exact per-cell skip, as ActiveCells precomputes it: can any point of the trilinear cell
 // whose 8 corners are value(n), gradient(n) (n = 0..7) be visible? The values in the cell lie
 // within the corners' range, and its gradients' length within the largest corner's, which only
@@ -51,14 +43,24 @@ struct RayIntegrator::SampleLight {
 __attribute__((always_inline)) inline RayIntegrator::SampleLight RayIntegrator::classify(
     const RayState& s, float value, const Vec3f& grad, double len, double mid) const {
   const TransferFunction& tf = m_scene.transferFunction;
-  // The gradient's length matters only to iso contours (Levoy's shells).
-  const TfSample ts = tf.hasIsoContours() ? tf.evaluate(value, length(grad)) : tf.lookup(value);
-  if (!(ts.sigma > 0)) return {};
   SampleLight out;
-  out.alpha = opacityOf(ts.sigma * len);
+  Rgb color;
+  if (tf.hasIsoContours()) {
+    // The gradient's length matters only to iso contours (Levoy's shells).
+    const TfSample ts = tf.evaluate(value, length(grad));
+    if (!(ts.sigma > 0)) return {};
+    out.alpha = opticalDepthOpacity(ts.sigma * len);
+    color = ts.color;
+  } else {
+    // The table with the step's opacity baked in: no exp for a piece of the step's length.
+    const PieceLight ss = m_stepOpacity.sample(value, len);
+    if (!(ss.alpha > 0)) return {};
+    out.alpha = ss.alpha;
+    color = ss.color;
+  }
   out.color = m_scene.volumeShading.enabled
-                  ? m_shader.shadeVolume(ts.color, grad, s.viewDir, mid, m_scene.volumeShading)
-                  : ts.color;  // (shadeVolume's own first test, without the call)
+                  ? m_shader.shadeVolume(color, grad, s.viewDir, mid, m_scene.volumeShading)
+                  : color;  // (shadeVolume's own first test, without the call)
   return out;
 }
 
@@ -168,8 +170,8 @@ void RayIntegrator::samplePiece(RayState& s, double p0, double p1) const {
   addSample(s, value, grad, len, mid);
 }
 
-bool RayIntegrator::brickNodes(RayScratch& scratch, std::size_t brickId, const CellIndex& first,
-                               const CellIndex& cells, BrickNodes& out) const {
+bool RayIntegrator::brickNodes(RayScratch& scratch, std::size_t brickId, const CellIndex& brick,
+                               BrickNodes& out) const {
   if (m_dense.values) {  // a dense volume's own arrays: nothing to load
     out.values = m_dense.values;
     out.gradients = m_dense.gradients;
@@ -178,12 +180,65 @@ bool RayIntegrator::brickNodes(RayScratch& scratch, std::size_t brickId, const C
     out.base = CellIndex{0, 0, 0};
     return true;
   }
+  const IndexGrid& grid = m_scene.accel->grid;
+  CellIndex first{}, cells{};
+  for (std::size_t a = 0; a < 3; ++a) {
+    first[a] = brick[a] * BrickTable::kSize;
+    cells[a] = std::min(first[a] + BrickTable::kSize, grid.volumeCells[a]) - first[a];
+  }
   return scratch.brickNodes.get(*m_scene.volume, scratch.accessor.get(), brickId, first, cells,
                                 m_needGradient, out);
 }
 
+bool RayIntegrator::marchableBrick(const RayState& s, const CellIndex& b) const {
+  const BrickTable::Brick& brick = m_bricks->at(m_bricks->id(b));
+  return brick.state == BrickTable::State::Full && !brick.triangles && s.scratch->history.pending() == 0 &&
+         (s.solidsInside == 0 || m_settings.showVolumeInside) &&
+         !(m_thinBrick[0][std::size_t(b[0])] | m_thinBrick[1][std::size_t(b[1])] |
+           m_thinBrick[2][std::size_t(b[2])]);
+}
+
+double RayIntegrator::marchBricks(RayState& s, BrickNodes nodes, CellIndex brick, std::size_t brickId,
+                                  CellIndex vc, double tIn, std::size_t& lastBrick) const {
+  const IndexGrid& grid = m_scene.accel->grid;
+  for (;;) {
+    CellIndex first{}, end{};
+    for (std::size_t a = 0; a < 3; ++a) {
+      first[a] = brick[a] * BrickTable::kSize;
+      end[a] = std::min(first[a] + BrickTable::kSize, grid.volumeCells[a]);
+    }
+    if (brickId != lastBrick) closeAt(s, tIn);  // the cut at the brick face
+    lastBrick = brickId;
+    int axis = -1;
+    const double tExit = brickExit(s, vc, BrickTable::kSize, &axis);
+    if (std::isnan(s.pend) && tExit > std::max(tIn, s.tStart)) s.pend = std::max(tIn, s.tStart);
+    if (!std::isnan(s.pend)) marchBrick(s, nodes, first, end, vc, tExit);
+    // On into the next brick without the walker while that is one more such brick entered
+    // through a face (the walker, one step per brick, took a third of a dense fog's time
+    // outside the sample loop). Through an edge or a corner the walker decides: it steps
+    // every tied axis at once.
+    if (s.done || axis < 0 || !m_settings.brickRuns) return tExit;
+    const std::size_t ax = std::size_t(axis);
+    const bool up = s.dir[ax] > 0;
+    CellIndex next = brick;
+    next[ax] += up ? 1 : -1;
+    if (next[ax] < 0 || next[ax] >= m_bricks->count(axis) || !marchableBrick(s, next)) return tExit;
+    const std::size_t nextId = m_bricks->id(next);
+    if (!brickNodes(*s.scratch, nextId, next, nodes)) return tExit;
+    ++s.scratch->cellsVisited;  // as the walker counts a brick it crosses in one step
+    ++s.scratch->bricksInRuns;
+    // The entry cell: the new brick's first cell along the axis; along the others the last
+    // sample's cell, in the same brick row (marchBrick searches from any cell of the brick).
+    vc[ax] = up ? next[ax] * BrickTable::kSize
+                : std::min((next[ax] + 1) * BrickTable::kSize, grid.volumeCells[ax]) - 1;
+    brick = next;
+    brickId = nextId;
+    tIn = tExit;
+  }
+}
+
 void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellIndex& lo, const CellIndex& hi,
-                               CellIndex cell, double b) const {
+                               CellIndex& cell, double b) const {
   const Lattice& L = m_scene.volume->lattice();
   const double* coord[3] = {L.coords(0).data(), L.coords(1).data(), L.coords(2).data()};
   const double* inv[3] = {m_invWidth[0].data(), m_invWidth[1].data(), m_invWidth[2].data()};

@@ -27,6 +27,8 @@ class Shader {
   explicit Shader(const Lighting& lighting) : m_lighting(lighting) {
     for (const DirectionalLight& l : m_lighting.lights)
       m_floatLights.push_back({Vec3f(l.toLight), l.intensity});
+    m_cueConstant = m_lighting.depthCueK2 == 0;
+    m_cue = depthCueAt(0.0);
   }
 
   /// x^n for x in [0, 1]: by repeated squaring when n is a whole number up to 256 (the usual
@@ -67,10 +69,9 @@ class Shader {
   }
   /// 1 / (k1 + k2 t), at most 1e30: with k1 = 0 a point at t ~ 1e-39 from the eye would
   /// otherwise get an infinite factor (and 0 * inf = NaN in an unlit channel).
-  float depthCue(double t) const {
-    const double d = m_lighting.depthCueK1 + m_lighting.depthCueK2 * (t > 0 ? t : 0.0);
-    return d > 0 ? float(std::min(1.0 / d, 1e30)) : 1.0f;
-  }
+  /// Without a distance term (k2 = 0, the default) the factor is the same everywhere, and is
+  /// computed once: a division a volume sample saved.
+  float depthCue(double t) const { return m_cueConstant ? m_cue : depthCueAt(t); }
 
   /// Eq. (1): C = c Ke + c / (k1 + k2 t) * lightSum. `gradient` need not be normalised; a zero
   /// or non-finite gradient (flat data, no direction) gives emission only, C = c Ke.
@@ -82,10 +83,13 @@ class Shader {
     // bits (a "unit" normal of length 1.2, whose specular power overflows) and 1/|g| can
     // overflow. No direction (zero, or a non-finite component): emission only, the documented
     // fallback.
+    // One division and three products rather than three divisions (the divider, not the
+    // arithmetic, bounded a shaded sample): n differs from g / len by at most an ulp of the
+    // double, before it is rounded to float.
     const Vec3 g(gradient);
     const double len = length(g);
     if (len > 0 && std::isfinite(len)) {
-      const Vec3f n(g / len);
+      const Vec3f n(g * (1.0 / len));
       C += c * lightSumTwoSided(n, viewDir, vs.diffuse, vs.specular, vs.shininess) * depthCue(t);
     }
     return C;
@@ -97,12 +101,18 @@ class Shader {
   static float surfaceAlpha(const Material& m, const Vec3f& normal, const Vec3f& viewDir);
 
  private:
+  float depthCueAt(double t) const {
+    const double d = m_lighting.depthCueK1 + m_lighting.depthCueK2 * (t > 0 ? t : 0.0);
+    return d > 0 ? float(std::min(1.0 / d, 1e30)) : 1.0f;
+  }
   struct FloatLight {
     Vec3f toLight;  ///< DirectionalLight::toLight, converted once rather than per sample
     Rgb intensity;
   };
   Lighting m_lighting;
   std::vector<FloatLight> m_floatLights;
+  bool m_cueConstant = true;  ///< k2 == 0: depthCue(t) is m_cue for every t
+  float m_cue = 1;
 };
 
 }  // namespace voxsurf

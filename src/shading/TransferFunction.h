@@ -49,14 +49,21 @@ class TransferFunction {
     const std::size_t i = std::min(std::size_t(x), m_lastSegment);
     const double u = x - double(i);
     TfSample s;
-    s.color = m_color[i] * float(1 - u) + m_color[i + 1] * float(u);
+    s.color = colorAt(i, u);
+    s.sigma = sigmaAt(i, u);
+    return s;
+  }
+  /// Between table entries i and i + 1 (i <= size - 2) at fraction u in [0, 1]: lookup()'s
+  /// interpolation, for callers that locate the entry themselves (StepOpacity).
+  [[gnu::always_inline]] Rgb colorAt(std::size_t i, double u) const {
+    return m_color[i] * float(1 - u) + m_color[i + 1] * float(u);
+  }
+  [[gnu::always_inline]] double sigmaAt(std::size_t i, double u) const {
     const double s0 = m_sigma[i], s1 = m_sigma[i + 1];
     // Keep +inf exact at an opacity-1 entry instead of inf*0 = NaN.
     if (m_anyInfinite && (std::isinf(s0) || std::isinf(s1)))
-      s.sigma = (u == 0 ? s0 : (u == 1 ? s1 : std::numeric_limits<double>::infinity()));
-    else
-      s.sigma = s0 * (1 - u) + s1 * u;
-    return s;
+      return u == 0 ? s0 : (u == 1 ? s1 : std::numeric_limits<double>::infinity());
+    return s0 * (1 - u) + s1 * u;
   }
   /// Table plus iso-contours (needs the gradient magnitude at the sample).
   TfSample evaluate(float value, float gradientMagnitude) const;
@@ -74,6 +81,7 @@ class TransferFunction {
   bool mayBeVisible(float lo, float hi, float maxGradient) const;
 
  private:
+  friend class StepOpacity;  // reads the table and its constants
   void buildMappedTable(const TransferFunctionDesc& desc, const ColorMap& map);
 
   // Default-constructed: two transparent entries, so lookup() is valid and returns nothing.

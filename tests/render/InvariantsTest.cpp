@@ -175,6 +175,103 @@ TEST(Invariants, EmptySpaceSkippingIsBitIdentical) {
 namespace voxsurf::test {
 namespace {
 
+// Runs of Full bricks (RayIntegrator::marchBricks): the brick sampler goes on into the next brick
+// through the face the ray leaves by, without the walker. Where the run ends (a brick with
+// triangles, a Partial or Empty one, the lattice's edge, a ray through an edge or corner of a
+// brick) the walker takes over. Every ray must give the bits the walker gives brick by brick:
+// the same cuts at the same faces, the same cells. A graded lattice (cell widths varying 5x and
+// 3x), a field that is transparent in one corner (Partial and Empty bricks), a sphere's
+// triangles, rays from outside and from inside the volume, one camera looking along the z axis.
+TEST(Invariants, BrickRunsGiveTheImageOfTheWalkBrickByBrick) {
+  SceneFixture f;
+  f.setField(Lattice(stretched(0, 4, 41, 5.0), stretched(0, 3, 35, 0.33), stretched(0, 3, 27, 2.0)),
+             [](const Vec3& p) {
+               return 0.6 * std::exp(-dot(p - Vec3{1.5, 1.2, 1.4}, p - Vec3{1.5, 1.2, 1.4}) / 2.0) +
+                      0.3 * (p.x + p.y) / 7.0;
+             });
+  TransferFunctionDesc d;
+  d.points = {
+      {0.0, {0, 0, 1}, 0.0f}, {0.12, {0, 0, 1}, 0.0f}, {0.4, {0, 1, 0}, 0.3f}, {0.9, {1, 0, 0}, 0.8f}};
+  d.unitLength = 0.5;
+  f.scene.transferFunction = TransferFunction(d);
+  f.scene.volumeShading.enabled = true;
+  f.scene.lighting.lights = {{normalize(Vec3{1, 2, 3}), {1, 1, 1}}};
+  f.surfaces.addObject(sphereMesh({3.0, 2.2, 1.0}, 0.4, 10, 14), flatMaterial({0.9f, 0.6f, 0.3f}, false),
+                       true, "sphere");
+  f.settings.width = 40;
+  f.settings.height = 30;
+  f.settings.terminationOpacity = 0.99f;
+  f.settings.step = 0.05;
+  f.finish();
+  CameraDesc oblique;
+  oblique.position = {-3.0, 5.5, 6.0};
+  oblique.lookAt = {2.0, 1.5, 1.5};
+  oblique.fovYDegrees = 40;
+  CameraDesc inside = oblique;
+  inside.position = {1.0, 1.0, 1.0};
+  inside.lookAt = {4.0, 3.0, 2.5};
+  inside.fovYDegrees = 70;
+  CameraDesc alongZ;
+  alongZ.position = {2.0, 1.5, 9.0};
+  alongZ.lookAt = {2.0, 1.5, 0.0};
+  alongZ.up = {0, 1, 0};
+  alongZ.fovYDegrees = 30;
+  std::uint64_t inRuns = 0;
+  for (const CameraDesc& cam : {oblique, inside, alongZ}) {
+    RenderSettings walk = f.settings;
+    walk.brickRuns = false;
+    const Image runs = renderImage(f.scene, cam, f.settings);
+    const Image bricks = renderImage(f.scene, cam, walk);
+    EXPECT_TRUE(bitIdentical(runs, bricks));
+    // The runs happen, and the walk steps are counted as before: one per brick.
+    const Camera camera(cam, f.settings.width, f.settings.height);
+    const RayIntegrator withRuns(f.scene, f.settings), withWalk(f.scene, walk);
+    RayScratch a, b;
+    for (int y = 0; y < f.settings.height; y += 3)
+      for (int x = 0; x < f.settings.width; x += 3) {
+        Vec3 o, dir;
+        camera.ray(x + 0.5, y + 0.5, o, dir);
+        withRuns.trace(o, dir, 0, a);
+        withWalk.trace(o, dir, 0, b);
+      }
+    EXPECT_EQ(a.cellsVisited, b.cellsVisited);
+    EXPECT_EQ(b.bricksInRuns, 0u);
+    inRuns += a.bricksInRuns;
+  }
+  EXPECT_GT(inRuns, 100u);
+
+  // Rays through brick edges and corners: on a uniform lattice with integer nodes, a ray along
+  // (1, 1, 0) or (1, 1, 1) from (0.5, 0.5, z) meets the x and y (and z) planes of a brick at one
+  // t, in floating point too. The walker steps the tied axes at once; a run must not go on into
+  // the face neighbour.
+  std::vector<double> nodes;
+  for (int i = 0; i <= 32; ++i) nodes.push_back(i);
+  f.setField(Lattice(nodes, nodes, nodes),
+             [](const Vec3& p) { return 0.5 + 0.4 * std::sin(0.3 * p.x + 0.2 * p.y - 0.25 * p.z); });
+  f.surfaces = SurfaceSet();
+  d.points = {{0.0, {0, 0, 1}, 0.02f}, {1.0, {1, 0, 0}, 0.05f}};  // faint: the rays cross the lattice
+  d.unitLength = 1.0;
+  f.scene.transferFunction = TransferFunction(d);
+  f.finish();
+  const RayIntegrator withRuns(f.scene, f.settings);
+  RenderSettings walk = f.settings;
+  walk.brickRuns = false;
+  const RayIntegrator withWalk(f.scene, walk);
+  std::uint64_t edgeRuns = 0;
+  for (const Vec3& dir : {Vec3{1, 1, 0}, Vec3{1, 1, 1}, Vec3{-1, 1, 0}, Vec3{1, 0.31, 0.17}})
+    for (double z : {0.5, 3.25, 8.5}) {
+      const Vec3 o = {dir.x < 0 ? 31.5 : 0.5, 0.5, dir.z > 0 ? 0.5 : z};
+      RayScratch a, b;
+      const RayResult ra = withRuns.trace(o, normalize(dir), 0, a),
+                      rb = withWalk.trace(o, normalize(dir), 0, b);
+      EXPECT_EQ(std::memcmp(&ra.color, &rb.color, sizeof ra.color), 0)
+          << dir.x << " " << dir.y << " " << dir.z << " z " << z;
+      EXPECT_EQ(a.cellsVisited, b.cellsVisited);
+      edgeRuns += a.bricksInRuns;
+    }
+  EXPECT_GT(edgeRuns, 10u);  // (1, 0.31, 0.17) crosses faces only: its runs go on
+}
+
 // The brick sampler's own skip (VolumeMarch.cpp, marchBrick): at steps of at most half a cell,
 // the cells of a visible Full brick whose corners cannot be visible are skipped. A thin
 // spherical shell on a dense 32^3-cell grid puts most cells of the bricks it crosses outside
