@@ -120,8 +120,23 @@ void RayIntegrator::march(RayState& s, double a, double b, bool close) const {
     }
     if (p1 > b) break;
     samplePiece(s, s.pend, p1);
+    const double mid = 0.5 * (s.pend + p1);
     s.pend = p1;
     k += 1;
+    if (s.cur->loaded && !s.cur->active && mid >= s.cur->t0) {
+      // The walked cell cannot be visible, and the midpoints of the pieces left before b lie in it
+      // (b <= its exit): they add nothing and count for nothing (samplePiece), so the march
+      // moves to the last lattice point at or before b at once. At fine steps most pieces of an
+      // iso shell's bricks fall in such cells.
+      double last = std::floor((b - s.tStart) / step);
+      while (last > k && s.tStart + last * step > b) last -= 1;
+      while (s.tStart + (last + 1) * step <= b) last += 1;
+      if (last > k) {
+        const double p = s.tStart + last * step;
+        if (p > s.pend) s.pend = p;
+        k = last;
+      }
+    }
   }
   if (close && !s.done && b > s.pend) {
     samplePiece(s, s.pend, b);

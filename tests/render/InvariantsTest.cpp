@@ -175,6 +175,74 @@ TEST(Invariants, EmptySpaceSkippingIsBitIdentical) {
 namespace voxsurf::test {
 namespace {
 
+// The march through the cells of a Partial brick crosses a cell that cannot be visible at once
+// (VolumeMarch.cpp, march): at a fine step a dozen pieces fall in each cell, and the ray leaves
+// such cells into visible ones, where the first piece must start at the same lattice point as
+// when every piece is sampled (skipEmpty = false).
+TEST(Invariants, InvisibleCellsAreCrossedAtOnceWithTheSameImage) {
+  for (int variant = 0; variant < 2; ++variant) {
+    SceneFixture f;
+    const Lattice lattice(stretched(0, 4, 21, 3.0), stretched(0, 3, 15, 0.5), stretched(0, 2, 11, 2.0));
+    TransferFunctionDesc d;
+    if (variant == 0) {  // smooth blobs
+      f.setField(lattice, [](const Vec3& p) {
+        const double r2 = dot(p - Vec3{2.2, 1.4, 1.1}, p - Vec3{2.2, 1.4, 1.1});
+        return std::exp(-r2 / 0.6) +
+               0.4 * std::exp(-dot(p - Vec3{0.8, 2.2, 0.6}, p - Vec3{0.8, 2.2, 0.6}) / 0.1);
+      });
+      d.points = {
+          {0.0, {0, 0, 1}, 0.0f}, {0.3, {0, 0, 1}, 0.0f}, {0.6, {0, 1, 0}, 0.4f}, {1.0, {1, 0, 0}, 0.7f}};
+      d.unitLength = 0.3;
+    } else {
+      // A cliff at the nodes x = lattice node 11: invisible cells (every corner 0.29) before it, and in the
+      // cells after their face the value passes the threshold 0.3 within a hundredth of the cell,
+      // so the first piece past the face is visible.
+      const double cliff = lattice.coord(0, 11);
+      f.setField(lattice, [cliff](const Vec3& p) { return p.x <= cliff ? 0.29 : 100.0 + p.y; });
+      d.points = {
+          {0.0, {0, 0, 1}, 0.0f}, {0.295, {0, 0, 1}, 0.0f}, {0.3, {0, 1, 0}, 0.3f}, {110.0, {1, 0, 0}, 0.3f}};
+      d.tableSize = 1 << 16;
+      d.unitLength = 2.0;
+    }
+    f.scene.transferFunction = TransferFunction(d);
+    f.scene.volumeShading.enabled = true;
+    f.scene.lighting.lights = {{normalize(Vec3{1, -2, 3}), {1, 1, 1}}};
+    f.settings.width = 48;
+    f.settings.height = 36;
+    f.settings.step = 0.012;  // about 16 pieces in a median cell
+    // Faint sheets through every brick: bricks with triangles are marched cell by cell (dense
+    // data makes every other visible brick Full, crossed by the brick sampler).
+    for (const double x : {0.5 * (lattice.coord(0, 3) + lattice.coord(0, 4)),
+                           0.5 * (lattice.coord(0, 12) + lattice.coord(0, 13)),
+                           0.5 * (lattice.coord(0, 18) + lattice.coord(0, 19))})
+      f.surfaces.addObject(sheetX(x, -0.1, 3.1, -0.1, 2.1), flatMaterial({0.5f, 0.5f, 0.5f}, true, 0.95f),
+                           false, "sheet");
+    f.finish();
+    CameraDesc cam;
+    cam.position = {-2.5, -4.0, 4.5};
+    cam.lookAt = {2.0, 1.5, 1.0};
+    cam.fovYDegrees = 45;
+    RenderStats all, skipped;
+    RenderSettings every = f.settings;
+    every.skipEmpty = false;
+    const Image reference = renderImage(f.scene, cam, every, &all);
+    const Image image = renderImage(f.scene, cam, f.settings, &skipped);
+    EXPECT_TRUE(bitIdentical(reference, image)) << "variant " << variant;
+    if (variant == 0) EXPECT_LT(skipped.samples, all.samples * 3 / 4);  // many cells are invisible
+    // Rays along x through the cliff, each leaving an invisible cell through the cliff's face.
+    const RayIntegrator skipping(f.scene, f.settings), sampling(f.scene, every);
+    int differ = 0;
+    for (double y = 0.13; y < 3.0; y += 0.37)
+      for (double z = 0.11; z < 2.0; z += 0.29) {
+        RayScratch a, b;
+        const Vec3 o{-1.0, y, z}, dir = normalize(Vec3{1.0, 0.01, -0.02});
+        const RayResult ra = skipping.trace(o, dir, 0, a), rb = sampling.trace(o, dir, 0, b);
+        differ += std::memcmp(&ra.color, &rb.color, sizeof ra.color) != 0;
+      }
+    EXPECT_EQ(differ, 0) << "variant " << variant;
+  }
+}
+
 // Runs of Full bricks (RayIntegrator::marchBricks): the brick sampler goes on into the next brick
 // through the face the ray leaves by, without the walker. Where the run ends (a brick with
 // triangles, a Partial or Empty one, the lattice's edge, a ray through an edge or corner of a
