@@ -312,32 +312,38 @@ TEST(Invariants, BrickRunsGiveTheImageOfTheWalkBrickByBrick) {
   // (1, 1, 0) or (1, 1, 1) from (0.5, 0.5, z) meets the x and y (and z) planes of a brick at one
   // t, in floating point too. The walker steps the tied axes at once; a run must not go on into
   // the face neighbour.
-  std::vector<double> nodes;
-  for (int i = 0; i <= 32; ++i) nodes.push_back(i);
-  f.setField(Lattice(nodes, nodes, nodes),
-             [](const Vec3& p) { return 0.5 + 0.4 * std::sin(0.3 * p.x + 0.2 * p.y - 0.25 * p.z); });
-  f.surfaces = SurfaceSet();
-  d.points = {{0.0, {0, 0, 1}, 0.02f}, {1.0, {1, 0, 0}, 0.05f}};  // faint: the rays cross the lattice
-  d.unitLength = 1.0;
-  f.scene.transferFunction = TransferFunction(d);
-  f.finish();
-  const RayIntegrator withRuns(f.scene, f.settings);
-  RenderSettings walk = f.settings;
-  walk.brickRuns = false;
-  const RayIntegrator withWalk(f.scene, walk);
+  // Also 1e6 from the origin, where the ties stay exact (integers and halves) and a plane time
+  // carries 10 fewer bits.
   std::uint64_t edgeRuns = 0;
-  for (const Vec3& dir : {Vec3{1, 1, 0}, Vec3{1, 1, 1}, Vec3{-1, 1, 0}, Vec3{1, 0.31, 0.17}})
-    for (double z : {0.5, 3.25, 8.5}) {
-      const Vec3 o = {dir.x < 0 ? 31.5 : 0.5, 0.5, dir.z > 0 ? 0.5 : z};
-      RayScratch a, b;
-      const RayResult ra = withRuns.trace(o, normalize(dir), 0, a),
-                      rb = withWalk.trace(o, normalize(dir), 0, b);
-      EXPECT_EQ(std::memcmp(&ra.color, &rb.color, sizeof ra.color), 0)
-          << dir.x << " " << dir.y << " " << dir.z << " z " << z;
-      EXPECT_EQ(a.cellsVisited, b.cellsVisited);
-      edgeRuns += a.bricksInRuns;
-    }
-  EXPECT_GT(edgeRuns, 10u);  // (1, 0.31, 0.17) crosses faces only: its runs go on
+  for (const double shift : {0.0, 1e6}) {
+    std::vector<double> nodes;
+    for (int i = 0; i <= 32; ++i) nodes.push_back(shift + i);
+    f.setField(Lattice(nodes, nodes, nodes), [shift](const Vec3& p) {
+      return 0.5 + 0.4 * std::sin(0.3 * (p.x - shift) + 0.2 * (p.y - shift) - 0.25 * (p.z - shift));
+    });
+    f.surfaces = SurfaceSet();
+    d.points = {{0.0, {0, 0, 1}, 0.02f}, {1.0, {1, 0, 0}, 0.05f}};  // faint: the rays cross the lattice
+    d.unitLength = 1.0;
+    f.scene.transferFunction = TransferFunction(d);
+    f.finish();
+    const RayIntegrator withRuns(f.scene, f.settings);
+    RenderSettings walk = f.settings;
+    walk.brickRuns = false;
+    const RayIntegrator withWalk(f.scene, walk);
+    for (const Vec3& dir : {Vec3{1, 1, 0}, Vec3{1, 1, 1}, Vec3{-1, 1, 0}, Vec3{1, 0.31, 0.17}})
+      for (double z : {0.5, 3.25, 8.5}) {
+        const Vec3 o = Vec3{dir.x < 0 ? 31.5 : 0.5, 0.5, dir.z > 0 ? 0.5 : z} + Vec3{shift, shift, shift};
+        RayScratch a, b;
+        const RayResult ra = withRuns.trace(o, normalize(dir), 0, a),
+                        rb = withWalk.trace(o, normalize(dir), 0, b);
+        EXPECT_EQ(std::memcmp(&ra.color, &rb.color, sizeof ra.color), 0)
+            << dir.x << " " << dir.y << " " << dir.z << " z " << z << " shift " << shift;
+        EXPECT_EQ(a.cellsVisited, b.cellsVisited);
+        EXPECT_GT(ra.color.a, 0.1f);
+        edgeRuns += a.bricksInRuns;
+      }
+  }
+  EXPECT_GT(edgeRuns, 20u);  // (1, 0.31, 0.17) crosses faces only: its runs go on
 }
 
 // The brick sampler's own skip (VolumeMarch.cpp, marchBrick): at steps of at most half a cell,
