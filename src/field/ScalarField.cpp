@@ -35,21 +35,26 @@ ScalarField::ScalarField(Lattice lattice, std::vector<float> values, std::string
     m_min = std::min(m_min, v);
     m_max = std::max(m_max, v);
   }
-  buildGradientWeights();
 }
 
 // Non-uniform central differences: for nodes x_{i-1} < x_i < x_{i+1} with spacings h0, h1 the
 // second-order estimate is  f' = (h0^2 f_{i+1} - h1^2 f_{i-1} + (h1^2 - h0^2) f_i) / (h0 h1 (h0 + h1)),
 // exact for quadratics. One-sided first-order differences at the border and next to NaN nodes.
 // Weights are precomputed per axis and index; the loop walks memory with fixed strides.
-void ScalarField::buildGradientWeights() {
+void ScalarField::computeGradients() const {
+  const int n[3] = {m_lattice.nodeCount(0), m_lattice.nodeCount(1), m_lattice.nodeCount(2)};
+  // Central: h0^2, h1^2 and the denominator (one division, as in the formula above, so exact
+  // cases stay exact); one-sided: 1/h.
+  struct Weights3 {
+    double h0sq, h1sq, den, invLo, invHi;
+  };
+  std::vector<Weights3> w[3];
   for (int a = 0; a < 3; ++a) {
-    const int n = m_lattice.nodeCount(a);
-    m_gradientWeights[a].resize(std::size_t(n));
-    for (int i = 0; i < n; ++i) {
-      GradientWeights& c = m_gradientWeights[a][std::size_t(i)];
+    w[a].resize(std::size_t(n[a]));
+    for (int i = 0; i < n[a]; ++i) {
+      Weights3& c = w[a][std::size_t(i)];
       const double h0 = i > 0 ? m_lattice.coord(a, i) - m_lattice.coord(a, i - 1) : 0;
-      const double h1 = i + 1 < n ? m_lattice.coord(a, i + 1) - m_lattice.coord(a, i) : 0;
+      const double h1 = i + 1 < n[a] ? m_lattice.coord(a, i + 1) - m_lattice.coord(a, i) : 0;
       c.invLo = h0 > 0 ? 1.0 / h0 : 0;
       c.invHi = h1 > 0 ? 1.0 / h1 : 0;
       c.h0sq = h0 * h0;
@@ -57,48 +62,39 @@ void ScalarField::buildGradientWeights() {
       c.den = h0 * h1 * (h0 + h1);
     }
   }
-}
-
-Vec3f ScalarField::gradientAt(int i, int j, int k, std::size_t id) const {
-  const float* v = m_values.data();
-  const int idx[3] = {i, j, k};
-  const std::ptrdiff_t stride[3] = {1, std::ptrdiff_t(m_lattice.nodeCount(0)),
-                                    std::ptrdiff_t(m_lattice.nodeCount(0)) * m_lattice.nodeCount(1)};
-  const double f = v[id];
-  Vec3f g;
-  for (int a = 0; a < 3; ++a) {
-    const GradientWeights& c = m_gradientWeights[a][std::size_t(idx[a])];
-    const int n = m_lattice.nodeCount(a);
-    const bool hasLo = idx[a] > 0 && !std::isnan(v[std::ptrdiff_t(id) - stride[a]]);
-    const bool hasHi = idx[a] + 1 < n && !std::isnan(v[std::ptrdiff_t(id) + stride[a]]);
-    double d = 0;
-    if (hasLo && hasHi)
-      d = (c.h0sq * v[std::ptrdiff_t(id) + stride[a]] - c.h1sq * v[std::ptrdiff_t(id) - stride[a]] +
-           (c.h1sq - c.h0sq) * f) /
-          c.den;
-    else if (hasHi)
-      d = (v[std::ptrdiff_t(id) + stride[a]] - f) * c.invHi;
-    else if (hasLo)
-      d = (f - v[std::ptrdiff_t(id) - stride[a]]) * c.invLo;
-    g[std::size_t(a)] = float(d);
-  }
-  return g;
-}
-
-void ScalarField::computeGradients() const {
-  const int n[3] = {m_lattice.nodeCount(0), m_lattice.nodeCount(1), m_lattice.nodeCount(2)};
+  const std::ptrdiff_t stride[3] = {1, std::ptrdiff_t(n[0]), std::ptrdiff_t(n[0]) * std::ptrdiff_t(n[1])};
   std::vector<Vec3f>& grads = m_gradients.data;
   grads.assign(m_values.size(), Vec3f{});
+  const float* v = m_values.data();
   // Slabs of k in parallel: each node's gradient depends only on the values.
   tbb::parallel_for(tbb::blocked_range<int>(0, n[2]), [&](const tbb::blocked_range<int>& ks) {
     for (int k = ks.begin(); k < ks.end(); ++k)
       for (int j = 0; j < n[1]; ++j) {
         std::size_t id = m_lattice.nodeId(0, j, k);
-        for (int i = 0; i < n[0]; ++i, ++id)
-          if (!std::isnan(m_values[id])) grads[id] = gradientAt(i, j, k, id);
+        for (int i = 0; i < n[0]; ++i, ++id) {
+          const double f = v[id];
+          if (std::isnan(f)) continue;
+          const int idx[3] = {i, j, k};
+          Vec3f g;
+          for (int a = 0; a < 3; ++a) {
+            const Weights3& c = w[a][std::size_t(idx[a])];
+            const bool hasLo = idx[a] > 0 && !std::isnan(v[std::ptrdiff_t(id) - stride[a]]);
+            const bool hasHi = idx[a] + 1 < n[a] && !std::isnan(v[std::ptrdiff_t(id) + stride[a]]);
+            double d = 0;
+            if (hasLo && hasHi)
+              d = (c.h0sq * v[std::ptrdiff_t(id) + stride[a]] - c.h1sq * v[std::ptrdiff_t(id) - stride[a]] +
+                   (c.h1sq - c.h0sq) * f) /
+                  c.den;
+            else if (hasHi)
+              d = (v[std::ptrdiff_t(id) + stride[a]] - f) * c.invHi;
+            else if (hasLo)
+              d = (f - v[std::ptrdiff_t(id) - stride[a]]) * c.invLo;
+            g[std::size_t(a)] = float(d);
+          }
+          grads[id] = g;
+        }
       }
   });
-  m_gradients.ready.store(true, std::memory_order_release);
 }
 
 namespace {
@@ -196,35 +192,24 @@ BlockRange ScalarField::blockRange(const CellIndex& first, const CellIndex& end,
 
 bool ScalarField::loadNodes(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,
                             VolumeAccessor*) const {
-  // Node gradients from the array once it exists, else computed here for these nodes only
-  // (gradientAt: the same numbers).
-  const Vec3f* grads = gradients && gradientsReady() ? m_gradients.data.data() : nullptr;
+  const Vec3f* grads = gradients ? this->gradients().data() : nullptr;
   std::size_t out = 0;
   bool finite = true;
   for (int k = 0; k < count[2]; ++k)
     for (int j = 0; j < count[1]; ++j) {
       const std::size_t row = m_lattice.nodeId(first[0], first[1] + j, first[2] + k);
       for (int i = 0; i < count[0]; ++i, ++out) {
-        const std::size_t id = row + std::size_t(i);
-        values[out] = m_values[id];
-        const bool data = !std::isnan(values[out]);
-        finite = finite && data;
-        if (grads)
-          gradients[out] = grads[id];
-        else if (gradients)
-          gradients[out] = data ? gradientAt(first[0] + i, first[1] + j, first[2] + k, id) : Vec3f{};
+        values[out] = m_values[row + std::size_t(i)];
+        finite = finite && !std::isnan(values[out]);
+        if (grads) gradients[out] = grads[row + std::size_t(i)];
       }
     }
   return finite;
 }
 
 bool ScalarField::denseNodes(bool withGradient, DenseNodes& out) const {
-  // With gradients only once the array exists (a cell-by-cell walk or an iso contour needed it):
-  // else the brick sampler's cache computes the gradients of the bricks the rays reach, and a
-  // shaded frame never waits for (or holds) 12 bytes per node it does not sample.
-  if (withGradient && !gradientsReady()) return false;
   out.values = m_values.data();
-  out.gradients = withGradient ? m_gradients.data.data() : nullptr;
+  out.gradients = withGradient ? gradients().data() : nullptr;
   out.strideY = std::ptrdiff_t(m_lattice.nodeCount(0));
   out.strideZ = out.strideY * std::ptrdiff_t(m_lattice.nodeCount(1));
   return true;

@@ -7,7 +7,6 @@
 // transparent; node gradients skip NaN neighbours (one-sided, or zero if both are missing), so
 // finite neighbours keep finite gradients.
 #include <cstddef>
-#include <atomic>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -68,16 +67,7 @@ class ScalarField : public Volume {
   bool locate(const Vec3& p, CellIndex& c) const;
 
  private:
-  // Per axis and node index: the spacings' terms of the gradient formula (ScalarField.cpp).
-  struct GradientWeights {
-    double h0sq = 0, h1sq = 0, den = 0, invLo = 0, invHi = 0;
-  };
-  void buildGradientWeights();
-  /// The gradient of node (i, j, k) (id its index), from the values: every node gradient, in the
-  /// array or not, is this function's result.
-  Vec3f gradientAt(int i, int j, int k, std::size_t id) const;
   void computeGradients() const;
-  bool gradientsReady() const { return m_gradients.ready.load(std::memory_order_acquire); }
 
   Lattice m_lattice;
   Affine3 m_identity;
@@ -87,26 +77,17 @@ class ScalarField : public Volume {
   struct LazyGradients {
     std::unique_ptr<std::once_flag> once = std::make_unique<std::once_flag>();
     std::vector<Vec3f> data;
-    std::atomic<bool> ready{false};  ///< data is complete (set after the call_once computed it)
     LazyGradients() = default;
     LazyGradients(const LazyGradients&) : LazyGradients() {}
     LazyGradients& operator=(const LazyGradients&) {
       once = std::make_unique<std::once_flag>();
       data.clear();
-      ready.store(false);
       return *this;
     }
-    LazyGradients(LazyGradients&& o) noexcept
-        : once(std::move(o.once)), data(std::move(o.data)), ready(o.ready.load()) {}
-    LazyGradients& operator=(LazyGradients&& o) noexcept {
-      once = std::move(o.once);
-      data = std::move(o.data);
-      ready.store(o.ready.load());
-      return *this;
-    }
+    LazyGradients(LazyGradients&&) noexcept = default;
+    LazyGradients& operator=(LazyGradients&&) noexcept = default;
   };
   mutable LazyGradients m_gradients;
-  std::vector<GradientWeights> m_gradientWeights[3];
   std::string m_name;
   std::size_t m_nonFinite = 0;
   float m_min = 0, m_max = 0;

@@ -1,8 +1,7 @@
 #pragma once
 // The node data of whole bricks (BrickTable.h) for the brick sampler of RayIntegrator: a ray in a
 // Full brick without triangles samples the brick's nodes directly instead of walking its cells.
-// Dense volumes hand out their own arrays (Volume::denseNodes; gradients only once computed); the
-// others, and dense ones whose gradients are not computed, fill a per-thread,
+// Dense volumes hand out their own arrays (Volume::denseNodes); the others fill a per-thread,
 // direct-mapped cache of bricks through Volume::loadNodes, so the rays of a tile, which cross
 // the same bricks, load each brick once.
 #include <cstddef>

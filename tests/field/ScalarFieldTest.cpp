@@ -8,7 +8,6 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <functional>
 #include <limits>
 #include <random>
@@ -314,47 +313,6 @@ TEST(ScalarField, LocateFindsTheHalfOpenCellAndRejectsOutside) {
   EXPECT_FALSE(F.locate({-0.001, 0.0, 2.0}, c));
   EXPECT_FALSE(F.locate({0.1, 1.6, 2.0}, c));
   EXPECT_FALSE(F.locate({0.1, 0.0, std::numeric_limits<double>::quiet_NaN()}, c));
-}
-
-// A brick's node gradients (loadNodes) before the gradient array exists are computed for its
-// nodes only, with the array's numbers to the bit: a shaded render samples some bricks from the
-// brick cache and others cell by cell (which builds the array), and both must agree. Until the
-// array exists, denseNodes hands out no gradients (the brick sampler then uses the cache).
-TEST(ScalarField, BrickNodeGradientsEqualTheArrayBeforeItExists) {
-  const Lattice L(kX, kY, kZ);
-  std::vector<float> v(L.totalNodes());
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<float> u(-2.0f, 2.0f);
-  for (float& x : v) x = u(rng);
-  v[L.nodeId(2, 1, 1)] = std::numeric_limits<float>::quiet_NaN();  // one-sided neighbours
-  v[L.nodeId(0, 3, 2)] = std::numeric_limits<float>::infinity();   // becomes NaN
-  const ScalarField F(L, v);
-  DenseNodes dense;
-  EXPECT_FALSE(F.denseNodes(true, dense));
-  EXPECT_TRUE(F.denseNodes(false, dense));
-  EXPECT_EQ(dense.gradients, nullptr);
-  const CellIndex first{0, 0, 0}, count{L.nodeCount(0), L.nodeCount(1), L.nodeCount(2)};
-  std::vector<float> values(L.totalNodes());
-  std::vector<Vec3f> before(L.totalNodes()), after(L.totalNodes());
-  EXPECT_FALSE(F.loadNodes(first, count, values.data(), before.data(), nullptr));  // the NaN nodes
-  const std::vector<Vec3f>& array = F.gradients();
-  F.loadNodes(first, count, values.data(), after.data(), nullptr);
-  for (std::size_t id = 0; id < array.size(); ++id) {
-    EXPECT_EQ(std::memcmp(&before[id], &array[id], sizeof(Vec3f)), 0) << "node " << id;
-    EXPECT_EQ(std::memcmp(&after[id], &array[id], sizeof(Vec3f)), 0) << "node " << id;
-  }
-  // A sub-block, as a brick asks for it.
-  const CellIndex sub{1, 1, 1}, subCount{3, 2, 2};
-  std::vector<float> sv(12);
-  std::vector<Vec3f> sg(12);
-  F.loadNodes(sub, subCount, sv.data(), sg.data(), nullptr);
-  std::size_t n = 0;
-  for (int k = 0; k < 2; ++k)
-    for (int j = 0; j < 2; ++j)
-      for (int i = 0; i < 3; ++i, ++n)
-        EXPECT_EQ(std::memcmp(&sg[n], &array[L.nodeId(1 + i, 1 + j, 1 + k)], sizeof(Vec3f)), 0);
-  ASSERT_TRUE(F.denseNodes(true, dense));
-  EXPECT_EQ(dense.gradients, array.data());
 }
 
 }  // namespace
