@@ -16,21 +16,13 @@
 namespace voxsurf {
 namespace {
 
-TfControlPoint point(double value, Rgb color, float opacity) {
-  TfControlPoint p;
-  p.value = value;
-  p.color = color;
-  p.opacity = opacity;
-  return p;
-}
-
 /// Transparent below 0.1, a gentle ramp, a steep one (table steps in sigma L well above 1/32 at
 /// L = 1, so those entries take exp), and opacity 1 at the top (sigma = +inf).
 TransferFunction mixedTransfer() {
   TransferFunctionDesc d;
-  d.points = {point(0.0, {0.1f, 0.2f, 0.3f}, 0.0f), point(0.1, {0.1f, 0.2f, 0.3f}, 0.0f),
-              point(0.5, {0.9f, 0.5f, 0.1f}, 0.2f), point(0.8, {0.2f, 0.9f, 0.4f}, 0.999f),
-              point(0.9, {1.0f, 1.0f, 1.0f}, 1.0f), point(1.0, {1.0f, 1.0f, 1.0f}, 1.0f)};
+  d.points = {TfControlPoint{0.0, {0.1f, 0.2f, 0.3f}, 0.0f}, TfControlPoint{0.1, {0.1f, 0.2f, 0.3f}, 0.0f},
+              TfControlPoint{0.5, {0.9f, 0.5f, 0.1f}, 0.2f}, TfControlPoint{0.8, {0.2f, 0.9f, 0.4f}, 0.999f},
+              TfControlPoint{0.9, {1.0f, 1.0f, 1.0f}, 1.0f}, TfControlPoint{1.0, {1.0f, 1.0f, 1.0f}, 1.0f}};
   d.unitLength = 0.05;
   d.tableSize = 256;
   return TransferFunction(d);
@@ -81,7 +73,7 @@ TEST(StepOpacity, MatchesExpOfTheInterpolatedSigmaAtEveryPieceLength) {
 TEST(StepOpacity, SmallOpticalDepthsKeepTheirRelativeAccuracy) {
   // sigma L from 1e-14 to 1e-4: alpha ~ sigma L, where 1 - transmittance would lose its digits.
   TransferFunctionDesc d;
-  d.points = {point(0.0, {1, 1, 1}, 0.0f), point(1.0, {1, 1, 1}, 1e-6f)};
+  d.points = {TfControlPoint{0.0, {1, 1, 1}, 0.0f}, TfControlPoint{1.0, {1, 1, 1}, 1e-6f}};
   d.unitLength = 1.0;
   d.tableSize = 64;
   const TransferFunction tf(d);
