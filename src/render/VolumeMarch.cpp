@@ -185,6 +185,16 @@ void RayIntegrator::samplePiece(RayState& s, double p0, double p1) const {
   addSample(s, value, grad, len, mid);
 }
 
+namespace {
+// The volume cells [first, end) of brick `brick` (the last brick on an axis may be short).
+void brickCells(const CellIndex& brick, const IndexGrid& grid, CellIndex& first, CellIndex& end) {
+  for (std::size_t a = 0; a < 3; ++a) {
+    first[a] = brick[a] * BrickTable::kSize;
+    end[a] = std::min(first[a] + BrickTable::kSize, grid.volumeCells[a]);
+  }
+}
+}  // namespace
+
 bool RayIntegrator::brickNodes(RayScratch& scratch, std::size_t brickId, const CellIndex& brick,
                                BrickNodes& out) const {
   if (m_dense.values) {  // a dense volume's own arrays: nothing to load
@@ -195,12 +205,9 @@ bool RayIntegrator::brickNodes(RayScratch& scratch, std::size_t brickId, const C
     out.base = CellIndex{0, 0, 0};
     return true;
   }
-  const IndexGrid& grid = m_scene.accel->grid;
-  CellIndex first{}, cells{};
-  for (std::size_t a = 0; a < 3; ++a) {
-    first[a] = brick[a] * BrickTable::kSize;
-    cells[a] = std::min(first[a] + BrickTable::kSize, grid.volumeCells[a]) - first[a];
-  }
+  CellIndex first{}, end{};
+  brickCells(brick, m_scene.accel->grid, first, end);
+  const CellIndex cells{end[0] - first[0], end[1] - first[1], end[2] - first[2]};
   return scratch.brickNodes.get(*m_scene.volume, scratch.accessor.get(), brickId, first, cells,
                                 m_needGradient, out);
 }
@@ -218,10 +225,7 @@ double RayIntegrator::marchBricks(RayState& s, BrickNodes nodes, CellIndex brick
   const IndexGrid& grid = m_scene.accel->grid;
   for (;;) {
     CellIndex first{}, end{};
-    for (std::size_t a = 0; a < 3; ++a) {
-      first[a] = brick[a] * BrickTable::kSize;
-      end[a] = std::min(first[a] + BrickTable::kSize, grid.volumeCells[a]);
-    }
+    brickCells(brick, grid, first, end);
     if (brickId != lastBrick) closeAt(s, tIn);  // the cut at the brick face
     lastBrick = brickId;
     int axis = -1;
@@ -229,9 +233,9 @@ double RayIntegrator::marchBricks(RayState& s, BrickNodes nodes, CellIndex brick
     if (std::isnan(s.pend) && tExit > std::max(tIn, s.tStart)) s.pend = std::max(tIn, s.tStart);
     if (!std::isnan(s.pend)) marchBrick(s, nodes, first, end, vc, tExit);
     // On into the next brick without the walker while that is one more such brick entered
-    // through a face (the walker, one step per brick, took a third of a dense fog's time
-    // outside the sample loop). Through an edge or a corner the walker decides: it steps
-    // every tied axis at once.
+    // through a face (a walker step, a jump and the trace loop's bookkeeping per brick: 7 % of
+    // a dense fog's render instructions). Through an edge or a corner the walker decides: it
+    // steps every tied axis at once.
     if (s.done || axis < 0 || !m_settings.brickRuns) return tExit;
     const std::size_t ax = std::size_t(axis);
     const bool up = s.dir[ax] > 0;
