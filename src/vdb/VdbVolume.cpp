@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -248,13 +249,38 @@ BlockRange VdbVolume::blockRangeWith(const CellIndex& first, const CellIndex& en
           visit(reachesInner ? at : plo, tileValue, tileOn);
           continue;
         }
-        for (int x = plo.x(); x <= phi.x(); ++x)
-          for (int y = plo.y(); y <= phi.y(); ++y)
+        // visit() for each voxel of the part, on the leaf's buffer and mask rows directly: the
+        // grid's voxels, visited per brick, were 13 % of a small shaded fog frame's instructions.
+        const float* buffer = leaf->buffer().data();
+        const auto& mask = leaf->getValueMask();
+        const bool inactiveHolds = m_inactive == VdbInactive::Value;
+        const int zIn0 = std::max(plo.z(), lo.z()), zIn1 = std::min(phi.z(), hi.z());
+        for (int x = plo.x(); x <= phi.x(); ++x) {
+          const bool xIn = x >= lo.x() && x <= hi.x();
+          for (int y = plo.y(); y <= phi.y(); ++y) {
+            const bool rowIn = xIn && y >= lo.y() && y <= hi.y();
+            const int row = ((x & (L - 1)) << 3) | (y & (L - 1));  // the mask byte of the z row
+            const unsigned on =
+                inactiveHolds ? 0xFFu : unsigned(mask.template getWord<std::uint8_t>(openvdb::Index(row)));
+            const float* values = buffer + (row << 3);
             for (int z = plo.z(); z <= phi.z(); ++z) {
-              const openvdb::Coord ijk(x, y, z);
-              const auto off = leaf->coordToOffset(ijk);
-              visit(ijk, leaf->getValue(off), leaf->isValueOn(off));
+              const int bit = z & (L - 1);
+              const float v = values[bit];
+              const bool inner = rowIn && z >= zIn0 && z <= zIn1;
+              if (((on >> bit) & 1u) && std::isfinite(v)) {
+                gLo = std::min(gLo, v);
+                gHi = std::max(gHi, v);
+                if (inner) {
+                  r.anyData = true;
+                  r.lo = std::min(r.lo, v);
+                  r.hi = std::max(r.hi, v);
+                }
+              } else if (inner) {
+                allActive = false;
+              }
             }
+          }
+        }
       }
   // A cell has data only if all 8 corners do; "some data" is conservative (any active node).
   r.allData = allActive;
@@ -315,12 +341,14 @@ bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, fl
         const auto& mask = leaf->getValueMask();
         for (int x = x0; x <= x1; ++x)
           for (int y = y0; y <= y1; ++y) {
-            const int row = ((x & (L - 1)) << 6) | ((y & (L - 1)) << 3);
+            const int row = ((x & (L - 1)) << 3) | (y & (L - 1));  // the mask byte of the z row
+            const unsigned on =
+                inactiveHolds ? 0xFFu : unsigned(mask.template getWord<std::uint8_t>(openvdb::Index(row)));
+            const float* in = buffer + (row << 3);
             float* out = &box[std::size_t(index(x, y, z0))];
             for (int z = z0; z <= z1; ++z, out += sz) {
-              const int off = row | (z & (L - 1));
-              const float v = buffer[off];
-              if ((inactiveHolds || mask.isOn(openvdb::Index(off))) && std::isfinite(v)) *out = v;
+              const float v = in[z & (L - 1)];
+              if (((on >> (z & (L - 1))) & 1u) && std::isfinite(v)) *out = v;
             }
           }
       }

@@ -353,5 +353,68 @@ TEST(VdbVolume, BlockRangeMatchesANodeByNodeScanOverLeavesAndTiles) {
   }
 }
 
+// loadNodes (the brick sampler's nodes, leaf by leaf) gives the values and gradients loadCell
+// (the walker's, voxel by voxel) gives, to the bit: the one-sided differences next to inactive
+// and non-finite voxels, tiles of several values, a rotated, sheared and mirrored transform and
+// blocks at every alignment; a block with a node without data is refused.
+TEST(VdbVolume, LoadNodesGivesLoadCellsValuesAndGradientsToTheBit) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> pos(0, 40), len(1, 9);
+  std::uniform_real_distribution<float> val(-2, 2);
+  int compared = 0, refused = 0;
+  for (int g = 0; g < 4; ++g) {
+    FloatGrid::Ptr grid = FloatGrid::create(0.0f);
+    grid->setTransform(rotatedScaledTransform());
+    grid->sparseFill(CoordBBox(Coord(0), Coord(47)), 0.5f, true);  // a dense start: blocks with data
+    for (int t = 0; t < 4; ++t) {
+      const Coord o(8 * (pos(rng) / 8), 8 * (pos(rng) / 8), 8 * (pos(rng) / 8));
+      grid->sparseFill(CoordBBox(o, o.offsetBy(7)), val(rng), t != 0);
+    }
+    auto acc = grid->getAccessor();
+    for (int n = 0; n < 20000; ++n) acc.setValueOn(Coord(pos(rng), pos(rng), pos(rng)), val(rng));
+    for (int n = 0; n < 60; ++n) acc.setValueOff(Coord(pos(rng), pos(rng), pos(rng)), val(rng));
+    acc.setValueOn(Coord(pos(rng), pos(rng), pos(rng)), std::numeric_limits<float>::quiet_NaN());
+    for (const VdbInactive mode : {VdbInactive::Value, VdbInactive::NoData}) {
+      const VdbVolume v(grid, "", mode);
+      const auto va = v.makeAccessor();
+      for (int b = 0; b < 80; ++b) {
+        CellIndex first{}, nodes{};
+        for (std::size_t a = 0; a < 3; ++a) {
+          first[a] = std::min(pos(rng), v.lattice().cellCount(int(a)) - 1);
+          nodes[a] = std::min(len(rng), v.lattice().cellCount(int(a)) - first[a]) + 1;
+        }
+        const std::size_t count = std::size_t(nodes[0]) * std::size_t(nodes[1]) * std::size_t(nodes[2]);
+        std::vector<float> values(count);
+        std::vector<Vec3f> gradients(count);
+        const bool ok = v.loadNodes(first, nodes, values.data(), gradients.data(), va.get());
+        bool allCells = true;
+        for (int k = 0; k + 1 < nodes[2]; ++k)
+          for (int j = 0; j + 1 < nodes[1]; ++j)
+            for (int i = 0; i + 1 < nodes[0]; ++i) {
+              CellData d;
+              if (!v.loadCell({first[0] + i, first[1] + j, first[2] + k}, d, va.get())) {
+                allCells = false;
+                continue;
+              }
+              if (!ok) continue;
+              for (int n = 0; n < 8; ++n) {
+                const std::size_t at =
+                    std::size_t(i + (n & 1)) +
+                    std::size_t(nodes[0]) *
+                        (std::size_t(j + ((n >> 1) & 1)) + std::size_t(nodes[1]) * std::size_t(k + (n >> 2)));
+                ASSERT_EQ(values[at], d.value[n]);
+                for (std::size_t a = 0; a < 3; ++a) ASSERT_EQ(gradients[at][a], d.gradient[n][a]) << a;
+              }
+              ++compared;
+            }
+        EXPECT_EQ(ok, allCells) << "a block has data exactly when every cell in it has";
+        refused += !ok;
+      }
+    }
+  }
+  EXPECT_GT(compared, 1000);
+  EXPECT_GT(refused, 10);
+}
+
 }  // namespace
 }  // namespace voxsurf::test
