@@ -12,6 +12,9 @@
 //    bare kernel (bench/peer/BareKernel.h) on the same data, alternating too;
 // 4. checks the images: vdb_render against voxsurf (orientation, silhouettes) and the bare
 //    kernel against voxsurf (MATCH);
+// 5. equal error: each renderer's RMSE against its own converged image on a step ladder at a
+//    small size, and voxsurf timed (in the same rounds as 2.) at the coarsest step whose error
+//    is at most vdb_render's at --step (bench/peer/PeerLadder.h);
 // and prints markdown on stdout (progress on stderr), with the machine, the load average before
 // and after every section and every command it ran. Exit 1 if a renderer failed, 2 on bad input.
 #include <CLI/CLI.hpp>
@@ -36,6 +39,7 @@
 #include "peer/ImageCompare.h"
 #include "peer/Machine.h"
 #include "peer/PeerCamera.h"
+#include "peer/PeerLadder.h"
 #include "peer/PeerScene.h"
 #include "peer/ProcessRunner.h"
 #include "peer/VdbRenderRunner.h"
@@ -75,6 +79,7 @@ struct Options {
   std::vector<std::string> files{"fog.vdb", "fog.vtk", "shell.vdb"};
   std::string voxsurf = VOXSURF_BINARY;
   std::string vdbRender = "vdb_render";
+  int errorWidth = 160;  ///< width of the equal-error ladders' images; 0: no equal-error section
 };
 
 Size parseSize(const std::string& s) {
@@ -130,6 +135,11 @@ Options parseArgs(int argc, char** argv) {
       ->check(CLI::IsMember({"fog.vdb", "fog.vtk", "shell.vdb"}))
       ->capture_default_str();
   app.add_option("--voxsurf", o.voxsurf, "the voxsurf binary")->capture_default_str();
+  app.add_option("--error-width", o.errorWidth,
+                 "width of the equal-error ladders' images (each size's aspect; at most the size's own "
+                 "width); 0 skips the equal-error section")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
   app.add_option("--vdb-render", o.vdbRender, "the vdb_render binary (skipped with a message if missing)")
       ->capture_default_str();
   try {
@@ -191,7 +201,74 @@ struct Row {
   Silhouette silVdb, silVox;
   double inLoadUn = 0, inLoadSh = 0;  // in-process load + prepare, seconds
   std::string loadBefore, loadBetween, loadAfter;
+  // Equal error (when vdb_render ran and --error-width > 0): the ladders at errorSize, and
+  // voxsurf's process wall times at the coarsest step within vdb_render's error at --step.
+  Size errorSize;
+  std::optional<Ladder> vdbLadder, unLadder, shLadder;
+  double eqStepUn = 0, eqStepSh = 0;  // 0: no rung within (not timed)
+  std::vector<double> eqUnWall, eqShWall;
 };
+
+// The step ladders of the equal-error section: vdb_render at --step and two finer steps,
+// voxsurf from a quarter of --step to 8 times it, each against itself at --step / 16.
+const std::vector<double> kVdbRungs = {1.0, 0.5, 0.25};
+const std::vector<double> kVoxsurfRungs = {0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0};
+constexpr double kReferenceDivisor = 16;
+
+void printEqualError(const std::vector<Row>& rows, double step) {
+  bool any = false;
+  for (const Row& r : rows) any = any || r.vdbLadder;
+  if (!any) return;
+  std::cout
+      << "\n## Equal error: each renderer against its own converged image\n\n"
+         "RMSE (premultiplied RGBA) against the same renderer at step "
+      << fmt("%g", step / kReferenceDivisor)
+      << ", at the small size given (each size's aspect). vdb_render's look differs from voxsurf's "
+         "(termination, boundary voxels): against its own converged image that is not error. "
+         "vdb_render samples at t = k step (first order), voxsurf at piece midpoints (second "
+         "order).\n\n| file | size | renderer | step: RMSE (max abs) | order |\n|---|---|---|---|---:|\n";
+  auto ladderRow = [](const Row& r, const char* who, const Ladder& l) {
+    std::cout << "| " << r.file << " | " << r.errorSize.str() << " | " << who << " | ";
+    for (std::size_t i = 0; i < l.rungs.size(); ++i)
+      std::cout << (i ? ", " : "") << fmt("%g", l.rungs[i].step) << ": " << fmt("%.2e", l.rungs[i].error.rmse)
+                << " (" << fmt("%.1e", l.rungs[i].error.maxAbs) << ")";
+    // The order over the rungs from --step to its half (vdb_render: rungs 0, 1; voxsurf: 2, 1).
+    const bool vdb = std::string(who) == "vdb_render";
+    std::cout << " | " << fmt("%.2f", vdb ? l.order(0, 1) : l.order(2, 1)) << " |\n";
+  };
+  for (const Row& r : rows) {
+    if (!r.vdbLadder) continue;
+    ladderRow(r, "vdb_render", *r.vdbLadder);
+    ladderRow(r, "voxsurf unshaded", *r.unLadder);
+    ladderRow(r, "voxsurf shaded", *r.shLadder);
+  }
+  std::cout
+      << "\nTimes: vdb_render at step " << fmt("%g", step)
+      << " (the runs above) against voxsurf at the coarsest ladder step whose RMSE is at most "
+         "vdb_render's there, timed as processes in the same rounds (median; load and the "
+         "per-frame error estimate included).\n\n"
+         "| file | resolution | vdb_render RMSE at step "
+      << fmt("%g", step)
+      << " | voxsurf unshaded: step, RMSE | s | vdb_render / voxsurf | voxsurf shaded: step, RMSE | s | "
+         "vdb_render / voxsurf |\n|---|---|---:|---|---:|---:|---|---:|---:|\n";
+  for (const Row& r : rows) {
+    if (!r.vdbLadder) continue;
+    const double vw = median(r.vdbWall);
+    auto cells = [&](double eqStep, const Ladder& l, const std::vector<double>& wall) {
+      const Rung* rung = nullptr;
+      for (const Rung& x : l.rungs)
+        if (x.step == eqStep) rung = &x;
+      if (!rung) return std::string("none within the ladder | - | -");
+      const double w = median(wall);
+      return fmt("%g", eqStep) + ", " + fmt("%.2e", rung->error.rmse) + " | " + secs(w) + " | " +
+             ratio(vw, w) + "x";
+    };
+    std::cout << "| " << r.file << " | " << r.size.str() << " | "
+              << fmt("%.2e", r.vdbLadder->rungs.front().error.rmse) << " | "
+              << cells(r.eqStepUn, *r.unLadder, r.eqUnWall) << " | "
+              << cells(r.eqStepSh, *r.shLadder, r.eqShWall) << " |\n";
+  }
+}
 
 }  // namespace
 
@@ -336,7 +413,56 @@ int main(int argc, char** argv) try {
       const auto unArgs = voxsurfArgs(voxsurfBin, sceneUn, size.w, size.h, opt.step, opt.threads);
       const auto shArgs = voxsurfArgs(voxsurfBin, sceneSh, size.w, size.h, opt.step, opt.threads);
 
-      // Processes: vdb_render, voxsurf unshaded, voxsurf shaded, alternating.
+      // Equal error: the ladders at a small size, before the processes that time their result.
+      if (runVdb && opt.errorWidth > 0) {
+        progress(tag + ": equal-error ladders");
+        Size es;
+        es.w = std::min(opt.errorWidth, size.w);
+        es.h = std::max(1, int(std::lround(double(size.h) * es.w / size.w)));
+        row.errorSize = es;
+        VdbRenderJob lj = vj;
+        lj.width = es.w;
+        lj.height = es.h;
+        auto vdbAt = [&](double step) {
+          lj.step = step;
+          lj.outExr = work / "images" / (tag + ".ladder.vdb_render." + fmt("%g", step) + ".exr");
+          const auto args = vdbRenderArgs(lj);
+          commands.add(shellLine(args));
+          const ProcessResult p = runProcess(args, work / "logs" / (tag + ".ladder.vdb_render.log"));
+          if (p.exitCode != 0)
+            throw RenderError("vdb_render failed on the ladder (exit " + std::to_string(p.exitCode) + "):\n" +
+                              p.output);
+          return readExr(lj.outExr).image;
+        };
+        std::vector<double> steps;
+        std::vector<Image> images;
+        for (const double k : kVdbRungs) {
+          steps.push_back(k * opt.step);
+          images.push_back(vdbAt(k * opt.step));
+        }
+        const double refStep = opt.step / kReferenceDivisor;
+        row.vdbLadder = ladderAgainst(steps, images, vdbAt(refStep), refStep);
+        const double target = row.vdbLadder->rungs.front().error.rmse;
+        for (const bool shaded : {false, true}) {
+          const VoxsurfInProcess in(sceneFor(file, es, shaded));
+          RenderStats st;
+          steps.clear();
+          images.clear();
+          for (const double k : kVoxsurfRungs) {
+            steps.push_back(k * opt.step);
+            images.push_back(in.render(es.w, es.h, k * opt.step, opt.threads, st));
+          }
+          Ladder l = ladderAgainst(steps, images, in.render(es.w, es.h, refStep, opt.threads, st), refStep);
+          const Rung* eq = coarsestWithin(l, target);
+          (shaded ? row.eqStepSh : row.eqStepUn) = eq ? eq->step : 0;
+          (shaded ? row.shLadder : row.unLadder) = std::move(l);
+        }
+      }
+      const auto eqUnArgs = voxsurfArgs(voxsurfBin, sceneUn, size.w, size.h, row.eqStepUn, opt.threads);
+      const auto eqShArgs = voxsurfArgs(voxsurfBin, sceneSh, size.w, size.h, row.eqStepSh, opt.threads);
+
+      // Processes: vdb_render, voxsurf unshaded, voxsurf shaded (and both at their equal-error
+      // steps), alternating.
       progress(tag + ": processes");
       row.loadBefore = loadAverage();
       for (int r = 0; r < opt.repeat; ++r) {
@@ -363,6 +489,19 @@ int main(int argc, char** argv) try {
             failed = true;
           }
           (shaded ? row.voxShWall : row.voxUnWall).push_back(p.wallSeconds);
+        }
+        for (int shaded = 0; shaded < 2; ++shaded) {
+          if ((shaded ? row.eqStepSh : row.eqStepUn) <= 0) continue;
+          const auto& args = shaded ? eqShArgs : eqUnArgs;
+          commands.add(shellLine(args));
+          const ProcessResult p = runProcess(
+              args, work / "logs" /
+                        (tag + (shaded ? ".voxsurf-shaded.equal-error.log" : ".voxsurf.equal-error.log")));
+          if (p.exitCode != 0) {
+            std::cerr << "voxsurf failed (exit " << p.exitCode << "):\n" << p.output << "\n";
+            failed = true;
+          }
+          (shaded ? row.eqShWall : row.eqUnWall).push_back(p.wallSeconds);
         }
       }
       row.loadBetween = loadAverage();
@@ -502,6 +641,8 @@ int main(int argc, char** argv) try {
                 << fmt("%.2f", r.silVdb.centroidY) << ") | (" << fmt("%.2f", r.silVox.centroidX) << ", "
                 << fmt("%.2f", r.silVox.centroidY) << ") |\n";
   if (vdbRender.empty()) std::cout << "(vdb_render not found: no comparison)\n";
+
+  printEqualError(rows, opt.step);
 
   std::cout << "\nImages (PNG over black, sRGB) in " << (work / "images").string()
             << ".\n\n## Commands run\n\n";
