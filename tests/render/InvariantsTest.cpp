@@ -228,7 +228,9 @@ TEST(Invariants, InvisibleCellsAreCrossedAtOnceWithTheSameImage) {
     const Image reference = renderImage(f.scene, cam, every, &all);
     const Image image = renderImage(f.scene, cam, f.settings, &skipped);
     EXPECT_TRUE(bitIdentical(reference, image)) << "variant " << variant;
-    if (variant == 0) EXPECT_LT(skipped.samples, all.samples * 3 / 4);  // many cells are invisible
+    if (variant == 0) {
+      EXPECT_LT(skipped.samples, all.samples * 3 / 4);  // many cells are invisible
+    }
     // Rays along x through the cliff, each leaving an invisible cell through the cliff's face.
     const RayIntegrator skipping(f.scene, f.settings), sampling(f.scene, every);
     int differ = 0;
