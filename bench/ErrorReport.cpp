@@ -144,9 +144,9 @@ void writeErrorReport(const ErrorReportInput& in) {
               << sci(truth.rmse) << " | " << fmt("%.2f", e.rmse / truth.rmse) << " | " << sci(e.maxAbs)
               << " | " << sci(truth.maxAbs) << " | " << fmt("%.2f", e.maxAbs / truth.maxAbs) << " | "
               << fmt("%.2f", e.order) << " | " << fmt("%.2f", e.correlation) << " | " << e.refinedBlocks
-              << ", " << e.pixels << ", " << e.searchPixels << " | " << fmt("%.1f", median(t) * 1e3) << " | "
-              << fmt("%.1f", r.seconds * 1e3) << " | " << fmt("%.1f %%", 100 * median(t) / r.seconds)
-              << " |\n";
+              << ", " << e.pixels << ", " << e.searchPixels << ", " << e.confirmPixels << " | "
+              << fmt("%.1f", median(t) * 1e3) << " | " << fmt("%.1f", r.seconds * 1e3) << " | "
+              << fmt("%.1f %%", 100 * median(t) / r.seconds) << " |\n";
   }
   std::cout
       << "\nThe estimate re-renders at h/2 and 2h "
@@ -154,8 +154,8 @@ void writeErrorReport(const ErrorReportInput& in) {
       << errorEstimateStride(in.settings.width, in.settings.height) << "x"
       << errorEstimateStride(in.settings.width, in.settings.height)
       << " block), then the whole of the blocks next to the largest differences, then searches for the "
-         "largest error at h/2 (refined: stage-2 blocks, pixels at h/2 and 2h in all, stage-3 pixels at "
-         "h/2); estimate ms is the median of "
+         "largest error at h/2 and confirms it at h/4 (refined: stage-2 blocks, pixels at h/2 and 2h in all, "
+         "stage-3 pixels at h/2, stage-4 pixels at h/4); estimate ms is the median of "
       << in.repeat
       << " (wall time, this machine's load; callgrind counts are in docs/benchmarks.md). True max: over "
          "every pixel of the image.\n\n";

@@ -122,9 +122,9 @@ void RenderLog::errorSummary(const FrameReport& r) const {
       std::fprintf(
           stderr,
           "  error estimate%s at step %.4g: RMSE %.3e, max %.3e (order %.2f; %d pixels at h/2 and 2h, "
-          "%d more at h/2 searching the max, %.3f s = %.1f %% of the render)\n",
-          view.c_str(), e.step, e.rmse, e.maxAbs, e.order, e.pixels, e.searchPixels, e.seconds,
-          100.0 * e.seconds / std::max(r.renderSeconds, 1e-9));
+          "%d more at h/2 searching the max, %d at h/4 confirming it, %.3f s = %.1f %% of the render)\n",
+          view.c_str(), e.step, e.rmse, e.maxAbs, e.order, e.pixels, e.searchPixels, e.confirmPixels,
+          e.seconds, 100.0 * e.seconds / std::max(r.renderSeconds, 1e-9));
     }
   }
 }

@@ -159,21 +159,22 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
   // have their 8 neighbours at +-d rendered at h/2 (their h values are the frame's): a beam that
   // gathers where the differences are largest. The max is then the fit's factor times the
   // largest |df| seen; these pixels, chosen by their values, stay out of the RMSE.
-  auto searchLargestDifference = [&](ErrorEstimate& est, const std::vector<PixelXY>& seen,
-                                     const std::vector<Rgba>& seenH, const std::vector<Rgba>& seenHalf) {
-    auto maxChannel = [](const Rgba& a, const Rgba& b) {
-      return std::max({std::abs(double(a.r) - b.r), std::abs(double(a.g) - b.g), std::abs(double(a.b) - b.b),
-                       std::abs(double(a.a) - b.a)});
-    };
-    auto key = [&](int x, int y) { return std::uint64_t(y) * std::uint64_t(width) + std::uint64_t(x); };
-    std::vector<std::pair<double, PixelXY>> all;    // |df| of every pixel rendered at h/2, and where
+  auto maxChannel = [](const Rgba& a, const Rgba& b) {
+    return std::max({std::abs(double(a.r) - b.r), std::abs(double(a.g) - b.g), std::abs(double(a.b) - b.b),
+                     std::abs(double(a.a) - b.a)});
+  };
+  auto key = [&](int x, int y) { return std::uint64_t(y) * std::uint64_t(width) + std::uint64_t(x); };
+  // |df| of every pixel rendered at h/2, and where: the stages' candidates for the largest error.
+  std::vector<std::pair<double, PixelXY>> all;
+  auto collectDifferences = [&](const std::vector<PixelXY>& seen, const std::vector<Rgba>& seenH,
+                                const std::vector<Rgba>& seenHalf) {
+    for (std::size_t i = 0; i < seen.size(); ++i) all.push_back({maxChannel(seenH[i], seenHalf[i]), seen[i]});
+  };
+  auto searchLargestDifference = [&](ErrorEstimate& est) {
     std::unordered_map<std::uint64_t, int> seenAt;  // pixel -> the finest spacing it was expanded at
-    all.reserve(seen.size() + std::size_t(8 * kSearchSeeds * 4));
     double largest = 0;
-    for (std::size_t i = 0; i < seen.size(); ++i) {
-      const double d = maxChannel(seenH[i], seenHalf[i]);
-      all.push_back({d, seen[i]});
-      seenAt[key(seen[i].x, seen[i].y)] = 1 << 30;
+    for (const auto& [d, px] : all) {
+      seenAt[key(px.x, px.y)] = 1 << 30;
       largest = std::max(largest, d);
     }
     if (!(largest > 0)) return 0;
@@ -215,6 +216,51 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
     }
     est.maxAbs = factor * largest;
     return searched;
+  };
+  // Stage 4 (docs/algorithm.md): the largest |df| can belong to a pixel whose error is not
+  // monotone in the step (its h/2 value worse than its h value: a sample moving across a hit or
+  // a thin shell between the levels), which the fit's factor then makes an overestimate (fig6 with
+  // its meshes at h/10: 2.5x the true max). So the pixels holding the largest estimates are also
+  // rendered at h/4, and each then takes its error from I(h) - I(h/4), two levels apart, with the
+  // fit's model there (ratio r^2, correlation g^2), until the largest estimate is a confirmed one.
+  auto confirmLargest = [&](ErrorEstimate& est) {
+    if (!(est.maxAbs > 0) || all.empty()) return 0;
+    double largest = 0;
+    for (const auto& p : all) largest = std::max(largest, p.first);
+    if (!(largest > 0)) return 0;
+    const double factor = est.maxAbs / largest;
+    const double r2 = std::exp2(2 * est.order), g2 = est.correlation * est.correlation;
+    const double factor4 =
+        1 / std::sqrt(std::max(1 - 2 * g2 / r2 + 1 / (r2 * r2), (1 - 1 / r2) * (1 - 1 / r2)));
+    std::vector<std::pair<double, PixelXY>> estimate(all.size());  // per candidate, and confirmed or not
+    std::vector<char> confirmed(all.size(), 0);
+    for (std::size_t i = 0; i < all.size(); ++i) estimate[i] = {factor * all[i].first, all[i].second};
+    std::vector<std::size_t> order(all.size());
+    int done = 0;
+    for (;;) {
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::size_t a, std::size_t b) { return estimate[a].first > estimate[b].first; });
+      std::vector<std::size_t> batch;
+      for (const std::size_t i : order) {
+        if (confirmed[i] || int(batch.size()) == std::min(kConfirmBatch, kConfirmPixels - done)) break;
+        batch.push_back(i);
+      }
+      if (batch.empty()) break;  // the largest is confirmed, or the budget is spent
+      std::vector<PixelXY> px;
+      for (const std::size_t i : batch) px.push_back(estimate[i].second);
+      const std::vector<Rgba> mH = valuesAtH(px);
+      const std::vector<Rgba> mQuarter = renderAt(scene, camera, levels, 0.25 * h, px, samples);
+      for (std::size_t j = 0; j < batch.size(); ++j) {
+        estimate[batch[j]].first = factor4 * maxChannel(mH[j], mQuarter[j]);
+        confirmed[batch[j]] = 1;
+      }
+      done += int(batch.size());
+    }
+    double m = 0;
+    for (const auto& e : estimate) m = std::max(m, e.first);
+    est.maxAbs = m;
+    return done;
   };
   auto blockArea = [&](const PixelXY& p) {
     return double(std::min(stride, width - p.x / stride * stride)) *
@@ -319,7 +365,11 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
   }
   ErrorEstimate e = richardsonEstimate(at2h, atH, atHalf, weights);
   e.refinedBlocks = refinedBlocks;
-  if (stride > 1 && e.maxAbs > 0) e.searchPixels = searchLargestDifference(e, pixels, atH, atHalf);
+  collectDifferences(pixels, atH, atHalf);
+  if (stride > 1 && e.maxAbs > 0) e.searchPixels = searchLargestDifference(e);
+  const std::uint64_t beforeStage4 = samples;
+  e.confirmPixels = confirmLargest(e);
+  e.confirmSamples = samples - beforeStage4;
   e.step = h;
   e.samples = samples;
   e.seconds = since(t0) + stage1Seconds;

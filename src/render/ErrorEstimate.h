@@ -29,11 +29,13 @@ struct ErrorEstimate {
   /// Measured correlation of the errors at neighbouring steps, in [-1, 1]: 1 in the asymptotic
   /// range (Richardson), about 0 where the errors change from step to step (pre-asymptotic).
   double correlation = 0;
-  int pixels = 0;             ///< pixels sampled (each rendered at h/2 and 2h), both stages
-  int refinedBlocks = 0;      ///< stage-2 blocks rendered whole
-  int searchPixels = 0;       ///< stage-3 pixels (the largest error's search), rendered at h/2 only
-  std::uint64_t samples = 0;  ///< volume samples the estimate cost
-  double seconds = 0;         ///< wall time the estimate cost
+  int pixels = 0;                    ///< pixels sampled (each rendered at h/2 and 2h), both stages
+  int refinedBlocks = 0;             ///< stage-2 blocks rendered whole
+  int searchPixels = 0;              ///< stage-3 pixels (the largest error's search), rendered at h/2 only
+  int confirmPixels = 0;             ///< stage-4 pixels (the largest error's confirmation), rendered at h/4
+  std::uint64_t samples = 0;         ///< volume samples the estimate cost
+  std::uint64_t confirmSamples = 0;  ///< of which stage 4's (at h/4)
+  double seconds = 0;                ///< wall time the estimate cost
 };
 
 /// The measured order is clamped to [kMinOrder, kMaxOrder] before extrapolating: below it the
@@ -48,6 +50,9 @@ constexpr int kRefineBatch = 1;
 /// Stage 3 climbs from this many of the largest differences (at most 8 pixels per seed and level,
 /// log2(stride) levels: 192 pixels at stride 10) to find the image's largest error.
 constexpr int kSearchSeeds = 8;
+/// Stage 4 renders the pixels holding the largest estimated errors at h/4 too, kConfirmBatch at
+/// a time, at most kConfirmPixels, until the largest estimate is one confirmed two levels apart.
+constexpr int kConfirmBatch = 4, kConfirmPixels = 16;
 
 /// The subset for a width x height image: one pixel per block of errorEstimateStride() pixels
 /// square, at a fixed pseudo-random position inside the block (clipped at the image edge).

@@ -361,8 +361,12 @@ TEST(ErrorEstimate, TheLevelsCutTheFacesOfTheFramesThinCells) {
   EXPECT_GT(at2hThinH, 0.45 * atH);
   const Image img = renderImage(f.scene, cam, f.settings);
   const ErrorEstimate e = estimateError(f.scene, cam, f.settings, img);
-  EXPECT_NEAR(double(e.samples), samplesOfEveryPixel(f, cam, 0.5, 1.0) + at2hThinH, 1.0)
+  // Stage 1 is every pixel here (16x16: stride 1, no stage 2 or 3); stage 4's pixels at h/4 are
+  // counted apart.
+  EXPECT_NEAR(double(e.samples - e.confirmSamples), samplesOfEveryPixel(f, cam, 0.5, 1.0) + at2hThinH, 1.0)
       << "the estimate's levels use the frame's thin cells";
+  EXPECT_GT(e.confirmPixels, 0);
+  EXPECT_GT(e.confirmSamples, 0u);
 }
 
 // Cells at least as wide as the default step (half the median cell) are never thin: a step

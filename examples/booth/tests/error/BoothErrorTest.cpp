@@ -91,7 +91,7 @@ const std::vector<double> kFourHToHOver25 = {4.0, 2.0, 1.0, 0.5, 0.25, 0.1, 0.04
 // caller; 0 against the renderer's own converged image): it must stay below half the true error,
 // so the rung measures the step's error, not the floor.
 void expectEstimateWithinTwice(const Figure& f, const Image& truth, const std::vector<double>& factors,
-                               double floor = 0, double maxOverAt = 0) {
+                               double floor = 0) {
   for (const double k : factors) {
     RenderSettings s = f.settings;
     s.step = k * f.h;
@@ -106,10 +106,9 @@ void expectEstimateWithinTwice(const Figure& f, const Image& truth, const std::v
     EXPECT_GT(e.rmse, 0.5 * t) << "step " << s.step;
     EXPECT_LT(e.rmse, 2.0 * t) << "step " << s.step;
     EXPECT_GT(e.maxAbs, 0.5 * m) << "step " << s.step;
-    // The one known exception (docs/benchmarks.md): fig6 with its meshes at h/10 overestimates
-    // its max 2.4x (a pixel whose h/2 value is worse than its h value); an overestimate only
-    // makes render.target_error with error_metric max finer than needed.
-    EXPECT_LT(e.maxAbs, (k == maxOverAt ? 2.5 : 2.0) * m) << "step " << s.step;
+    // Without stage 4 (the max confirmed at h/4) fig6 with its meshes at h/10 overestimated its
+    // max 2.5x: a pixel whose h/2 value is worse than its h value.
+    EXPECT_LT(e.maxAbs, 2.0 * m) << "step " << s.step;
   }
 }
 
@@ -134,8 +133,7 @@ class BoothFigure : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(BoothFigure, EstimateIsWithinTwiceTheConvergedReferencesError) {
   const Figure f(GetParam(), true);
-  expectEstimateWithinTwice(f, f.render(f.h / 64), kFourHToHOver25, 0,
-                            GetParam() == std::string("fig6") ? 0.1 : 0.0);
+  expectEstimateWithinTwice(f, f.render(f.h / 64), kFourHToHOver25);
 }
 
 INSTANTIATE_TEST_SUITE_P(Figures, BoothFigure, ::testing::Values("fig6", "fig7", "fig8"));
