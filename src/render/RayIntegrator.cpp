@@ -192,6 +192,31 @@ double RayIntegrator::brickExit(const RayState& s, const CellIndex& vc, int size
   return t;
 }
 
+double RayIntegrator::crossEmptyBricks(RayState& s, CellIndex brick, std::size_t& lastBrick) const {
+  constexpr int K = BrickTable::kSize;
+  for (;;) {
+    int axis = -1;
+    const double tExit = brickExit(s, {brick[0] * K, brick[1] * K, brick[2] * K}, K, &axis);
+    // Through an edge or a corner the walker steps every tied axis at once; a hit held back
+    // for merging may lie in the next brick: the walker decides both.
+    if (axis < 0 || !m_settings.brickRuns || s.scratch->history.pending() != 0) return tExit;
+    const std::size_t ax = std::size_t(axis);
+    CellIndex next = brick;
+    next[ax] += s.dir[ax] > 0 ? 1 : -1;
+    if (next[ax] < 0 || next[ax] >= m_bricks->count(axis)) return tExit;
+    const std::size_t nextId = m_bricks->id(next);
+    const BrickTable::Brick& b = m_bricks->at(nextId);
+    // An empty coarse block is crossed whole, which the walker does from its first brick.
+    if (b.state != BrickTable::State::Empty || b.triangles ||
+        m_bricks->blockEmpty(BrickTable::blockOf({next[0] * K, next[1] * K, next[2] * K})))
+      return tExit;
+    ++s.scratch->cellsVisited;  // as the walker counts a brick it crosses in one step
+    ++s.scratch->emptyBricksInRuns;
+    lastBrick = nextId;
+    brick = next;
+  }
+}
+
 RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStart,
                                RayScratch& scratch) const {
   RayResult result;
@@ -325,9 +350,12 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
     // An Empty brick without triangles: nothing in it to sample or hit, cross it in one step.
     if (!s.done && brick && brick->state == BrickTable::State::Empty && !brick->triangles) {
       // ...or its whole coarse block, when every brick of that is empty too.
+      // Else the bricks after it while they are Empty too (a ray past a thin shell crosses many
+      // in a block the shell keeps from being empty: a walker step, a jump and the loop's
+      // bookkeeping each, half of a shell frame's time at coarse steps).
       const bool block = m_bricks->blockEmpty(BrickTable::blockOf(vc));
-      const double tExit =
-          brickExit(s, vc, block ? BrickTable::kSize * BrickTable::kSize : BrickTable::kSize);
+      const double tExit = block ? brickExit(s, vc, BrickTable::kSize * BrickTable::kSize)
+                                 : crossEmptyBricks(s, brickCoord, lastBrick);
       if (tExit > span.t1) {
         walker.jumpTo(tExit);
         s.pend = std::numeric_limits<double>::quiet_NaN();  // the next piece starts at tExit

@@ -50,8 +50,9 @@ struct RayScratch {
   const Volume* accessorOwner = nullptr;
   std::uint64_t samples = 0;  ///< volume samples taken (statistics)
   std::uint64_t triangleTests = 0;
-  std::uint64_t cellsVisited = 0;  ///< walk steps (a crossed empty or sampled brick counts once)
-  std::uint64_t bricksInRuns = 0;  ///< Full bricks entered from the one before without the walker
+  std::uint64_t cellsVisited = 0;       ///< walk steps (a crossed empty or sampled brick counts once)
+  std::uint64_t bricksInRuns = 0;       ///< Full bricks entered from the one before without the walker
+  std::uint64_t emptyBricksInRuns = 0;  ///< Empty bricks likewise (RayIntegrator::crossEmptyBricks)
   /// For sparse volumes' Full bricks: the thread's own cache (BrickNodeCache::forThisThread),
   /// shared by every scratch on the thread and kept between renders.
   BrickNodeCache& brickNodes = BrickNodeCache::forThisThread();
@@ -109,6 +110,10 @@ class RayIntegrator {
   /// there (jumpTo) is in the next cell. `exitAxis`: the axis of the face it leaves by, -1 for
   /// an edge or a corner.
   double brickExit(const RayState& s, const CellIndex& vc, int size, int* exitAxis = nullptr) const;
+  /// The run of Empty bricks without triangles from `brick` on (no hit pending), face to face
+  /// inside blocks that are not empty, without the walker: the t at which the ray leaves the
+  /// last, as the walker finds it brick by brick. `lastBrick` becomes the last brick's id.
+  double crossEmptyBricks(RayState& s, CellIndex brick, std::size_t& lastBrick) const;
   /// One sample (midpoint `mid`, length `len`): classify = transfer function and shading, its
   /// colour and opacity; composite = onto the ray; addSample = both.
   struct SampleLight;

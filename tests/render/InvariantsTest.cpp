@@ -348,6 +348,79 @@ TEST(Invariants, BrickRunsGiveTheImageOfTheWalkBrickByBrick) {
   EXPECT_GT(edgeRuns, 20u);  // (1, 0.31, 0.17) crosses faces only: its runs go on
 }
 
+// Runs of Empty bricks (RayIntegrator::crossEmptyBricks): past a thin shell the rays cross many
+// Empty bricks of blocks the shell keeps from being empty, face to face without the walker.
+// A shell of radius 12 in a 40^3-cell lattice (one coarse block: it is never empty), a small
+// sphere's triangles inside it (bricks with triangles end a run), rays from outside and from
+// inside, through brick edges and corners (ties: the walker takes over) and 1e6 from the
+// origin: the image and the walk steps the walker gives brick by brick.
+TEST(Invariants, EmptyBrickRunsGiveTheImageOfTheWalkBrickByBrick) {
+  std::uint64_t inRuns = 0;
+  for (const double shift : {0.0, 1e6}) {
+    SceneFixture f;
+    std::vector<double> nodes;
+    for (int i = 0; i <= 40; ++i) nodes.push_back(shift + i);
+    const Vec3 centre{shift + 20.0, shift + 20.0, shift + 20.0};
+    f.setField(Lattice(nodes, nodes, nodes), [centre](const Vec3& p) {
+      const double r = length(p - centre), u = (r - 12.0) / 2.0;
+      return std::abs(u) < 1.0 ? 0.8 * (1 - u * u) * (1 - u * u) : 0.0;
+    });
+    TransferFunctionDesc d;
+    d.points = {
+        {0.0, {0, 0, 1}, 0.0f}, {0.05, {0, 0, 1}, 0.0f}, {0.3, {0, 1, 0}, 0.2f}, {0.8, {1, 0, 0}, 0.6f}};
+    d.unitLength = 1.0;
+    f.scene.transferFunction = TransferFunction(d);
+    f.scene.volumeShading.enabled = true;
+    f.scene.lighting.lights = {{normalize(Vec3{1, 2, 3}), {1, 1, 1}}};
+    f.surfaces.addObject(sphereMesh(centre + Vec3{3.0, -2.0, 1.0}, 2.5, 10, 14),
+                         flatMaterial({0.9f, 0.6f, 0.3f}, false), true, "sphere");
+    f.settings.width = 32;
+    f.settings.height = 24;
+    f.settings.step = 0.7;
+    f.finish();
+    RenderSettings walk = f.settings;
+    walk.brickRuns = false;
+    const RayIntegrator withRuns(f.scene, f.settings), withWalk(f.scene, walk);
+    CameraDesc outside;
+    outside.position = centre + Vec3{-30.0, 21.0, 35.0};
+    outside.lookAt = centre;
+    outside.fovYDegrees = 50;
+    CameraDesc inside = outside;
+    inside.position = centre + Vec3{-4.0, 3.0, 2.0};
+    inside.fovYDegrees = 90;
+    for (const CameraDesc& cam : {outside, inside}) {
+      EXPECT_TRUE(bitIdentical(renderImage(f.scene, cam, f.settings), renderImage(f.scene, cam, walk)))
+          << "shift " << shift;
+      const Camera camera(cam, f.settings.width, f.settings.height);
+      RayScratch a, b;
+      for (int y = 0; y < f.settings.height; y += 2)
+        for (int x = 0; x < f.settings.width; x += 2) {
+          Vec3 o, dir;
+          camera.ray(x + 0.5, y + 0.5, o, dir);
+          withRuns.trace(o, dir, 0, a);
+          withWalk.trace(o, dir, 0, b);
+        }
+      EXPECT_EQ(a.cellsVisited, b.cellsVisited) << "shift " << shift;
+      EXPECT_EQ(b.emptyBricksInRuns, 0u);
+      inRuns += a.emptyBricksInRuns;
+    }
+    // Along (1, 1, 0) and (1, 1, 1) from voxel-centre offsets the ray meets brick edges and
+    // corners at tied plane times.
+    for (const Vec3& dir : {Vec3{1, 1, 0}, Vec3{1, 1, 1}, Vec3{-1, 1, 0}, Vec3{1, 0.31, 0.17}})
+      for (double z : {0.5, 8.0, 20.5}) {
+        const Vec3 o = Vec3{dir.x < 0 ? 39.5 : 0.5, 0.5, dir.z > 0 ? 0.5 : z} + Vec3{shift, shift, shift};
+        RayScratch a, b;
+        const RayResult ra = withRuns.trace(o, normalize(dir), 0, a),
+                        rb = withWalk.trace(o, normalize(dir), 0, b);
+        EXPECT_EQ(std::memcmp(&ra.color, &rb.color, sizeof ra.color), 0)
+            << dir.x << " " << dir.y << " " << dir.z << " z " << z << " shift " << shift;
+        EXPECT_EQ(a.cellsVisited, b.cellsVisited);
+        inRuns += a.emptyBricksInRuns;
+      }
+  }
+  EXPECT_GT(inRuns, 200u);
+}
+
 // The brick sampler's own skip (VolumeMarch.cpp, marchBrick): at steps of at most half a cell,
 // the cells of a visible Full brick whose corners cannot be visible are skipped. A thin
 // spherical shell on a dense 32^3-cell grid puts most cells of the bricks it crosses outside
