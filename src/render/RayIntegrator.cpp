@@ -168,35 +168,55 @@ void RayIntegrator::shadeHit(RayState& s, const SurfaceHit& h) const {
   if (alpha >= 1.0f || s.transmittance <= 1.0 - double(m_settings.terminationOpacity)) s.done = true;
 }
 
-double RayIntegrator::brickExit(const RayState& s, const CellIndex& vc, int size, int* exitAxis) const {
-  const IndexGrid& grid = m_scene.accel->grid;
+namespace {
+// The first of the three exit planes a ray meets, at plane times ta (+inf on an axis the ray is
+// parallel to): its t, and its axis, -1 when another axis ties it (an edge or a corner).
+double nearestPlane(const double ta[3], int& axis) {
   double t = kInf;
-  int axis = -1;
   bool tie = false;
+  axis = -1;
   for (int a = 0; a < 3; ++a) {
-    const std::size_t ax = std::size_t(a);
-    if (s.dir[ax] == 0.0) continue;
-    const int lo = (vc[ax] / size) * size;
-    const int hi = std::min(lo + size, grid.volumeCells[ax]);
-    const int node = (s.dir[ax] > 0 ? hi : lo) + grid.volumeOffset[ax];
-    const double ta = (grid.lattice.coord(a, node) - s.origin[ax]) / s.dir[ax];
-    if (ta < t) {
-      t = ta;
+    if (ta[a] < t) {
+      t = ta[a];
       axis = a;
       tie = false;
-    } else if (ta == t) {
+    } else if (ta[a] == t && ta[a] < kInf) {
       tie = true;
     }
   }
-  if (exitAxis) *exitAxis = tie ? -1 : axis;
+  if (tie) axis = -1;
+  return t;
+}
+}  // namespace
+
+double RayIntegrator::brickPlaneT(const RayState& s, int a, int first, int size) const {
+  const IndexGrid& grid = m_scene.accel->grid;
+  const std::size_t ax = std::size_t(a);
+  const int hi = std::min(first + size, grid.volumeCells[ax]);
+  const int node = (s.dir[ax] > 0 ? hi : first) + grid.volumeOffset[ax];
+  return (grid.lattice.coord(a, node) - s.origin[ax]) / s.dir[ax];
+}
+
+double RayIntegrator::brickExit(const RayState& s, const CellIndex& vc, int size, int* exitAxis) const {
+  double ta[3];
+  for (int a = 0; a < 3; ++a)
+    ta[a] = s.dir[std::size_t(a)] == 0.0 ? kInf : brickPlaneT(s, a, (vc[std::size_t(a)] / size) * size, size);
+  int axis = -1;
+  const double t = nearestPlane(ta, axis);
+  if (exitAxis) *exitAxis = axis;
   return t;
 }
 
 double RayIntegrator::crossEmptyBricks(RayState& s, CellIndex brick, std::size_t& lastBrick) const {
   constexpr int K = BrickTable::kSize;
+  // brickExit's plane times, kept per axis: a step changes one axis's brick, so one division
+  // per brick instead of three (the same division on the same operands, so the same t).
+  double ta[3];
+  for (int a = 0; a < 3; ++a)
+    ta[a] = s.dir[std::size_t(a)] == 0.0 ? kInf : brickPlaneT(s, a, brick[std::size_t(a)] * K, K);
   for (;;) {
     int axis = -1;
-    const double tExit = brickExit(s, {brick[0] * K, brick[1] * K, brick[2] * K}, K, &axis);
+    const double tExit = nearestPlane(ta, axis);
     // Through an edge or a corner the walker steps every tied axis at once; a hit held back
     // for merging may lie in the next brick: the walker decides both.
     if (axis < 0 || !m_settings.brickRuns || s.scratch->history.pending() != 0) return tExit;
@@ -214,6 +234,7 @@ double RayIntegrator::crossEmptyBricks(RayState& s, CellIndex brick, std::size_t
     ++s.scratch->emptyBricksInRuns;
     lastBrick = nextId;
     brick = next;
+    ta[axis] = brickPlaneT(s, axis, next[ax] * K, K);
   }
 }
 

@@ -110,6 +110,8 @@ class RayIntegrator {
   /// there (jumpTo) is in the next cell. `exitAxis`: the axis of the face it leaves by, -1 for
   /// an edge or a corner.
   double brickExit(const RayState& s, const CellIndex& vc, int size, int* exitAxis = nullptr) const;
+  /// The time of the plane by which the ray leaves, along axis a, the cells [first, first + size).
+  double brickPlaneT(const RayState& s, int a, int first, int size) const;
   /// The run of Empty bricks without triangles from `brick` on (no hit pending), face to face
   /// inside blocks that are not empty, without the walker: the t at which the ray leaves the
   /// last, as the walker finds it brick by brick. `lastBrick` becomes the last brick's id.
