@@ -168,9 +168,6 @@ void RayIntegrator::shadeHit(RayState& s, const SurfaceHit& h) const {
   if (alpha >= 1.0f || s.transmittance <= 1.0 - double(m_settings.terminationOpacity)) s.done = true;
 }
 
-namespace {
-// The first of the three exit planes a ray meets, at plane times ta (+inf on an axis the ray is
-// parallel to): its t, and its axis, -1 when another axis ties it (an edge or a corner).
 double nearestPlane(const double ta[3], int& axis) {
   double t = kInf;
   bool tie = false;
@@ -187,7 +184,6 @@ double nearestPlane(const double ta[3], int& axis) {
   if (tie) axis = -1;
   return t;
 }
-}  // namespace
 
 double RayIntegrator::brickPlaneT(const RayState& s, int a, int first, int size) const {
   const IndexGrid& grid = m_scene.accel->grid;

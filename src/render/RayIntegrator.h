@@ -144,6 +144,10 @@ class RayIntegrator {
   DenseNodes m_dense;                        ///< a dense volume's arrays (values null: sparse)
 };
 
+/// The first of the three exit planes a ray meets, at plane times ta (+inf on an axis the ray
+/// is parallel to): its t, and its axis, -1 when another axis ties it (an edge or a corner).
+double nearestPlane(const double ta[3], int& axis);
+
 /// The brick table the Lattice sampler uses for `scene` under `settings` (null where it uses
 /// none: no visible volume, CellPieces sampling, or a lattice over BrickTable::kMaxBricks).
 /// Build it once per frame into RenderScene::bricks so every view shares it.

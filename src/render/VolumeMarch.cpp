@@ -3,6 +3,7 @@
 // holds its midpoint. The corner data of a cell is loaded only when a midpoint falls in it.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "field/VolumeSampling.h"
 #include "render/BrickTable.h"
@@ -223,13 +224,20 @@ bool RayIntegrator::marchableBrick(const RayState& s, const CellIndex& b) const 
 double RayIntegrator::marchBricks(RayState& s, BrickNodes nodes, CellIndex brick, std::size_t brickId,
                                   CellIndex vc, double tIn, std::size_t& lastBrick) const {
   const IndexGrid& grid = m_scene.accel->grid;
+  constexpr int K = BrickTable::kSize;
+  // brickExit's plane times per axis: entering the next brick through a face changes one of
+  // them (one division per brick, not three; the same t).
+  double ta[3];
+  for (int a = 0; a < 3; ++a)
+    ta[a] = s.dir[std::size_t(a)] == 0.0 ? std::numeric_limits<double>::infinity()
+                                         : brickPlaneT(s, a, brick[std::size_t(a)] * K, K);
   for (;;) {
     CellIndex first{}, end{};
     brickCells(brick, grid, first, end);
     if (brickId != lastBrick) closeAt(s, tIn);  // the cut at the brick face
     lastBrick = brickId;
     int axis = -1;
-    const double tExit = brickExit(s, vc, BrickTable::kSize, &axis);
+    const double tExit = nearestPlane(ta, axis);
     if (std::isnan(s.pend) && tExit > std::max(tIn, s.tStart)) s.pend = std::max(tIn, s.tStart);
     if (!std::isnan(s.pend)) marchBrick(s, nodes, first, end, vc, tExit);
     // On into the next brick without the walker while that is one more such brick entered
@@ -253,6 +261,7 @@ double RayIntegrator::marchBricks(RayState& s, BrickNodes nodes, CellIndex brick
     brick = next;
     brickId = nextId;
     tIn = tExit;
+    ta[ax] = brickPlaneT(s, axis, next[ax] * K, K);
   }
 }
 
