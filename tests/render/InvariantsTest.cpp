@@ -245,6 +245,33 @@ TEST(Invariants, InvisibleCellsAreCrossedAtOnceWithTheSameImage) {
   }
 }
 
+// Rays along (1, 1, 0), (1, 1, 1), (-1, 1, 0) and (1, 0.31, 0.17) from voxel-centre offsets of
+// a uniform lattice of `cells` unit cells starting at `shift`: the first three meet brick edges
+// and corners at tied plane times. Each must give the bits and walk steps with runs that it
+// gives without (alpha above `minAlpha`); returns the bricks the runs crossed.
+struct RunCounts {
+  std::uint64_t full = 0, empty = 0;
+};
+RunCounts tieRaysMatchTheWalk(const RayIntegrator& withRuns, const RayIntegrator& withWalk, int cells,
+                              double shift, std::initializer_list<double> zs, float minAlpha) {
+  RunCounts runs;
+  const double far = cells - 0.5;
+  for (const Vec3& dir : {Vec3{1, 1, 0}, Vec3{1, 1, 1}, Vec3{-1, 1, 0}, Vec3{1, 0.31, 0.17}})
+    for (const double z : zs) {
+      const Vec3 o = Vec3{dir.x < 0 ? far : 0.5, 0.5, dir.z > 0 ? 0.5 : z} + Vec3{shift, shift, shift};
+      RayScratch a, b;
+      const RayResult ra = withRuns.trace(o, normalize(dir), 0, a),
+                      rb = withWalk.trace(o, normalize(dir), 0, b);
+      EXPECT_EQ(std::memcmp(&ra.color, &rb.color, sizeof ra.color), 0)
+          << dir.x << " " << dir.y << " " << dir.z << " z " << z << " shift " << shift;
+      EXPECT_EQ(a.cellsVisited, b.cellsVisited);
+      EXPECT_GE(ra.color.a, minAlpha);
+      runs.full += a.bricksInRuns;
+      runs.empty += a.emptyBricksInRuns;
+    }
+  return runs;
+}
+
 // Runs of Full bricks (RayIntegrator::marchBricks): the brick sampler goes on into the next brick
 // through the face the ray leaves by, without the walker. Where the run ends (a brick with
 // triangles, a Partial or Empty one, the lattice's edge, a ray through an edge or corner of a
@@ -332,18 +359,7 @@ TEST(Invariants, BrickRunsGiveTheImageOfTheWalkBrickByBrick) {
     RenderSettings walk = f.settings;
     walk.brickRuns = false;
     const RayIntegrator withWalk(f.scene, walk);
-    for (const Vec3& dir : {Vec3{1, 1, 0}, Vec3{1, 1, 1}, Vec3{-1, 1, 0}, Vec3{1, 0.31, 0.17}})
-      for (double z : {0.5, 3.25, 8.5}) {
-        const Vec3 o = Vec3{dir.x < 0 ? 31.5 : 0.5, 0.5, dir.z > 0 ? 0.5 : z} + Vec3{shift, shift, shift};
-        RayScratch a, b;
-        const RayResult ra = withRuns.trace(o, normalize(dir), 0, a),
-                        rb = withWalk.trace(o, normalize(dir), 0, b);
-        EXPECT_EQ(std::memcmp(&ra.color, &rb.color, sizeof ra.color), 0)
-            << dir.x << " " << dir.y << " " << dir.z << " z " << z << " shift " << shift;
-        EXPECT_EQ(a.cellsVisited, b.cellsVisited);
-        EXPECT_GT(ra.color.a, 0.1f);
-        edgeRuns += a.bricksInRuns;
-      }
+    edgeRuns += tieRaysMatchTheWalk(withRuns, withWalk, 32, shift, {0.5, 3.25, 8.5}, 0.1f).full;
   }
   EXPECT_GT(edgeRuns, 20u);  // (1, 0.31, 0.17) crosses faces only: its runs go on
 }
@@ -406,17 +422,7 @@ TEST(Invariants, EmptyBrickRunsGiveTheImageOfTheWalkBrickByBrick) {
     }
     // Along (1, 1, 0) and (1, 1, 1) from voxel-centre offsets the ray meets brick edges and
     // corners at tied plane times.
-    for (const Vec3& dir : {Vec3{1, 1, 0}, Vec3{1, 1, 1}, Vec3{-1, 1, 0}, Vec3{1, 0.31, 0.17}})
-      for (double z : {0.5, 8.0, 20.5}) {
-        const Vec3 o = Vec3{dir.x < 0 ? 39.5 : 0.5, 0.5, dir.z > 0 ? 0.5 : z} + Vec3{shift, shift, shift};
-        RayScratch a, b;
-        const RayResult ra = withRuns.trace(o, normalize(dir), 0, a),
-                        rb = withWalk.trace(o, normalize(dir), 0, b);
-        EXPECT_EQ(std::memcmp(&ra.color, &rb.color, sizeof ra.color), 0)
-            << dir.x << " " << dir.y << " " << dir.z << " z " << z << " shift " << shift;
-        EXPECT_EQ(a.cellsVisited, b.cellsVisited);
-        inRuns += a.emptyBricksInRuns;
-      }
+    inRuns += tieRaysMatchTheWalk(withRuns, withWalk, 40, shift, {0.5, 8.0, 20.5}, 0.0f).empty;
   }
   EXPECT_GT(inRuns, 200u);
 }
