@@ -414,50 +414,55 @@ int main(int argc, char** argv) try {
       const auto shArgs = voxsurfArgs(voxsurfBin, sceneSh, size.w, size.h, opt.step, opt.threads);
 
       // Equal error: the ladders at a small size, before the processes that time their result.
-      if (runVdb && opt.errorWidth > 0) {
-        progress(tag + ": equal-error ladders");
-        Size es;
-        es.w = std::min(opt.errorWidth, size.w);
-        es.h = std::max(1, int(std::lround(double(size.h) * es.w / size.w)));
-        row.errorSize = es;
-        VdbRenderJob lj = vj;
-        lj.width = es.w;
-        lj.height = es.h;
-        auto vdbAt = [&](double step) {
-          lj.step = step;
-          lj.outExr = work / "images" / (tag + ".ladder.vdb_render." + fmt("%g", step) + ".exr");
-          const auto args = vdbRenderArgs(lj);
-          commands.add(shellLine(args));
-          const ProcessResult p = runProcess(args, work / "logs" / (tag + ".ladder.vdb_render.log"));
-          if (p.exitCode != 0)
-            throw RenderError("vdb_render failed on the ladder (exit " + std::to_string(p.exitCode) + "):\n" +
-                              p.output);
-          return readExr(lj.outExr).image;
-        };
-        std::vector<double> steps;
-        std::vector<Image> images;
-        for (const double k : kVdbRungs) {
-          steps.push_back(k * opt.step);
-          images.push_back(vdbAt(k * opt.step));
-        }
-        const double refStep = opt.step / kReferenceDivisor;
-        row.vdbLadder = ladderAgainst(steps, images, vdbAt(refStep), refStep);
-        const double target = row.vdbLadder->rungs.front().error.rmse;
-        for (const bool shaded : {false, true}) {
-          const VoxsurfInProcess in(sceneFor(file, es, shaded));
-          RenderStats st;
-          steps.clear();
-          images.clear();
-          for (const double k : kVoxsurfRungs) {
+      if (runVdb && opt.errorWidth > 0) try {
+          progress(tag + ": equal-error ladders");
+          Size es;
+          es.w = std::min(opt.errorWidth, size.w);
+          es.h = std::max(1, int(std::lround(double(size.h) * es.w / size.w)));
+          row.errorSize = es;
+          VdbRenderJob lj = vj;
+          lj.width = es.w;
+          lj.height = es.h;
+          auto vdbAt = [&](double step) {
+            lj.step = step;
+            lj.outExr = work / "images" / (tag + ".ladder.vdb_render." + fmt("%g", step) + ".exr");
+            const auto args = vdbRenderArgs(lj);
+            commands.add(shellLine(args));
+            const ProcessResult p = runProcess(args, work / "logs" / (tag + ".ladder.vdb_render.log"));
+            if (p.exitCode != 0)
+              throw RenderError("vdb_render failed on the ladder (exit " + std::to_string(p.exitCode) +
+                                "):\n" + p.output);
+            return readExr(lj.outExr).image;
+          };
+          std::vector<double> steps;
+          std::vector<Image> images;
+          for (const double k : kVdbRungs) {
             steps.push_back(k * opt.step);
-            images.push_back(in.render(es.w, es.h, k * opt.step, opt.threads, st));
+            images.push_back(vdbAt(k * opt.step));
           }
-          Ladder l = ladderAgainst(steps, images, in.render(es.w, es.h, refStep, opt.threads, st), refStep);
-          const Rung* eq = coarsestWithin(l, target);
-          (shaded ? row.eqStepSh : row.eqStepUn) = eq ? eq->step : 0;
-          (shaded ? row.shLadder : row.unLadder) = std::move(l);
+          const double refStep = opt.step / kReferenceDivisor;
+          row.vdbLadder = ladderAgainst(steps, images, vdbAt(refStep), refStep);
+          const double target = row.vdbLadder->rungs.front().error.rmse;
+          for (const bool shaded : {false, true}) {
+            const VoxsurfInProcess in(sceneFor(file, es, shaded));
+            RenderStats st;
+            steps.clear();
+            images.clear();
+            for (const double k : kVoxsurfRungs) {
+              steps.push_back(k * opt.step);
+              images.push_back(in.render(es.w, es.h, k * opt.step, opt.threads, st));
+            }
+            Ladder l = ladderAgainst(steps, images, in.render(es.w, es.h, refStep, opt.threads, st), refStep);
+            const Rung* eq = coarsestWithin(l, target);
+            (shaded ? row.eqStepSh : row.eqStepUn) = eq ? eq->step : 0;
+            (shaded ? row.shLadder : row.unLadder) = std::move(l);
+          }
+        } catch (const RenderError& e) {  // a renderer failed on a rung: no equal-error row here
+          std::cerr << e.what() << "\n";
+          failed = true;
+          row.vdbLadder.reset();
+          row.eqStepUn = row.eqStepSh = 0;
         }
-      }
       const auto eqUnArgs = voxsurfArgs(voxsurfBin, sceneUn, size.w, size.h, row.eqStepUn, opt.threads);
       const auto eqShArgs = voxsurfArgs(voxsurfBin, sceneSh, size.w, size.h, row.eqStepSh, opt.threads);
 
