@@ -193,10 +193,14 @@ double RayIntegrator::brickPlaneT(const RayState& s, int a, int first, int size)
   return (grid.lattice.coord(a, node) - s.origin[ax]) / s.dir[ax];
 }
 
+void RayIntegrator::exitPlaneTimes(const RayState& s, const CellIndex& block, int size, double ta[3]) const {
+  for (int a = 0; a < 3; ++a)
+    ta[a] = s.dir[std::size_t(a)] == 0.0 ? kInf : brickPlaneT(s, a, block[std::size_t(a)] * size, size);
+}
+
 double RayIntegrator::brickExit(const RayState& s, const CellIndex& vc, int size, int* exitAxis) const {
   double ta[3];
-  for (int a = 0; a < 3; ++a)
-    ta[a] = s.dir[std::size_t(a)] == 0.0 ? kInf : brickPlaneT(s, a, (vc[std::size_t(a)] / size) * size, size);
+  exitPlaneTimes(s, {vc[0] / size, vc[1] / size, vc[2] / size}, size, ta);
   int axis = -1;
   const double t = nearestPlane(ta, axis);
   if (exitAxis) *exitAxis = axis;
@@ -208,8 +212,7 @@ double RayIntegrator::crossEmptyBricks(RayState& s, CellIndex brick, std::size_t
   // brickExit's plane times, kept per axis: a step changes one axis's brick, so one division
   // per brick instead of three (the same division on the same operands, so the same t).
   double ta[3];
-  for (int a = 0; a < 3; ++a)
-    ta[a] = s.dir[std::size_t(a)] == 0.0 ? kInf : brickPlaneT(s, a, brick[std::size_t(a)] * K, K);
+  exitPlaneTimes(s, brick, K, ta);
   for (;;) {
     int axis = -1;
     const double tExit = nearestPlane(ta, axis);

@@ -112,6 +112,9 @@ class RayIntegrator {
   double brickExit(const RayState& s, const CellIndex& vc, int size, int* exitAxis = nullptr) const;
   /// The time of the plane by which the ray leaves, along axis a, the cells [first, first + size).
   double brickPlaneT(const RayState& s, int a, int first, int size) const;
+  /// brickPlaneT on the three axes for block `block` of size^3 cells (+inf where the ray is
+  /// parallel to an axis): nearestPlane's input.
+  void exitPlaneTimes(const RayState& s, const CellIndex& block, int size, double ta[3]) const;
   /// The run of Empty bricks without triangles from `brick` on (no hit pending), face to face
   /// inside blocks that are not empty, without the walker: the t at which the ray leaves the
   /// last, as the walker finds it brick by brick. `lastBrick` becomes the last brick's id.

@@ -3,7 +3,6 @@
 // holds its midpoint. The corner data of a cell is loaded only when a midpoint falls in it.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "field/VolumeSampling.h"
 #include "render/BrickTable.h"
@@ -228,9 +227,7 @@ double RayIntegrator::marchBricks(RayState& s, BrickNodes nodes, CellIndex brick
   // brickExit's plane times per axis: entering the next brick through a face changes one of
   // them (one division per brick, not three; the same t).
   double ta[3];
-  for (int a = 0; a < 3; ++a)
-    ta[a] = s.dir[std::size_t(a)] == 0.0 ? std::numeric_limits<double>::infinity()
-                                         : brickPlaneT(s, a, brick[std::size_t(a)] * K, K);
+  exitPlaneTimes(s, brick, K, ta);
   for (;;) {
     CellIndex first{}, end{};
     brickCells(brick, grid, first, end);
