@@ -10,7 +10,7 @@ namespace voxsurf {
 namespace {
 // Storage for `bytes` that is never initialised, in 2 MiB-aligned huge pages where the kernel
 // gives them (transparent huge pages on madvise): the slots a render fills are scattered over
-// 12 MB of values and 36 MB of gradients per thread, and with 4 KiB pages their first touch
+// 12 MB of values and 48 MB of shaded nodes per thread, and with 4 KiB pages their first touch
 // cost a page fault each, 9 % of a shaded shell render on this virtual machine.
 void* allocateSlots(std::size_t bytes) {
   constexpr std::size_t kHuge = std::size_t(1) << 21;
@@ -37,8 +37,10 @@ bool BrickNodeCache::get(const Volume& volume, VolumeAccessor* accessor, std::si
     m_slots.resize(kSlots);
     m_values.reset(static_cast<float*>(allocateSlots(sizeof(float) * std::size_t(kSlots) * kNodes)));
   }
-  if (withGradient && !m_gradients) {
-    m_gradients.reset(static_cast<Vec3f*>(allocateSlots(sizeof(Vec3f) * std::size_t(kSlots) * kNodes)));
+  if (withGradient && !m_shaded) {
+    m_shaded.reset(
+        static_cast<ShadedNode*>(allocateSlots(sizeof(ShadedNode) * std::size_t(kSlots) * kNodes)));
+    m_fillGradients.resize(kNodes);
   }
   // Fibonacci hashing: brick ids of a ray's neighbours differ by powers of two (the brick
   // counts), which a plain modulo would send to one slot.
@@ -46,17 +48,23 @@ bool BrickNodeCache::get(const Volume& volume, VolumeAccessor* accessor, std::si
   static_assert(kSlots == 4096, "the hash takes 12 bits");
   Slot& slot = m_slots[s];
   float* values = m_values.get() + s * kNodes;
-  Vec3f* gradients = withGradient ? m_gradients.get() + s * kNodes : nullptr;
+  ShadedNode* shaded = withGradient ? m_shaded.get() + s * kNodes : nullptr;
   if (slot.brick != brickId || (withGradient && !slot.gradients)) {
     ++fills;
     const CellIndex count{cells[0] + 1, cells[1] + 1, cells[2] + 1};
     slot.brick = brickId;
     slot.gradients = withGradient;
-    slot.data = volume.loadNodes(first, count, values, gradients, accessor);
+    slot.data =
+        volume.loadNodes(first, count, values, withGradient ? m_fillGradients.data() : nullptr, accessor);
+    if (withGradient && slot.data) {
+      const Vec3f* g = m_fillGradients.data();
+      const int n = count[0] * count[1] * count[2];
+      for (int i = 0; i < n; ++i) shaded[i] = ShadedNode{g[i].x, g[i].y, g[i].z, values[i]};
+    }
   }
   if (!slot.data) return false;
   out.values = values;
-  out.gradients = gradients;
+  out.shaded = shaded;
   out.strideY = cells[0] + 1;
   out.strideZ = out.strideY * (cells[1] + 1);
   out.base = first;

@@ -1,9 +1,9 @@
 #pragma once
 // The node data of whole bricks (BrickTable.h) for the brick sampler of RayIntegrator: a ray in a
 // Full brick without triangles samples the brick's nodes directly instead of walking its cells.
-// Dense volumes hand out their own arrays (Volume::denseNodes); the others fill a per-thread,
-// direct-mapped cache of bricks through Volume::loadNodes, so the rays of a tile, which cross
-// the same bricks, load each brick once.
+// Dense volumes hand out their own value array (Volume::denseNodes) where no gradient is needed;
+// otherwise a per-thread, direct-mapped cache of bricks is filled through Volume::loadNodes, so
+// the rays of a tile, which cross the same bricks, load each brick once.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -11,13 +11,15 @@
 #include <vector>
 
 #include "field/Volume.h"
+#include "render/CornerBlend.h"
 
 namespace voxsurf {
 
-/// Node (i, j, k) of the volume is at values[(i - base0) + strideY (j - base1) + strideZ (k - base2)].
+/// Node (i, j, k) of the volume is at values[(i - base0) + strideY (j - base1) + strideZ (k - base2)],
+/// and at shaded[...] with its gradient when one was asked for.
 struct BrickNodes {
   const float* values = nullptr;
-  const Vec3f* gradients = nullptr;  ///< null unless asked for
+  const ShadedNode* shaded = nullptr;  ///< null unless gradients were asked for
   std::ptrdiff_t strideY = 0, strideZ = 0;
   CellIndex base{};
 };
@@ -26,11 +28,12 @@ class BrickNodeCache {
  public:
   /// A tile's rays cross ~50-150 bricks of a dense volume, and the tiles after it (in Hilbert
   /// order, Renderer.cpp) most of them again, a thin shell's grazing rays many more. 4096
-  /// slots (2.9 KB of values each, 8.7 KB more with gradients) keep them: on the peer bench's
-  /// shell, 1024 direct-mapped slots loaded each brick 4 times, 4096 slots 1.1 times. The
-  /// storage is left uninitialised, so only the slots a render fills take memory, and it is
-  /// in 2 MiB transparent huge pages where the kernel gives them (BrickNodeCache.cpp), so
-  /// memory is taken 2 MiB at a time: at most 12 MB of values and 36 MB of gradients per thread.
+  /// slots (2.9 KB of values each, 11.7 KB more of ShadedNode with gradients) keep them: on the
+  /// peer bench's shell, 1024 direct-mapped slots loaded each brick 4 times, 4096 slots 1.1
+  /// times. The storage is left uninitialised, so only the slots a render fills take memory,
+  /// and it is in 2 MiB transparent huge pages where the kernel gives them
+  /// (BrickNodeCache.cpp), so memory is taken 2 MiB at a time: at most 12 MB of values and
+  /// 48 MB of shaded nodes per thread.
   static constexpr int kSlots = 4096;
   static constexpr int kNodesPerAxis = 9;  // BrickTable::kSize + 1
   static constexpr int kNodes = kNodesPerAxis * kNodesPerAxis * kNodesPerAxis;
@@ -59,9 +62,11 @@ class BrickNodeCache {
   std::uint64_t m_owner = 0;  ///< Volume::uid() of the volume the slots hold (0: none)
   std::vector<Slot> m_slots;
   // kSlots * kNodes each, from aligned_alloc so nothing is written before a fill (float and
-  // Vec3f are implicit-lifetime types); the gradients are allocated on the first gradient fill.
+  // ShadedNode are implicit-lifetime types); the shaded nodes are allocated on the first
+  // gradient fill.
   std::unique_ptr<float[], Free> m_values;
-  std::unique_ptr<Vec3f[], Free> m_gradients;
+  std::unique_ptr<ShadedNode[], Free> m_shaded;
+  std::vector<Vec3f> m_fillGradients;  ///< one brick's gradients, from loadNodes to m_shaded
 };
 
 }  // namespace voxsurf

@@ -94,6 +94,8 @@ class RayIntegrator {
   void march(RayState& s, double a, double b, bool close) const;
   void closeAt(RayState& s, double t) const;
   void samplePiece(RayState& s, double p0, double p1) const;
+  /// The weights of the ray point at `mid` in volume cell vc, as the brick sampler computes them.
+  CellWeights cellWeights(const RayState& s, const CellIndex& vc, double mid) const;
   /// Brick sampler: the pieces of [pend, b] (closed at b) inside the brick of cells [lo, hi),
   /// starting the cell search at `cell`, which is left at the cell of the last sample.
   void marchBrick(RayState& s, const BrickNodes& nodes, const CellIndex& lo, const CellIndex& hi,

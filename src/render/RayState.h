@@ -3,9 +3,8 @@
 // VolumeMarch.cpp: the Lattice sampler). Internal to the render module.
 #include <cmath>
 #include <limits>
-#include <optional>
 
-#include "field/CellRaySampler.h"
+#include "render/CornerBlend.h"
 #include "render/RayIntegrator.h"
 
 namespace voxsurf {
@@ -17,10 +16,11 @@ struct RayIntegrator::MarchCell {
   CellIndex vc{};           ///< volume cell
   bool volumeCell = false;  ///< a volume cell whose brick may be visible (else samples are 0)
   bool loaded = false, active = false;
+  /// The corners (n = i + 2j + 4k), blended per sample as the brick sampler blends its nodes
+  /// (CornerBlend.h), so that either gives a piece the same bits: the values, and with
+  /// gradients the same records as the brick sampler's.
   CellData data;
-  /// The field along the ray in this cell (cubic in t), built at load: cheaper than a
-  /// trilinear blend per sample once a cell holds more than about one sample.
-  std::optional<CellRaySampler> field;
+  ShadedNode shaded[8];
 
   bool covers(double t) const { return t >= t0 && t <= t1; }
 };

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "field/VolumeSampling.h"
 #include "render/BrickTable.h"
 #include "render/RayState.h"
 #include "shading/StepOpacity.h"
@@ -12,9 +11,6 @@
 namespace voxsurf {
 
 namespace {
-// Two doubles in one SSE2 register (GCC's vector extension; lowered to scalar code on other
-// targets).
-typedef double Pair __attribute__((vector_size(16)));
 
 // The exact per-cell skip, as ActiveCells precomputes it: can any point of the trilinear cell
 // whose 8 corners are value(n), gradient(n) (n = 0..7) be visible? The values in the cell lie
@@ -75,6 +71,16 @@ __attribute__((always_inline)) inline void RayIntegrator::addSample(RayState& s,
                                                                     const Vec3f& grad, double len,
                                                                     double mid) const {
   composite(s, classify(s, value, grad, len, mid), mid);
+}
+
+CellWeights RayIntegrator::cellWeights(const RayState& s, const CellIndex& vc, double mid) const {
+  const Lattice& L = m_scene.volume->lattice();
+  CellWeights w;
+  for (int a = 0; a < 3; ++a) {
+    const std::size_t ax = std::size_t(a);
+    w.w[ax] = cellWeight(s.origin[ax], s.dir[ax], mid, L.coords(a).data(), m_invWidth[ax].data(), vc[ax]);
+  }
+  return w;
 }
 
 bool RayIntegrator::thinCell(const CellIndex& vc) const {
@@ -157,7 +163,12 @@ void RayIntegrator::loadMarchCell(RayState& s, MarchCell& c) const {
                                   m_scene.transferFunction, [&](int n) { return c.data.value[n]; },
                                   [&](int n) { return c.data.gradient[n]; }))
     return;
-  c.field.emplace(volume.lattice(), c.vc, c.data, s.origin, s.dir, c.t0, m_needGradient);
+  if (m_needGradient) {
+    for (int n = 0; n < 8; ++n) {
+      const Vec3f& g = c.data.gradient[n];
+      c.shaded[n] = ShadedNode{g.x, g.y, g.z, c.data.value[n]};
+    }
+  }
   c.active = true;
 }
 
@@ -173,14 +184,41 @@ void RayIntegrator::samplePiece(RayState& s, double p0, double p1) const {
     if (!c->loaded) loadMarchCell(s, *c);
     if (!c->active) return;  // skipped exactly: no value in the cell has opacity
     ++s.scratch->samples;
-    value = c->field->value(mid);
-    if (m_needGradient) grad = c->field->gradient(mid);
+    if (m_needGradient) {
+      const ShadedLanes q = blendShaded(c->shaded, 2, 4, cellWeights(s, c->vc, mid));
+      value = q[3];
+      grad = Vec3f{q[0], q[1], q[2]};
+    } else {
+      value = blendValues(c->data.value, 2, 4, cellWeights(s, c->vc, mid));
+    }
   } else {
-    // A corner-clipped cell behind the previous one: sampled directly.
+    // A corner-clipped cell behind the previous one: the cell that holds the midpoint, sampled
+    // from its corners in the brick sampler's arithmetic.
     ++s.scratch->samples;
-    if (!sampleVolumeAt(*m_scene.volume, s.origin + s.dir * mid, m_needGradient, value, grad,
-                        s.scratch->accessor.get()))
+    const Volume& volume = *m_scene.volume;
+    const Lattice& L = volume.lattice();
+    CellIndex vc{};
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t ax = std::size_t(a);
+      const int i = L.locate(a, s.origin[ax] + s.dir[ax] * mid);
+      if (i < 0 || i >= L.cellCount(a)) return;
+      vc[ax] = i;
+    }
+    CellData data;
+    VolumeAccessor* acc = s.scratch->accessor.get();
+    if (!(m_needGradient ? volume.loadCell(vc, data, acc) : volume.loadCellValues(vc, data.value, acc)))
       return;
+    const CellWeights w = cellWeights(s, vc, mid);
+    if (m_needGradient) {
+      ShadedNode corners[8];
+      for (int n = 0; n < 8; ++n)
+        corners[n] = ShadedNode{data.gradient[n].x, data.gradient[n].y, data.gradient[n].z, data.value[n]};
+      const ShadedLanes q = blendShaded(corners, 2, 4, w);
+      value = q[3];
+      grad = Vec3f{q[0], q[1], q[2]};
+    } else {
+      value = blendValues(data.value, 2, 4, w);
+    }
   }
   addSample(s, value, grad, len, mid);
 }
@@ -197,9 +235,11 @@ void brickCells(const CellIndex& brick, const IndexGrid& grid, CellIndex& first,
 
 bool RayIntegrator::brickNodes(RayScratch& scratch, std::size_t brickId, const CellIndex& brick,
                                BrickNodes& out) const {
-  if (m_dense.values) {  // a dense volume's own arrays: nothing to load
+  if (m_dense.values && !m_needGradient) {  // a dense volume's own values: nothing to load
+    // (With gradients, the cache's ShadedNode records, one load per corner, cost less than the
+    // dense arrays' separate values and gradients, fills included: 3 % of a shaded fog.vtk.)
     out.values = m_dense.values;
-    out.gradients = m_dense.gradients;
+    out.shaded = nullptr;
     out.strideY = m_dense.strideY;
     out.strideZ = m_dense.strideZ;
     out.base = CellIndex{0, 0, 0};
@@ -296,19 +336,11 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
       while (i + 1 < hi[a] && p >= c[i + 1]) ++i;
       while (i > lo[a] && p < c[i]) --i;
       cell[a] = i;
-      return std::clamp((p - c[i]) * inv[a][i], 0.0, 1.0);
+      return cellWeight(o[a], d[a], mid, c, inv[a], i);  // p again: the compiler keeps it
     };
     const double u = weight(0), vv = weight(1), ww = weight(2);
     const std::ptrdiff_t n0 =
         (cell[0] - nodes.base[0]) + sy * (cell[1] - nodes.base[1]) + sz * (cell[2] - nodes.base[2]);
-    // The trilinear blend of the cell's 8 corners, corner(n) for node n0 + n: x, then y, then z.
-    const auto blend = [&](auto corner) __attribute__((always_inline)) {
-      const auto c00 = corner(0) * (1 - u) + corner(1) * u;
-      const auto c10 = corner(sy) * (1 - u) + corner(sy + 1) * u;
-      const auto c01 = corner(sz) * (1 - u) + corner(sz + 1) * u;
-      const auto c11 = corner(sy + sz) * (1 - u) + corner(sy + sz + 1) * u;
-      return (c00 * (1 - vv) + c10 * vv) * (1 - ww) + (c01 * (1 - vv) + c11 * vv) * ww;
-    };
     const float* vn = v + n0;
     if (cellCheck) {
       if (n0 != checkedCell) {
@@ -316,21 +348,20 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
         const std::ptrdiff_t corner[8] = {0, 1, sy, sy + 1, sz, sz + 1, sy + sz, sy + sz + 1};
         checkedVisible = cornersMayBeVisible(
             m_scene.transferFunction, [&](int c) { return vn[corner[c]]; },
-            [&](int c) { return nodes.gradients[n0 + corner[c]]; });
+            [&](int c) {
+              const ShadedNode& g = nodes.shaded[n0 + corner[c]];
+              return Vec3f{g.gx, g.gy, g.gz};
+            });
       }
       if (!checkedVisible) return false;
     }
     if (m_needGradient) {
-      // Two lanes at a time (GCC vector types: SSE2 on x86-64, plain code elsewhere): the value
-      // with the gradient's z, then its x and y. Each lane does the scalar blend's operations in
-      // its order, so the result is the same to the bit, in half the instructions.
-      const Vec3f* gn = nodes.gradients + n0;
-      const Pair vz = blend([&](std::ptrdiff_t n) { return Pair{double(vn[n]), double(gn[n].z)}; });
-      const Pair xy = blend([&](std::ptrdiff_t n) { return Pair{double(gn[n].x), double(gn[n].y)}; });
-      value = float(vz[0]);
-      grad = Vec3f{float(xy[0]), float(xy[1]), float(vz[1])};
+      // Value and gradient together, as the cell-by-cell march blends them (CornerBlend.h).
+      const ShadedLanes q = blendShaded(nodes.shaded + n0, sy, sz, CellWeights{{u, vv, ww}});
+      value = q[3];
+      grad = Vec3f{q[0], q[1], q[2]};
     } else {
-      value = float(blend([&](std::ptrdiff_t n) { return double(vn[n]); }));
+      value = blendValues(vn, sy, sz, CellWeights{{u, vv, ww}});
     }
     return true;
   };

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <memory>
 
 #include "TestScene.h"
 
@@ -89,6 +90,69 @@ TEST(Invariants, IndexBuildersAndBruteForceGiveIdenticalImages) {
   EXPECT_TRUE(bitIdentical(a, b));
   EXPECT_TRUE(bitIdentical(a, c));
   EXPECT_LE(exact.accel.index.stats().entries, minmax.accel.index.stats().entries);
+}
+
+// The brick sampler (Full bricks without triangles), the cell-by-cell march (the other bricks)
+// and its direct samples behind a clipped corner blend a piece's corners in one arithmetic
+// (render/CornerBlend.h). Without an index every cell lists every triangle, so the brick
+// sampler takes no piece: the image must still be the same to the bit. A graded grid of
+// 4 x 4 x 3 bricks, a field that fills them, a small solid in one corner brick, so most pieces
+// are the brick sampler's with the index; shaded (specular), shaded with iso contours, and
+// unshaded. Before the shared blend, 26 of the 3072 pixels differed in their last bits (a
+// sample behind a clipped corner went through another formula); with the float blend in the
+// brick sampler alone, 166.
+TEST(Invariants, EveryRouteSamplesAPieceAlike) {
+  for (int variant = 0; variant < 3; ++variant) {
+    const bool iso = variant == 1, shaded = variant < 2;
+    auto make = [&](IndexBuilder builder) {
+      auto f = std::make_unique<SceneFixture>();
+      f->setField(Lattice(stretched(0, 4, 32, 1.5), stretched(0, 3, 30, 2.0), stretched(0, 2, 20, 1.0)),
+                  [](const Vec3& p) {
+                    return 0.6 * std::exp(-dot(p - Vec3{2, 1.5, 1}, p - Vec3{2, 1.5, 1}) / 2.0) +
+                           0.1 * std::sin(3 * p.x) * std::cos(2 * p.y + p.z) + 0.25;
+                  });
+      TransferFunctionDesc d;
+      d.points = {{0.0, {0, 0, 1}, 0.05f}, {0.5, {0, 1, 0}, 0.3f}, {1.0, {1, 0, 0}, 0.8f}};
+      if (iso) d.isoContours = {{0.55, {1, 1, 0}, 0.8f, 0.05}};
+      f->scene.transferFunction = TransferFunction(d);
+      f->scene.volumeShading.enabled = shaded;
+      f->scene.volumeShading.specular = 0.4f;
+      f->scene.volumeShading.shininess = 20;
+      f->scene.lighting.lights = {{normalize(Vec3{1, 2, 3}), {1, 1, 1}}};
+      f->scene.lighting.headlight = true;
+      f->scene.lighting.headlightIntensity = {0.3f, 0.3f, 0.3f};
+      Material opaque;
+      opaque.color = {0.9f, 0.6f, 0.3f};
+      f->surfaces.addObject(sphereMesh({0.4, 0.3, 0.3}, 0.2, 8, 12), opaque, true, "corner");
+      f->settings.width = 64;
+      f->settings.height = 48;
+      f->settings.terminationOpacity = 0.999f;
+      f->finish(builder);
+      return f;
+    };
+    const auto exact = make(IndexBuilder::Exact);
+    const auto none = make(IndexBuilder::None);
+    CameraDesc cam;
+    cam.position = {-1.5, -2.0, 4.0};
+    cam.lookAt = {2.0, 1.5, 1.0};
+    cam.up = {0, 0, 1};
+    cam.fovYDegrees = 50;
+    const Image a = renderImage(exact->scene, cam, exact->settings);
+    const Image b = renderImage(none->scene, cam, none->settings);
+    EXPECT_GT(coverage(a), 0.3) << "variant " << variant;
+    int differ = 0;
+    double maxDiff = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+      differ += std::memcmp(&a.pixels[i], &b.pixels[i], sizeof(Rgba)) != 0;
+      const Rgba &p = a.pixels[i], &q = b.pixels[i];
+      maxDiff = std::max({maxDiff, double(std::abs(p.r - q.r)), double(std::abs(p.g - q.g)),
+                          double(std::abs(p.b - q.b)), double(std::abs(p.a - q.a))});
+    }
+    std::printf("variant %d: %d of %zu pixels differ, max |diff| %.3e\n", variant, differ, a.pixels.size(),
+                maxDiff);
+    EXPECT_EQ(differ, 0) << "variant " << variant << ": pixels differing, of " << a.pixels.size();
+    EXPECT_TRUE(bitIdentical(a, b)) << "variant " << variant;
+  }
 }
 
 TEST(Invariants, ThreadCountAndTileSizeDoNotChangeABit) {
