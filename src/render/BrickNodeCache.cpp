@@ -40,6 +40,7 @@ bool BrickNodeCache::get(const Volume& volume, VolumeAccessor* accessor, std::si
   if (withGradient && !m_shaded) {
     m_shaded.reset(
         static_cast<ShadedNode*>(allocateSlots(sizeof(ShadedNode) * std::size_t(kSlots) * kNodes)));
+    m_fillValues.resize(kNodes);
     m_fillGradients.resize(kNodes);
   }
   // Fibonacci hashing: brick ids of a ray's neighbours differ by powers of two (the brick
@@ -47,23 +48,29 @@ bool BrickNodeCache::get(const Volume& volume, VolumeAccessor* accessor, std::si
   const std::size_t s = std::size_t((std::uint64_t(brickId) * 0x9E3779B97F4A7C15ull) >> (64 - 12));
   static_assert(kSlots == 4096, "the hash takes 12 bits");
   Slot& slot = m_slots[s];
+  if (slot.brick != brickId) slot = Slot{brickId};
   float* values = m_values.get() + s * kNodes;
   ShadedNode* shaded = withGradient ? m_shaded.get() + s * kNodes : nullptr;
-  if (slot.brick != brickId || (withGradient && !slot.gradients)) {
+  if (withGradient ? !slot.shaded : !slot.values) {
+    // Only the layout asked for is filled: a shaded render touches no page of the values.
     ++fills;
     const CellIndex count{cells[0] + 1, cells[1] + 1, cells[2] + 1};
-    slot.brick = brickId;
-    slot.gradients = withGradient;
-    slot.data =
-        volume.loadNodes(first, count, values, withGradient ? m_fillGradients.data() : nullptr, accessor);
-    if (withGradient && slot.data) {
-      const Vec3f* g = m_fillGradients.data();
-      const int n = count[0] * count[1] * count[2];
-      for (int i = 0; i < n; ++i) shaded[i] = ShadedNode{g[i].x, g[i].y, g[i].z, values[i]};
+    if (withGradient) {
+      slot.data = volume.loadNodes(first, count, m_fillValues.data(), m_fillGradients.data(), accessor);
+      if (slot.data) {
+        const float* v = m_fillValues.data();
+        const Vec3f* g = m_fillGradients.data();
+        const int n = count[0] * count[1] * count[2];
+        for (int i = 0; i < n; ++i) shaded[i] = ShadedNode{g[i].x, g[i].y, g[i].z, v[i]};
+      }
+      slot.shaded = true;
+    } else {
+      slot.data = volume.loadNodes(first, count, values, nullptr, accessor);
+      slot.values = true;
     }
   }
   if (!slot.data) return false;
-  out.values = values;
+  out.values = withGradient ? nullptr : values;
   out.shaded = shaded;
   out.strideY = cells[0] + 1;
   out.strideZ = out.strideY * (cells[1] + 1);

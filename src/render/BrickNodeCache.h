@@ -15,10 +15,10 @@
 
 namespace voxsurf {
 
-/// Node (i, j, k) of the volume is at values[(i - base0) + strideY (j - base1) + strideZ (k - base2)],
-/// and at shaded[...] with its gradient when one was asked for.
+/// Node (i, j, k) of the volume is at index (i - base0) + strideY (j - base1) + strideZ (k - base2)
+/// of `values` or, when gradients were asked for, of `shaded` (with its gradient).
 struct BrickNodes {
-  const float* values = nullptr;
+  const float* values = nullptr;       ///< null when gradients were asked for
   const ShadedNode* shaded = nullptr;  ///< null unless gradients were asked for
   std::ptrdiff_t strideY = 0, strideZ = 0;
   CellIndex base{};
@@ -28,12 +28,12 @@ class BrickNodeCache {
  public:
   /// A tile's rays cross ~50-150 bricks of a dense volume, and the tiles after it (in Hilbert
   /// order, Renderer.cpp) most of them again, a thin shell's grazing rays many more. 4096
-  /// slots (2.9 KB of values each, 11.7 KB more of ShadedNode with gradients) keep them: on the
+  /// slots (2.9 KB of values each, or 11.7 KB of ShadedNode with gradients) keep them: on the
   /// peer bench's shell, 1024 direct-mapped slots loaded each brick 4 times, 4096 slots 1.1
   /// times. The storage is left uninitialised, so only the slots a render fills take memory,
   /// and it is in 2 MiB transparent huge pages where the kernel gives them
   /// (BrickNodeCache.cpp), so memory is taken 2 MiB at a time: at most 12 MB of values and
-  /// 48 MB of shaded nodes per thread.
+  /// 48 MB of shaded nodes per thread (a render touches one of the two).
   static constexpr int kSlots = 4096;
   static constexpr int kNodesPerAxis = 9;  // BrickTable::kSize + 1
   static constexpr int kNodes = kNodesPerAxis * kNodesPerAxis * kNodesPerAxis;
@@ -53,8 +53,9 @@ class BrickNodeCache {
  private:
   struct Slot {
     std::size_t brick = SIZE_MAX;
-    bool data = false;
-    bool gradients = false;
+    bool data = false;    ///< every node of the brick has data (the same for both layouts)
+    bool values = false;  ///< m_values holds the brick
+    bool shaded = false;  ///< m_shaded holds it
   };
   struct Free {
     void operator()(void* p) const { std::free(p); }
@@ -66,7 +67,8 @@ class BrickNodeCache {
   // gradient fill.
   std::unique_ptr<float[], Free> m_values;
   std::unique_ptr<ShadedNode[], Free> m_shaded;
-  std::vector<Vec3f> m_fillGradients;  ///< one brick's gradients, from loadNodes to m_shaded
+  std::vector<float> m_fillValues;  ///< one brick's values and gradients, from loadNodes to m_shaded
+  std::vector<Vec3f> m_fillGradients;
 };
 
 }  // namespace voxsurf

@@ -341,13 +341,13 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
     const double u = weight(0), vv = weight(1), ww = weight(2);
     const std::ptrdiff_t n0 =
         (cell[0] - nodes.base[0]) + sy * (cell[1] - nodes.base[1]) + sz * (cell[2] - nodes.base[2]);
-    const float* vn = v + n0;
     if (cellCheck) {
       if (n0 != checkedCell) {
         checkedCell = n0;
         const std::ptrdiff_t corner[8] = {0, 1, sy, sy + 1, sz, sz + 1, sy + sz, sy + sz + 1};
         checkedVisible = cornersMayBeVisible(
-            m_scene.transferFunction, [&](int c) { return vn[corner[c]]; },
+            m_scene.transferFunction,
+            [&](int c) { return nodes.shaded ? nodes.shaded[n0 + corner[c]].value : v[n0 + corner[c]]; },
             [&](int c) {
               const ShadedNode& g = nodes.shaded[n0 + corner[c]];
               return Vec3f{g.gx, g.gy, g.gz};
@@ -361,7 +361,7 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
       value = q[3];
       grad = Vec3f{q[0], q[1], q[2]};
     } else {
-      value = blendValues(vn, sy, sz, CellWeights{{u, vv, ww}});
+      value = blendValues(v + n0, sy, sz, CellWeights{{u, vv, ww}});
     }
     return true;
   };
