@@ -361,12 +361,14 @@ bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, fl
         if (std::isnan(f)) return false;
         values[out] = f;
         if (!gradients) continue;
-        const std::ptrdiff_t stride[3] = {1, sy, sz};
-        Vec3 g;
-        for (std::size_t a = 0; a < 3; ++a) {
-          const float vlo = b[-stride[a]], vhi = b[stride[a]];
-          g[a] = nodeDifference(!std::isnan(vlo), vlo, !std::isnan(vhi), vhi, double(f));
-        }
+        // The three differences straight into one Vec3 (a loop through operator[] stored them
+        // one by one and loaded them back as pairs: a store-forwarding stall per node, a quarter
+        // of a shell's fill time).
+        const auto difference = [&](std::ptrdiff_t stride) __attribute__((always_inline)) {
+          const float vlo = b[-stride], vhi = b[stride];
+          return nodeDifference(!std::isnan(vlo), vlo, !std::isnan(vhi), vhi, double(f));
+        };
+        const Vec3 g{difference(1), difference(sy), difference(sz)};
         gradients[out] = Vec3f(m_worldToIndex.linearTransposed(g));
       }
     }
