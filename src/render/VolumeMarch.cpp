@@ -11,6 +11,11 @@
 namespace voxsurf {
 
 namespace {
+// A cell's corners (CellData order) as the brick sampler's records.
+void shadedCorners(const CellData& d, ShadedNode out[8]) {
+  for (int n = 0; n < 8; ++n)
+    out[n] = ShadedNode{d.gradient[n].x, d.gradient[n].y, d.gradient[n].z, d.value[n]};
+}
 
 // The exact per-cell skip, as ActiveCells precomputes it: can any point of the trilinear cell
 // whose 8 corners are value(n), gradient(n) (n = 0..7) be visible? The values in the cell lie
@@ -163,12 +168,7 @@ void RayIntegrator::loadMarchCell(RayState& s, MarchCell& c) const {
                                   m_scene.transferFunction, [&](int n) { return c.data.value[n]; },
                                   [&](int n) { return c.data.gradient[n]; }))
     return;
-  if (m_needGradient) {
-    for (int n = 0; n < 8; ++n) {
-      const Vec3f& g = c.data.gradient[n];
-      c.shaded[n] = ShadedNode{g.x, g.y, g.z, c.data.value[n]};
-    }
-  }
+  if (m_needGradient) shadedCorners(c.data, c.shaded);
   c.active = true;
 }
 
@@ -211,8 +211,7 @@ void RayIntegrator::samplePiece(RayState& s, double p0, double p1) const {
     const CellWeights w = cellWeights(s, vc, mid);
     if (m_needGradient) {
       ShadedNode corners[8];
-      for (int n = 0; n < 8; ++n)
-        corners[n] = ShadedNode{data.gradient[n].x, data.gradient[n].y, data.gradient[n].z, data.value[n]};
+      shadedCorners(data, corners);
       const ShadedLanes q = blendShaded(corners, 2, 4, w);
       value = q[3];
       grad = Vec3f{q[0], q[1], q[2]};
