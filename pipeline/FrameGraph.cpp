@@ -158,7 +158,7 @@ std::vector<Image> renderViews(const FrameJob& job, InFlight& m, FrameSource& so
       RenderStats st;
       SideRender* side = nullptr;
       if (settings.error.estimate) {
-        stage1[vi] = errorEstimateSide(scene, settings);
+        stage1[vi] = errorEstimateSide(scene, v.camera, settings);
         if (!stage1[vi].pixels.empty()) side = &stage1[vi];
       }
       images.push_back(renderImage(scene, v.camera, settings, &st, progress, side));

@@ -1,6 +1,7 @@
 #include "render/BrickTable.h"
 
 #include <algorithm>
+#include <climits>
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -17,8 +18,17 @@ BrickTable::BrickTable(const Volume& volume, const TransferFunction& tf, bool sk
 
   tbb::enumerable_thread_specific<std::unique_ptr<VolumeAccessor>> accessors(
       [&] { return volume.makeAccessor(); });
+  // The range of brick coordinates holding a visible brick, per thread, merged below.
+  struct BrickRange {
+    CellIndex lo{INT_MAX, INT_MAX, INT_MAX}, hi{-1, -1, -1};
+    void add(const CellIndex& b) {
+      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], b[a]), hi[a] = std::max(hi[a], b[a]);
+    }
+  };
+  tbb::enumerable_thread_specific<BrickRange> visibleRange;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m_bricks.size(), 64), [&](const auto& r) {
     VolumeAccessor* acc = accessors.local().get();
+    BrickRange& visibleHere = visibleRange.local();
     for (std::size_t b = r.begin(); b != r.end(); ++b) {
       const int bx = int(b % std::size_t(m_count[0]));
       const int by = int((b / std::size_t(m_count[0])) % std::size_t(m_count[1]));
@@ -32,12 +42,26 @@ BrickTable::BrickTable(const Volume& volume, const TransferFunction& tf, bool sk
       brick.triangles = false;
       const bool visible = range.anyData && tf.mayBeVisible(range.lo, range.hi, range.maxGradient);
       brick.seamless = visible && range.allData;
+      if (visible) visibleHere.add(CellIndex{bx, by, bz});
       if (skipEmpty && !visible)
         brick.state = State::Empty;
       else
         brick.state = range.allData ? State::Full : State::Partial;
     }
   });
+
+  BrickRange visible;
+  for (const BrickRange& r : visibleRange)
+    if (r.hi[0] >= 0) visible.add(r.lo), visible.add(r.hi);
+  if (visible.hi[0] >= 0) {
+    Vec3 lo, hi;
+    for (int a = 0; a < 3; ++a) {
+      lo[std::size_t(a)] = L.coord(a, visible.lo[std::size_t(a)] * kSize);
+      hi[std::size_t(a)] = L.coord(a, std::min((visible.hi[std::size_t(a)] + 1) * kSize, L.cellCount(a)));
+    }
+    m_visibleBounds.extend(lo);
+    m_visibleBounds.extend(hi);
+  }
 
   // Triangles: every occupied index cell marks its volume brick (padding cells have none).
   const Lattice& IL = grid.lattice;

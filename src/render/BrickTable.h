@@ -61,6 +61,9 @@ class BrickTable {
   int count(int axis) const { return m_count[axis]; }
   std::size_t emptyCount() const;
   std::size_t size() const { return m_bricks.size(); }
+  /// The box, in volume space, of the bricks some sample of which may be visible (skipped or
+  /// not): a ray that misses it samples nothing visible, whatever the step. Empty when none is.
+  const Box3& visibleBounds() const { return m_visibleBounds; }
 
   /// The coarse level: blocks of kSize^3 bricks (kSize^2 = 64 cells a side). A block whose
   /// bricks are all Empty without triangles is crossed in one walk step, as OpenVDB's HDDA
@@ -80,6 +83,7 @@ class BrickTable {
   std::vector<Brick> m_bricks;
   int m_blockCount[3] = {0, 0, 0};
   std::vector<std::uint8_t> m_blockEmpty;  ///< per coarse block: all bricks Empty, no triangles
+  Box3 m_visibleBounds;
 };
 
 }  // namespace voxsurf

@@ -47,4 +47,17 @@ void Camera::ray(double px, double py, Vec3& origin, Vec3& dir) const {
   }
 }
 
+bool Camera::project(const Vec3& p, double& px, double& py) const {
+  const Vec3 d = p - m_desc.position;
+  double sx = dot(d, m_right), sy = dot(d, m_up);
+  if (m_desc.projection == CameraDesc::Projection::Perspective) {
+    const double z = dot(d, m_forward);
+    if (!(z > 0)) return false;
+    sx /= z, sy /= z;
+  }
+  px = ((sx - m_desc.shiftX * m_halfHeight) / m_halfWidth + 1.0) * 0.5 * double(m_width);
+  py = (1.0 - (sy - m_desc.shiftY * m_halfHeight) / m_halfHeight) * 0.5 * double(m_height);
+  return std::isfinite(px) && std::isfinite(py);
+}
+
 }  // namespace voxsurf

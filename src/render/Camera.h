@@ -34,6 +34,10 @@ class Camera {
   /// (pixel centres at +0.5). dir is unit length, so ray t is a world distance.
   void ray(double px, double py, Vec3& origin, Vec3& dir) const;
   double nearClip() const { return m_desc.nearClip; }
+  /// The image point (pixels, as ray's px, py) whose primary ray passes through world point p:
+  /// the inverse of ray(). False when p is not in front of the eye (perspective: at or behind
+  /// the plane through the eye normal to the view direction); ortho is always true.
+  bool project(const Vec3& p, double& px, double& py) const;
   const CameraDesc& desc() const { return m_desc; }
   const Vec3& forward() const { return m_forward; }
   const Vec3& right() const { return m_right; }

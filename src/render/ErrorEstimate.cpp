@@ -71,11 +71,22 @@ int errorEstimateStride(int width, int height) {
   return std::clamp(int(std::sqrt(pixels / 1024.0)), 1, kMaxStride);
 }
 
-std::vector<PixelXY> errorEstimatePixels(int width, int height) {
+int errorEstimateStride(int width, int height, const PixelRect& footprint) {
   const int s = errorEstimateStride(width, height);
+  return std::min(s, std::clamp(int(std::sqrt(footprint.area() / double(kFootprintPixels))), 1, kMaxStride));
+}
+
+std::vector<PixelXY> errorEstimatePixels(int width, int height) {
+  return errorEstimatePixels(width, height, PixelRect{0, 0, width, height});
+}
+
+std::vector<PixelXY> errorEstimatePixels(int width, int height, const PixelRect& footprint) {
   std::vector<PixelXY> out;
-  for (int by = 0; by * s < height; ++by)
-    for (int bx = 0; bx * s < width; ++bx) {
+  if (footprint.empty()) return out;
+  const int s = errorEstimateStride(width, height, footprint);
+  // The blocks that meet the footprint, in row-major order of the whole image's blocks.
+  for (int by = footprint.y0 / s; by * s < std::min(height, footprint.y1); ++by)
+    for (int bx = footprint.x0 / s; bx * s < std::min(width, footprint.x1); ++bx) {
       const std::uint32_t h = mix(std::uint32_t(bx) * 0x9e3779b9U ^ mix(std::uint32_t(by) + 0x632be5abU));
       const int w = std::min(s, width - bx * s), hgt = std::min(s, height - by * s);
       out.push_back({bx * s + int(h % std::uint32_t(w)), by * s + int((h >> 16) % std::uint32_t(hgt))});
@@ -84,7 +95,8 @@ std::vector<PixelXY> errorEstimatePixels(int width, int height) {
 }
 
 ErrorEstimate richardsonEstimate(const std::vector<Rgba>& at2h, const std::vector<Rgba>& atH,
-                                 const std::vector<Rgba>& atHalf, const std::vector<double>& weights) {
+                                 const std::vector<Rgba>& atHalf, const std::vector<double>& weights,
+                                 double totalWeight) {
   ErrorEstimate e;
   e.valid = true;
   e.pixels = int(atH.size());
@@ -103,7 +115,8 @@ ErrorEstimate richardsonEstimate(const std::vector<Rgba>& at2h, const std::vecto
       maxDf = std::max(maxDf, std::abs(df));
     }
   }
-  if (!(B > 0)) return e;  // h and h/2 agree to the bit: nothing left to extrapolate
+  if (totalWeight > 0) W = totalWeight;  // the pixels not sampled hold no error
+  if (!(B > 0)) return e;                // h and h/2 agree to the bit: nothing left to extrapolate
   // Model (docs/algorithm.md): rms errors E(2h) = r E(h), E(h/2) = E(h) / r, correlation g
   // between neighbouring levels (g^2 two levels apart). Then A/B = r^2 whatever g is, C/B gives g
   // (a quadratic), and E(h)^2 = B / (1 - 2 g / r + 1 / r^2). g = 1 is Richardson's
@@ -143,7 +156,9 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
   RenderSettings levels = settings;
   if (!(levels.thinStep > 0)) levels.thinStep = h;
   const int width = settings.width, height = settings.height;
-  const int stride = errorEstimateStride(width, height);
+  const double imagePixels = double(width) * double(height);
+  const PixelRect footprint = volumeFootprint(scene, Camera(camera, width, height), width, height);
+  const int stride = errorEstimateStride(width, height, footprint);
   std::uint64_t samples = 0;
   auto valuesAtH = [&](const std::vector<PixelXY>& px) {
     if (!image) return renderAt(scene, camera, levels, h, px, samples);
@@ -268,7 +283,14 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
   };
 
   // Stage 1: the stratified subset, one pixel per block, each standing for its block.
-  std::vector<PixelXY> pixels = errorEstimatePixels(width, height);
+  std::vector<PixelXY> pixels = errorEstimatePixels(width, height, footprint);
+  if (pixels.empty()) {  // the visible volume is out of view: every step gives this image
+    ErrorEstimate exact;
+    exact.valid = true;
+    exact.step = h;
+    exact.seconds = since(t0);
+    return exact;
+  }
   std::vector<Rgba> atH = valuesAtH(pixels);
   const std::uint64_t beforeStage1 = samples;
   std::vector<Rgba> atHalf, at2h;
@@ -293,13 +315,17 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
   // Stage 2 (docs/algorithm.md): the error is concentrated (a few per cent of the pixels hold
   // most of its square), so the blocks whose stage-1 pixel differs most between the steps are
   // rendered whole, and their pixels then stand for themselves.
+  // The pixel cap counts the whole image's blocks, sampled or not (outside the footprint they
+  // hold no error): a footprint does not change the cap of a frame at the image's own stride.
+  const int blocksX = (width + stride - 1) / stride, blocksY = (height + stride - 1) / stride;
+  const double imageBlocks = double(blocksX) * double(blocksY);
   const std::size_t refine =
       stride > 1
-          ? std::min(n1, std::size_t(std::ceil(kRefinePixels * double(n1) / double(stride * stride - 1))))
+          ? std::min(n1, std::size_t(std::ceil(kRefinePixels * imageBlocks / double(stride * stride - 1))))
           : 0;
   int refinedBlocks = 0;
   if (refine > 0) {
-    const ErrorEstimate first = richardsonEstimate(at2h, atH, atHalf, weights);
+    const ErrorEstimate first = richardsonEstimate(at2h, atH, atHalf, weights, imagePixels);
     const double r2 = std::exp2(2 * first.order);
     std::vector<double> own(n1), score(n1);
     for (std::size_t i = 0; i < n1; ++i) {
@@ -310,19 +336,23 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
     }
     // A block is ranked by its neighbours' differences, not its own: its own stage-1 pixel then
     // stays an unbiased sample of it when it is not chosen (ranking by the pixel itself would
-    // keep only the low ones, and bias the estimate low).
-    const int blocksX = (width + stride - 1) / stride, blocksY = (height + stride - 1) / stride;
-    for (int by = 0; by < blocksY; ++by)
-      for (int bx = 0; bx < blocksX; ++bx) {
-        double m = 0;
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int x = bx + dx, y = by + dy;
-            if ((dx || dy) && x >= 0 && y >= 0 && x < blocksX && y < blocksY)
-              m = std::max(m, own[std::size_t(y) * std::size_t(blocksX) + std::size_t(x)]);
-          }
-        score[std::size_t(by) * std::size_t(blocksX) + std::size_t(bx)] = m;
-      }
+    // keep only the low ones, and bias the estimate low). Blocks outside the footprint have no
+    // pixel (and no difference).
+    const int fx0 = pixels[0].x / stride, fy0 = pixels[0].y / stride;
+    const int fx1 = pixels[n1 - 1].x / stride + 1, fy1 = pixels[n1 - 1].y / stride + 1;
+    const int fw = fx1 - fx0;  // the sampled blocks: [fx0, fx1) x [fy0, fy1), row-major
+    auto ownAt = [&](int bx, int by) {
+      if (bx < fx0 || by < fy0 || bx >= fx1 || by >= fy1) return 0.0;
+      return own[std::size_t(by - fy0) * std::size_t(fw) + std::size_t(bx - fx0)];
+    };
+    for (std::size_t i = 0; i < n1; ++i) {
+      const int bx = pixels[i].x / stride, by = pixels[i].y / stride;
+      double m = 0;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+          if (dx || dy) m = std::max(m, ownAt(bx + dx, by + dy));
+      score[i] = m;
+    }
     std::vector<std::size_t> order(n1);
     for (std::size_t i = 0; i < n1; ++i) order[i] = i;
     std::partial_sort(
@@ -363,7 +393,7 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
       weights.resize(pixels.size(), 1.0);
     }
   }
-  ErrorEstimate e = richardsonEstimate(at2h, atH, atHalf, weights);
+  ErrorEstimate e = richardsonEstimate(at2h, atH, atHalf, weights, imagePixels);
   e.refinedBlocks = refinedBlocks;
   collectDifferences(pixels, atH, atHalf);
   if (stride > 1 && e.maxAbs > 0) e.searchPixels = searchLargestDifference(e);
@@ -377,11 +407,14 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
 }
 }  // namespace
 
-SideRender errorEstimateSide(const RenderScene& scene, const RenderSettings& settings) {
+SideRender errorEstimateSide(const RenderScene& scene, const CameraDesc& camera,
+                             const RenderSettings& settings) {
   SideRender side;
   if (!volumeVisible(scene)) return side;
   const double h = baseStep(scene, settings);
-  side.pixels = errorEstimatePixels(settings.width, settings.height);
+  const int width = settings.width, height = settings.height;
+  side.pixels = errorEstimatePixels(width, height,
+                                    volumeFootprint(scene, Camera(camera, width, height), width, height));
   side.steps = {0.5 * h, 2.0 * h};
   return side;
 }

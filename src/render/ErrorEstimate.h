@@ -3,7 +3,8 @@
 // that meets a requested error (docs/algorithm.md, "Error estimate and render-to-error").
 //
 // Method: a fixed, stratified subset of the pixels (one per stride x stride block, at a
-// position hashed from the block) is rendered again through renderPixels at step h/2 and 2h.
+// position hashed from the block, over the blocks that meet the volume's footprint: outside it
+// no pixel depends on the step) is rendered again through renderPixels at step h/2 and 2h.
 // From the differences dc = I(2h) - I(h) and df = I(h) - I(h/2) over the subset: the measured
 // order p = log2(rms(dc) / rms(df)), and the correlation g of the errors at neighbouring steps
 // from mean(dc df). The RMSE at step h is rms(df) / sqrt(1 - 2 g 2^-p + 2^-2p): Richardson's
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "render/Renderer.h"
+#include "render/VolumeFootprint.h"
 
 namespace voxsurf {
 
@@ -55,28 +57,42 @@ constexpr int kSearchSeeds = 8;
 constexpr int kConfirmBatch = 4, kConfirmPixels = 16;
 
 /// The subset for a width x height image: one pixel per block of errorEstimateStride() pixels
-/// square, at a fixed pseudo-random position inside the block (clipped at the image edge).
+/// square, at a fixed pseudo-random position inside the block (clipped at the image edge), for
+/// the blocks that meet `footprint` (the volume's, render/VolumeFootprint.h; default: the whole
+/// image). The other pixels' values do not depend on the step: they hold no error.
 std::vector<PixelXY> errorEstimatePixels(int width, int height);
+std::vector<PixelXY> errorEstimatePixels(int width, int height, const PixelRect& footprint);
 /// kMaxStride (1/100 of the pixels) for images of 320 x 320 pixels or more; smaller images get
 /// a finer stride so that the subset keeps about 1024 pixels (every pixel under 32 x 32). With
 /// stage 2 the estimate costs at most about (2 + 1/2) / 100 x (1 + kRefineShare) = 3.3 % of the
 /// frame's samples.
 constexpr int kMaxStride = 10;
+/// A volume that shows in a small part of the image gets a finer stride still, so that its
+/// footprint holds about kFootprintPixels subset pixels (every pixel of a footprint under
+/// 16 x 16): with the error in a few dozen pixels, a 1/100 subset would hold two or three of them
+/// and the estimate would be their noise. The cost is then about 2.5 x kFootprintPixels pixels'
+/// rays through the volume, against the frame's footprint-area many.
+constexpr int kFootprintPixels = 256;
 int errorEstimateStride(int width, int height);
+int errorEstimateStride(int width, int height, const PixelRect& footprint);
 
 /// The estimate from the subset rendered at 2h, h and h/2 (same order, same size).
-/// `weights` (empty: all 1) is the number of image pixels each sampled pixel stands for.
+/// `weights` (empty: all 1) is the number of image pixels each sampled pixel stands for;
+/// `totalWeight` the image's pixel count (0: the sum of the weights), larger when pixels without
+/// error (outside the volume's footprint) were not sampled.
 ErrorEstimate richardsonEstimate(const std::vector<Rgba>& at2h, const std::vector<Rgba>& atH,
-                                 const std::vector<Rgba>& atHalf, const std::vector<double>& weights = {});
+                                 const std::vector<Rgba>& atHalf, const std::vector<double>& weights = {},
+                                 double totalWeight = 0);
 
 /// Estimates the error of `image`, which renderImage(scene, camera, settings) made; re-renders
 /// the subset at h/2 and 2h. Exact (0) without a visible volume: nothing is sampled then.
 ErrorEstimate estimateError(const RenderScene& scene, const CameraDesc& camera,
                             const RenderSettings& settings, const Image& image);
-/// The first stage's side render (render/Renderer.h) for a frame rendered with `settings`: the
-/// subset at h/2 and 2h, traced by renderImage tile by tile while the tile's bricks are loaded.
-/// No pixels when nothing is sampled (no visible volume).
-SideRender errorEstimateSide(const RenderScene& scene, const RenderSettings& settings);
+/// The first stage's side render (render/Renderer.h) for a frame rendered with `settings` from
+/// `camera`: the subset at h/2 and 2h, traced by renderImage tile by tile while the tile's
+/// bricks are loaded. No pixels when nothing is sampled (no visible volume, or none in view).
+SideRender errorEstimateSide(const RenderScene& scene, const CameraDesc& camera,
+                             const RenderSettings& settings);
 /// estimateError(scene, camera, settings, image), bit-identical, with the first stage's values
 /// taken from `stage1` (errorEstimateSide's, filled by the renderImage that made `image`); only
 /// the second stage is rendered here. The estimate's seconds count stage 1 as its threads'

@@ -271,6 +271,59 @@ TEST(ErrorEstimate, TheLargestErrorIsFoundAtAProductionStride) {
 
 // The first stage traced with the frame (SideRender, tile by tile) changes neither the image nor
 // the estimate: the same values, bit for bit, at any tile size and thread count.
+// A volume that shows in a small part of a production-size image: the random field seen from
+// `distance` times as far. With the image's stride (8) its footprint would hold a dozen subset
+// pixels; the footprint's own stride puts about kFootprintPixels there, and the estimate stays
+// within 2x of the reference's truth over two decades of step. The subset lies in the footprint,
+// and the pixels outside it are not rendered.
+void smallVolumeLadder(double distance, int expectedStride) {
+  RandomField r;
+  r.f.settings.width = 320;
+  r.f.settings.height = 240;
+  r.camera.position = r.camera.lookAt + (r.camera.position - r.camera.lookAt) * distance;
+  r.f.scene.bricks = makeBrickTable(r.f.scene, r.f.settings);
+  const PixelRect fp = volumeFootprint(r.f.scene, Camera(r.camera, 320, 240), 320, 240);
+  ASSERT_LT(fp.area(), 0.1 * 320 * 240);
+  ASSERT_EQ(errorEstimateStride(320, 240), 8);
+  const int s = errorEstimateStride(320, 240, fp);
+  EXPECT_EQ(s, expectedStride);
+  const std::vector<PixelXY> px = errorEstimatePixels(320, 240, fp);
+  EXPECT_GE(px.size(), std::size_t(std::min(fp.area(), double(kFootprintPixels))));
+  for (const PixelXY& p : px) {
+    EXPECT_TRUE(  // each pixel's block meets the footprint
+        p.x / s * s < fp.x1 && p.x / s * s + s > fp.x0 && p.y / s * s < fp.y1 && p.y / s * s + s > fp.y0)
+        << p.x << "," << p.y;
+  }
+  reference::ReferenceOptions coarser;
+  coarser.tolerance = 1e-7;
+  const Image truth = reference::renderReference(r.f.scene, r.camera, r.f.settings, coarser);
+  for (const Rung& g : ladder(r.f, r.camera, truth, {0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.004})) {
+    EXPECT_GT(g.estimated, 0.5 * g.truth) << "step " << g.step;
+    EXPECT_LT(g.estimated, 2.0 * g.truth) << "step " << g.step;
+    EXPECT_GT(g.estimatedMax, 0.5 * g.trueMax) << "step " << g.step;
+    EXPECT_LT(g.estimatedMax, 2.0 * g.trueMax) << "step " << g.step;
+  }
+}
+
+TEST(ErrorEstimate, WithinTwiceTheTrueErrorOfAVolumeAFewDozenPixelsWide) { smallVolumeLadder(7.0, 1); }
+TEST(ErrorEstimate, WithinTwiceTheTrueErrorOfAVolumeAHundredPixelsWide) { smallVolumeLadder(2.5, 4); }
+
+TEST(ErrorEstimate, ExactAndFreeWhenTheVolumeIsOutOfView) {
+  RandomField r;
+  r.f.settings.width = 64;
+  r.f.settings.height = 48;
+  r.f.settings.step = 0.05;
+  r.f.scene.bricks = makeBrickTable(r.f.scene, r.f.settings);
+  r.camera.lookAt = r.camera.position * 2.0 - r.camera.lookAt;  // turned around
+  EXPECT_TRUE(errorEstimateSide(r.f.scene, r.camera, r.f.settings).pixels.empty());
+  const Image img = renderImage(r.f.scene, r.camera, r.f.settings);
+  const ErrorEstimate e = estimateError(r.f.scene, r.camera, r.f.settings, img);
+  EXPECT_TRUE(e.valid);
+  EXPECT_EQ(e.rmse, 0.0);
+  EXPECT_EQ(e.samples, 0u);
+  EXPECT_EQ(e.pixels, 0);
+}
+
 TEST(ErrorEstimate, StageOneTracedWithTheFrameChangesNothing) {
   RandomField r;
   r.f.settings.width = 96;
@@ -284,7 +337,7 @@ TEST(ErrorEstimate, StageOneTracedWithTheFrameChangesNothing) {
       RenderSettings s = r.f.settings;
       s.threads = threads;
       s.tileSize = tile;
-      SideRender side = errorEstimateSide(r.f.scene, s);
+      SideRender side = errorEstimateSide(r.f.scene, r.camera, s);
       ASSERT_EQ(side.steps.size(), 2u);
       ASSERT_FALSE(side.pixels.empty());
       RenderStats withSide, without;
@@ -395,7 +448,7 @@ TEST(ErrorEstimate, AStageOneOfAnotherStepIsRefused) {
   r.f.settings.width = 32;
   r.f.settings.height = 24;
   r.f.settings.step = 0.05;
-  SideRender side = errorEstimateSide(r.f.scene, r.f.settings);
+  SideRender side = errorEstimateSide(r.f.scene, r.camera, r.f.settings);
   const Image img = renderImage(r.f.scene, r.camera, r.f.settings, nullptr, {}, &side);
   RenderSettings other = r.f.settings;
   other.step = 0.1;

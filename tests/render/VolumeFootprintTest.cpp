@@ -1,0 +1,162 @@
+// Where a frame's volume can show (render/VolumeFootprint.h), against brute force: every pixel
+// whose value changes with the step lies inside the footprint, and the footprint is no larger
+// than the projected box of the visible bricks needs. Also Camera::project against Camera::ray.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "TestScene.h"
+#include "render/VolumeFootprint.h"
+
+namespace voxsurf::test {
+namespace {
+
+TEST(Camera, ProjectInvertsTheRay) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (const auto projection : {CameraDesc::Projection::Perspective, CameraDesc::Projection::Orthographic}) {
+    CameraDesc d;
+    d.projection = projection;
+    d.position = {1e6 + 3, -2, 7};  // far from the origin
+    d.lookAt = {1e6 + 0.5, 4, -1};
+    d.up = {0.2, 0, 1};
+    d.fovYDegrees = 63;
+    d.orthoHeight = 5;
+    d.shiftX = 0.31, d.shiftY = -0.12;  // an off-axis window (stereo rigs)
+    const Camera cam(d, 211, 97);
+    for (int i = 0; i < 200; ++i) {
+      const double px = 211 * (1.4 * u(rng) - 0.2), py = 97 * (1.4 * u(rng) - 0.2);  // also off the image
+      Vec3 o, dir;
+      cam.ray(px, py, o, dir);
+      double qx = 0, qy = 0;
+      ASSERT_TRUE(cam.project(o + dir * (0.5 + 40 * u(rng)), qx, qy));
+      EXPECT_NEAR(qx, px, 1e-6) << i;
+      EXPECT_NEAR(qy, py, 1e-6) << i;
+    }
+  }
+  CameraDesc d;
+  d.position = {0, 0, 0};
+  d.lookAt = {1, 0, 0};
+  const Camera cam(d, 16, 16);
+  double qx = 0, qy = 0;
+  EXPECT_FALSE(cam.project({-1, 0.5, 0}, qx, qy)) << "behind the eye";
+  EXPECT_FALSE(cam.project({0, 3, 0}, qx, qy)) << "in the eye's plane";
+}
+
+// A blob in one corner of a 40^3-cell stretched lattice; zero (transparent) elsewhere, so only
+// the bricks around the blob are visible.
+struct CornerBlob {
+  SceneFixture f;
+  std::shared_ptr<const BrickTable> bricks;
+  CornerBlob() {
+    f.setField(Lattice(stretched(0, 4, 41, 6.0), stretched(0, 4, 41, 0.3), stretched(0, 4, 41, 1.0)),
+               [](const Vec3& p) {
+                 const Vec3 c{3.1, 0.8, 2.9};
+                 return std::max(0.0, 1.0 - length(p - c) / 0.5);
+               });
+    f.setTransfer(0.0, 1.0, {0.9f, 0.6f, 0.2f}, {0.2f, 0.6f, 0.9f}, 0.0f, 0.95f, 0.2);
+    f.finish();
+    bricks = makeBrickTable(f.scene, f.settings);
+    f.scene.bricks = bricks;
+  }
+};
+
+// The bounding rectangle of the pixels whose primary ray meets box b (a chord > 0), by brute force.
+PixelRect hitRect(const Camera& cam, int w, int h, const Box3& b) {
+  PixelRect r{w, h, 0, 0};
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      Vec3 o, d;
+      cam.ray(x + 0.5, y + 0.5, o, d);
+      if (chord(b.lo, b.hi, o, d) > 0)
+        r.x0 = std::min(r.x0, x), r.y0 = std::min(r.y0, y), r.x1 = std::max(r.x1, x + 1),
+        r.y1 = std::max(r.y1, y + 1);
+    }
+  return r;
+}
+
+TEST(VolumeFootprint, HoldsEveryPixelWhoseValueDependsOnTheStep) {
+  CornerBlob s;
+  const Box3 vis = s.bricks->visibleBounds();
+  ASSERT_FALSE(vis.empty());
+  const Box3 all = s.f.field->lattice().bounds();
+  EXPECT_LT(vis.hi.x - vis.lo.x, 0.6 * (all.hi.x - all.lo.x)) << "only the blob's bricks are visible";
+  // The blob's support (radius 0.5 about the centre) lies inside the visible box.
+  for (int a = 0; a < 3; ++a) {
+    const double c = std::array<double, 3>{3.1, 0.8, 2.9}[std::size_t(a)];
+    EXPECT_LE(vis.lo[std::size_t(a)], c - 0.5);
+    EXPECT_GE(vis.hi[std::size_t(a)], c + 0.5);
+  }
+  const int W = 120, H = 90;
+  std::vector<CameraDesc> cams(3);
+  cams[0].position = {-6, -9, 8};
+  cams[0].lookAt = {2, 2, 2};
+  cams[0].fovYDegrees = 40;
+  cams[1] = cams[0];
+  cams[1].shiftX = 0.4, cams[1].shiftY = -0.2;
+  cams[2].projection = CameraDesc::Projection::Orthographic;
+  cams[2].position = {2, -9, 2.5};
+  cams[2].lookAt = {2, 2, 2};
+  cams[2].orthoHeight = 6;
+  for (std::size_t c = 0; c < cams.size(); ++c) {
+    const Camera cam(cams[c], W, H);
+    const PixelRect fp = volumeFootprint(s.f.scene, cam, W, H);
+    ASSERT_FALSE(fp.empty()) << c;
+    EXPECT_LT(fp.area(), 0.3 * W * H) << "camera " << c << ": a small part of the image";
+    // As tight as the visible box allows: within 2 pixels of the brute-force rectangle.
+    const PixelRect hit = hitRect(cam, W, H, vis);
+    ASSERT_FALSE(hit.empty()) << c;
+    EXPECT_LE(fp.x0, hit.x0) << c;
+    EXPECT_LE(fp.y0, hit.y0) << c;
+    EXPECT_GE(fp.x1, hit.x1) << c;
+    EXPECT_GE(fp.y1, hit.y1) << c;
+    EXPECT_GE(fp.x0, hit.x0 - 2) << c;
+    EXPECT_GE(fp.y0, hit.y0 - 2) << c;
+    EXPECT_LE(fp.x1, hit.x1 + 2) << c;
+    EXPECT_LE(fp.y1, hit.y1 + 2) << c;
+    // Every pixel whose value changes with the step is inside.
+    RenderSettings a = s.f.settings, b = s.f.settings;
+    a.width = b.width = W, a.height = b.height = H;
+    a.step = 0.05, b.step = 0.05 * 0.37;
+    const Image ia = renderImage(s.f.scene, cams[c], a), ib = renderImage(s.f.scene, cams[c], b);
+    int changed = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x)
+        if (!(ia.at(x, y) == ib.at(x, y))) {
+          ++changed;
+          EXPECT_TRUE(fp.contains(x, y)) << "camera " << c << " pixel " << x << "," << y;
+        }
+    EXPECT_GT(changed, 20) << c;
+  }
+}
+
+TEST(VolumeFootprint, WholeImageFromInsideTheBoxEmptyBehindTheEyeOrWithNothingVisible) {
+  CornerBlob s;
+  CameraDesc inside;
+  inside.position = {3.0, 0.9, 2.8};  // inside the visible bricks' box
+  inside.lookAt = {0, 4, 0};
+  const PixelRect w = volumeFootprint(s.f.scene, Camera(inside, 64, 48), 64, 48);
+  EXPECT_EQ(w.x0, 0);
+  EXPECT_EQ(w.y0, 0);
+  EXPECT_EQ(w.x1, 64);
+  EXPECT_EQ(w.y1, 48);
+  CameraDesc away;
+  away.position = {-10, -10, -10};
+  away.lookAt = {-20, -20, -20};  // the volume behind the eye
+  EXPECT_TRUE(volumeFootprint(s.f.scene, Camera(away, 64, 48), 64, 48).empty());
+  // A table under which no brick is visible (opacity only above the data's range).
+  CornerBlob none;
+  none.f.setTransfer(1.5, 2.0, {1, 1, 1}, {1, 1, 1}, 0.0f, 0.9f);
+  none.f.scene.bricks = makeBrickTable(none.f.scene, none.f.settings);
+  ASSERT_TRUE(none.f.scene.bricks);
+  EXPECT_TRUE(none.f.scene.bricks->visibleBounds().empty());
+  CameraDesc front;
+  front.position = {-6, -9, 8};
+  front.lookAt = {2, 2, 2};
+  EXPECT_TRUE(volumeFootprint(none.f.scene, Camera(front, 64, 48), 64, 48).empty());
+}
+
+}  // namespace
+}  // namespace voxsurf::test
