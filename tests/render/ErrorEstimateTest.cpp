@@ -224,17 +224,22 @@ std::vector<Rung> ladder(const SceneFixture& f, const CameraDesc& camera, const 
   return out;
 }
 
+// Every rung's estimated RMSE and max within a factor of 2 of the truth.
+void expectWithinTwice(const std::vector<Rung>& rungs) {
+  for (const Rung& g : rungs) {
+    EXPECT_GT(g.estimated, 0.5 * g.truth) << "step " << g.step;
+    EXPECT_LT(g.estimated, 2.0 * g.truth) << "step " << g.step;
+    EXPECT_GT(g.estimatedMax, 0.5 * g.trueMax) << "step " << g.step;
+    EXPECT_LT(g.estimatedMax, 2.0 * g.trueMax) << "step " << g.step;
+  }
+}
+
 TEST(ErrorEstimate, WithinTwiceTheTrueErrorOverTwoDecadesOfStepClosedForm) {
   LinearField s;
   s.f.settings.width = 96;
   s.f.settings.height = 96;
   const Image truth = s.exactImage();
-  for (const Rung& r : ladder(s.f, s.camera, truth, {0.8, 0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.008})) {
-    EXPECT_GT(r.estimated, 0.5 * r.truth) << "step " << r.step;
-    EXPECT_LT(r.estimated, 2.0 * r.truth) << "step " << r.step;
-    EXPECT_GT(r.estimatedMax, 0.5 * r.trueMax) << "step " << r.step;
-    EXPECT_LT(r.estimatedMax, 2.0 * r.trueMax) << "step " << r.step;
-  }
+  expectWithinTwice(ladder(s.f, s.camera, truth, {0.8, 0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.008}));
 }
 
 TEST(ErrorEstimate, WithinTwiceTheTrueErrorOverTwoDecadesOfStepAgainstTheReference) {
@@ -242,12 +247,7 @@ TEST(ErrorEstimate, WithinTwiceTheTrueErrorOverTwoDecadesOfStepAgainstTheReferen
   r.f.settings.width = 96;
   r.f.settings.height = 72;
   const Image truth = reference::renderReference(r.f.scene, r.camera, r.f.settings);
-  for (const Rung& g : ladder(r.f, r.camera, truth, {0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.004})) {
-    EXPECT_GT(g.estimated, 0.5 * g.truth) << "step " << g.step;
-    EXPECT_LT(g.estimated, 2.0 * g.truth) << "step " << g.step;
-    EXPECT_GT(g.estimatedMax, 0.5 * g.trueMax) << "step " << g.step;
-    EXPECT_LT(g.estimatedMax, 2.0 * g.trueMax) << "step " << g.step;
-  }
+  expectWithinTwice(ladder(r.f, r.camera, truth, {0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.004}));
 }
 
 // At a production stride (8 at 320x240) the largest errors, in clusters of a few pixels on the
@@ -261,12 +261,7 @@ TEST(ErrorEstimate, TheLargestErrorIsFoundAtAProductionStride) {
   reference::ReferenceOptions coarser;  // 1e-7 per panel: far below the finest rung's 1e-3 max
   coarser.tolerance = 1e-7;
   const Image truth = reference::renderReference(r.f.scene, r.camera, r.f.settings, coarser);
-  for (const Rung& g : ladder(r.f, r.camera, truth, {0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.004})) {
-    EXPECT_GT(g.estimated, 0.5 * g.truth) << "step " << g.step;
-    EXPECT_LT(g.estimated, 2.0 * g.truth) << "step " << g.step;
-    EXPECT_GT(g.estimatedMax, 0.5 * g.trueMax) << "step " << g.step;
-    EXPECT_LT(g.estimatedMax, 2.0 * g.trueMax) << "step " << g.step;
-  }
+  expectWithinTwice(ladder(r.f, r.camera, truth, {0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.004}));
 }
 
 // The first stage traced with the frame (SideRender, tile by tile) changes neither the image nor
@@ -297,12 +292,7 @@ void smallVolumeLadder(double distance, int expectedStride) {
   reference::ReferenceOptions coarser;
   coarser.tolerance = 1e-7;
   const Image truth = reference::renderReference(r.f.scene, r.camera, r.f.settings, coarser);
-  for (const Rung& g : ladder(r.f, r.camera, truth, {0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.004})) {
-    EXPECT_GT(g.estimated, 0.5 * g.truth) << "step " << g.step;
-    EXPECT_LT(g.estimated, 2.0 * g.truth) << "step " << g.step;
-    EXPECT_GT(g.estimatedMax, 0.5 * g.trueMax) << "step " << g.step;
-    EXPECT_LT(g.estimatedMax, 2.0 * g.trueMax) << "step " << g.step;
-  }
+  expectWithinTwice(ladder(r.f, r.camera, truth, {0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.004}));
 }
 
 TEST(ErrorEstimate, WithinTwiceTheTrueErrorOfAVolumeAFewDozenPixelsWide) { smallVolumeLadder(7.0, 1); }
