@@ -45,7 +45,11 @@ std::shared_ptr<const BrickTable> makeBrickTable(const RenderScene& scene, const
 }
 
 RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& settings)
-    : m_scene(scene), m_settings(settings), m_shader(scene.lighting) {
+    : m_scene(scene),
+      m_settings(settings),
+      m_shader(scene.lighting),
+      m_volumeShininess(scene.volumeShading.shininess),
+      m_stopTransmittance(1.0 - double(settings.terminationOpacity)) {
   if (scene.volume) {
     m_step = (settings.step > 0 ? settings.step : defaultStep(*scene.volume)) * settings.stepScale;
     m_volumeVisible = scene.transferFunction.anyOpacity();
@@ -139,9 +143,10 @@ void RayIntegrator::integrateVolume(RayState& s, double a, double b, const CellI
     }
     if (ts.sigma > 0) {
       const double alpha = std::isinf(ts.sigma) ? 1.0 : -std::expm1(-ts.sigma * len);
-      const Rgb c = m_shader.shadeVolume(ts.color, grad, s.viewDir, mid, m_scene.volumeShading);
+      const Rgb c =
+          m_shader.shadeVolume(ts.color, grad, s.viewDir, mid, m_scene.volumeShading, m_volumeShininess);
       s.composite(c, alpha, mid);
-      if (s.transmittance <= 1.0 - double(m_settings.terminationOpacity) || s.transmittance <= 0.0) {
+      if (s.transmittance <= m_stopTransmittance || s.transmittance <= 0.0) {
         s.done = true;
         return;
       }
@@ -165,7 +170,7 @@ void RayIntegrator::shadeHit(RayState& s, const SurfaceHit& h) const {
   const Rgb c = m_shader.shadeSurface(color, n, s.viewDir, h.t, obj.material);
   const float alpha = Shader::surfaceAlpha(obj.material, n, s.viewDir);
   s.composite(c, alpha, h.t);
-  if (alpha >= 1.0f || s.transmittance <= 1.0 - double(m_settings.terminationOpacity)) s.done = true;
+  if (alpha >= 1.0f || s.transmittance <= m_stopTransmittance) s.done = true;
 }
 
 double nearestPlane(const double ta[3], int& axis) {

@@ -145,6 +145,8 @@ class RayIntegrator {
   const RenderScene& m_scene;
   RenderSettings m_settings;
   Shader m_shader;
+  SpecularExponent m_volumeShininess;  ///< scene.volumeShading.shininess, classified once
+  double m_stopTransmittance;          ///< 1 - settings.terminationOpacity: a ray stops at or below it
   double m_step = 0;
   StepOpacity m_stepOpacity;  ///< the transfer function at pieces of length m_step
   bool m_volumeVisible = false;

@@ -59,9 +59,9 @@ __attribute__((always_inline)) inline RayIntegrator::SampleLight RayIntegrator::
     out.alpha = ss.alpha;
     color = ss.color;
   }
-  out.color = m_scene.volumeShading.enabled
-                  ? m_shader.shadeVolume(color, grad, s.viewDir, mid, m_scene.volumeShading)
-                  : color;  // (shadeVolume's own first test, without the call)
+  out.color = m_scene.volumeShading.enabled ? m_shader.shadeVolume(color, grad, s.viewDir, mid,
+                                                                   m_scene.volumeShading, m_volumeShininess)
+                                            : color;  // (shadeVolume's own first test, without the call)
   return out;
 }
 
@@ -69,7 +69,7 @@ __attribute__((always_inline)) inline void RayIntegrator::composite(RayState& s,
                                                                     double mid) const {
   if (!(l.alpha > 0)) return;
   s.composite(l.color, l.alpha, mid);
-  if (s.transmittance <= 1.0 - double(m_settings.terminationOpacity) || s.transmittance <= 0.0) s.done = true;
+  if (s.transmittance <= m_stopTransmittance || s.transmittance <= 0.0) s.done = true;
 }
 
 __attribute__((always_inline)) inline void RayIntegrator::addSample(RayState& s, float value,

@@ -22,6 +22,29 @@
 
 namespace voxsurf {
 
+/// A Phong exponent n, classified once: x^n for x in [0, 1] by repeated squaring when n is a
+/// whole number up to 256 (the usual exponents; about 8 multiplies instead of powf's log and
+/// exp, equal to within a few ulp), else std::pow. 0^0 = 1, as std::pow gives it. Built once per
+/// render for the volume's exponent: the test of n was ~25 instructions of every shaded sample.
+struct SpecularExponent {
+  float n = 0;
+  bool whole = true;
+  unsigned e = 0;
+  explicit SpecularExponent(float exponent)
+      : n(exponent),
+        whole(exponent >= 0 && exponent <= 256 && exponent == float(int(exponent))),
+        e(whole ? unsigned(exponent) : 0u) {}
+  [[gnu::always_inline]] float power(float x) const {
+    if (!whole) return std::pow(x, n);
+    float result = 1.0f, base = x;
+    for (unsigned k = e; k; k >>= 1u) {
+      if (k & 1u) result *= base;
+      base *= base;
+    }
+    return result;
+  }
+};
+
 class Shader {
  public:
   explicit Shader(const Lighting& lighting) : m_lighting(lighting) {
@@ -31,22 +54,8 @@ class Shader {
     m_cue = depthCueAt(0.0);
   }
 
-  /// x^n for x in [0, 1]: by repeated squaring when n is a whole number up to 256 (the usual
-  /// Phong exponents; about 8 multiplies instead of powf's log and exp, equal to within a few
-  /// ulp), else std::pow. 0^0 = 1, as std::pow gives it.
-  static float specularPower(float x, float n) {
-    if (n >= 0 && n <= 256 && n == float(int(n))) {
-      unsigned e = unsigned(n);
-      float result = 1.0f, base = x;
-      while (e) {
-        if (e & 1u) result *= base;
-        base *= base;
-        e >>= 1u;
-      }
-      return result;
-    }
-    return std::pow(x, n);
-  }
+  /// x^n for x in [0, 1] (SpecularExponent).
+  static float specularPower(float x, float n) { return SpecularExponent(n).power(x); }
 
   /// sum_j [Kd (N . L_j) I_j + Ks (R_j . V)^n I_j] with N, V unit (N already facing V).
   Rgb lightSum(const Vec3f& n, const Vec3f& v, float kd, float ks, float shininess) const;
@@ -54,13 +63,13 @@ class Shader {
   /// Inline, as shadeVolume: once per shaded volume sample (out of line, the two calls and the
   /// light loop's set-up were ~240 instructions a sample, a third of a shaded fog render).
   [[gnu::always_inline]] Rgb lightSumTwoSided(const Vec3f& n, const Vec3f& v, float kd, float ks,
-                                              float shininess) const {
+                                              const SpecularExponent& shininess) const {
     Rgb sum;
     const auto addLight = [&](const Vec3f& l, const Rgb& intensity) __attribute__((always_inline)) {
       const float nl = dot(n, l);
       const Vec3f r = n * (2.0f * nl) - l;  // reflection of L about the line of N: even in N
       const float rv = std::max(0.0f, dot(r, v));
-      const float spec = ks > 0 ? ks * specularPower(rv, shininess) : 0.0f;
+      const float spec = ks > 0 ? ks * shininess.power(rv) : 0.0f;
       sum += intensity * (kd * std::abs(nl) + spec);
     };
     for (const FloatLight& light : m_floatLights) addLight(light.toLight, light.intensity);
@@ -75,8 +84,9 @@ class Shader {
 
   /// Eq. (1): C = c Ke + c / (k1 + k2 t) * lightSum. `gradient` need not be normalised; a zero
   /// or non-finite gradient (flat data, no direction) gives emission only, C = c Ke.
+  /// `shininess` is SpecularExponent(vs.shininess), made once by the caller.
   [[gnu::always_inline]] Rgb shadeVolume(const Rgb& c, const Vec3f& gradient, const Vec3f& viewDir, double t,
-                                         const VolumeShading& vs) const {
+                                         const VolumeShading& vs, const SpecularExponent& shininess) const {
     if (!vs.enabled) return c;
     Rgb C = c * vs.emission;
     // Normalised in double: in float, |g|^2 of a gradient near 1e-22 is a denormal with few
@@ -90,9 +100,13 @@ class Shader {
     const double len = length(g);
     if (len > 0 && std::isfinite(len)) {
       const Vec3f n(g * (1.0 / len));
-      C += c * lightSumTwoSided(n, viewDir, vs.diffuse, vs.specular, vs.shininess) * depthCue(t);
+      C += c * lightSumTwoSided(n, viewDir, vs.diffuse, vs.specular, shininess) * depthCue(t);
     }
     return C;
+  }
+  Rgb shadeVolume(const Rgb& c, const Vec3f& gradient, const Vec3f& viewDir, double t,
+                  const VolumeShading& vs) const {
+    return shadeVolume(c, gradient, viewDir, t, vs, SpecularExponent(vs.shininess));
   }
   /// Eq. (4) with the surface colour c (material, face or colour-mapped).
   Rgb shadeSurface(const Rgb& c, const Vec3f& normal, const Vec3f& viewDir, double t,
