@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "TestScene.h"
+#include "render/VolumeFootprint.h"
 
 namespace voxsurf::test {
 namespace {
@@ -86,6 +87,52 @@ TEST(TransformedVolume, ConstantFieldInARotatedMirroredBoxMatchesBeerLambert) {
     ASSERT_NEAR(r.color.a, 1 - std::exp(-sigma * (Lbox - Lcube)), 3e-6) << i;
   }
   EXPECT_GT(through, 1000);
+}
+
+// The error estimate's footprint (render/VolumeFootprint.h) of a mapped volume: the visible
+// bricks' box is projected through the map, so every pixel whose value changes with the step
+// lies inside it, and it is a small part of the image.
+TEST(TransformedVolume, FootprintHoldsEveryPixelWhoseValueDependsOnTheStep) {
+  const Lattice lattice(stretched(0, 4, 33, 4.0), stretched(0, 3, 25, 0.3), stretched(0, 2, 17, 2.0));
+  std::vector<float> v;
+  for (int k = 0; k < lattice.nodeCount(2); ++k)
+    for (int j = 0; j < lattice.nodeCount(1); ++j)
+      for (int i = 0; i < lattice.nodeCount(0); ++i) {
+        const Vec3 p{lattice.coord(0, i), lattice.coord(1, j), lattice.coord(2, k)};
+        v.push_back(float(std::max(0.0, 1.0 - length(p - Vec3{3.3, 0.6, 1.5}) / 0.45)));
+      }
+  const ScalarField field(lattice, std::move(v));
+  const Affine3 map = rotationScaleMirror();
+  const MappedField volume(field, map);
+  SceneFixture f;
+  f.setTransfer(0.0, 1.0, {1, 0.8f, 0.5f}, {0.5f, 0.8f, 1}, 0.0f, 0.9f, 0.3);
+  f.scene.volume = &volume;
+  f.scene.surfaces = &f.surfaces;
+  f.accel = SurfaceAccel::build(&field.lattice(), f.surfaces, IndexBuilder::Exact);
+  f.scene.accel = &f.accel;
+  f.scene.bricks = makeBrickTable(f.scene, f.settings);
+  ASSERT_TRUE(f.scene.bricks);
+  const Vec3 centre = map.inverse().apply({2.0, 1.5, 1.0});
+  CameraDesc cam;
+  cam.position = centre + Vec3{-7, -9, 5};
+  cam.lookAt = centre;
+  cam.fovYDegrees = 35;
+  const int W = 96, H = 72;
+  const PixelRect fp = volumeFootprint(f.scene, Camera(cam, W, H), W, H);
+  ASSERT_FALSE(fp.empty());
+  EXPECT_LT(fp.area(), 0.5 * W * H);
+  RenderSettings a = f.settings, b = f.settings;
+  a.width = b.width = W, a.height = b.height = H;
+  a.step = 0.04, b.step = 0.04 * 0.41;
+  const Image ia = renderImage(f.scene, cam, a), ib = renderImage(f.scene, cam, b);
+  int changed = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      if (!(ia.at(x, y) == ib.at(x, y))) {
+        ++changed;
+        EXPECT_TRUE(fp.contains(x, y)) << x << "," << y;
+      }
+  EXPECT_GT(changed, 10);
 }
 
 }  // namespace
