@@ -104,12 +104,13 @@ class RayIntegrator {
     Straddle,  ///< no cut up to the next brick's exit: a piece with its midpoint in this brick
                ///< is sampled here whole, the others are left open
   };
-  /// Brick sampler: the pieces of [pend, b] inside the brick of cells [lo, hi), entered at tIn
+  /// Brick sampler: the pieces of [pend, b] inside brick `brick`, cells [lo, hi), entered at tIn
   /// (a piece open since before tIn whose midpoint lies before it goes to samplePiece), the
   /// last one as `exit` says (`nextExit`: the next brick's exit, for Straddle). The cell search
   /// starts at `cell`, which is left at the cell of the last sample.
-  void marchBrick(RayState& s, const BrickNodes& nodes, const CellIndex& lo, const CellIndex& hi,
-                  CellIndex& cell, double tIn, double b, BrickExit exit, double nextExit) const;
+  void marchBrick(RayState& s, const BrickNodes& nodes, const CellIndex& brick, const CellIndex& lo,
+                  const CellIndex& hi, CellIndex& cell, double tIn, double b, BrickExit exit,
+                  double nextExit) const;
   /// A Full brick without triangles or thin cells, with no hit pending and the volume visible:
   /// the brick sampler crosses it.
   bool marchableBrick(const RayState& s, const CellIndex& brick) const;
@@ -138,6 +139,9 @@ class RayIntegrator {
   void composite(RayState& s, const SampleLight& light, double mid) const;
   void addSample(RayState& s, float value, const Vec3f& grad, double len, double mid) const;
   bool brickNodes(RayScratch& scratch, std::size_t brickId, const CellIndex& brick, BrickNodes& out) const;
+  /// The same for the brick's cells [first, end), already known.
+  bool brickNodes(RayScratch& scratch, std::size_t brickId, const CellIndex& first, const CellIndex& end,
+                  BrickNodes& out) const;
   void loadMarchCell(RayState& s, MarchCell& c) const;
   bool thinCell(const CellIndex& volumeCell) const;
   void shadeHit(RayState& s, const SurfaceHit& h) const;

@@ -234,6 +234,13 @@ void brickCells(const CellIndex& brick, const IndexGrid& grid, CellIndex& first,
 
 bool RayIntegrator::brickNodes(RayScratch& scratch, std::size_t brickId, const CellIndex& brick,
                                BrickNodes& out) const {
+  CellIndex first{}, end{};
+  brickCells(brick, m_scene.accel->grid, first, end);
+  return brickNodes(scratch, brickId, first, end, out);
+}
+
+bool RayIntegrator::brickNodes(RayScratch& scratch, std::size_t brickId, const CellIndex& first,
+                               const CellIndex& end, BrickNodes& out) const {
   if (m_dense.values && !m_needGradient) {  // a dense volume's own values: nothing to load
     // (With gradients, the cache's ShadedNode records, one load per corner, cost less than the
     // dense arrays' separate values and gradients, fills included: 3 % of a shaded fog.vtk.)
@@ -244,8 +251,6 @@ bool RayIntegrator::brickNodes(RayScratch& scratch, std::size_t brickId, const C
     out.base = CellIndex{0, 0, 0};
     return true;
   }
-  CellIndex first{}, end{};
-  brickCells(brick, m_scene.accel->grid, first, end);
   const CellIndex cells{end[0] - first[0], end[1] - first[1], end[2] - first[2]};
   return scratch.brickNodes.get(*m_scene.volume, scratch.accessor.get(), brickId, first, cells,
                                 m_needGradient, out);
@@ -269,9 +274,9 @@ double RayIntegrator::marchBricks(RayState& s, BrickNodes nodes, CellIndex brick
   exitPlaneTimes(s, brick, K, ta);
   // The cut at the brick face, by the walker's rule (trace).
   if (brickId != lastBrick && !m_bricks->seamlessFace(lastBrick, brickId)) closeAt(s, tIn);
+  CellIndex first{}, end{};  // the brick's cells, carried from brick to brick of the run
+  brickCells(brick, grid, first, end);
   for (;;) {
-    CellIndex first{}, end{};
-    brickCells(brick, grid, first, end);
     lastBrick = brickId;
     int axis = -1;
     const double tExit = nearestPlane(ta, axis);
@@ -303,13 +308,14 @@ double RayIntegrator::marchBricks(RayState& s, BrickNodes nodes, CellIndex brick
     int nextAxis = -1;
     const double nextExit = exit == BrickExit::Straddle ? nearestPlane(nextTa, nextAxis) : tExit;
     if (std::isnan(s.pend) && tExit > std::max(tIn, s.tStart)) s.pend = std::max(tIn, s.tStart);
-    if (!std::isnan(s.pend)) marchBrick(s, nodes, first, end, vc, tIn, tExit, exit, nextExit);
+    if (!std::isnan(s.pend)) marchBrick(s, nodes, brick, first, end, vc, tIn, tExit, exit, nextExit);
     // On into the next brick without the walker while that is one more such brick entered
     // through a face (a walker step, a jump and the trace loop's bookkeeping per brick: 7 % of
     // a dense fog's render instructions). Through an edge or a corner the walker decides: it
     // steps every tied axis at once.
     if (s.done || exit != BrickExit::Straddle || !m_settings.brickRuns) return tExit;
-    if (!brickNodes(*s.scratch, nextId, next, nodes)) return tExit;
+    brickCells(next, grid, first, end);
+    if (!brickNodes(*s.scratch, nextId, first, end, nodes)) return tExit;
     ++s.scratch->cellsVisited;  // as the walker counts a brick it crosses in one step
     ++s.scratch->bricksInRuns;
     // The entry cell: the new brick's first cell along the axis; along the others the last
@@ -324,8 +330,9 @@ double RayIntegrator::marchBricks(RayState& s, BrickNodes nodes, CellIndex brick
   }
 }
 
-void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellIndex& lo, const CellIndex& hi,
-                               CellIndex& cell, double tIn, double b, BrickExit exit, double nextExit) const {
+void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellIndex& brick,
+                               const CellIndex& lo, const CellIndex& hi, CellIndex& cell, double tIn,
+                               double b, BrickExit exit, double nextExit) const {
   const Lattice& L = m_scene.volume->lattice();
   const double* coord[3] = {L.coords(0).data(), L.coords(1).data(), L.coords(2).data()};
   const double* inv[3] = {m_invWidth[0].data(), m_invWidth[1].data(), m_invWidth[2].data()};
@@ -337,7 +344,6 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
   // (loadMarchCell: the same test on the same corners, so the same image): a visible brick can
   // hold many such cells around the visible data. Decided once per cell the ray enters, which
   // costs more than it saves at one piece per cell.
-  const CellIndex brick{lo[0] / BrickTable::kSize, lo[1] / BrickTable::kSize, lo[2] / BrickTable::kSize};
   const bool cellCheck =
       m_settings.skipEmpty && 2 * m_step <= std::min({m_brickMinWidth[0][std::size_t(brick[0])],
                                                       m_brickMinWidth[1][std::size_t(brick[1])],
