@@ -24,12 +24,17 @@ struct alignas(16) ShadedNode {
 /// Four floats in one SSE register (GCC's vector extension; plain code on other targets).
 typedef float ShadedLanes __attribute__((vector_size(16)));
 
+/// The weight of coordinate p in a cell whose lower face is at `face` (invWidth = 1 / its
+/// width), clamped to the cell: the one formula of every route.
+[[gnu::always_inline]] inline double cellWeightAt(double p, double face, double invWidth) {
+  return std::clamp((p - face) * invWidth, 0.0, 1.0);
+}
+
 /// The weight of a ray point along one axis in the cell [c[i], c[i + 1]] (invWidth[i] = 1 / its
 /// width): the point o + d t, clamped to the cell.
 [[gnu::always_inline]] inline double cellWeight(double o, double d, double t, const double* c,
                                                 const double* invWidth, int i) {
-  const double p = o + d * t;
-  return std::clamp((p - c[i]) * invWidth[i], 0.0, 1.0);
+  return cellWeightAt(o + d * t, c[i], invWidth[i]);
 }
 
 /// A point's weights (u, v, w) in its cell, each in [0, 1].

@@ -350,17 +350,17 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
                                                       m_brickMinWidth[2][std::size_t(brick[2])]});
   std::ptrdiff_t checkedCell = -1;  // n0 of the cell last tested, and its answer
   bool checkedVisible = true;
-  // The field at one point t: the cell holding it (tracked per axis; the points move
+  // The cell the last point was in, per axis by its faces [faceLo, faceHi): a point between them
+  // stays in the cell at two comparisons. Outside them, the search in `field` moves to the
+  // point's cell, forward (while p >= c[i + 1], i + 1 < hi) or back (while p < c[i], i > lo):
+  // the cell the two-way search from the last cell gives (only one way can move), so the cells,
+  // weights and samples are those of cellWeight (cellWeightAt) on every route.
+  double faceLo[3], faceHi[3];
+  for (std::size_t a = 0; a < 3; ++a) faceLo[a] = coord[a][cell[a]], faceHi[a] = coord[a][cell[a] + 1];
+  // The field at one point t: the cell holding it (tracked per axis as above; the points move
   // monotonically along the ray), then ScalarField::sampleValue's blend on the real corner
   // coordinates (with the cell widths' reciprocals precomputed). False, blending nothing, in a
   // cell skipped as above.
-  // Per axis, the faces [faceLo, faceHi) of the cell the last point was in: a point between
-  // them stays in the cell at two comparisons. Outside them, the search below moves to the
-  // point's cell, forward (while p >= c[i + 1], i + 1 < hi) or back (while p < c[i], i > lo),
-  // the cell the two-way search from the last cell gives (only one way can move), so the cells,
-  // weights and samples are those of cellWeight on every route.
-  double faceLo[3], faceHi[3];
-  for (std::size_t a = 0; a < 3; ++a) faceLo[a] = coord[a][cell[a]], faceHi[a] = coord[a][cell[a] + 1];
   const auto field = [&](double mid, float& value, Vec3f& grad) __attribute__((always_inline)) {
     // Per axis, unrolled on plain arrays: through Vec3's operator[] the loop over the axes cost
     // ~100 instructions a sample in selects.
@@ -377,7 +377,7 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
         cell[a] = i;
         faceLo[a] = c[i], faceHi[a] = c[i + 1];
       }
-      return std::clamp((p - faceLo[a]) * inv[a][i], 0.0, 1.0);  // cellWeight's
+      return cellWeightAt(p, faceLo[a], inv[a][i]);
     };
     const double u = weight(0), vv = weight(1), ww = weight(2);
     const std::ptrdiff_t n0 =
