@@ -129,10 +129,32 @@ stop=$((t_done - t_term))
 # What a SIGKILL during a write leaves: a temporary beside a frame of task 1 (the kill above
 # lands mid-render, so none is there by chance).
 touch kill/f.0031.exr.tmp-999999-0
-scontrol requeue "${job}_1,${job}_2" || fail "scontrol requeue"
-# slurmctld delays a requeued job's start by two minutes; a test need not wait for that.
-scontrol update JobId="${job}_1,${job}_2" StartTime=now || fail "scontrol update StartTime"
-wait_job "$job"
+# slurmctld delays a requeued job's start by two minutes; a test need not wait for that. Started
+# at once, a task can reach slurmd while it still holds the job id as just killed: slurmd then
+# refuses the launch ("Job N already killed, do not launch batch job") and the task ends failed
+# without running. That refusal is Slurm's, not voxsurf's, so the requeue is repeated (at most
+# 5 times) while slurmd's log shows a new one; any other outcome is judged below.
+# Only the refused tasks go again: a finished one would rerun with every frame complete.
+refusals() { grep -c "already killed, do not launch batch job" "$SLURM_TEST_DIR/log/slurmd.log" || true; }
+# A refused task may be left failed or held, so a retry also releases it.
+tasks="${job}_1,${job}_2"
+for attempt in 1 2 3 4 5; do
+  before=$(refusals)
+  if [ "$attempt" = 1 ]; then
+    scontrol requeue "$tasks" || fail "scontrol requeue $tasks"
+  else
+    scontrol requeue "$tasks" 2>/dev/null || true
+    scontrol release "$tasks" 2>/dev/null || true
+  fi
+  scontrol update JobId="$tasks" StartTime=now || fail "scontrol update StartTime"
+  wait_job "$job"
+  [ "$(exit_codes "$job" | tr '\n' ' ')" = "1:0:0 2:0:0 " ] && break
+  [ "$(refusals)" -gt "$before" ] || break
+  tasks=""
+  for t in 1 2; do exit_codes "$job" | grep -qx "$t:0:0" || tasks="${tasks:+$tasks,}${job}_$t"; done
+  echo "slurmd refused a requeued launch (attempt $attempt); requeued again: $tasks"
+  sleep 1
+done
 [ "$(exit_codes "$job" | tr '\n' ' ')" = "1:0:0 2:0:0 " ] || fail "exit codes after requeue: $(exit_codes "$job")"
 same_frames kill slowref
 grep -q "removed 1 stale temporary file" "voxsurf-flythrough-${job}_1.log" || fail "task 1 did not clean up"
