@@ -12,6 +12,7 @@
 
 #include "field/Volume.h"
 #include "render/CornerBlend.h"
+#include "shading/TransferFunction.h"
 
 namespace voxsurf {
 
@@ -22,7 +23,18 @@ struct BrickNodes {
   const ShadedNode* shaded = nullptr;  ///< null unless gradients were asked for
   std::ptrdiff_t strideY = 0, strideZ = 0;
   CellIndex base{};
+  /// Per cell of the brick, bit i + 8 j + 64 k of cell base + (i, j, k): the range of its 8
+  /// corner values meets the transfer function's visible hull (TransferFunction::visibleHull),
+  /// so a sample in a cell whose bit is clear adds nothing. Null: every cell may be visible.
+  const std::uint64_t* visibleCells = nullptr;
 };
+
+/// The bits of BrickNodes::visibleCells for the nodes v[i + nx (j + ny k)] of `cells` (<= 8 per
+/// axis) cells, nx = cells[0] + 1, ny = cells[1] + 1: a separable min and max over the cells'
+/// corners, then two comparisons a cell. A cell with a NaN corner (no data, or a NaN value) may
+/// get either bit: its samples are NaN, which adds nothing.
+void cellVisibility(const float* v, const CellIndex& cells, TransferFunction::ValueHull hull,
+                    std::uint64_t bits[8]);
 
 class BrickNodeCache {
  public:
@@ -44,10 +56,12 @@ class BrickNodeCache {
   static BrickNodeCache& forThisThread();
 
   /// The nodes of the cells [first, first + cells) (cells <= 8 per axis) of brick `brickId`;
-  /// false when the volume has no data at one of them. The pointers in `out` stay valid until
-  /// the next get() on this cache.
+  /// false when the volume has no data at one of them. With `hull`, also the cells' visibility
+  /// bits under it (kept with the slot and recomputed when the hull changes). The pointers in
+  /// `out` stay valid until the next get() on this cache.
   bool get(const Volume& volume, VolumeAccessor* accessor, std::size_t brickId, const CellIndex& first,
-           const CellIndex& cells, bool withGradient, BrickNodes& out);
+           const CellIndex& cells, bool withGradient, const TransferFunction::ValueHull* hull,
+           BrickNodes& out);
 
   std::uint64_t fills = 0;  ///< statistics: bricks loaded
  private:
@@ -56,6 +70,9 @@ class BrickNodeCache {
     bool data = false;    ///< every node of the brick has data (the same for both layouts)
     bool values = false;  ///< m_values holds the brick
     bool shaded = false;  ///< m_shaded holds it
+    bool bits = false;    ///< `visible` holds the cells' bits under the hull [bitsLo, bitsHi]
+    float bitsLo = 0, bitsHi = 0;
+    std::uint64_t visible[8] = {};
   };
   struct Free {
     void operator()(void* p) const { std::free(p); }

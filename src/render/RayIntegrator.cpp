@@ -87,6 +87,8 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
       }
     }
     if (!scene.volume->denseNodes(m_needGradient, m_dense)) m_dense = DenseNodes{};
+    m_cellBits = settings.skipEmpty && !scene.transferFunction.hasIsoContours();
+    m_visibleHull = scene.transferFunction.visibleHull();
   }
   for (const auto& o : scene.surfaces->objects()) m_anySolid = m_anySolid || o.solid;
   m_solidBounds = scene.surfaces->solidBounds();

@@ -163,6 +163,10 @@ class RayIntegrator {
   std::vector<double> m_brickMinWidth[3];    ///< per axis and brick: its narrowest cell (world)
   std::vector<double> m_invWidth[3];         ///< per axis and cell: 1 / width (volume space)
   DenseNodes m_dense;                        ///< a dense volume's arrays (values null: sparse)
+  /// The brick sampler skips samples in cells whose corners miss the visible hull (the bits of
+  /// BrickNodes::visibleCells): with empty-space skipping and no iso contours.
+  bool m_cellBits = false;
+  TransferFunction::ValueHull m_visibleHull{};
 };
 
 /// The first of the three exit planes a ray meets, at plane times ta (+inf on an axis the ray

@@ -253,7 +253,7 @@ bool RayIntegrator::brickNodes(RayScratch& scratch, std::size_t brickId, const C
   }
   const CellIndex cells{end[0] - first[0], end[1] - first[1], end[2] - first[2]};
   return scratch.brickNodes.get(*m_scene.volume, scratch.accessor.get(), brickId, first, cells,
-                                m_needGradient, out);
+                                m_needGradient, m_cellBits ? &m_visibleHull : nullptr, out);
 }
 
 bool RayIntegrator::marchableBrick(const RayState& s, const CellIndex& b) const {
@@ -344,10 +344,13 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
   // (loadMarchCell: the same test on the same corners, so the same image): a visible brick can
   // hold many such cells around the visible data. Decided once per cell the ray enters, which
   // costs more than it saves at one piece per cell.
-  const bool cellCheck =
-      m_settings.skipEmpty && 2 * m_step <= std::min({m_brickMinWidth[0][std::size_t(brick[0])],
-                                                      m_brickMinWidth[1][std::size_t(brick[1])],
-                                                      m_brickMinWidth[2][std::size_t(brick[2])]});
+  // The brick's visibility bits (BrickNodes::visibleCells) skip the same samples at any step,
+  // for two comparisons a cell at the fill: the test is left for the bricks without them.
+  const std::uint64_t* visibleCells = nodes.visibleCells;
+  const bool cellCheck = !visibleCells && m_settings.skipEmpty &&
+                         2 * m_step <= std::min({m_brickMinWidth[0][std::size_t(brick[0])],
+                                                 m_brickMinWidth[1][std::size_t(brick[1])],
+                                                 m_brickMinWidth[2][std::size_t(brick[2])]});
   std::ptrdiff_t checkedCell = -1;  // n0 of the cell last tested, and its answer
   bool checkedVisible = true;
   // The cell the last point was in, per axis by its faces [faceLo, faceHi): a point between them
@@ -364,20 +367,29 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
   const auto field = [&](double mid, float& value, Vec3f& grad) __attribute__((always_inline)) {
     // Per axis, unrolled on plain arrays: through Vec3's operator[] the loop over the axes cost
     // ~100 instructions a sample in selects.
-    const auto weight = [&](std::size_t a) __attribute__((always_inline)) {
-      const double p = o[a] + d[a] * mid;
+    double p[3];
+    const auto search = [&](std::size_t a) __attribute__((always_inline)) {
+      p[a] = o[a] + d[a] * mid;
       int i = cell[a];
       const double* c = coord[a];
-      if (p >= faceHi[a]) {
-        while (i + 1 < hi[a] && p >= c[i + 1]) ++i;
+      if (p[a] >= faceHi[a]) {
+        while (i + 1 < hi[a] && p[a] >= c[i + 1]) ++i;
         cell[a] = i;
         faceLo[a] = c[i], faceHi[a] = c[i + 1];
-      } else if (p < faceLo[a]) {
-        while (i > lo[a] && p < c[i]) --i;
+      } else if (p[a] < faceLo[a]) {
+        while (i > lo[a] && p[a] < c[i]) --i;
         cell[a] = i;
         faceLo[a] = c[i], faceHi[a] = c[i + 1];
       }
-      return cellWeightAt(p, faceLo[a], inv[a][i]);
+    };
+    search(0), search(1), search(2);
+    if (visibleCells) {
+      const unsigned bit = unsigned(cell[0] - nodes.base[0]) | unsigned(cell[1] - nodes.base[1]) << 3 |
+                           unsigned(cell[2] - nodes.base[2]) << 6;
+      if (!((visibleCells[bit >> 6] >> (bit & 63)) & 1)) return false;
+    }
+    const auto weight = [&](std::size_t a) __attribute__((always_inline)) {
+      return cellWeightAt(p[a], faceLo[a], inv[a][std::size_t(cell[a])]);
     };
     const double u = weight(0), vv = weight(1), ww = weight(2);
     const std::ptrdiff_t n0 =

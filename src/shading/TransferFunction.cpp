@@ -124,6 +124,28 @@ bool TransferFunction::mayBeVisible(float lo, float hi, float maxGradient) const
   return false;
 }
 
+TransferFunction::ValueHull TransferFunction::visibleHull() const {
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  if (!m_iso.empty()) return {-kInf, kInf};
+  const std::size_t n = m_sigma.size();
+  std::size_t first = 0, last = n;
+  while (first < n && !(m_sigma[first] > 0)) ++first;
+  if (first == n) return {kInf, -kInf};
+  while (!(m_sigma[last - 1] > 0)) --last;
+  --last;
+  if (!(m_scale > 0)) return {-kInf, kInf};  // a constant table (lookup's x = 0), sigma[0] > 0
+  // lookup() blends entries i and i + 1 at x = (value - v0) scale, so sigma > 0 needs x in
+  // (first - 1, last + 1); below entry 0 and above the last entry the ends hold. The margin,
+  // 1e-5 of an entry and 1e-6 relative, covers the rounding of x and of a float blend of the
+  // corners (a few ulps beyond their range).
+  const auto widen = [&](double v, double sign) { return v + sign * (1e-5 / m_scale + 1e-6 * std::abs(v)); };
+  const float lo =
+      first == 0 ? -kInf : std::nextafter(float(widen(m_v0 + (double(first) - 1) / m_scale, -1)), -kInf);
+  const float hi =
+      last == n - 1 ? kInf : std::nextafter(float(widen(m_v0 + (double(last) + 1) / m_scale, +1)), kInf);
+  return {lo, hi};
+}
+
 double TransferFunction::isoAlpha(const IsoContour& iso, float value, float gradientMagnitude) {
   // Levoy 1988: alpha = alpha_v (1 - |f_v - f| / (r |grad f|)) within the shell, alpha_v
   // where the gradient vanishes and f = f_v, 0 elsewhere. A NaN gradient counts as zero.

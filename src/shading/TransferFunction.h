@@ -80,6 +80,15 @@ class TransferFunction {
   /// `maxGradient` has sigma == 0 (used for exact empty-space skipping).
   bool mayBeVisible(float lo, float hi, float maxGradient) const;
 
+  /// Every value whose sigma may be > 0 lies in [lo, hi], whatever its gradient: the hull of
+  /// the table's visible values, widened by a rounding margin (everything with iso contours;
+  /// lo > hi when nothing is visible). Coarser than mayBeVisible (one interval, not the table's
+  /// entries) and costs two comparisons: a cell whose corners' range misses it adds nothing.
+  struct ValueHull {
+    float lo, hi;
+  };
+  ValueHull visibleHull() const;
+
  private:
   friend class StepOpacity;  // reads the table and its constants
   void buildMappedTable(const TransferFunctionDesc& desc, const ColorMap& map);

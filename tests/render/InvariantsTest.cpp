@@ -592,20 +592,25 @@ TEST(Invariants, TheBrickSamplerSkipsInvisibleCellsOfVisibleBricksExactly) {
     f.scene.lighting.lights = {{normalize(Vec3{1, 2, 3}), {1, 1, 1}}};
     f.settings.width = 40;
     f.settings.height = 30;
-    f.settings.step = 0.125 / 4;  // four pieces a cell
     f.finish(IndexBuilder::Exact);
     CameraDesc cam;
     cam.position = {-1, -1.5, 4};
     cam.lookAt = {2, 2, 2};
     cam.up = {0, 0, 1};
     cam.fovYDegrees = 40;
-    RenderStats all, skipped;
-    f.settings.skipEmpty = false;
-    const Image full = renderImage(f.scene, cam, f.settings, &all);
-    f.settings.skipEmpty = true;
-    const Image skip = renderImage(f.scene, cam, f.settings, &skipped);
-    EXPECT_GT(coverage(full), 0.2) << "variant " << variant;
-    EXPECT_TRUE(bitIdentical(full, skip)) << "variant " << variant;
+    // Four pieces a cell, one, and one every other cell: the cells are skipped by the bits of
+    // BrickNodes::visibleCells where the sampler has them (shaded: from the node cache), by
+    // the corner test at the first step otherwise.
+    for (const double step : {0.125 / 4, 0.125, 0.25}) {
+      f.settings.step = step;
+      RenderStats all, skipped;
+      f.settings.skipEmpty = false;
+      const Image full = renderImage(f.scene, cam, f.settings, &all);
+      f.settings.skipEmpty = true;
+      const Image skip = renderImage(f.scene, cam, f.settings, &skipped);
+      EXPECT_GT(coverage(full), 0.2) << "variant " << variant;
+      EXPECT_TRUE(bitIdentical(full, skip)) << "variant " << variant << " step " << step;
+    }
   }
 }
 

@@ -5,9 +5,11 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "base/Error.h"
+#include "shading/StepOpacity.h"
 #include "shading/TransferFunction.h"
 
 namespace voxsurf {
@@ -354,6 +356,77 @@ TEST(TransferFunction, AnyOpacity) {
   d.isoContours = {iso(0.5, kRed, 0.2f, 1.0)};
   EXPECT_TRUE(TransferFunction(d).anyOpacity());
   EXPECT_TRUE(TransferFunction(d).hasIsoContours());
+}
+
+// The visible hull (the brick sampler's cell test): every value that gets sigma > 0 from the
+// table, or alpha > 0 from the step's table, lies in it; it is within a table entry of the
+// visible values; everything with iso contours, nothing without opacity.
+TEST(TransferFunction, VisibleHullHoldsEveryValueWithOpacityAndLittleElse) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> uni(0, 1);
+  struct Case {
+    TransferFunctionDesc desc;
+    double visibleLo, visibleHi;  // the values with opacity > 0, as the points give them
+  };
+  std::vector<Case> cases;
+  const auto add = [&](std::vector<TfControlPoint> pts, int table, double lo, double hi) {
+    TransferFunctionDesc d;
+    d.points = std::move(pts);
+    d.tableSize = table;
+    d.unitLength = 0.5;
+    cases.push_back({d, lo, hi});
+  };
+  add({point(0, kRed, 0), point(0.3, kRed, 0), point(1, kRed, 0.5f)}, 1024, 0.3, kInf);  // a threshold
+  add({point(-2, kRed, 0), point(-1, kRed, 0.2f), point(3, kRed, 0)}, 37, -2, 3);        // a band
+  add({point(0, kRed, 0.1f), point(1, kRed, 0.1f)}, 5, -kInf, kInf);                     // all of it
+  add({point(10, kRed, 0), point(10.5, kRed, 1.0f), point(11, kRed, 0)}, 300, 10, 11);   // opacity 1
+  add({point(1e6, kRed, 0), point(1e6 + 1, kRed, 0.3f)}, 64, 1e6, kInf);                 // far values
+  for (int r = 0; r < 6; ++r) {  // random bands on random tables
+    const double a = uni(rng) * 4 - 2, b = a + 0.01 + uni(rng) * 2, c = b + uni(rng), e = c + 0.01 + uni(rng);
+    add({point(a, kRed, 0), point(b, kRed, 0), point(0.5 * (b + c), kRed, float(uni(rng))), point(c, kRed, 0),
+         point(e, kRed, 0)},
+        2 + int(uni(rng) * 2000), b, c);
+  }
+  for (const Case& c : cases) {
+    const TransferFunction tf(c.desc);
+    const TransferFunction::ValueHull hull = tf.visibleHull();
+    const StepOpacity step(tf, 0.37);
+    const double v0 = c.desc.points.front().value, v1 = c.desc.points.back().value;
+    const double entry = (v1 - v0) / (c.desc.tableSize - 1);
+    // Values densely over the range and past it, and a few ulps around every table entry.
+    std::vector<float> values;
+    for (int i = 0; i <= 20000; ++i)
+      values.push_back(float(v0 - entry + (v1 - v0 + 2 * entry) * i / 20000.0));
+    for (int i = 0; i < c.desc.tableSize; ++i) {
+      float v = float(v0 + entry * i);
+      for (int k = 0; k < 4; ++k) v = std::nextafter(v, -kInfF);
+      for (int k = 0; k < 9; ++k, v = std::nextafter(v, kInfF)) values.push_back(v);
+    }
+    for (const float v : values) {
+      if (tf.lookup(v).sigma > 0 || step.sample(v, 0.37).alpha > 0) {
+        EXPECT_LE(hull.lo, v) << "table " << c.desc.tableSize << " value " << v;
+        EXPECT_GE(hull.hi, v) << "table " << c.desc.tableSize << " value " << v;
+      }
+    }
+    // Within an entry (and the margin) of the visible values: the hull skips what it can.
+    const double slack = entry * 1.001 + 1e-5 * std::abs(c.visibleLo);
+    if (std::isinf(c.visibleLo))
+      EXPECT_EQ(hull.lo, -kInfF);
+    else
+      EXPECT_GE(double(hull.lo), c.visibleLo - slack);
+    if (std::isinf(c.visibleHi))
+      EXPECT_EQ(hull.hi, kInfF);
+    else
+      EXPECT_LE(double(hull.hi), c.visibleHi + entry * 1.001 + 1e-5 * std::abs(c.visibleHi));
+  }
+  TransferFunctionDesc none;
+  none.points = {point(0, kRed, 0), point(1, kRed, 0)};
+  const TransferFunction::ValueHull empty = TransferFunction(none).visibleHull();
+  EXPECT_GT(empty.lo, empty.hi);
+  none.isoContours = {iso(0.5, kRed, 0.2f, 1.0)};
+  const TransferFunction::ValueHull all = TransferFunction(none).visibleHull();
+  EXPECT_EQ(all.lo, -kInfF);
+  EXPECT_EQ(all.hi, kInfF);
 }
 
 // ---------------------------------------------------------------------------------------------
