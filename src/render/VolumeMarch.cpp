@@ -364,7 +364,7 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
   // monotonically along the ray), then ScalarField::sampleValue's blend on the real corner
   // coordinates (with the cell widths' reciprocals precomputed). False, blending nothing, in a
   // cell skipped as above.
-  const auto field = [&](double mid, float& value, Vec3f& grad) __attribute__((always_inline)) {
+  const auto field = [&](double mid, float& value, ShadedLanes& shaded) __attribute__((always_inline)) {
     // Per axis, unrolled on plain arrays: through Vec3's operator[] the loop over the axes cost
     // ~100 instructions a sample in selects.
     double p[3];
@@ -410,9 +410,8 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
     }
     if (m_needGradient) {
       // Value and gradient together, as the cell-by-cell march blends them (CornerBlend.h).
-      const ShadedLanes q = blendShaded(nodes.shaded + n0, sy, sz, CellWeights{{u, vv, ww}});
-      value = q[3];
-      grad = Vec3f{q[0], q[1], q[2]};
+      shaded = blendShaded(nodes.shaded + n0, sy, sz, CellWeights{{u, vv, ww}});
+      value = shaded[3];
     } else {
       value = blendValues(v + n0, sy, sz, CellWeights{{u, vv, ww}});
     }
@@ -430,8 +429,13 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
   constexpr int kBatch = 8;
   double mids[kBatch], lens[kBatch], ends[kBatch];
   float values[kBatch];
-  Vec3f grads[kBatch]{};  // stay zero when nothing needs gradients
-  SampleLight lights[kBatch];
+  // Value and gradient lanes (with gradients) and the pieces' light, in types without default
+  // initialisers: zeroing the two arrays on every brick visit cost 1 % of a shaded fog render.
+  ShadedLanes shaded[kBatch];
+  struct Light {
+    float r, g, b;
+    double alpha;
+  } lights[kBatch];
   const double step = m_step;
   double k = std::floor((s.pend - s.tStart) / step);
   bool last = false;
@@ -470,14 +474,20 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
     }
     if (s.done) break;
     bool sampled[kBatch];
-    for (int j = 0; j < n; ++j) sampled[j] = field(mids[j], values[j], grads[j]);
-    for (int j = 0; j < n; ++j)
-      lights[j] = sampled[j] ? classify(s, values[j], grads[j], lens[j], mids[j]) : SampleLight{};
+    for (int j = 0; j < n; ++j) sampled[j] = field(mids[j], values[j], shaded[j]);
+    for (int j = 0; j < n; ++j) {
+      const SampleLight l =
+          sampled[j] ? classify(s, values[j],
+                                m_needGradient ? Vec3f{shaded[j][0], shaded[j][1], shaded[j][2]} : Vec3f{},
+                                lens[j], mids[j])
+                     : SampleLight{};
+      lights[j] = Light{l.color.r, l.color.g, l.color.b, l.alpha};
+    }
     for (int j = 0; j < n && !s.done; ++j) {
       // Every piece counts, skipped or not: the error estimate budgets its second stage in these
       // counts, and counting only the blended pieces changed which blocks it refines.
       ++s.scratch->samples;
-      composite(s, lights[j], mids[j]);
+      composite(s, SampleLight{Rgb{lights[j].r, lights[j].g, lights[j].b}, lights[j].alpha}, mids[j]);
       s.pend = ends[j];
     }
   }
