@@ -106,9 +106,9 @@ BrickNodeCache& BrickNodeCache::forThisThread() {
   return cache;
 }
 
-bool BrickNodeCache::get(const Volume& volume, VolumeAccessor* accessor, std::size_t brickId,
-                         const CellIndex& first, const CellIndex& cells, bool withGradient,
-                         const TransferFunction::ValueHull* hull, BrickNodes& out) {
+bool BrickNodeCache::getSlow(const Volume& volume, VolumeAccessor* accessor, std::size_t brickId,
+                             const CellIndex& first, const CellIndex& cells, bool withGradient,
+                             const TransferFunction::ValueHull* hull, BrickNodes& out) {
   if (volume.uid() != m_owner) {  // another volume: every slot is stale
     for (Slot& slot : m_slots) slot = Slot{};
     m_owner = volume.uid();
@@ -123,10 +123,7 @@ bool BrickNodeCache::get(const Volume& volume, VolumeAccessor* accessor, std::si
     m_fillValues.resize(kNodes);
     m_fillGradients.resize(kNodes);
   }
-  // Fibonacci hashing: brick ids of a ray's neighbours differ by powers of two (the brick
-  // counts), which a plain modulo would send to one slot.
-  const std::size_t s = std::size_t((std::uint64_t(brickId) * 0x9E3779B97F4A7C15ull) >> (64 - 12));
-  static_assert(kSlots == 4096, "the hash takes 12 bits");
+  const std::size_t s = slotOf(brickId);
   Slot& slot = m_slots[s];
   if (slot.brick != brickId) slot = Slot{brickId};
   float* values = m_values.get() + s * kNodes;
@@ -151,7 +148,6 @@ bool BrickNodeCache::get(const Volume& volume, VolumeAccessor* accessor, std::si
     }
   }
   if (!slot.data) return false;
-  out.visibleCells = nullptr;
   if (hull) {
     if (!slot.bits || slot.bitsLo != hull->lo || slot.bitsHi != hull->hi) {
       const float* v = values;
@@ -167,13 +163,8 @@ bool BrickNodeCache::get(const Volume& volume, VolumeAccessor* accessor, std::si
       slot.bitsLo = hull->lo;
       slot.bitsHi = hull->hi;
     }
-    out.visibleCells = slot.visible;
   }
-  out.values = withGradient ? nullptr : values;
-  out.shaded = shaded;
-  out.strideY = cells[0] + 1;
-  out.strideZ = out.strideY * (cells[1] + 1);
-  out.base = first;
+  hand(s, cells, first, withGradient, hull ? slot.visible : nullptr, out);
   return true;
 }
 

@@ -59,9 +59,24 @@ class BrickNodeCache {
   /// false when the volume has no data at one of them. With `hull`, also the cells' visibility
   /// bits under it (kept with the slot and recomputed when the hull changes). The pointers in
   /// `out` stay valid until the next get() on this cache.
+  /// Inline where the brick is held in the layout asked for with its bits current (the usual
+  /// case: a brick is filled once and visited ~80 times); the rest in getSlow.
   bool get(const Volume& volume, VolumeAccessor* accessor, std::size_t brickId, const CellIndex& first,
            const CellIndex& cells, bool withGradient, const TransferFunction::ValueHull* hull,
-           BrickNodes& out);
+           BrickNodes& out) {
+    if (volume.uid() == m_owner && !m_slots.empty()) {
+      const std::size_t s = slotOf(brickId);
+      const Slot& slot = m_slots[s];
+      if (slot.brick == brickId && (withGradient ? slot.shaded : slot.values)) {
+        if (!slot.data) return false;
+        if (!hull || (slot.bits && slot.bitsLo == hull->lo && slot.bitsHi == hull->hi)) {
+          hand(s, cells, first, withGradient, hull ? slot.visible : nullptr, out);
+          return true;
+        }
+      }
+    }
+    return getSlow(volume, accessor, brickId, first, cells, withGradient, hull, out);
+  }
 
   std::uint64_t fills = 0;  ///< statistics: bricks loaded
  private:
@@ -77,6 +92,25 @@ class BrickNodeCache {
   struct Free {
     void operator()(void* p) const { std::free(p); }
   };
+  // Fibonacci hashing: brick ids of a ray's neighbours differ by powers of two (the brick
+  // counts), which a plain modulo would send to one slot.
+  static std::size_t slotOf(std::size_t brickId) {
+    static_assert(kSlots == 4096, "the hash takes 12 bits");
+    return std::size_t((std::uint64_t(brickId) * 0x9E3779B97F4A7C15ull) >> (64 - 12));
+  }
+  /// `out` for the brick in slot s.
+  void hand(std::size_t s, const CellIndex& cells, const CellIndex& first, bool withGradient,
+            const std::uint64_t* visible, BrickNodes& out) const {
+    out.values = withGradient ? nullptr : m_values.get() + s * kNodes;
+    out.shaded = withGradient ? m_shaded.get() + s * kNodes : nullptr;
+    out.strideY = cells[0] + 1;
+    out.strideZ = out.strideY * (cells[1] + 1);
+    out.base = first;
+    out.visibleCells = visible;
+  }
+  bool getSlow(const Volume& volume, VolumeAccessor* accessor, std::size_t brickId, const CellIndex& first,
+               const CellIndex& cells, bool withGradient, const TransferFunction::ValueHull* hull,
+               BrickNodes& out);
   std::uint64_t m_owner = 0;  ///< Volume::uid() of the volume the slots hold (0: none)
   std::vector<Slot> m_slots;
   // kSlots * kNodes each, from aligned_alloc so nothing is written before a fill (float and

@@ -14,6 +14,10 @@
 #include <algorithm>
 #include <cstddef>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace voxsurf {
 
 /// A node's gradient and value in one 16-byte record.
@@ -70,8 +74,29 @@ template <typename T, typename Corner, typename W>
 /// The value of the corners base[n], in double, rounded to float.
 [[gnu::always_inline]] inline float blendValues(const float* base, std::ptrdiff_t sy, std::ptrdiff_t sz,
                                                 const CellWeights& cw) {
+#if defined(__SSE2__)
+  // blendCorners<double>'s products and sums two lanes at a time: the same operations on the
+  // same operands in the same order, so the same bits (no FMA on the baseline target), in
+  // about half the instructions. Lanes (lo, hi): a corner pair (n, n + 1) times (1 - u, u),
+  // summed across into an edge's value; two edges times (1 - v, v); the two faces times
+  // (1 - w, w).
+  const double u = cw.w[0], v = cw.w[1], w = cw.w[2];
+  const __m128d U = _mm_set_pd(u, 1 - u), V = _mm_set_pd(v, 1 - v), W = _mm_set_pd(w, 1 - w);
+  const auto pair = [ base, U ](std::ptrdiff_t n) __attribute__((always_inline)) {
+    const __m128 f = _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(base + n)));
+    return _mm_mul_pd(_mm_cvtps_pd(f), U);
+  };
+  const __m128d e0 = pair(0), e1 = pair(sy), e2 = pair(sz), e3 = pair(sy + sz);
+  const __m128d y0 =
+      _mm_mul_pd(_mm_add_pd(_mm_unpacklo_pd(e0, e1), _mm_unpackhi_pd(e0, e1)), V);  // (c00, c10)
+  const __m128d y1 =
+      _mm_mul_pd(_mm_add_pd(_mm_unpacklo_pd(e2, e3), _mm_unpackhi_pd(e2, e3)), V);  // (c01, c11)
+  const __m128d z = _mm_mul_pd(_mm_add_pd(_mm_unpacklo_pd(y0, y1), _mm_unpackhi_pd(y0, y1)), W);
+  return float(_mm_cvtsd_f64(_mm_add_sd(z, _mm_unpackhi_pd(z, z))));
+#else
   const auto corner = [base](std::ptrdiff_t n) __attribute__((always_inline)) { return double(base[n]); };
   return float(blendCorners<double>(corner, sy, sz, cw.w[0], cw.w[1], cw.w[2]));
+#endif
 }
 
 }  // namespace voxsurf

@@ -86,6 +86,15 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
         m_brickMinWidth[a][brick] = std::min(m_brickMinWidth[a][brick], width * worldPerUnit);
       }
     }
+    m_marchable.resize(m_bricks->size());
+    for (int bz = 0, id = 0; bz < m_bricks->count(2); ++bz)
+      for (int by = 0; by < m_bricks->count(1); ++by)
+        for (int bx = 0; bx < m_bricks->count(0); ++bx, ++id) {
+          const BrickTable::Brick& brick = m_bricks->at(std::size_t(id));
+          m_marchable[std::size_t(id)] = brick.state == BrickTable::State::Full && !brick.triangles &&
+                                         !(m_thinBrick[0][std::size_t(bx)] | m_thinBrick[1][std::size_t(by)] |
+                                           m_thinBrick[2][std::size_t(bz)]);
+        }
     if (!scene.volume->denseNodes(m_needGradient, m_dense)) m_dense = DenseNodes{};
     m_cellBits = settings.skipEmpty && !scene.transferFunction.hasIsoContours();
     m_visibleHull = scene.transferFunction.visibleHull();
@@ -173,23 +182,6 @@ void RayIntegrator::shadeHit(RayState& s, const SurfaceHit& h) const {
   const float alpha = Shader::surfaceAlpha(obj.material, n, s.viewDir);
   s.composite(c, alpha, h.t);
   if (alpha >= 1.0f || s.transmittance <= m_stopTransmittance) s.done = true;
-}
-
-double nearestPlane(const double ta[3], int& axis) {
-  double t = kInf;
-  bool tie = false;
-  axis = -1;
-  for (int a = 0; a < 3; ++a) {
-    if (ta[a] < t) {
-      t = ta[a];
-      axis = a;
-      tie = false;
-    } else if (ta[a] == t && ta[a] < kInf) {
-      tie = true;
-    }
-  }
-  if (tie) axis = -1;
-  return t;
 }
 
 double RayIntegrator::brickPlaneT(const RayState& s, int a, int first, int size) const {

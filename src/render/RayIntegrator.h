@@ -26,6 +26,7 @@
 // update the counters, so a camera inside a solid (or on its surface) starts inside it,
 // consistently with the ray's own crossings.
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -161,8 +162,11 @@ class RayIntegrator {
   std::vector<std::uint8_t> m_thin[3];  ///< per axis and cell: narrower than the step and the default step
   std::vector<std::uint8_t> m_thinBrick[3];  ///< per axis and brick: holds a thin cell
   std::vector<double> m_brickMinWidth[3];    ///< per axis and brick: its narrowest cell (world)
-  std::vector<double> m_invWidth[3];         ///< per axis and cell: 1 / width (volume space)
-  DenseNodes m_dense;                        ///< a dense volume's arrays (values null: sparse)
+  /// Per brick: Full, without triangles or thin cells, so the brick sampler may cross it
+  /// (marchableBrick adds the ray's state).
+  std::vector<std::uint8_t> m_marchable;
+  std::vector<double> m_invWidth[3];  ///< per axis and cell: 1 / width (volume space)
+  DenseNodes m_dense;                 ///< a dense volume's arrays (values null: sparse)
   /// The brick sampler skips samples in cells whose corners miss the visible hull (the bits of
   /// BrickNodes::visibleCells): with empty-space skipping and no iso contours.
   bool m_cellBits = false;
@@ -171,7 +175,23 @@ class RayIntegrator {
 
 /// The first of the three exit planes a ray meets, at plane times ta (+inf on an axis the ray
 /// is parallel to): its t, and its axis, -1 when another axis ties it (an edge or a corner).
-double nearestPlane(const double ta[3], int& axis);
+/// Inline: twice per brick a ray crosses.
+inline double nearestPlane(const double ta[3], int& axis) {
+  double t = std::numeric_limits<double>::infinity();
+  bool tie = false;
+  axis = -1;
+  for (int a = 0; a < 3; ++a) {
+    if (ta[a] < t) {
+      t = ta[a];
+      axis = a;
+      tie = false;
+    } else if (ta[a] == t && ta[a] < std::numeric_limits<double>::infinity()) {
+      tie = true;
+    }
+  }
+  if (tie) axis = -1;
+  return t;
+}
 
 /// The brick table the Lattice sampler uses for `scene` under `settings` (null where it uses
 /// none: no visible volume, CellPieces sampling, or a lattice over BrickTable::kMaxBricks).

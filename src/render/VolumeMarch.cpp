@@ -257,11 +257,8 @@ bool RayIntegrator::brickNodes(RayScratch& scratch, std::size_t brickId, const C
 }
 
 bool RayIntegrator::marchableBrick(const RayState& s, const CellIndex& b) const {
-  const BrickTable::Brick& brick = m_bricks->at(m_bricks->id(b));
-  return brick.state == BrickTable::State::Full && !brick.triangles && s.scratch->history.pending() == 0 &&
-         (s.solidsInside == 0 || m_settings.showVolumeInside) &&
-         !(m_thinBrick[0][std::size_t(b[0])] | m_thinBrick[1][std::size_t(b[1])] |
-           m_thinBrick[2][std::size_t(b[2])]);
+  return m_marchable[m_bricks->id(b)] && s.scratch->history.pending() == 0 &&
+         (s.solidsInside == 0 || m_settings.showVolumeInside);
 }
 
 double RayIntegrator::marchBricks(RayState& s, BrickNodes nodes, CellIndex brick, std::size_t brickId,
