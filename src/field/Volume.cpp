@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace voxsurf {
 
@@ -41,6 +42,17 @@ bool Volume::loadNodes(const CellIndex& first, const CellIndex& count, float* va
         values[id] = d.value[corner];
         if (gradients) gradients[id] = d.gradient[corner];
       }
+  return true;
+}
+
+bool Volume::loadShadedNodes(const CellIndex& first, const CellIndex& count, float* values, ShadedNode* nodes,
+                             VolumeAccessor* accessor) const {
+  const std::size_t n = std::size_t(count[0]) * std::size_t(count[1]) * std::size_t(count[2]);
+  thread_local std::vector<Vec3f> gradients;
+  gradients.resize(n);
+  if (!loadNodes(first, count, values, gradients.data(), accessor)) return false;
+  for (std::size_t i = 0; i < n; ++i)
+    nodes[i] = ShadedNode{gradients[i].x, gradients[i].y, gradients[i].z, values[i]};
   return true;
 }
 

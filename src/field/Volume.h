@@ -21,6 +21,12 @@ struct CellData {
   Vec3f gradient[8];
 };
 
+/// A node's gradient and value in one 16-byte record: the brick sampler's layout
+/// (render/CornerBlend.h blends four lanes of it at once).
+struct alignas(16) ShadedNode {
+  float gx, gy, gz, value;
+};
+
 /// The value range of a block of cells, for empty-space skipping (render/BrickTable.h).
 /// Conservative: every sample a cell of the block with data can produce has a value in
 /// [lo, hi] and a gradient magnitude <= maxGradient.
@@ -77,6 +83,10 @@ class Volume {
   /// it with something faster. Thread-safe with per-thread accessors.
   virtual bool loadNodes(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,
                          VolumeAccessor* accessor) const;
+  /// loadNodes with gradients, each node's also written as one ShadedNode record into `nodes`
+  /// (and its value into `values`). The default goes through loadNodes and interleaves.
+  virtual bool loadShadedNodes(const CellIndex& first, const CellIndex& count, float* values,
+                               ShadedNode* nodes, VolumeAccessor* accessor) const;
   /// Dense volumes: their node arrays (gradients when `withGradient`), valid while the volume
   /// lives; false for the others (which are read through loadNodes). Thread-safe.
   virtual bool denseNodes(bool /*withGradient*/, DenseNodes& /*out*/) const { return false; }

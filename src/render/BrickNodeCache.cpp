@@ -121,7 +121,6 @@ bool BrickNodeCache::getSlow(const Volume& volume, VolumeAccessor* accessor, std
     m_shaded.reset(
         static_cast<ShadedNode*>(allocateSlots(sizeof(ShadedNode) * std::size_t(kSlots) * kNodes)));
     m_fillValues.resize(kNodes);
-    m_fillGradients.resize(kNodes);
   }
   const std::size_t s = slotOf(brickId);
   Slot& slot = m_slots[s];
@@ -134,13 +133,8 @@ bool BrickNodeCache::getSlow(const Volume& volume, VolumeAccessor* accessor, std
     ++fills;
     const CellIndex count{cells[0] + 1, cells[1] + 1, cells[2] + 1};
     if (withGradient) {
-      slot.data = volume.loadNodes(first, count, m_fillValues.data(), m_fillGradients.data(), accessor);
-      if (slot.data) {
-        const float* v = m_fillValues.data();
-        const Vec3f* g = m_fillGradients.data();
-        const int n = count[0] * count[1] * count[2];
-        for (int i = 0; i < n; ++i) shaded[i] = ShadedNode{g[i].x, g[i].y, g[i].z, v[i]};
-      }
+      // The values also as a plain array, for the visibility bits below.
+      slot.data = volume.loadShadedNodes(first, count, m_fillValues.data(), shaded, accessor);
       slot.shaded = true;
     } else {
       slot.data = volume.loadNodes(first, count, values, nullptr, accessor);

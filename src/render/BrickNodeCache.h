@@ -118,8 +118,7 @@ class BrickNodeCache {
   // gradient fill.
   std::unique_ptr<float[], Free> m_values;
   std::unique_ptr<ShadedNode[], Free> m_shaded;
-  std::vector<float> m_fillValues;  ///< one brick's values and gradients, from loadNodes to m_shaded
-  std::vector<Vec3f> m_fillGradients;
+  std::vector<float> m_fillValues;  ///< one brick's values as a plain array (cellVisibility's input)
 };
 
 }  // namespace voxsurf

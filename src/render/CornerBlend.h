@@ -14,16 +14,13 @@
 #include <algorithm>
 #include <cstddef>
 
+#include "field/Volume.h"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
 namespace voxsurf {
-
-/// A node's gradient and value in one 16-byte record.
-struct alignas(16) ShadedNode {
-  float gx, gy, gz, value;
-};
 
 /// Four floats in one SSE register (GCC's vector extension; plain code on other targets).
 typedef float ShadedLanes __attribute__((vector_size(16)));

@@ -9,6 +9,10 @@
 #include <sstream>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "base/Error.h"
 
 namespace voxsurf {
@@ -345,20 +349,22 @@ BlockRange VdbVolume::blockRange(const CellIndex& first, const CellIndex& end, b
 
 template <typename Acc>
 bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,
-                              Acc& acc) const {
+                              ShadedNode* shaded, Acc& acc) const {
   // The block's voxels, grown by one voxel for the gradients' neighbours, read leaf by leaf
-  // (straight from each leaf's buffer and value mask) into a local box, x fastest (NaN: no
-  // data), then the same differences as nodeGradient.
-  const int grow = gradients ? 1 : 0;
+  // (straight from each leaf's buffer and value mask) into a local box, z fastest as in a leaf
+  // (NaN: no data), then the same differences as nodeGradient. Every voxel of the box is
+  // written once: a leaf's z rows are copied whole, a tile's value or NaN fills its part.
+  const bool withGradient = gradients || shaded;
+  const int grow = withGradient ? 1 : 0;
   const openvdb::Coord lo = m_origin + openvdb::Coord(first[0], first[1], first[2]);
   const openvdb::Coord glo = lo.offsetBy(-grow);
   const int n[3] = {count[0] + 2 * grow, count[1] + 2 * grow, count[2] + 2 * grow};
   const openvdb::Coord ghi = glo + openvdb::Coord(n[0] - 1, n[1] - 1, n[2] - 1);
-  const std::ptrdiff_t sy = n[0], sz = std::ptrdiff_t(n[0]) * n[1];
+  const std::ptrdiff_t sy = n[2], sx = std::ptrdiff_t(n[2]) * n[1];  // box strides; z is 1
   thread_local std::vector<float> box;
-  box.assign(std::size_t(sz) * std::size_t(n[2]), kNaN);
+  box.resize(std::size_t(sx) * std::size_t(n[0]));
   const auto index = [&](int x, int y, int z) {
-    return std::ptrdiff_t(x - glo.x()) + sy * std::ptrdiff_t(y - glo.y()) + sz * std::ptrdiff_t(z - glo.z());
+    return std::ptrdiff_t(z - glo.z()) + sy * std::ptrdiff_t(y - glo.y()) + sx * std::ptrdiff_t(x - glo.x());
   };
   const bool inactiveHolds = m_inactive == VdbInactive::Value;
   bool complete = true;     // every voxel of the box has data
@@ -372,17 +378,17 @@ bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, fl
         const int x0 = std::max(bx, glo.x()), x1 = std::min(bx + L - 1, ghi.x());
         const int y0 = std::max(by, glo.y()), y1 = std::min(by + L - 1, ghi.y());
         const int z0 = std::max(bz, glo.z()), z1 = std::min(bz + L - 1, ghi.z());
+        const int nz = z1 - z0 + 1;
         const auto* leaf = acc.probeConstLeaf(origin);
         if (!leaf) {
           float tileValue = 0;
           const bool tileOn = acc.probeValue(origin, tileValue);
           if (!hasData(tileOn, tileValue)) {
             complete = false;
-            continue;  // stays NaN
+            tileValue = kNaN;
           }
-          for (int z = z0; z <= z1; ++z)
-            for (int y = y0; y <= y1; ++y)
-              std::fill_n(&box[std::size_t(index(x0, y, z))], x1 - x0 + 1, tileValue);
+          for (int x = x0; x <= x1; ++x)
+            for (int y = y0; y <= y1; ++y) std::fill_n(&box[std::size_t(index(x, y, z0))], nz, tileValue);
           continue;
         }
         const float* buffer = leaf->buffer().data();
@@ -391,12 +397,11 @@ bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, fl
           // nonFiniteCarry; the rare box with one is mended after the copy.
           for (int x = x0; x <= x1; ++x)
             for (int y = y0; y <= y1; ++y) {
-              const float* in = buffer + ((((x & (L - 1)) << 3) | (y & (L - 1))) << 3);
+              const float* in = buffer + ((((x & (L - 1)) << 3) | (y & (L - 1))) << 3) + (z0 & (L - 1));
               float* out = &box[std::size_t(index(x, y, z0))];
-              for (int z = z0; z <= z1; ++z, out += sz) {
-                const float v = in[z & (L - 1)];
-                carry |= nonFiniteCarry(v);
-                *out = v;
+              for (int z = 0; z < nz; ++z) {
+                carry |= nonFiniteCarry(in[z]);
+                out[z] = in[z];
               }
             }
           continue;
@@ -408,57 +413,107 @@ bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, fl
             const unsigned on = unsigned(mask.template getWord<std::uint8_t>(openvdb::Index(row)));
             const float* in = buffer + (row << 3);
             float* out = &box[std::size_t(index(x, y, z0))];
-            for (int z = z0; z <= z1; ++z, out += sz) {
+            for (int z = z0; z <= z1; ++z, ++out) {
               const float v = in[z & (L - 1)];
-              if (((on >> (z & (L - 1))) & 1u) && std::isfinite(v))
+              if (((on >> (z & (L - 1))) & 1u) && std::isfinite(v)) {
                 *out = v;
-              else
+              } else {
+                *out = kNaN;
                 complete = false;
+              }
             }
           }
       }
   if (carry & kNonFinite) {
     // A leaf's non-finite values are no data: NaN in the box, as the tiles' and the missing
-    // leaves' (the box started as NaN).
+    // leaves' are.
     complete = false;
     for (float& v : box)
       if (!std::isfinite(v)) v = kNaN;
   }
-  if (complete && gradients) {
+  // Node (i, j, k) of the block goes to i + cx (j + cy k) of the outputs, x fastest.
+  const std::ptrdiff_t cx = count[0], cxy = std::ptrdiff_t(count[0]) * count[1];
+  const auto store = [&](std::ptrdiff_t out, float value, const Vec3f& g) __attribute__((always_inline)) {
+    values[out] = value;
+    if (shaded)
+      shaded[out] = ShadedNode{g.x, g.y, g.z, value};
+    else if (gradients)
+      gradients[out] = g;
+  };
+  if (complete && withGradient) {
     // Every voxel of the box has data (the usual case: inactive voxels hold values by default),
     // so every difference is central: the same arithmetic as nodeDifference's first case, without
-    // its tests, row by row along x.
-    std::size_t out = 0;
-    for (int k = 0; k < count[2]; ++k)
+    // its tests, down each z row of the box.
+    for (int i = 0; i < count[0]; ++i)
       for (int j = 0; j < count[1]; ++j) {
-        const float* b = &box[std::size_t(index(lo.x(), lo.y() + j, lo.z() + k))];
-        for (int i = 0; i < count[0]; ++i, ++out, ++b) {
-          values[out] = *b;
-          const Vec3 g{0.5 * (double(b[1]) - double(b[-1])), 0.5 * (double(b[sy]) - double(b[-sy])),
-                       0.5 * (double(b[sz]) - double(b[-sz]))};
-          gradients[out] = worldGradient(g);
+        const float* b = &box[std::size_t(index(lo.x() + i, lo.y() + j, lo.z()))];
+        std::ptrdiff_t out = i + cx * j;
+        int k = 0;
+#if defined(__SSE2__)
+        if (m_diagonalMap) {
+          // Two nodes down the row at a time, in double lanes: the scalar path's conversions,
+          // differences and products (worldGradient's diagonal case), so the same bits.
+          const __m128d half = _mm_set1_pd(0.5);
+          const __m128d ax = _mm_set1_pd(m_worldToIndex.a[0][0]), ay = _mm_set1_pd(m_worldToIndex.a[1][1]),
+                        az = _mm_set1_pd(m_worldToIndex.a[2][2]);
+          const auto pair = [](const float* p) __attribute__((always_inline)) {
+            return _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))));
+          };
+          const auto diff = [&](const float* p, std::ptrdiff_t stride, __m128d a)
+              __attribute__((always_inline)) {
+            return _mm_cvtpd_ps(
+                _mm_mul_pd(a, _mm_mul_pd(half, _mm_sub_pd(pair(p + stride), pair(p - stride)))));
+          };
+          for (; k + 1 < count[2]; k += 2, out += 2 * cxy) {
+            const float* p = b + k;
+            const __m128 gx = diff(p, sx, ax), gy = diff(p, sy, ay), gz = diff(p, 1, az);
+            const __m128 v = _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)));
+            values[out] = p[0];
+            values[out + cxy] = p[1];
+            if (shaded) {
+              const __m128 xy = _mm_unpacklo_ps(gx, gy);  // gx0 gy0 gx1 gy1
+              const __m128 zv = _mm_unpacklo_ps(gz, v);   // gz0 v0 gz1 v1
+              _mm_store_ps(&shaded[out].gx, _mm_movelh_ps(xy, zv));
+              _mm_store_ps(&shaded[out + cxy].gx, _mm_movehl_ps(zv, xy));
+            } else {
+              alignas(16) float x[4], y[4], z[4];
+              _mm_store_ps(x, gx), _mm_store_ps(y, gy), _mm_store_ps(z, gz);
+              gradients[out] = Vec3f{x[0], y[0], z[0]};
+              gradients[out + cxy] = Vec3f{x[1], y[1], z[1]};
+            }
+          }
+        }
+#endif
+        for (; k < count[2]; ++k, out += cxy) {
+          const float* p = b + k;
+          const Vec3 g{0.5 * (double(p[sx]) - double(p[-sx])), 0.5 * (double(p[sy]) - double(p[-sy])),
+                       0.5 * (double(p[1]) - double(p[-1]))};
+          store(out, *p, worldGradient(g));
         }
       }
     return true;
   }
-  std::size_t out = 0;
-  for (int k = 0; k < count[2]; ++k)
+  for (int i = 0; i < count[0]; ++i)
     for (int j = 0; j < count[1]; ++j) {
-      const float* b = &box[std::size_t(index(lo.x(), lo.y() + j, lo.z() + k))];
-      for (int i = 0; i < count[0]; ++i, ++out, ++b) {
-        const float f = *b;
+      const float* b = &box[std::size_t(index(lo.x() + i, lo.y() + j, lo.z()))];
+      std::ptrdiff_t out = i + cx * j;
+      for (int k = 0; k < count[2]; ++k, out += cxy) {
+        const float* p = b + k;
+        const float f = *p;
         if (std::isnan(f)) return false;
-        values[out] = f;
-        if (!gradients) continue;
+        if (!withGradient) {
+          values[out] = f;
+          continue;
+        }
         // The three differences straight into one Vec3 (a loop through operator[] stored them
         // one by one and loaded them back as pairs: a store-forwarding stall per node, a quarter
         // of a shell's fill time).
         const auto difference = [&](std::ptrdiff_t stride) __attribute__((always_inline)) {
-          const float vlo = b[-stride], vhi = b[stride];
+          const float vlo = p[-stride], vhi = p[stride];
           return nodeDifference(!std::isnan(vlo), vlo, !std::isnan(vhi), vhi, double(f));
         };
-        const Vec3 g{difference(1), difference(sy), difference(sz)};
-        gradients[out] = worldGradient(g);
+        const Vec3 g{difference(sx), difference(sy), difference(1)};
+        store(out, f, worldGradient(g));
       }
     }
   return true;
@@ -467,9 +522,17 @@ bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, fl
 bool VdbVolume::loadNodes(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,
                           VolumeAccessor* accessor) const {
   if (accessor)
-    return loadNodesWith(first, count, values, gradients, static_cast<VdbAccessor*>(accessor)->acc);
+    return loadNodesWith(first, count, values, gradients, nullptr, static_cast<VdbAccessor*>(accessor)->acc);
   TemporaryAccessor acc(m_grid->constTree());
-  return loadNodesWith(first, count, values, gradients, acc);
+  return loadNodesWith(first, count, values, gradients, nullptr, acc);
+}
+
+bool VdbVolume::loadShadedNodes(const CellIndex& first, const CellIndex& count, float* values,
+                                ShadedNode* nodes, VolumeAccessor* accessor) const {
+  if (accessor)
+    return loadNodesWith(first, count, values, nullptr, nodes, static_cast<VdbAccessor*>(accessor)->acc);
+  TemporaryAccessor acc(m_grid->constTree());
+  return loadNodesWith(first, count, values, nullptr, nodes, acc);
 }
 
 template <typename Acc>

@@ -74,6 +74,9 @@ class VdbVolume : public Volume {
   /// are asked for; the same values and gradients as loadCell.
   bool loadNodes(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,
                  VolumeAccessor* accessor) const override;
+  /// The same, the gradients written straight into the records (no second pass).
+  bool loadShadedNodes(const CellIndex& first, const CellIndex& count, float* values, ShadedNode* nodes,
+                       VolumeAccessor* accessor) const override;
   /// Trilinear in the 8 voxels around the index-space point; NaN unless all have data.
   float valueAt(const Vec3& indexPoint, VolumeAccessor* accessor) const override;
   const std::string& name() const override { return m_name; }
@@ -116,7 +119,7 @@ class VdbVolume : public Volume {
   Vec3f nodeGradient(Acc& acc, const openvdb::Coord& ijk, float value) const;
   template <typename Acc>
   bool loadNodesWith(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,
-                     Acc& acc) const;
+                     ShadedNode* shaded, Acc& acc) const;
   template <typename Acc>
   BlockRange blockRangeWith(const CellIndex& first, const CellIndex& end, bool withGradient, Acc& acc) const;
   /// One pass of blockRangeWith: `tight` visits the leaves' voxels without tests, and sets the

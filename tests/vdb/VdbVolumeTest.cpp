@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 
@@ -367,7 +368,7 @@ TEST(VdbVolume, LoadNodesGivesLoadCellsValuesAndGradientsToTheBit) {
   std::mt19937 rng(11);
   std::uniform_int_distribution<int> pos(0, 40), len(1, 9);
   std::uniform_real_distribution<float> val(-2, 2);
-  int compared = 0, refused = 0;
+  int compared = 0, refused = 0, shadedCompared = 0;
   for (int g = 0; g < 4; ++g) {
     FloatGrid::Ptr grid = FloatGrid::create(0.0f);
     if (g % 2 == 0) {
@@ -425,11 +426,23 @@ TEST(VdbVolume, LoadNodesGivesLoadCellsValuesAndGradientsToTheBit) {
             }
         EXPECT_EQ(ok, allCells) << "a block has data exactly when every cell in it has";
         refused += !ok;
+        // The brick sampler's records: the same values and gradients, written in one pass.
+        std::vector<float> values2(count);
+        std::vector<ShadedNode> shaded(count);
+        ASSERT_EQ(v.loadShadedNodes(first, nodes, values2.data(), shaded.data(), va.get()), ok);
+        if (!ok) continue;
+        for (std::size_t at = 0; at < count; ++at) {
+          const ShadedNode want{gradients[at].x, gradients[at].y, gradients[at].z, values[at]};
+          ASSERT_EQ(std::memcmp(&shaded[at], &want, sizeof want), 0) << "node " << at;
+          ASSERT_EQ(std::memcmp(&values2[at], &values[at], sizeof(float)), 0) << "node " << at;
+        }
+        ++shadedCompared;
       }
     }
   }
   EXPECT_GT(compared, 1000);
   EXPECT_GT(refused, 10);
+  EXPECT_GT(shadedCompared, 100);
 }
 
 }  // namespace
