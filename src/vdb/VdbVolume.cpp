@@ -369,6 +369,10 @@ bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, fl
   const bool inactiveHolds = m_inactive == VdbInactive::Value;
   bool complete = true;     // every voxel of the box has data
   std::uint32_t carry = 0;  // sign bit: a copied voxel is not finite (inactive voxels holding values)
+#if defined(__SSE2__)
+  __m128i carry4 = _mm_setzero_si128();  // the same, four lanes
+  const __m128i exponent = _mm_set1_epi32(0x7F800000), exponentLsb = _mm_set1_epi32(0x00800000);
+#endif
   constexpr int L = openvdb::FloatTree::LeafNodeType::DIM;
   static_assert(L == 8, "leaf offsets below assume 8^3 leaves");
   for (int bx = glo.x() & ~(L - 1); bx <= ghi.x(); bx += L)
@@ -399,7 +403,15 @@ bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, fl
             for (int y = y0; y <= y1; ++y) {
               const float* in = buffer + ((((x & (L - 1)) << 3) | (y & (L - 1))) << 3) + (z0 & (L - 1));
               float* out = &box[std::size_t(index(x, y, z0))];
-              for (int z = 0; z < nz; ++z) {
+              int z = 0;
+#if defined(__SSE2__)
+              for (; z + 4 <= nz; z += 4) {  // nonFiniteCarry four at a time
+                const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + z));
+                carry4 = _mm_or_si128(carry4, _mm_add_epi32(_mm_and_si128(v, exponent), exponentLsb));
+                _mm_storeu_si128(reinterpret_cast<__m128i*>(out + z), v);
+              }
+#endif
+              for (; z < nz; ++z) {
                 carry |= nonFiniteCarry(in[z]);
                 out[z] = in[z];
               }
@@ -424,6 +436,9 @@ bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, fl
             }
           }
       }
+#if defined(__SSE2__)
+  if (_mm_movemask_ps(_mm_castsi128_ps(carry4)) != 0) carry |= kNonFinite;
+#endif
   if (carry & kNonFinite) {
     // A leaf's non-finite values are no data: NaN in the box, as the tiles' and the missing
     // leaves' are.
@@ -490,6 +505,15 @@ bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, fl
                        0.5 * (double(p[1]) - double(p[-1]))};
           store(out, *p, worldGradient(g));
         }
+      }
+    return true;
+  }
+  if (complete) {  // values only, every one with data
+    for (int i = 0; i < count[0]; ++i)
+      for (int j = 0; j < count[1]; ++j) {
+        const float* b = &box[std::size_t(index(lo.x() + i, lo.y() + j, lo.z()))];
+        float* out = values + i + cx * j;
+        for (int k = 0; k < count[2]; ++k, out += cxy) *out = b[k];
       }
     return true;
   }

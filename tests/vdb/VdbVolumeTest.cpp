@@ -447,3 +447,41 @@ TEST(VdbVolume, LoadNodesGivesLoadCellsValuesAndGradientsToTheBit) {
 
 }  // namespace
 }  // namespace voxsurf::test
+
+namespace voxsurf::test {
+namespace {
+
+// A non-finite voxel is no data, wherever it sits in a leaf's z row: with inactive voxels
+// holding values the fill copies rows four at a time and flags non-finite values by their
+// exponent (nonFiniteCarry), so every position in a row and every block alignment is tried. A
+// block of nodes has data exactly when none of its nodes is non-finite.
+TEST(VdbVolume, LoadNodesRefusesABlockWithANonFiniteNodeAtAnyRowPosition) {
+  const float bad[3] = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+                        -std::numeric_limits<float>::infinity()};
+  int refused = 0, accepted = 0;
+  for (int zBad = 0; zBad < 8; ++zBad) {
+    FloatGrid::Ptr grid = FloatGrid::create(0.0f);
+    grid->sparseFill(CoordBBox(Coord(0), Coord(31)), 0.25f, true);
+    const Coord badAt(12, 13, 8 + zBad);
+    grid->getAccessor().setValueOn(badAt, bad[zBad % 3]);
+    const VdbVolume v(grid, "", VdbInactive::Value);
+    const auto va = v.makeAccessor();
+    for (int z0 = 0; z0 < 12; ++z0)
+      for (const int len : {2, 5, 9}) {
+        const CellIndex first{9, 10, z0}, nodes{6, 6, len};
+        std::vector<float> values(std::size_t(nodes[0] * nodes[1] * nodes[2]));
+        const Coord o = Coord(first[0], first[1], first[2]);  // the lattice starts at the bbox min, 0
+        const bool holdsBad = badAt.x() >= o.x() && badAt.x() < o.x() + nodes[0] && badAt.y() >= o.y() &&
+                              badAt.y() < o.y() + nodes[1] && badAt.z() >= o.z() &&
+                              badAt.z() < o.z() + nodes[2];
+        EXPECT_EQ(v.loadNodes(first, nodes, values.data(), nullptr, va.get()), !holdsBad)
+            << "non-finite at z " << badAt.z() << ", block z " << z0 << " + " << len;
+        (holdsBad ? refused : accepted) += 1;
+      }
+  }
+  EXPECT_GT(refused, 20);
+  EXPECT_GT(accepted, 20);
+}
+
+}  // namespace
+}  // namespace voxsurf::test
