@@ -126,6 +126,47 @@ VdbVolume::VdbVolume(openvdb::FloatGrid::ConstPtr grid, const std::string& sourc
       A[0][1] == 0 && A[0][2] == 0 && A[1][0] == 0 && A[1][2] == 0 && A[2][0] == 0 && A[2][1] == 0;
   m_stats.gridBytes = std::size_t(m_grid->memUsage());
   for (int a = 0; a < 3; ++a) m_stats.latticeBytes += m_lattice.coords(a).capacity() * sizeof(double);
+  indexLeaves();
+}
+
+void VdbVolume::indexLeaves() {
+  const openvdb::FloatTree& tree = m_grid->tree();
+  m_background = tree.background();
+  // Tiles (the values above the leaf level): all the background, inactive?
+  m_backgroundOnly = true;
+  auto it = tree.cbeginValueAll();
+  it.setMaxDepth(it.getLeafDepth() - 1);  // tiles only, not the leaves' voxels
+  for (; it && m_backgroundOnly; ++it)
+    m_backgroundOnly = !it.isValueOn() && std::memcmp(&*it, &m_background, sizeof(float)) == 0;
+  openvdb::Coord lo(std::numeric_limits<int>::max()), hi(std::numeric_limits<int>::min());
+  for (auto leaf = tree.cbeginLeaf(); leaf; ++leaf) {
+    lo.minComponent(leaf->origin());
+    hi.maxComponent(leaf->origin());
+  }
+  if (lo.x() > hi.x()) {  // no leaf
+    m_leafLo = openvdb::Coord(0);
+    m_leafCount[0] = m_leafCount[1] = m_leafCount[2] = 1;
+    m_leafBits.assign(1, 0);
+    return;
+  }
+  std::size_t cells = 1;
+  for (int a = 0; a < 3; ++a) {
+    m_leafCount[a] = (hi[a] - lo[a]) / 8 + 1;
+    cells *= std::size_t(m_leafCount[a]);
+  }
+  if (cells > (std::size_t(1) << 27)) {  // 16 MB of bits: a huge sparse box goes without the index
+    m_leafCount[0] = m_leafCount[1] = m_leafCount[2] = 0;
+    return;
+  }
+  m_leafLo = lo;
+  m_leafBits.assign((cells + 63) / 64, 0);
+  for (auto leaf = tree.cbeginLeaf(); leaf; ++leaf) {
+    const openvdb::Coord at = (leaf->origin() - lo) >> 3;
+    const std::size_t i =
+        std::size_t(at.x()) + std::size_t(m_leafCount[0]) *
+                                  (std::size_t(at.y()) + std::size_t(m_leafCount[1]) * std::size_t(at.z()));
+    m_leafBits[i >> 6] |= std::uint64_t(1) << (i & 63);
+  }
 }
 
 std::unique_ptr<VolumeAccessor> VdbVolume::makeAccessor() const {
@@ -263,9 +304,9 @@ BlockRange VdbVolume::blockRangeWith(const CellIndex& first, const CellIndex& en
     for (int by = glo.y() & ~(L - 1); by <= ghi.y(); by += L)
       for (int bz = glo.z() & ~(L - 1); bz <= ghi.z(); bz += L) {
         const openvdb::Coord origin(bx, by, bz);
-        const auto* leaf = acc.probeConstLeaf(origin);
+        const auto* leaf = mayHoldLeaf(origin) ? acc.probeConstLeaf(origin) : nullptr;
         float tileValue = 0;
-        const bool tileOn = leaf ? false : acc.probeValue(origin, tileValue);
+        const bool tileOn = leaf ? false : tileProbe(acc, origin, tileValue);
         const openvdb::Coord plo(std::max(bx, glo.x()), std::max(by, glo.y()), std::max(bz, glo.z()));
         const openvdb::Coord phi(std::min(bx + L - 1, ghi.x()), std::min(by + L - 1, ghi.y()),
                                  std::min(bz + L - 1, ghi.z()));
@@ -287,16 +328,43 @@ BlockRange VdbVolume::blockRangeWith(const CellIndex& first, const CellIndex& en
         if (tight) {
           // Every voxel holds its value and lies in the block: its range, a non-finite one
           // flagged by nonFiniteCarry, no test per voxel.
+          const int nz = phi.z() - plo.z() + 1;
+#if defined(__SSE2__)
+          // Four voxels of a row at a time (min and max are exact, so the range is the scalar
+          // loop's; a non-finite voxel sends the block to the exact pass either way).
+          __m128 lo4 = _mm_set1_ps(r.lo), hi4 = _mm_set1_ps(r.hi);
+          __m128i carry4 = _mm_setzero_si128();
+          const __m128i exponent = _mm_set1_epi32(0x7F800000), exponentLsb = _mm_set1_epi32(0x00800000);
+#endif
           for (int x = plo.x(); x <= phi.x(); ++x)
             for (int y = plo.y(); y <= phi.y(); ++y) {
-              const float* values = buffer + ((((x & (L - 1)) << 3) | (y & (L - 1))) << 3);
-              for (int z = plo.z(); z <= phi.z(); ++z) {
-                const float v = values[z & (L - 1)];
+              const float* values =
+                  buffer + ((((x & (L - 1)) << 3) | (y & (L - 1))) << 3) + (plo.z() & (L - 1));
+              int z = 0;
+#if defined(__SSE2__)
+              for (; z + 4 <= nz; z += 4) {
+                const __m128 v = _mm_loadu_ps(values + z);
+                lo4 = _mm_min_ps(v, lo4);
+                hi4 = _mm_max_ps(v, hi4);
+                carry4 = _mm_or_si128(
+                    carry4, _mm_add_epi32(_mm_and_si128(_mm_castps_si128(v), exponent), exponentLsb));
+              }
+#endif
+              for (; z < nz; ++z) {
+                const float v = values[z];
                 carry |= nonFiniteCarry(v);
                 r.lo = std::min(r.lo, v);
                 r.hi = std::max(r.hi, v);
               }
             }
+#if defined(__SSE2__)
+          alignas(16) float lanes[4];
+          _mm_store_ps(lanes, lo4);
+          for (const float v : lanes) r.lo = std::min(r.lo, v);
+          _mm_store_ps(lanes, hi4);
+          for (const float v : lanes) r.hi = std::max(r.hi, v);
+          if (_mm_movemask_ps(_mm_castsi128_ps(carry4)) != 0) carry |= kNonFinite;
+#endif
           r.anyData = true;
           continue;
         }
@@ -383,10 +451,10 @@ bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, fl
         const int y0 = std::max(by, glo.y()), y1 = std::min(by + L - 1, ghi.y());
         const int z0 = std::max(bz, glo.z()), z1 = std::min(bz + L - 1, ghi.z());
         const int nz = z1 - z0 + 1;
-        const auto* leaf = acc.probeConstLeaf(origin);
+        const auto* leaf = mayHoldLeaf(origin) ? acc.probeConstLeaf(origin) : nullptr;
         if (!leaf) {
           float tileValue = 0;
-          const bool tileOn = acc.probeValue(origin, tileValue);
+          const bool tileOn = tileProbe(acc, origin, tileValue);
           if (!hasData(tileOn, tileValue)) {
             complete = false;
             tileValue = kNaN;

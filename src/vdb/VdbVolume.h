@@ -31,6 +31,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <openvdb/openvdb.h>
 
@@ -128,7 +129,42 @@ class VdbVolume : public Volume {
   BlockRange blockRangeWith(const CellIndex& first, const CellIndex& end, bool withGradient, Acc& acc,
                             bool tight, std::uint32_t& carry) const;
 
+  /// Which leaf-sized blocks of index space hold a leaf, and whether every other part of the
+  /// tree is the background, inactive (no tile of another value or state): then a block
+  /// without a leaf reads as the background without a probe. blockRange visits ~8 leaf-sized
+  /// parts per brick, and on a sparse grid most hold no leaf (the shell: 262 K bricks, 9 K
+  /// leaves), where the two probes were most of the brick table's time.
+  void indexLeaves();
+  /// False only where no leaf can be (from indexLeaves); true without the index.
+  bool mayHoldLeaf(const openvdb::Coord& leafOrigin) const {
+    if (m_leafBits.empty()) return true;
+    int at[3];
+    for (int a = 0; a < 3; ++a) {
+      at[a] = (leafOrigin[a] - m_leafLo[a]) >> 3;
+      if (at[a] < 0 || at[a] >= m_leafCount[a]) return false;
+    }
+    const std::size_t i =
+        std::size_t(at[0]) +
+        std::size_t(m_leafCount[0]) * (std::size_t(at[1]) + std::size_t(m_leafCount[1]) * std::size_t(at[2]));
+    return (m_leafBits[i >> 6] >> (i & 63)) & 1;
+  }
+  /// The value and state a probe gives in a leaf-sized block without a leaf, when the tree has
+  /// nothing but leaves and the background (m_backgroundOnly); else from the accessor.
+  template <typename Acc>
+  bool tileProbe(Acc& acc, const openvdb::Coord& origin, float& value) const {
+    if (m_backgroundOnly) {
+      value = m_background;
+      return false;
+    }
+    return acc.probeValue(origin, value);
+  }
+
   openvdb::FloatGrid::ConstPtr m_grid;
+  std::vector<std::uint64_t> m_leafBits;  ///< per leaf-sized block of the leaves' box: holds a leaf
+  openvdb::Coord m_leafLo;                ///< origin of the leaves' box (a leaf origin)
+  int m_leafCount[3] = {0, 0, 0};
+  bool m_backgroundOnly = false;  ///< every tile is the background, inactive
+  float m_background = 0;
   Lattice m_lattice;
   Affine3 m_worldToIndex, m_indexToWorld;
   openvdb::Coord m_origin;

@@ -314,16 +314,22 @@ TEST(VdbVolume, BlockRangeMatchesANodeByNodeScanOverLeavesAndTiles) {
   std::mt19937 rng(5);
   std::uniform_int_distribution<int> pos(0, 60), len(1, 12);
   std::uniform_real_distribution<float> val(-2, 2);
-  for (int g = 0; g < 6; ++g) {
-    FloatGrid::Ptr grid = FloatGrid::create(0.0f);
+  // Grids 6-8 have leaves and the background only (a few voxels, most leaf-sized blocks without
+  // a leaf, background 0, 0.125 and NaN): blockRange reads those blocks without probing the
+  // tree (VdbVolume::indexLeaves).
+  for (int g = 0; g < 9; ++g) {
+    const bool backgroundOnly = g >= 6;
+    FloatGrid::Ptr grid = FloatGrid::create(g == 7 ? 0.125f : g == 8 ? NAN : 0.0f);
     // Tiles: 8-aligned boxes (sparseFill makes tiles where it can), some inactive, one NaN.
-    for (int t = 0; t < 6; ++t) {
+    for (int t = 0; t < 6 && !backgroundOnly; ++t) {
       const Coord o(8 * (pos(rng) / 8), 8 * (pos(rng) / 8), 8 * (pos(rng) / 8));
       grid->sparseFill(CoordBBox(o, o.offsetBy(15)), t == 5 ? NAN : val(rng), t % 3 != 0);
     }
     auto acc = grid->getAccessor();
-    for (int n = 0; n < 3000; ++n) acc.setValueOn(Coord(pos(rng), pos(rng), pos(rng)), val(rng));
-    for (int n = 0; n < 300; ++n) acc.setValueOff(Coord(pos(rng), pos(rng), pos(rng)));
+    for (int n = 0; n < (backgroundOnly ? 60 : 3000); ++n)
+      acc.setValueOn(Coord(pos(rng), pos(rng), pos(rng)), val(rng));
+    for (int n = 0; n < (backgroundOnly ? 10 : 300); ++n)
+      acc.setValueOff(Coord(pos(rng), pos(rng), pos(rng)));
     // Non-finite voxels in leaves (no data, whether active or not).
     for (int n = 0; n < 4; ++n) {
       acc.setValueOn(Coord(pos(rng), pos(rng), pos(rng)), n % 2 ? INFINITY : NAN);
