@@ -153,12 +153,15 @@ bool BrickNodeCache::getSlow(const Volume& volume, VolumeAccessor* accessor, std
         v = m_fillValues.data();
       }
       cellVisibility(v, cells, *hull, slot.visible);
+      int set = 0;
+      for (const std::uint64_t w : slot.visible) set += __builtin_popcountll(w);
+      slot.allVisible = set == cells[0] * cells[1] * cells[2];
       slot.bits = true;
       slot.bitsLo = hull->lo;
       slot.bitsHi = hull->hi;
     }
   }
-  hand(s, cells, first, withGradient, hull ? slot.visible : nullptr, out);
+  hand(s, cells, first, withGradient, hull ? &slot : nullptr, out);
   return true;
 }
 

@@ -25,8 +25,10 @@ struct BrickNodes {
   CellIndex base{};
   /// Per cell of the brick, bit i + 8 j + 64 k of cell base + (i, j, k): the range of its 8
   /// corner values meets the transfer function's visible hull (TransferFunction::visibleHull),
-  /// so a sample in a cell whose bit is clear adds nothing. Null: every cell may be visible.
+  /// so a sample in a cell whose bit is clear adds nothing. Null: every cell may be visible
+  /// (no bits, or every bit set: a brick inside the visible data skips the per-sample test).
   const std::uint64_t* visibleCells = nullptr;
+  bool cellsKnown = false;  ///< the cells were tested against the hull (their bits, or all set)
 };
 
 /// The bits of BrickNodes::visibleCells for the nodes v[i + nx (j + ny k)] of `cells` (<= 8 per
@@ -70,7 +72,7 @@ class BrickNodeCache {
       if (slot.brick == brickId && (withGradient ? slot.shaded : slot.values)) {
         if (!slot.data) return false;
         if (!hull || (slot.bits && slot.bitsLo == hull->lo && slot.bitsHi == hull->hi)) {
-          hand(s, cells, first, withGradient, hull ? slot.visible : nullptr, out);
+          hand(s, cells, first, withGradient, hull ? &slot : nullptr, out);
           return true;
         }
       }
@@ -82,10 +84,11 @@ class BrickNodeCache {
  private:
   struct Slot {
     std::size_t brick = SIZE_MAX;
-    bool data = false;    ///< every node of the brick has data (the same for both layouts)
-    bool values = false;  ///< m_values holds the brick
-    bool shaded = false;  ///< m_shaded holds it
-    bool bits = false;    ///< `visible` holds the cells' bits under the hull [bitsLo, bitsHi]
+    bool data = false;        ///< every node of the brick has data (the same for both layouts)
+    bool values = false;      ///< m_values holds the brick
+    bool shaded = false;      ///< m_shaded holds it
+    bool bits = false;        ///< `visible` holds the cells' bits under the hull [bitsLo, bitsHi]
+    bool allVisible = false;  ///< every cell's bit is set
     float bitsLo = 0, bitsHi = 0;
     std::uint64_t visible[8] = {};
   };
@@ -98,15 +101,16 @@ class BrickNodeCache {
     static_assert(kSlots == 4096, "the hash takes 12 bits");
     return std::size_t((std::uint64_t(brickId) * 0x9E3779B97F4A7C15ull) >> (64 - 12));
   }
-  /// `out` for the brick in slot s.
+  /// `out` for the brick in slot s; `bits`: the slot, when its bits are asked for.
   void hand(std::size_t s, const CellIndex& cells, const CellIndex& first, bool withGradient,
-            const std::uint64_t* visible, BrickNodes& out) const {
+            const Slot* bits, BrickNodes& out) const {
     out.values = withGradient ? nullptr : m_values.get() + s * kNodes;
     out.shaded = withGradient ? m_shaded.get() + s * kNodes : nullptr;
     out.strideY = cells[0] + 1;
     out.strideZ = out.strideY * (cells[1] + 1);
     out.base = first;
-    out.visibleCells = visible;
+    out.visibleCells = bits && !bits->allVisible ? bits->visible : nullptr;
+    out.cellsKnown = bits != nullptr;
   }
   bool getSlow(const Volume& volume, VolumeAccessor* accessor, std::size_t brickId, const CellIndex& first,
                const CellIndex& cells, bool withGradient, const TransferFunction::ValueHull* hull,

@@ -344,7 +344,7 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
   // The brick's visibility bits (BrickNodes::visibleCells) skip the same samples at any step,
   // for two comparisons a cell at the fill: the test is left for the bricks without them.
   const std::uint64_t* visibleCells = nodes.visibleCells;
-  const bool cellCheck = !visibleCells && m_settings.skipEmpty &&
+  const bool cellCheck = !nodes.cellsKnown && m_settings.skipEmpty &&
                          2 * m_step <= std::min({m_brickMinWidth[0][std::size_t(brick[0])],
                                                  m_brickMinWidth[1][std::size_t(brick[1])],
                                                  m_brickMinWidth[2][std::size_t(brick[2])]});

@@ -89,7 +89,8 @@ TEST(BrickNodeCache, HandsOutEachBricksBitsAndRecomputesThemForANewHull) {
            {TransferFunction::ValueHull{0.5f, kInf}, TransferFunction::ValueHull{0.1f, 0.3f}}) {
         BrickNodes nodes;
         ASSERT_TRUE(cache.get(field, accessor.get(), id, first, cells, gradient, &hull, nodes));
-        ASSERT_NE(nodes.visibleCells, nullptr);
+        ASSERT_NE(nodes.visibleCells, nullptr);  // some cells are invisible under either hull
+        EXPECT_TRUE(nodes.cellsKnown);
         std::vector<float> v;
         for (int n = 0; n < (cells[0] + 1) * (cells[1] + 1) * (cells[2] + 1); ++n)
           v.push_back(gradient ? nodes.shaded[n].value : nodes.values[n]);
@@ -102,9 +103,16 @@ TEST(BrickNodeCache, HandsOutEachBricksBitsAndRecomputesThemForANewHull) {
         EXPECT_GT(set, 0);
         EXPECT_LT(set, cells[0] * cells[1] * cells[2]);
       }
+      // Every cell visible: no bits to test per sample, though the cells were tested.
+      const TransferFunction::ValueHull everything{-kInf, kInf};
+      BrickNodes all;
+      ASSERT_TRUE(cache.get(field, accessor.get(), id, first, cells, gradient, &everything, all));
+      EXPECT_EQ(all.visibleCells, nullptr);
+      EXPECT_TRUE(all.cellsKnown);
       BrickNodes plain;
       ASSERT_TRUE(cache.get(field, accessor.get(), id, first, cells, gradient, nullptr, plain));
       EXPECT_EQ(plain.visibleCells, nullptr);
+      EXPECT_FALSE(plain.cellsKnown);
     }
 }
 
