@@ -137,6 +137,9 @@ class RayIntegrator {
   /// colour and opacity; composite = onto the ray; addSample = both.
   struct SampleLight;
   SampleLight classify(const RayState& s, float value, const Vec3f& grad, double len, double mid) const;
+  /// The same with the scene's iso-contour and shading flags given (the brick sampler's locals).
+  SampleLight classify(const RayState& s, float value, const Vec3f& grad, double len, double mid, bool iso,
+                       bool shaded) const;
   void composite(RayState& s, const SampleLight& light, double mid) const;
   void addSample(RayState& s, float value, const Vec3f& grad, double len, double mid) const;
   bool brickNodes(RayScratch& scratch, std::size_t brickId, const CellIndex& brick, BrickNodes& out) const;

@@ -43,10 +43,16 @@ struct RayIntegrator::SampleLight {
 
 __attribute__((always_inline)) inline RayIntegrator::SampleLight RayIntegrator::classify(
     const RayState& s, float value, const Vec3f& grad, double len, double mid) const {
+  return classify(s, value, grad, len, mid, m_scene.transferFunction.hasIsoContours(),
+                  m_scene.volumeShading.enabled);
+}
+
+__attribute__((always_inline)) inline RayIntegrator::SampleLight RayIntegrator::classify(
+    const RayState& s, float value, const Vec3f& grad, double len, double mid, bool iso, bool shaded) const {
   const TransferFunction& tf = m_scene.transferFunction;
   SampleLight out;
   Rgb color;
-  if (tf.hasIsoContours()) {
+  if (iso) {
     // The gradient's length matters only to iso contours (Levoy's shells).
     const TfSample ts = tf.evaluate(value, length(grad));
     if (!(ts.sigma > 0)) return {};
@@ -59,9 +65,9 @@ __attribute__((always_inline)) inline RayIntegrator::SampleLight RayIntegrator::
     out.alpha = ss.alpha;
     color = ss.color;
   }
-  out.color = m_scene.volumeShading.enabled ? m_shader.shadeVolume(color, grad, s.viewDir, mid,
-                                                                   m_scene.volumeShading, m_volumeShininess)
-                                            : color;  // (shadeVolume's own first test, without the call)
+  out.color =
+      shaded ? m_shader.shadeVolume(color, grad, s.viewDir, mid, m_scene.volumeShading, m_volumeShininess)
+             : color;  // (shadeVolume's own first test, without the call)
   return out;
 }
 
@@ -331,6 +337,9 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
                                const CellIndex& lo, const CellIndex& hi, CellIndex& cell, double tIn,
                                double b, BrickExit exit, double nextExit) const {
   const Lattice& L = m_scene.volume->lattice();
+  // Locals: the stores of the loops below may alias the members, which were reloaded per sample.
+  const bool needGradient = m_needGradient, iso = m_scene.transferFunction.hasIsoContours(),
+             shading = m_scene.volumeShading.enabled;
   const double* coord[3] = {L.coords(0).data(), L.coords(1).data(), L.coords(2).data()};
   const double* inv[3] = {m_invWidth[0].data(), m_invWidth[1].data(), m_invWidth[2].data()};
   const float* v = nodes.values;
@@ -369,14 +378,22 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
       p[a] = o[a] + d[a] * mid;
       int i = cell[a];
       const double* c = coord[a];
+      // Outside the faces the first step is known to be taken (p >= c[i + 1], or p < c[i]),
+      // unless the cell is the brick's last that way.
       if (p[a] >= faceHi[a]) {
-        while (i + 1 < hi[a] && p[a] >= c[i + 1]) ++i;
-        cell[a] = i;
-        faceLo[a] = c[i], faceHi[a] = c[i + 1];
+        if (i + 1 < hi[a]) {
+          ++i;
+          while (i + 1 < hi[a] && p[a] >= c[i + 1]) ++i;
+          cell[a] = i;
+          faceLo[a] = c[i], faceHi[a] = c[i + 1];
+        }
       } else if (p[a] < faceLo[a]) {
-        while (i > lo[a] && p[a] < c[i]) --i;
-        cell[a] = i;
-        faceLo[a] = c[i], faceHi[a] = c[i + 1];
+        if (i > lo[a]) {
+          --i;
+          while (i > lo[a] && p[a] < c[i]) --i;
+          cell[a] = i;
+          faceLo[a] = c[i], faceHi[a] = c[i + 1];
+        }
       }
     };
     search(0), search(1), search(2);
@@ -405,7 +422,7 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
       }
       if (!checkedVisible) return false;
     }
-    if (m_needGradient) {
+    if (needGradient) {
       // Value and gradient together, as the cell-by-cell march blends them (CornerBlend.h).
       shaded = blendShaded(nodes.shaded + n0, sy, sz, CellWeights{{u, vv, ww}});
       value = shaded[3];
@@ -475,8 +492,8 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
     for (int j = 0; j < n; ++j) {
       const SampleLight l =
           sampled[j] ? classify(s, values[j],
-                                m_needGradient ? Vec3f{shaded[j][0], shaded[j][1], shaded[j][2]} : Vec3f{},
-                                lens[j], mids[j])
+                                needGradient ? Vec3f{shaded[j][0], shaded[j][1], shaded[j][2]} : Vec3f{},
+                                lens[j], mids[j], iso, shading)
                      : SampleLight{};
       lights[j] = Light{l.color.r, l.color.g, l.color.b, l.alpha};
     }
