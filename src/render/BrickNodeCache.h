@@ -2,8 +2,10 @@
 // The node data of whole bricks (BrickTable.h) for the brick sampler of RayIntegrator: a ray in a
 // Full brick without triangles samples the brick's nodes directly instead of walking its cells.
 // Dense volumes hand out their own value array (Volume::denseNodes) where no gradient is needed;
-// otherwise a per-thread, direct-mapped cache of bricks is filled through Volume::loadNodes, so
-// the rays of a tile, which cross the same bricks, load each brick once.
+// otherwise a per-thread, direct-mapped cache of bricks is filled through Volume::loadNodes (or
+// Volume::loadShadedNodes with gradients), so the rays of a tile, which cross the same bricks,
+// load each brick once. With each brick the cache keeps a visibility bit per cell under the
+// transfer function's visible hull (BrickNodes::visibleCells), computed at the fill.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
