@@ -35,8 +35,8 @@ void cellVisibility(const float* v, const CellIndex& cells, TransferFunction::Va
   for (int w = 0; w < 8; ++w) bits[w] = 0;
 #if defined(__SSE2__)
   if (cx == K && cy == K && cz == K) {
-    // A whole brick, eight cells a row in two registers: about 2 500 instructions, a tenth of
-    // the scalar loops'. cmpnlt / cmpngt are true on NaN, as the scalar test below is.
+    // A whole brick, eight cells a row in two registers: about 5 000 instructions, a quarter
+    // of the scalar loops'. cmpnlt / cmpngt are true on NaN, as the scalar test below is.
     const __m128 hullLo = _mm_set1_ps(hull.lo), hullHi = _mm_set1_ps(hull.hi);
     __m128 loY[2][K][2], hiY[2][K][2];  // y pairs of x pairs, planes k and k + 1
     __m128 loX[N][2], hiX[N][2];
@@ -143,7 +143,7 @@ bool BrickNodeCache::getSlow(const Volume& volume, VolumeAccessor* accessor, std
   }
   if (!slot.data) return false;
   if (hull) {
-    if (!slot.bits || slot.bitsLo != hull->lo || slot.bitsHi != hull->hi) {
+    if (!slot.bitsFor(*hull)) {
       const float* v = values;
       if (withGradient) {  // the values as a plain array: the fill's, or gathered from the slot
         if (!filled) {

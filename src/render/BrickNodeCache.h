@@ -73,7 +73,7 @@ class BrickNodeCache {
       const Slot& slot = m_slots[s];
       if (slot.brick == brickId && (withGradient ? slot.shaded : slot.values)) {
         if (!slot.data) return false;
-        if (!hull || (slot.bits && slot.bitsLo == hull->lo && slot.bitsHi == hull->hi)) {
+        if (!hull || slot.bitsFor(*hull)) {
           hand(s, cells, first, withGradient, hull ? &slot : nullptr, out);
           return true;
         }
@@ -93,6 +93,9 @@ class BrickNodeCache {
     bool allVisible = false;  ///< every cell's bit is set
     float bitsLo = 0, bitsHi = 0;
     std::uint64_t visible[8] = {};
+    bool bitsFor(const TransferFunction::ValueHull& h) const {
+      return bits && bitsLo == h.lo && bitsHi == h.hi;
+    }
   };
   struct Free {
     void operator()(void* p) const { std::free(p); }

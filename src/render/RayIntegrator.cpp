@@ -69,12 +69,13 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
     const double thin = typical > 0 ? std::min(asked, typical) : asked;
     const Lattice& L = scene.volume->lattice();
     const Affine3 toWorld = scene.volume->worldToVolume().inverse();
+    std::vector<std::uint8_t> thinBrick[3];  // per axis and brick: holds a thin cell
     for (int a = 0; a < 3; ++a) {
       Vec3 axis;
       axis[std::size_t(a)] = 1.0;
       const double worldPerUnit = length(toWorld.linear(axis));
       m_thin[a].resize(std::size_t(L.cellCount(a)));
-      m_thinBrick[a].assign(std::size_t(m_bricks->count(a)), 0);
+      thinBrick[a].assign(std::size_t(m_bricks->count(a)), 0);
       m_brickMinWidth[a].assign(std::size_t(m_bricks->count(a)), std::numeric_limits<double>::infinity());
       m_invWidth[a].resize(std::size_t(L.cellCount(a)));
       for (int i = 0; i < L.cellCount(a); ++i) {
@@ -82,7 +83,7 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
         const std::size_t brick = std::size_t(i / BrickTable::kSize);
         m_invWidth[a][std::size_t(i)] = 1.0 / width;
         m_thin[a][std::size_t(i)] = width * worldPerUnit < thin ? 1 : 0;
-        m_thinBrick[a][brick] |= m_thin[a][std::size_t(i)];
+        thinBrick[a][brick] |= m_thin[a][std::size_t(i)];
         m_brickMinWidth[a][brick] = std::min(m_brickMinWidth[a][brick], width * worldPerUnit);
       }
     }
@@ -92,8 +93,8 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
         for (int bx = 0; bx < m_bricks->count(0); ++bx, ++id) {
           const BrickTable::Brick& brick = m_bricks->at(std::size_t(id));
           m_marchable[std::size_t(id)] = brick.state == BrickTable::State::Full && !brick.triangles &&
-                                         !(m_thinBrick[0][std::size_t(bx)] | m_thinBrick[1][std::size_t(by)] |
-                                           m_thinBrick[2][std::size_t(bz)]);
+                                         !(thinBrick[0][std::size_t(bx)] | thinBrick[1][std::size_t(by)] |
+                                           thinBrick[2][std::size_t(bz)]);
         }
     if (!scene.volume->denseNodes(m_needGradient, m_dense)) m_dense = DenseNodes{};
     m_cellBits = settings.skipEmpty && !scene.transferFunction.hasIsoContours();

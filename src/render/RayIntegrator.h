@@ -162,9 +162,8 @@ class RayIntegrator {
   bool m_anySolid = false;
   bool m_needGradient = false;
   std::shared_ptr<const BrickTable> m_bricks;  ///< Lattice sampling with a volume
-  std::vector<std::uint8_t> m_thin[3];  ///< per axis and cell: narrower than the step and the default step
-  std::vector<std::uint8_t> m_thinBrick[3];  ///< per axis and brick: holds a thin cell
-  std::vector<double> m_brickMinWidth[3];    ///< per axis and brick: its narrowest cell (world)
+  std::vector<std::uint8_t> m_thin[3];     ///< per axis and cell: narrower than the step and the default step
+  std::vector<double> m_brickMinWidth[3];  ///< per axis and brick: its narrowest cell (world)
   /// Per brick: Full, without triangles or thin cells, so the brick sampler may cross it
   /// (marchableBrick adds the ray's state).
   std::vector<std::uint8_t> m_marchable;

@@ -105,6 +105,18 @@ inline std::uint32_t nonFiniteCarry(float v) {
 }
 constexpr std::uint32_t kNonFinite = 0x80000000u;
 
+#if defined(__SSE2__)
+// nonFiniteCarry of four values (their bits) at once, ORed into `carry4`; foldCarry4 gives the
+// scalar carry's kNonFinite bit when any lane's sign bit is set.
+inline __m128i nonFiniteCarry4(__m128i carry4, __m128i bits) {
+  return _mm_or_si128(
+      carry4, _mm_add_epi32(_mm_and_si128(bits, _mm_set1_epi32(0x7F800000)), _mm_set1_epi32(0x00800000)));
+}
+inline std::uint32_t foldCarry4(__m128i carry4) {
+  return _mm_movemask_ps(_mm_castsi128_ps(carry4)) != 0 ? kNonFinite : 0u;
+}
+#endif
+
 }  // namespace
 
 VdbVolume::VdbVolume(openvdb::FloatGrid::ConstPtr grid, const std::string& source, VdbInactive inactive)
@@ -334,7 +346,6 @@ BlockRange VdbVolume::blockRangeWith(const CellIndex& first, const CellIndex& en
           // loop's; a non-finite voxel sends the block to the exact pass either way).
           __m128 lo4 = _mm_set1_ps(r.lo), hi4 = _mm_set1_ps(r.hi);
           __m128i carry4 = _mm_setzero_si128();
-          const __m128i exponent = _mm_set1_epi32(0x7F800000), exponentLsb = _mm_set1_epi32(0x00800000);
 #endif
           for (int x = plo.x(); x <= phi.x(); ++x)
             for (int y = plo.y(); y <= phi.y(); ++y) {
@@ -346,8 +357,7 @@ BlockRange VdbVolume::blockRangeWith(const CellIndex& first, const CellIndex& en
                 const __m128 v = _mm_loadu_ps(values + z);
                 lo4 = _mm_min_ps(v, lo4);
                 hi4 = _mm_max_ps(v, hi4);
-                carry4 = _mm_or_si128(
-                    carry4, _mm_add_epi32(_mm_and_si128(_mm_castps_si128(v), exponent), exponentLsb));
+                carry4 = nonFiniteCarry4(carry4, _mm_castps_si128(v));
               }
 #endif
               for (; z < nz; ++z) {
@@ -363,7 +373,7 @@ BlockRange VdbVolume::blockRangeWith(const CellIndex& first, const CellIndex& en
           for (const float v : lanes) r.lo = std::min(r.lo, v);
           _mm_store_ps(lanes, hi4);
           for (const float v : lanes) r.hi = std::max(r.hi, v);
-          if (_mm_movemask_ps(_mm_castsi128_ps(carry4)) != 0) carry |= kNonFinite;
+          carry |= foldCarry4(carry4);
 #endif
           r.anyData = true;
           continue;
@@ -439,7 +449,6 @@ bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, fl
   std::uint32_t carry = 0;  // sign bit: a copied voxel is not finite (inactive voxels holding values)
 #if defined(__SSE2__)
   __m128i carry4 = _mm_setzero_si128();  // the same, four lanes
-  const __m128i exponent = _mm_set1_epi32(0x7F800000), exponentLsb = _mm_set1_epi32(0x00800000);
 #endif
   constexpr int L = openvdb::FloatTree::LeafNodeType::DIM;
   static_assert(L == 8, "leaf offsets below assume 8^3 leaves");
@@ -475,7 +484,7 @@ bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, fl
 #if defined(__SSE2__)
               for (; z + 4 <= nz; z += 4) {  // nonFiniteCarry four at a time
                 const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + z));
-                carry4 = _mm_or_si128(carry4, _mm_add_epi32(_mm_and_si128(v, exponent), exponentLsb));
+                carry4 = nonFiniteCarry4(carry4, v);
                 _mm_storeu_si128(reinterpret_cast<__m128i*>(out + z), v);
               }
 #endif
@@ -505,7 +514,7 @@ bool VdbVolume::loadNodesWith(const CellIndex& first, const CellIndex& count, fl
           }
       }
 #if defined(__SSE2__)
-  if (_mm_movemask_ps(_mm_castsi128_ps(carry4)) != 0) carry |= kNonFinite;
+  carry |= foldCarry4(carry4);
 #endif
   if (carry & kNonFinite) {
     // A leaf's non-finite values are no data: NaN in the box, as the tiles' and the missing
