@@ -46,32 +46,19 @@ CellWalker::CellWalker(const Lattice& lattice, const Vec3& origin, const Vec3& d
       m_tNext[a] = kInf;
       continue;
     }
+    // A guess from the entry point's coordinate, then plane-time comparisons both ways: plane
+    // times are monotonic in the node index, so these single out the cell a bisection on the
+    // plane times gives, at two or three divisions on a uniform axis instead of ~log2(cells).
+    const int guess = lattice.locate(a, origin[s] + dir[s] * tEnter);
+    const auto time = [&](int node) { return planeT(a, node); };
     if (dir[s] > 0) {
-      // Largest i with planeT(i) <= tEnter (planeT increasing in i).
-      int lo = 0, hi = cells - 1;
-      while (lo < hi) {
-        const int mid = (lo + hi + 1) / 2;
-        if (planeT(a, mid) <= tEnter)
-          lo = mid;
-        else
-          hi = mid - 1;
-      }
-      m_cell[s] = lo;
+      m_cell[s] = walker_detail::startForward(time, cells, guess, tEnter);
       m_step[a] = 1;
-      m_tNext[a] = planeT(a, lo + 1);
+      m_tNext[a] = planeT(a, m_cell[s] + 1);
     } else {
-      // planeT decreasing in i; smallest i with planeT(i) <= tEnter, the cell below it.
-      int lo = 1, hi = cells;
-      while (lo < hi) {
-        const int mid = (lo + hi) / 2;
-        if (planeT(a, mid) <= tEnter)
-          hi = mid;
-        else
-          lo = mid + 1;
-      }
-      m_cell[s] = lo - 1;
+      m_cell[s] = walker_detail::startBackward(time, cells, guess, tEnter);
       m_step[a] = -1;
-      m_tNext[a] = planeT(a, lo - 1);
+      m_tNext[a] = planeT(a, m_cell[s]);
     }
   }
   m_done = false;

@@ -49,6 +49,25 @@ int settleBackward(const Time& time, int cur, int guess, double t) {
     if (--c < 0) return -1;
   return c;
 }
+/// The start cell going forward: the largest cell i < `cells` with time(i) <= t (the caller
+/// knows time(0) <= t), from any `guess`.
+template <typename Time>
+int startForward(const Time& time, int cells, int guess, double t) {
+  int c = guess < 0 ? 0 : (guess > cells - 1 ? cells - 1 : guess);
+  while (c > 0 && time(c) > t) --c;
+  while (c + 1 < cells && time(c + 1) <= t) ++c;
+  return c;
+}
+
+/// Going backward (time non-increasing in the node): the cell below the smallest node i >= 1
+/// with time(i) <= t (the caller knows time(cells) <= t), from any `guess`.
+template <typename Time>
+int startBackward(const Time& time, int cells, int guess, double t) {
+  int c = guess < 0 ? 0 : (guess > cells - 1 ? cells - 1 : guess);
+  while (c + 1 < cells && time(c + 1) > t) ++c;
+  while (c > 0 && time(c) <= t) --c;
+  return c;
+}
 }  // namespace walker_detail
 
 struct CellSpan {

@@ -33,7 +33,14 @@ class BrickTable {
     /// Every node has data and some sample may be visible, whether or not empty space is
     /// skipped: the ray is not cut at a face between two such bricks (seamlessFace).
     bool seamless = false;
+    /// For an Empty brick without triangles: every brick within chessboard (L-infinity)
+    /// distance `reach` of it, inside the lattice, is one too, so a ray in it may cross the
+    /// cube of (2 reach + 1)^3 bricks around it in one step (RayIntegrator::crossEmptyBricks;
+    /// the proximity clouds of Cohen and Sheffer, 1994). 0 for every other brick; at most
+    /// kMaxReach.
+    std::uint8_t reach = 0;
   };
+  static constexpr int kMaxReach = 32;
 
   BrickTable() = default;
   /// `skipEmpty` false: no brick is Empty (the reference for the bit-identity test).
@@ -79,6 +86,7 @@ class BrickTable {
   }
 
  private:
+  void computeReach();
   int m_count[3] = {0, 0, 0};
   std::vector<Brick> m_bricks;
   int m_blockCount[3] = {0, 0, 0};

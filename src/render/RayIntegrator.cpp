@@ -87,6 +87,17 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
         m_brickMinWidth[a][brick] = std::min(m_brickMinWidth[a][brick], width * worldPerUnit);
       }
     }
+    const IndexGrid& grid = scene.accel->grid;
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t ax = std::size_t(a);
+      m_brickFace[a].resize(std::size_t(m_bricks->count(a)) + 1);
+      for (int j = 0; j <= m_bricks->count(a); ++j)
+        m_brickFace[a][std::size_t(j)] = grid.lattice.coord(
+            a, std::min(j * BrickTable::kSize, grid.volumeCells[ax]) + grid.volumeOffset[ax]);
+    }
+    m_brickStride[0] = 1;
+    m_brickStride[1] = std::size_t(m_bricks->count(0));
+    m_brickStride[2] = m_brickStride[1] * std::size_t(m_bricks->count(1));
     m_marchable.resize(m_bricks->size());
     for (int bz = 0, id = 0; bz < m_bricks->count(2); ++bz)
       for (int by = 0; by < m_bricks->count(1); ++by)
@@ -207,33 +218,122 @@ double RayIntegrator::brickExit(const RayState& s, const CellIndex& vc, int size
   return t;
 }
 
-double RayIntegrator::crossEmptyBricks(RayState& s, CellIndex brick, std::size_t& lastBrick) const {
+bool RayIntegrator::emptyBoxFrom(const RayState& s, const CellIndex& brick, std::size_t id,
+                                 EmptyBox& box) const {
+  if (!m_settings.brickRuns || !m_settings.emptyCubes) return false;
   constexpr int K = BrickTable::kSize;
+  const int reach = m_bricks->at(id).reach;
+  // A cube of 2 reach + 1 >= 9 bricks a side around the brick reaches further than its block of
+  // 8 (in which the brick lies anywhere) on every ray; a smaller one only on some, and both
+  // exits cost more than the difference: the block when it is empty, else the cube.
+  if (reach <= K / 2 - 1 &&
+      m_bricks->blockEmpty(BrickTable::blockOf({brick[0] * K, brick[1] * K, brick[2] * K}))) {
+    for (int a = 0; a < 3; ++a) {
+      box.lo[a] = brick[std::size_t(a)] / K * K;
+      box.hi[a] = std::min(box.lo[a] + K, m_bricks->count(a)) - 1;
+    }
+  } else if (reach >= kMinJumpReach) {
+    for (int a = 0; a < 3; ++a) {
+      box.lo[a] = std::max(0, brick[std::size_t(a)] - reach);
+      box.hi[a] = std::min(m_bricks->count(a) - 1, brick[std::size_t(a)] + reach);
+    }
+  } else {
+    return false;
+  }
+  // The box's exit plane per axis (its last brick's exit plane), and the first of them.
+  for (int a = 0; a < 3; ++a) {
+    const std::size_t ax = std::size_t(a);
+    box.tc[a] = s.dir[ax] == 0.0 ? kInf : brickFaceT(s, a, s.dir[ax] > 0 ? box.hi[a] : box.lo[a]);
+  }
+  box.tExit = nearestPlane(box.tc, box.axis);
+  return true;
+}
+
+void RayIntegrator::leaveEmptyBox(const RayState& s, const EmptyBox& box, int& axis, CellIndex& brick,
+                                  double ta[3]) const {
+  axis = box.axis;
+  if (axis < 0) return;
+  // Along the other axes, the brick the ray is in at the box's exit: the first, from `brick` on,
+  // whose exit plane time is not before it (the walk brick by brick steps an axis at each plane
+  // time below the others'), found by bisection on the same plane times. One equal to the exit
+  // is a tie: the ray leaves through an edge or a corner, and the walker decides.
+  const double tExit = box.tExit;
+  CellIndex next = brick;
+  double nextTa[3] = {ta[0], ta[1], ta[2]};
+  for (int a = 0; a < 3; ++a) {
+    const std::size_t ax = std::size_t(a);
+    if (a == axis || s.dir[ax] == 0.0) continue;
+    const int sign = s.dir[ax] > 0 ? 1 : -1;
+    int passed = brick[ax], notPassed = sign > 0 ? box.hi[a] : box.lo[a];  // time < tExit, >= tExit
+    double tNotPassed = box.tc[a];
+    if (ta[a] >= tExit) {
+      notPassed = brick[ax];
+      tNotPassed = ta[a];
+    } else {
+      while ((notPassed - passed) * sign > 1) {
+        const int m = (passed + notPassed) / 2;
+        const double tm = brickFaceT(s, a, m);
+        if (tm >= tExit)
+          notPassed = m, tNotPassed = tm;
+        else
+          passed = m;
+      }
+    }
+    if (tNotPassed == tExit) {
+      axis = -1;
+      return;
+    }
+    next[ax] = notPassed;
+    nextTa[a] = tNotPassed;
+  }
+  next[std::size_t(axis)] = s.dir[std::size_t(axis)] > 0 ? box.hi[axis] : box.lo[axis];
+  nextTa[axis] = tExit;
+  brick = next;
+  ta[0] = nextTa[0], ta[1] = nextTa[1], ta[2] = nextTa[2];
+}
+
+double RayIntegrator::crossEmptyBricks(RayState& s, CellIndex brick, std::size_t& lastBrick) const {
   // brickExit's plane times, kept per axis: a step changes one axis's brick, so one division
   // per brick instead of three (the same division on the same operands, so the same t).
   double ta[3];
-  exitPlaneTimes(s, brick, K, ta);
+  brickExitTimes(s, brick, ta);
+  std::size_t brickId = m_bricks->id(brick);
   for (;;) {
     int axis = -1;
-    const double tExit = nearestPlane(ta, axis);
-    // Through an edge or a corner the walker steps every tied axis at once; a hit held back
-    // for merging may lie in the next brick: the walker decides both.
-    if (axis < 0 || !m_settings.brickRuns || s.scratch->history.pending() != 0) return tExit;
+    double tExit = nearestPlane(ta, axis);
+    // A hit held back for merging may lie in the next brick: the walker decides.
+    if (!m_settings.brickRuns || s.scratch->history.pending() != 0) return tExit;
+    // Deep in empty space, the cube of empty bricks around this one (BrickTable::Brick::reach)
+    // or its empty coarse block, whichever the ray leaves later, is crossed in one step to the
+    // box's last brick on the exit axis, the brick the step below leaves.
+    EmptyBox box;
+    if (emptyBoxFrom(s, brick, brickId, box)) {
+      leaveEmptyBox(s, box, axis, brick, ta);
+      if (axis < 0) return box.tExit;
+      tExit = box.tExit;
+      ++s.scratch->emptyCubes;  // (and one walk step with the brick after it, as the walker counts a block)
+      brickId = m_bricks->id(brick);
+    }
+    // Through an edge or a corner the walker steps every tied axis at once: it decides.
+    if (axis < 0) return tExit;
     const std::size_t ax = std::size_t(axis);
-    CellIndex next = brick;
-    next[ax] += s.dir[ax] > 0 ? 1 : -1;
-    if (next[ax] < 0 || next[ax] >= m_bricks->count(axis)) return tExit;
-    const std::size_t nextId = m_bricks->id(next);
+    const bool forward = s.dir[ax] > 0;
+    const int nextCoord = brick[ax] + (forward ? 1 : -1);
+    if (nextCoord < 0 || nextCoord >= m_bricks->count(axis)) return tExit;
+    const std::size_t nextId = forward ? brickId + m_brickStride[ax] : brickId - m_brickStride[ax];
     const BrickTable::Brick& b = m_bricks->at(nextId);
-    // An empty coarse block is crossed whole, which the walker does from its first brick.
-    if (b.state != BrickTable::State::Empty || b.triangles ||
-        m_bricks->blockEmpty(BrickTable::blockOf({next[0] * K, next[1] * K, next[2] * K})))
+    if (b.state != BrickTable::State::Empty || b.triangles) return tExit;
+    brick[ax] = nextCoord;
+    // Without empty boxes, an empty coarse block is crossed whole by the walker, from its first
+    // brick.
+    if (!m_settings.emptyCubes &&
+        m_bricks->blockEmpty(BrickTable::blockOf(
+            {brick[0] * BrickTable::kSize, brick[1] * BrickTable::kSize, brick[2] * BrickTable::kSize})))
       return tExit;
     ++s.scratch->cellsVisited;  // as the walker counts a brick it crosses in one step
     ++s.scratch->emptyBricksInRuns;
-    lastBrick = nextId;
-    brick = next;
-    ta[axis] = brickPlaneT(s, axis, next[ax] * K, K);
+    lastBrick = brickId = nextId;
+    ta[axis] = brickFaceT(s, axis, nextCoord);
   }
 }
 
@@ -374,7 +474,9 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
       // Else the bricks after it while they are Empty too (a ray past a thin shell crosses many
       // in a block the shell keeps from being empty: a walker step, a jump and the loop's
       // bookkeeping each, half of a shell frame's time at coarse steps).
-      const bool block = m_bricks->blockEmpty(BrickTable::blockOf(vc));
+      // (With empty boxes, crossEmptyBricks crosses the block, or a cube that goes further.)
+      const bool block =
+          !(m_settings.brickRuns && m_settings.emptyCubes) && m_bricks->blockEmpty(BrickTable::blockOf(vc));
       const double tExit = block ? brickExit(s, vc, BrickTable::kSize * BrickTable::kSize)
                                  : crossEmptyBricks(s, brickCoord, lastBrick);
       if (tExit > span.t1) {

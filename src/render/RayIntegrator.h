@@ -25,6 +25,7 @@
 // bounding box are extended backwards to outside it; crossings on that unseen prefix only
 // update the counters, so a camera inside a solid (or on its surface) starts inside it,
 // consistently with the ray's own crossings.
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -55,6 +56,7 @@ struct RayScratch {
   std::uint64_t cellsVisited = 0;       ///< walk steps (a crossed empty or sampled brick counts once)
   std::uint64_t bricksInRuns = 0;       ///< Full bricks entered from the one before without the walker
   std::uint64_t emptyBricksInRuns = 0;  ///< Empty bricks likewise (RayIntegrator::crossEmptyBricks)
+  std::uint64_t emptyCubes = 0;  ///< of those, cubes of them crossed in one step (BrickTable::Brick::reach)
   /// For sparse volumes' Full bricks: the thread's own cache (BrickNodeCache::forThisThread),
   /// shared by every scratch on the thread and kept between renders.
   BrickNodeCache& brickNodes = BrickNodeCache::forThisThread();
@@ -126,13 +128,39 @@ class RayIntegrator {
   double brickExit(const RayState& s, const CellIndex& vc, int size, int* exitAxis = nullptr) const;
   /// The time of the plane by which the ray leaves, along axis a, the cells [first, first + size).
   double brickPlaneT(const RayState& s, int a, int first, int size) const;
+  /// brickPlaneT for brick `brick` along axis a (size BrickTable::kSize), from the bricks' face
+  /// coordinates kept per axis: the same operands, so the same t, without the lattice lookups.
+  /// Inline (RayState.h): once per brick a ray crosses.
+  double brickFaceT(const RayState& s, int a, int brick) const;
   /// brickPlaneT on the three axes for block `block` of size^3 cells (+inf where the ray is
   /// parallel to an axis): nearestPlane's input.
   void exitPlaneTimes(const RayState& s, const CellIndex& block, int size, double ta[3]) const;
+  /// The same for a brick.
+  void brickExitTimes(const RayState& s, const CellIndex& brick, double ta[3]) const;
   /// The run of Empty bricks without triangles from `brick` on (no hit pending), face to face
   /// inside blocks that are not empty, without the walker: the t at which the ray leaves the
   /// last, as the walker finds it brick by brick. `lastBrick` becomes the last brick's id.
   double crossEmptyBricks(RayState& s, CellIndex brick, std::size_t& lastBrick) const;
+  /// A box of bricks, all Empty without triangles, that a ray in one of them leaves in one step:
+  /// bricks [lo, hi] per axis; the ray's exit plane time per axis (+inf if parallel), the first
+  /// of them and its axis (-1 for an edge or a corner).
+  struct EmptyBox {
+    int lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    double tc[3] = {0, 0, 0};
+    double tExit = 0;
+    int axis = -1;
+  };
+  /// The box crossEmptyBricks leaves from Empty brick `brick` (id `id`) in one step: its coarse
+  /// block when that is empty and the cube within the brick's reach (BrickTable::Brick::reach)
+  /// is smaller, else that cube when its reach is at least kMinJumpReach. False: neither (or
+  /// runs or boxes off).
+  bool emptyBoxFrom(const RayState& s, const CellIndex& brick, std::size_t id, EmptyBox& box) const;
+  /// Moves `brick` (exit plane times `ta`) to the box's last brick on the exit axis, where the
+  /// ray leaves the box, with that brick's plane times; `axis` the exit axis, -1 (nothing moved)
+  /// where the ray leaves by an edge or a corner.
+  void leaveEmptyBox(const RayState& s, const EmptyBox& box, int& axis, CellIndex& brick, double ta[3]) const;
+  /// The smallest reach worth a cube (the bisections cost about as much as the bricks they skip).
+  static constexpr int kMinJumpReach = 3;
   /// One sample (midpoint `mid`, length `len`): classify = transfer function and shading, its
   /// colour and opacity; composite = onto the ray; addSample = both.
   struct SampleLight;
@@ -168,7 +196,11 @@ class RayIntegrator {
   /// (marchableBrick adds the ray's state).
   std::vector<std::uint8_t> m_marchable;
   std::vector<double> m_invWidth[3];  ///< per axis and cell: 1 / width (volume space)
-  DenseNodes m_dense;                 ///< a dense volume's arrays (values null: sparse)
+  /// Per axis, the index lattice's coordinate of the faces between bricks: face j is node
+  /// min(j kSize, volume cells) of the volume (brickFaceT); count + 1 of them.
+  std::vector<double> m_brickFace[3];
+  std::size_t m_brickStride[3] = {0, 0, 0};  ///< per axis: the brick id's change for one brick
+  DenseNodes m_dense;                        ///< a dense volume's arrays (values null: sparse)
   /// The brick sampler skips samples in cells whose corners miss the visible hull (the bits of
   /// BrickNodes::visibleCells): with empty-space skipping and no iso contours.
   bool m_cellBits = false;
@@ -179,19 +211,13 @@ class RayIntegrator {
 /// is parallel to): its t, and its axis, -1 when another axis ties it (an edge or a corner).
 /// Inline: twice per brick a ray crosses.
 inline double nearestPlane(const double ta[3], int& axis) {
-  double t = std::numeric_limits<double>::infinity();
-  bool tie = false;
-  axis = -1;
-  for (int a = 0; a < 3; ++a) {
-    if (ta[a] < t) {
-      t = ta[a];
-      axis = a;
-      tie = false;
-    } else if (ta[a] == t && ta[a] < std::numeric_limits<double>::infinity()) {
-      tie = true;
-    }
-  }
-  if (tie) axis = -1;
+  // Branch-free: the minimum, and how many axes hold it.
+  const double t = std::min(ta[0], std::min(ta[1], ta[2]));
+  const int holders = int(ta[0] == t) + int(ta[1] == t) + int(ta[2] == t);
+  axis = holders == 1 && t < std::numeric_limits<double>::infinity() ? (ta[0] == t   ? 0
+                                                                        : ta[1] == t ? 1
+                                                                                     : 2)
+                                                                     : -1;
   return t;
 }
 

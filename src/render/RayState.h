@@ -55,4 +55,15 @@ struct RayIntegrator::RayState {
   }
 };
 
+inline double RayIntegrator::brickFaceT(const RayState& s, int a, int brick) const {
+  const std::size_t ax = std::size_t(a);
+  return (m_brickFace[ax][std::size_t(brick + (s.dir[ax] > 0 ? 1 : 0))] - s.origin[ax]) / s.dir[ax];
+}
+
+inline void RayIntegrator::brickExitTimes(const RayState& s, const CellIndex& brick, double ta[3]) const {
+  for (int a = 0; a < 3; ++a)
+    ta[a] = s.dir[std::size_t(a)] == 0.0 ? std::numeric_limits<double>::infinity()
+                                         : brickFaceT(s, a, brick[std::size_t(a)]);
+}
+
 }  // namespace voxsurf

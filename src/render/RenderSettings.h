@@ -37,6 +37,9 @@ struct RenderSettings {
   /// the walker; false: brick by brick through the walker (the reference for the bit-identity
   /// test).
   bool brickRuns = true;
+  /// With runs, a ray deep in empty space leaves the cube of Empty bricks around it in one step
+  /// (BrickTable::Brick::reach); false: brick by brick (the reference for the bit-identity test).
+  bool emptyCubes = true;
   int threads = 0;  ///< 0 = all hardware threads
   Sampling sampling = Sampling::Lattice;
   /// The work bound (render/WorkEstimate.h): a frame whose estimated volume samples exceed it

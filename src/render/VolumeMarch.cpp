@@ -270,11 +270,10 @@ bool RayIntegrator::marchableBrick(const RayState& s, const CellIndex& b) const 
 double RayIntegrator::marchBricks(RayState& s, BrickNodes nodes, CellIndex brick, std::size_t brickId,
                                   CellIndex vc, double tIn, std::size_t& lastBrick) const {
   const IndexGrid& grid = m_scene.accel->grid;
-  constexpr int K = BrickTable::kSize;
   // brickExit's plane times per axis: entering the next brick through a face changes one of
   // them (one division per brick, not three; the same t).
   double ta[3];
-  exitPlaneTimes(s, brick, K, ta);
+  brickExitTimes(s, brick, ta);
   // The cut at the brick face, by the walker's rule (trace).
   if (brickId != lastBrick && !m_bricks->seamlessFace(lastBrick, brickId)) closeAt(s, tIn);
   CellIndex first{}, end{};  // the brick's cells, carried from brick to brick of the run
@@ -303,7 +302,7 @@ double RayIntegrator::marchBricks(RayState& s, BrickNodes nodes, CellIndex brick
           exit = BrickExit::Open;
           if (marchableBrick(s, next)) {
             exit = BrickExit::Straddle;
-            nextTa[ax] = brickPlaneT(s, axis, next[ax] * K, K);
+            nextTa[ax] = brickFaceT(s, axis, next[ax]);
           }
         }
       }

@@ -859,5 +859,38 @@ TEST(CellWalker, JumpSearchFromAnyGuessMatchesStepping) {
   EXPECT_GT(checked, 20000);
 }
 
+// The constructor's start cell from any guess (walker_detail::startForward / startBackward)
+// against its definition, on the same kind of times: forward, the largest cell whose lower plane
+// time is <= t; backward (mirrored times), the cell below the smallest node with time <= t.
+TEST(CellWalker, StartSearchFromAnyGuessMatchesTheDefinition) {
+  std::mt19937_64 rng(2412);
+  std::uniform_real_distribution<double> u01(0, 1);
+  long checked = 0;
+  for (int g = 0; g < 300; ++g) {
+    const int cells = 1 + int(u01(rng) * 12);
+    std::vector<double> times{-1.0};
+    for (int i = 0; i < cells; ++i) times.push_back(times.back() + (u01(rng) < 0.3 ? 0.0 : u01(rng)));
+    const auto forward = [&](int node) { return times[std::size_t(node)]; };
+    const auto backward = [&](int node) { return times[std::size_t(cells - node)]; };
+    std::vector<double> ts = {times.back() + 1};
+    for (double x : times) ts.insert(ts.end(), {x, x + 1e-3, std::nextafter(x, 1e9)});
+    for (double t : ts) {
+      int wantForward = 0;  // forward(0) = times[0] <= t
+      for (int i = 0; i < cells; ++i)
+        if (forward(i) <= t) wantForward = i;
+      int smallest = cells;  // backward(cells) = times[0] <= t
+      for (int i = cells; i >= 1; --i)
+        if (backward(i) <= t) smallest = i;
+      for (int guess = -2; guess <= cells + 1; ++guess, ++checked) {
+        ASSERT_EQ(walker_detail::startForward(forward, cells, guess, t), wantForward)
+            << "g " << g << " guess " << guess << " t " << t;
+        ASSERT_EQ(walker_detail::startBackward(backward, cells, guess, t), smallest - 1)
+            << "g " << g << " guess " << guess << " t " << t;
+      }
+    }
+  }
+  EXPECT_GT(checked, 20000);
+}
+
 }  // namespace
 }  // namespace voxsurf

@@ -4,6 +4,7 @@
 
 #include <cstring>
 #include <memory>
+#include <random>
 
 #include "TestScene.h"
 
@@ -489,6 +490,105 @@ TEST(Invariants, EmptyBrickRunsGiveTheImageOfTheWalkBrickByBrick) {
     inRuns += tieRaysMatchTheWalk(withRuns, withWalk, 40, shift, {0.5, 8.0, 20.5}, 0.0f).empty;
   }
   EXPECT_GT(inRuns, 200u);
+}
+
+// Cubes of Empty bricks (BrickTable::Brick::reach) crossed in one step by crossEmptyBricks:
+// two small blobs in a 160^3-cell lattice leave bricks up to ~10 bricks from anything visible.
+// Uniform, 1e6 from the origin and graded (cell widths varying 30x on x), cameras outside and
+// inside the empty space, and rays along (1, 1, 0), (1, 1, 1) that meet brick edges and
+// corners at tied plane times, inside cubes too: the image the walker gives brick by brick, in
+// fewer walk steps.
+TEST(Invariants, EmptyCubesAreCrossedInOneStepWithTheImageOfTheWalk) {
+  std::uint64_t cubes = 0;
+  for (int variant = 0; variant < 4; ++variant) {
+    const double shift = variant == 1 ? 1e6 : 0.0;
+    SceneFixture f;
+    std::vector<double> uniform;
+    for (int i = 0; i <= 160; ++i) uniform.push_back(shift + i);
+    const std::vector<double> x = variant == 2 ? stretched(0, 160, 160, 30.0) : uniform;
+    // Variant 3: also 40 specks of one or two bricks, so a cube that took the wrong brick on
+    // the way out would step past one.
+    std::vector<Vec3> specks;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(4.0, 156.0);
+    for (int i = 0; variant == 3 && i < 40; ++i) specks.push_back({u(rng), u(rng), u(rng)});
+    f.setField(Lattice(x, uniform, uniform), [shift, &specks](const Vec3& q) {
+      const Vec3 p = q - Vec3{shift, shift, shift};
+      const double a = length(p - Vec3{37.0, 52.0, 61.0}) / 9.0,
+                   b = length(p - Vec3{118.0, 99.0, 124.0}) / 11.0;
+      double v = std::max({0.0, 1.0 - a, 0.8 * (1.0 - b)});
+      for (const Vec3& c : specks) v = std::max(v, 1.0 - length(p - c) / 2.5);
+      return v;
+    });
+    TransferFunctionDesc d;
+    d.points = {
+        {0.0, {0, 0, 1}, 0.0f}, {0.05, {0, 0, 1}, 0.0f}, {0.4, {0, 1, 0}, 0.3f}, {1.0, {1, 0, 0}, 0.7f}};
+    f.scene.transferFunction = TransferFunction(d);
+    f.scene.volumeShading.enabled = true;
+    f.scene.lighting.lights = {{normalize(Vec3{1, 2, 3}), {1, 1, 1}}};
+    f.settings.width = variant == 3 ? 64 : 32;
+    f.settings.height = variant == 3 ? 48 : 24;
+    f.settings.step = 0.7;
+    f.finish();
+    RenderSettings walk = f.settings, noCubes = f.settings;
+    walk.brickRuns = false;
+    noCubes.emptyCubes = false;
+    const RayIntegrator withRuns(f.scene, f.settings), withWalk(f.scene, walk),
+        withoutCubes(f.scene, noCubes);
+    const Vec3 centre = Vec3{80.0, 80.0, 80.0} + Vec3{shift, shift, shift};
+    CameraDesc outside;
+    outside.position = centre + Vec3{-90.0, 60.0, 100.0};
+    outside.lookAt = centre;
+    outside.fovYDegrees = 60;
+    CameraDesc inside = outside;  // in the empty space between the blobs, looking at one
+    inside.position = centre + Vec3{-20.0, 15.0, 10.0};
+    inside.lookAt = Vec3{118.0, 99.0, 124.0} + Vec3{shift, shift, shift};
+    inside.fovYDegrees = 100;
+    std::uint64_t stepsWithCubes = 0, stepsWithout = 0;
+    for (const CameraDesc& cam : {outside, inside}) {
+      const Image runs = renderImage(f.scene, cam, f.settings);
+      EXPECT_TRUE(bitIdentical(runs, renderImage(f.scene, cam, walk))) << "variant " << variant;
+      EXPECT_TRUE(bitIdentical(runs, renderImage(f.scene, cam, noCubes))) << "variant " << variant;
+      EXPECT_GT(coverage(runs), 0.002) << "variant " << variant;  // the blobs are in view
+      const Camera camera(cam, f.settings.width, f.settings.height);
+      RayScratch a, b, c;
+      for (int y = 0; y < f.settings.height; ++y)
+        for (int xp = 0; xp < f.settings.width; ++xp) {
+          Vec3 o, dir;
+          camera.ray(xp + 0.5, y + 0.5, o, dir);
+          withRuns.trace(o, dir, 0, a);
+          withWalk.trace(o, dir, 0, b);
+          withoutCubes.trace(o, dir, 0, c);
+        }
+      EXPECT_EQ(b.emptyCubes + c.emptyCubes, 0u);
+      cubes += a.emptyCubes;
+      stepsWithCubes += a.cellsVisited;
+      stepsWithout += c.cellsVisited;
+    }
+    std::printf("[ cubes    ] variant %d: %llu walk steps with cubes, %llu without\n", variant,
+                (unsigned long long)stepsWithCubes, (unsigned long long)stepsWithout);
+    // Fewer in the graded lattice (its bricks are up to 30 times longer on x at one end) and
+    // among the specks.
+    const bool open = variant < 2;
+    EXPECT_LT(stepsWithCubes * (open ? 4 : 1), stepsWithout * (open ? 3 : 1)) << "variant " << variant;
+    if (variant == 2) continue;
+    // Tied plane times: from voxel-centre offsets along (1, 1, 0) and (1, 1, 1) (and a ray that
+    // crosses faces only), in the empty corner and past a blob.
+    for (const Vec3& dir : {Vec3{1, 1, 0}, Vec3{1, 1, 1}, Vec3{-1, 1, 0}, Vec3{1, 0.31, 0.17}})
+      for (const double z : {0.5, 60.5, 123.5}) {
+        const Vec3 o = Vec3{dir.x < 0 ? 159.5 : 0.5, 0.5, dir.z > 0 ? 0.5 : z} + Vec3{shift, shift, shift};
+        RayScratch a, b, c;
+        const RayResult ra = withRuns.trace(o, normalize(dir), 0, a),
+                        rb = withWalk.trace(o, normalize(dir), 0, b),
+                        rc = withoutCubes.trace(o, normalize(dir), 0, c);
+        EXPECT_EQ(std::memcmp(&ra.color, &rb.color, sizeof ra.color), 0)
+            << dir.x << " " << dir.y << " " << dir.z << " z " << z << " variant " << variant;
+        EXPECT_EQ(std::memcmp(&ra.color, &rc.color, sizeof ra.color), 0);
+        EXPECT_LE(a.cellsVisited, c.cellsVisited);
+        cubes += a.emptyCubes;
+      }
+  }
+  EXPECT_GT(cubes, 500u);
 }
 
 // The brick sampler's own skip (VolumeMarch.cpp, marchBrick): at steps of at most half a cell,
