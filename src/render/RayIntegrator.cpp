@@ -292,7 +292,8 @@ void RayIntegrator::leaveEmptyBox(const RayState& s, const EmptyBox& box, int& a
   ta[0] = nextTa[0], ta[1] = nextTa[1], ta[2] = nextTa[2];
 }
 
-double RayIntegrator::crossEmptyBricks(RayState& s, CellIndex brick, std::size_t& lastBrick) const {
+double RayIntegrator::crossEmptyBricks(RayState& s, CellIndex brick, std::size_t& lastBrick,
+                                       std::size_t* enteredId, CellIndex* entered, int* enteredAxis) const {
   // brickExit's plane times, kept per axis: a step changes one axis's brick, so one division
   // per brick instead of three (the same division on the same operands, so the same t).
   double ta[3];
@@ -322,7 +323,15 @@ double RayIntegrator::crossEmptyBricks(RayState& s, CellIndex brick, std::size_t
     if (nextCoord < 0 || nextCoord >= m_bricks->count(axis)) return tExit;
     const std::size_t nextId = forward ? brickId + m_brickStride[ax] : brickId - m_brickStride[ax];
     const BrickTable::Brick& b = m_bricks->at(nextId);
-    if (b.state != BrickTable::State::Empty || b.triangles) return tExit;
+    if (b.state != BrickTable::State::Empty || b.triangles) {
+      if (enteredId) {
+        *enteredId = nextId;
+        *entered = brick;
+        (*entered)[ax] = nextCoord;
+        *enteredAxis = axis;
+      }
+      return tExit;
+    }
     brick[ax] = nextCoord;
     // Without empty boxes, an empty coarse block is crossed whole by the walker, from its first
     // brick.
@@ -335,6 +344,33 @@ double RayIntegrator::crossEmptyBricks(RayState& s, CellIndex brick, std::size_t
     lastBrick = brickId = nextId;
     ta[axis] = brickFaceT(s, axis, nextCoord);
   }
+}
+
+bool RayIntegrator::handOff(RayState& s, RayScratch& scratch, const CellIndex& brick, std::size_t brickId,
+                            int entryAxis, double tIn, std::size_t& lastBrick, double& walkEnd) const {
+  if (!m_settings.brickRuns || !marchableBrick(s, brick)) return false;
+  // The walker reports only cells the ray crosses over a positive length: a brick it leaves where
+  // it enters (through an edge the plane times do not tie at) is left to the walker.
+  double ta[3];
+  brickExitTimes(s, brick, ta);
+  int axis = -1;
+  if (!(nearestPlane(ta, axis) > tIn)) return false;
+  BrickNodes nodes;
+  if (!brickNodes(scratch, brickId, brick, nodes)) return false;
+  // The entry cell: the brick's first along the entry axis, any other of the brick along the
+  // others (marchBrick's cell search finds the cell of each sample from any cell of the brick).
+  const IndexGrid& grid = m_scene.accel->grid;
+  CellIndex vc{};
+  for (int a = 0; a < 3; ++a) {
+    const std::size_t ax = std::size_t(a);
+    const int first = brick[ax] * BrickTable::kSize,
+              last = std::min(first + BrickTable::kSize, grid.volumeCells[ax]) - 1;
+    vc[ax] = a == entryAxis && s.dir[ax] < 0 ? last : first;
+  }
+  ++scratch.cellsVisited;  // the walker's step into the brick
+  walkEnd = marchBricks(s, nodes, brick, brickId, vc, tIn, lastBrick);
+  s.cur->t1 = s.prev->t1 = -1;  // the cells the Lattice sampler held are behind the ray now
+  return true;
 }
 
 RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStart,
@@ -477,12 +513,22 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
       // (With empty boxes, crossEmptyBricks crosses the block, or a cube that goes further.)
       const bool block =
           !(m_settings.brickRuns && m_settings.emptyCubes) && m_bricks->blockEmpty(BrickTable::blockOf(vc));
+      std::size_t nextId = SIZE_MAX;
+      CellIndex next{};
+      int entryAxis = -1;
       const double tExit = block ? brickExit(s, vc, BrickTable::kSize * BrickTable::kSize)
-                                 : crossEmptyBricks(s, brickCoord, lastBrick);
+                                 : crossEmptyBricks(s, brickCoord, lastBrick, &nextId, &next, &entryAxis);
       if (tExit > span.t1) {
-        walker.jumpTo(tExit);
         s.pend = std::numeric_limits<double>::quiet_NaN();  // the next piece starts at tExit
         walkEnd = tExit;
+        // The run ends in a brick the brick sampler takes, entered through a face at tExit: it
+        // starts there without the walker, which would report that brick's first cell from tExit
+        // (a walker step, a jump and this loop's bookkeeping; 5 % of a thin shell's frame).
+        if (nextId != SIZE_MAX && handOff(s, scratch, next, nextId, entryAxis, tExit, lastBrick, walkEnd)) {
+          if (!s.done) walker.jumpTo(walkEnd);
+          continue;
+        }
+        walker.jumpTo(tExit);
       }
     }
   }

@@ -140,7 +140,18 @@ class RayIntegrator {
   /// The run of Empty bricks without triangles from `brick` on (no hit pending), face to face
   /// inside blocks that are not empty, without the walker: the t at which the ray leaves the
   /// last, as the walker finds it brick by brick. `lastBrick` becomes the last brick's id.
-  double crossEmptyBricks(RayState& s, CellIndex brick, std::size_t& lastBrick) const;
+  /// Where the run ends at a brick that is not Empty (or holds triangles), entered through a
+  /// face, that brick, its id and the axis of the face go to `entered`, `enteredId` and
+  /// `enteredAxis` (when given).
+  double crossEmptyBricks(RayState& s, CellIndex brick, std::size_t& lastBrick,
+                          std::size_t* enteredId = nullptr, CellIndex* entered = nullptr,
+                          int* enteredAxis = nullptr) const;
+  /// The brick sampler takes brick `brick`, entered at tIn through a face on `entryAxis` at the
+  /// end of an empty run, as the walk would from the walker's first cell in it; false, doing
+  /// nothing, where the walk would not (not marchable, crossed over no length, no data).
+  /// `walkEnd` becomes the t at which the sampler's run ends.
+  bool handOff(RayState& s, RayScratch& scratch, const CellIndex& brick, std::size_t brickId, int entryAxis,
+               double tIn, std::size_t& lastBrick, double& walkEnd) const;
   /// A box of bricks, all Empty without triangles, that a ray in one of them leaves in one step:
   /// bricks [lo, hi] per axis; the ray's exit plane time per axis (+inf if parallel), the first
   /// of them and its axis (-1 for an edge or a corner).
