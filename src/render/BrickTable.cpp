@@ -93,6 +93,15 @@ BrickTable::BrickTable(const Volume& volume, const TransferFunction& tf, bool sk
                          (std::size_t(by / kSize) + std::size_t(m_blockCount[1]) * std::size_t(bz / kSize))] =
             0;
       }
+  for (int bz = 0; bz < m_count[2]; ++bz)
+    for (int by = 0; by < m_count[1]; ++by)
+      for (int bx = 0; bx < m_count[0]; ++bx) {
+        Brick& b = m_bricks[id({bx, by, bz})];
+        if (b.reach <= kSize / 2 - 1 && blockEmpty({bx / kSize, by / kSize, bz / kSize}))
+          b.emptyBox = EmptyBox::Block;
+        else if (b.reach >= kMinJumpReach)
+          b.emptyBox = EmptyBox::Cube;
+      }
 }
 
 // The chessboard distance transform of the bricks that end an empty crossing (not Empty, or

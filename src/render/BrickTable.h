@@ -27,6 +27,7 @@ class BrickTable {
   static constexpr std::size_t kMaxBricks = std::size_t(1) << 24;
   static std::size_t bricksFor(const Lattice& lattice);
   enum class State : std::uint8_t { Empty, Full, Partial };
+  enum class EmptyBox : std::uint8_t { None, Block, Cube };
   struct Brick {
     State state = State::Partial;
     bool triangles = true;  ///< some index cell of the brick lists a triangle
@@ -39,8 +40,16 @@ class BrickTable {
     /// the proximity clouds of Cohen and Sheffer, 1994). 0 for every other brick; at most
     /// kMaxReach.
     std::uint8_t reach = 0;
+    /// The box a ray crosses from this brick in one step (RayIntegrator::crossEmptyBricks):
+    /// its coarse block when that is empty and the cube within the reach is smaller (a cube of
+    /// 9 or more bricks a side reaches further than the block of 8 in which the brick lies
+    /// anywhere; a smaller one only on some rays, and both exits cost more than the
+    /// difference), else that cube when the reach is kMinJumpReach or more (below, the steps
+    /// brick by brick cost less than the cube's bisections), else none.
+    EmptyBox emptyBox = EmptyBox::None;
   };
   static constexpr int kMaxReach = 32;
+  static constexpr int kMinJumpReach = 3;
 
   BrickTable() = default;
   /// `skipEmpty` false: no brick is Empty (the reference for the bit-identity test).

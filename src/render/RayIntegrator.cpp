@@ -98,6 +98,7 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
     m_brickStride[0] = 1;
     m_brickStride[1] = std::size_t(m_bricks->count(0));
     m_brickStride[2] = m_brickStride[1] * std::size_t(m_bricks->count(1));
+    m_emptyBoxes = settings.brickRuns && settings.emptyCubes;
     m_marchable.resize(m_bricks->size());
     for (int bz = 0, id = 0; bz < m_bricks->count(2); ++bz)
       for (int by = 0; by < m_bricks->count(1); ++by)
@@ -218,27 +219,20 @@ double RayIntegrator::brickExit(const RayState& s, const CellIndex& vc, int size
   return t;
 }
 
-bool RayIntegrator::emptyBoxFrom(const RayState& s, const CellIndex& brick, std::size_t id,
+void RayIntegrator::emptyBoxFrom(const RayState& s, const CellIndex& brick, std::size_t id,
                                  EmptyBox& box) const {
-  if (!m_settings.brickRuns || !m_settings.emptyCubes) return false;
   constexpr int K = BrickTable::kSize;
-  const int reach = m_bricks->at(id).reach;
-  // A cube of 2 reach + 1 >= 9 bricks a side around the brick reaches further than its block of
-  // 8 (in which the brick lies anywhere) on every ray; a smaller one only on some, and both
-  // exits cost more than the difference: the block when it is empty, else the cube.
-  if (reach <= K / 2 - 1 &&
-      m_bricks->blockEmpty(BrickTable::blockOf({brick[0] * K, brick[1] * K, brick[2] * K}))) {
+  if (m_bricks->at(id).emptyBox == BrickTable::EmptyBox::Block) {
     for (int a = 0; a < 3; ++a) {
       box.lo[a] = brick[std::size_t(a)] / K * K;
       box.hi[a] = std::min(box.lo[a] + K, m_bricks->count(a)) - 1;
     }
-  } else if (reach >= kMinJumpReach) {
+  } else {
+    const int reach = m_bricks->at(id).reach;
     for (int a = 0; a < 3; ++a) {
       box.lo[a] = std::max(0, brick[std::size_t(a)] - reach);
       box.hi[a] = std::min(m_bricks->count(a) - 1, brick[std::size_t(a)] + reach);
     }
-  } else {
-    return false;
   }
   // The box's exit plane per axis (its last brick's exit plane), and the first of them.
   for (int a = 0; a < 3; ++a) {
@@ -246,7 +240,6 @@ bool RayIntegrator::emptyBoxFrom(const RayState& s, const CellIndex& brick, std:
     box.tc[a] = s.dir[ax] == 0.0 ? kInf : brickFaceT(s, a, s.dir[ax] > 0 ? box.hi[a] : box.lo[a]);
   }
   box.tExit = nearestPlane(box.tc, box.axis);
-  return true;
 }
 
 void RayIntegrator::leaveEmptyBox(const RayState& s, const EmptyBox& box, int& axis, CellIndex& brick,
@@ -299,16 +292,21 @@ double RayIntegrator::crossEmptyBricks(RayState& s, CellIndex brick, std::size_t
   double ta[3];
   brickExitTimes(s, brick, ta);
   std::size_t brickId = m_bricks->id(brick);
+  // A hit held back for merging may lie in the next brick: the walker decides. (Nothing below
+  // adds a hit.)
+  if (!m_settings.brickRuns || s.scratch->history.pending() != 0) {
+    int axis = -1;
+    return nearestPlane(ta, axis);
+  }
   for (;;) {
     int axis = -1;
     double tExit = nearestPlane(ta, axis);
-    // A hit held back for merging may lie in the next brick: the walker decides.
-    if (!m_settings.brickRuns || s.scratch->history.pending() != 0) return tExit;
     // Deep in empty space, the cube of empty bricks around this one (BrickTable::Brick::reach)
     // or its empty coarse block, whichever the ray leaves later, is crossed in one step to the
     // box's last brick on the exit axis, the brick the step below leaves.
-    EmptyBox box;
-    if (emptyBoxFrom(s, brick, brickId, box)) {
+    if (m_emptyBoxes && m_bricks->at(brickId).emptyBox != BrickTable::EmptyBox::None) {
+      EmptyBox box;
+      emptyBoxFrom(s, brick, brickId, box);
       leaveEmptyBox(s, box, axis, brick, ta);
       if (axis < 0) return box.tExit;
       tExit = box.tExit;

@@ -161,17 +161,14 @@ class RayIntegrator {
     double tExit = 0;
     int axis = -1;
   };
-  /// The box crossEmptyBricks leaves from Empty brick `brick` (id `id`) in one step: its coarse
-  /// block when that is empty and the cube within the brick's reach (BrickTable::Brick::reach)
-  /// is smaller, else that cube when its reach is at least kMinJumpReach. False: neither (or
-  /// runs or boxes off).
-  bool emptyBoxFrom(const RayState& s, const CellIndex& brick, std::size_t id, EmptyBox& box) const;
+  /// The box crossEmptyBricks leaves Empty brick `brick` (id `id`) by in one step, as
+  /// BrickTable::Brick::emptyBox says (not None): its coarse block, or the cube within its reach,
+  /// with the ray's exit.
+  void emptyBoxFrom(const RayState& s, const CellIndex& brick, std::size_t id, EmptyBox& box) const;
   /// Moves `brick` (exit plane times `ta`) to the box's last brick on the exit axis, where the
   /// ray leaves the box, with that brick's plane times; `axis` the exit axis, -1 (nothing moved)
   /// where the ray leaves by an edge or a corner.
   void leaveEmptyBox(const RayState& s, const EmptyBox& box, int& axis, CellIndex& brick, double ta[3]) const;
-  /// The smallest reach worth a cube (the bisections cost about as much as the bricks they skip).
-  static constexpr int kMinJumpReach = 3;
   /// One sample (midpoint `mid`, length `len`): classify = transfer function and shading, its
   /// colour and opacity; composite = onto the ray; addSample = both.
   struct SampleLight;
@@ -206,6 +203,7 @@ class RayIntegrator {
   /// Per brick: Full, without triangles or thin cells, so the brick sampler may cross it
   /// (marchableBrick adds the ray's state).
   std::vector<std::uint8_t> m_marchable;
+  bool m_emptyBoxes = false;          ///< settings.brickRuns and emptyCubes: crossEmptyBricks's boxes
   std::vector<double> m_invWidth[3];  ///< per axis and cell: 1 / width (volume space)
   /// Per axis, the index lattice's coordinate of the faces between bricks: face j is node
   /// min(j kSize, volume cells) of the volume (brickFaceT); count + 1 of them.
