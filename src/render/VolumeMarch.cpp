@@ -487,7 +487,17 @@ void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellI
     }
     if (s.done) break;
     bool sampled[kBatch];
-    for (int j = 0; j < n; ++j) sampled[j] = field(mids[j], values[j], shaded[j]);
+    bool anySampled = false;
+    for (int j = 0; j < n; ++j) anySampled |= (sampled[j] = field(mids[j], values[j], shaded[j]));
+    if (!anySampled) {
+      // Every piece of the batch in a cell that cannot be visible (42 % of a thin shell's
+      // pieces): each adds nothing and counts, as the loops below would have it.
+      if (n > 0) {
+        s.scratch->samples += std::uint64_t(n);
+        s.pend = ends[n - 1];
+      }
+      continue;
+    }
     for (int j = 0; j < n; ++j) {
       const SampleLight l =
           sampled[j] ? classify(s, values[j],
