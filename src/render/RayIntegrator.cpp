@@ -301,9 +301,9 @@ double RayIntegrator::crossEmptyBricks(RayState& s, CellIndex brick, std::size_t
   for (;;) {
     int axis = -1;
     double tExit = nearestPlane(ta, axis);
-    // Deep in empty space, the cube of empty bricks around this one (BrickTable::Brick::reach)
-    // or its empty coarse block, whichever the ray leaves later, is crossed in one step to the
-    // box's last brick on the exit axis, the brick the step below leaves.
+    // Deep in empty space, the box the brick table keeps for this brick (BrickTable::Brick::
+    // emptyBox: its empty coarse block, or the cube of empty bricks within its reach) is crossed
+    // in one step to the box's last brick on the exit axis, the brick the step below leaves.
     if (m_emptyBoxes && m_bricks->at(brickId).emptyBox != BrickTable::EmptyBox::None) {
       EmptyBox box;
       emptyBoxFrom(s, brick, brickId, box);

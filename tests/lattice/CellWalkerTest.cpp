@@ -823,14 +823,21 @@ namespace {
 // against stepping plane by plane, on monotonic plane times with ties (equal times at distinct
 // nodes, as rounding makes them far from the origin), for every guess from below the lattice to
 // above it and t on, between and beyond the plane times.
+// Node times of 1-12 cells from -1, non-decreasing (forward) with some ties.
+std::vector<double> randomNodeTimes(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u01(0, 1);
+  const int cells = 1 + int(u01(rng) * 12);
+  std::vector<double> times{-1.0};
+  for (int i = 0; i < cells; ++i) times.push_back(times.back() + (u01(rng) < 0.3 ? 0.0 : u01(rng)));
+  return times;
+}
+
 TEST(CellWalker, JumpSearchFromAnyGuessMatchesStepping) {
   std::mt19937_64 rng(5150);
-  std::uniform_real_distribution<double> u01(0, 1);
   long checked = 0;
   for (int g = 0; g < 300; ++g) {
-    const int cells = 1 + int(u01(rng) * 12);
-    std::vector<double> times{-1.0};  // node times, non-decreasing (forward) with some ties
-    for (int i = 0; i < cells; ++i) times.push_back(times.back() + (u01(rng) < 0.3 ? 0.0 : u01(rng)));
+    const std::vector<double> times = randomNodeTimes(rng);
+    const int cells = int(times.size()) - 1;
     const auto forward = [&](int node) { return times[std::size_t(node)]; };
     const auto backward = [&](int node) { return times[std::size_t(cells - node)]; };  // mirrored
     std::vector<double> ts = {times.front() - 1, times.back() + 1};
@@ -864,12 +871,10 @@ TEST(CellWalker, JumpSearchFromAnyGuessMatchesStepping) {
 // time is <= t; backward (mirrored times), the cell below the smallest node with time <= t.
 TEST(CellWalker, StartSearchFromAnyGuessMatchesTheDefinition) {
   std::mt19937_64 rng(2412);
-  std::uniform_real_distribution<double> u01(0, 1);
   long checked = 0;
   for (int g = 0; g < 300; ++g) {
-    const int cells = 1 + int(u01(rng) * 12);
-    std::vector<double> times{-1.0};
-    for (int i = 0; i < cells; ++i) times.push_back(times.back() + (u01(rng) < 0.3 ? 0.0 : u01(rng)));
+    const std::vector<double> times = randomNodeTimes(rng);
+    const int cells = int(times.size()) - 1;
     const auto forward = [&](int node) { return times[std::size_t(node)]; };
     const auto backward = [&](int node) { return times[std::size_t(cells - node)]; };
     std::vector<double> ts = {times.back() + 1};
