@@ -333,7 +333,7 @@ double RayIntegrator::crossEmptyBricks(RayState& s, CellIndex brick, std::size_t
     brick[ax] = nextCoord;
     // Without empty boxes, an empty coarse block is crossed whole by the walker, from its first
     // brick.
-    if (!m_settings.emptyCubes &&
+    if (!m_emptyBoxes &&
         m_bricks->blockEmpty(BrickTable::blockOf(
             {brick[0] * BrickTable::kSize, brick[1] * BrickTable::kSize, brick[2] * BrickTable::kSize})))
       return tExit;
@@ -509,8 +509,7 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
       // in a block the shell keeps from being empty: a walker step, a jump and the loop's
       // bookkeeping each, half of a shell frame's time at coarse steps).
       // (With empty boxes, crossEmptyBricks crosses the block, or a cube that goes further.)
-      const bool block =
-          !(m_settings.brickRuns && m_settings.emptyCubes) && m_bricks->blockEmpty(BrickTable::blockOf(vc));
+      const bool block = !m_emptyBoxes && m_bricks->blockEmpty(BrickTable::blockOf(vc));
       std::size_t nextId = SIZE_MAX;
       CellIndex next{};
       int entryAxis = -1;
@@ -521,7 +520,7 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
         walkEnd = tExit;
         // The run ends in a brick the brick sampler takes, entered through a face at tExit: it
         // starts there without the walker, which would report that brick's first cell from tExit
-        // (a walker step, a jump and this loop's bookkeeping; 5 % of a thin shell's frame).
+        // (a walker step, a jump and this loop's bookkeeping: ~1 % of a thin shell's instructions).
         if (nextId != SIZE_MAX && handOff(s, scratch, next, nextId, entryAxis, tExit, lastBrick, walkEnd)) {
           if (!s.done) walker.jumpTo(walkEnd);
           continue;

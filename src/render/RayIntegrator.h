@@ -56,7 +56,8 @@ struct RayScratch {
   std::uint64_t cellsVisited = 0;       ///< walk steps (a crossed empty or sampled brick counts once)
   std::uint64_t bricksInRuns = 0;       ///< Full bricks entered from the one before without the walker
   std::uint64_t emptyBricksInRuns = 0;  ///< Empty bricks likewise (RayIntegrator::crossEmptyBricks)
-  std::uint64_t emptyCubes = 0;  ///< of those, cubes of them crossed in one step (BrickTable::Brick::reach)
+  std::uint64_t emptyCubes =
+      0;  ///< boxes of them (cubes or blocks, BrickTable::Brick::emptyBox) crossed in one step
   /// For sparse volumes' Full bricks: the thread's own cache (BrickNodeCache::forThisThread),
   /// shared by every scratch on the thread and kept between renders.
   BrickNodeCache& brickNodes = BrickNodeCache::forThisThread();
@@ -138,8 +139,8 @@ class RayIntegrator {
   /// The same for a brick.
   void brickExitTimes(const RayState& s, const CellIndex& brick, double ta[3]) const;
   /// The run of Empty bricks without triangles from `brick` on (no hit pending), face to face
-  /// inside blocks that are not empty, without the walker: the t at which the ray leaves the
-  /// last, as the walker finds it brick by brick. `lastBrick` becomes the last brick's id.
+  /// or a box at a time (emptyBoxFrom), without the walker: the t at which the ray leaves the
+  /// last, as the walker finds it brick by brick. `lastBrick` becomes the last brick id stepped to.
   /// Where the run ends at a brick that is not Empty (or holds triangles), entered through a
   /// face, that brick, its id and the axis of the face go to `entered`, `enteredId` and
   /// `enteredAxis` (when given).

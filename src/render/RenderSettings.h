@@ -37,8 +37,9 @@ struct RenderSettings {
   /// the walker; false: brick by brick through the walker (the reference for the bit-identity
   /// test).
   bool brickRuns = true;
-  /// With runs, a ray deep in empty space leaves the cube of Empty bricks around it in one step
-  /// (BrickTable::Brick::reach); false: brick by brick (the reference for the bit-identity test).
+  /// With runs, a ray deep in empty space leaves the cube of Empty bricks around it, or its empty
+  /// coarse block, in one step (BrickTable::Brick::emptyBox); false: brick by brick, and blocks
+  /// through the walker (the reference for the bit-identity test).
   bool emptyCubes = true;
   int threads = 0;  ///< 0 = all hardware threads
   Sampling sampling = Sampling::Lattice;
