@@ -6,6 +6,10 @@
 #include <cmath>
 #include <vector>
 
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
 namespace voxsurf {
 
 std::uint64_t Volume::nextUid() {
@@ -54,6 +58,27 @@ bool Volume::loadShadedNodes(const CellIndex& first, const CellIndex& count, flo
   for (std::size_t i = 0; i < n; ++i)
     nodes[i] = ShadedNode{gradients[i].x, gradients[i].y, gradients[i].z, values[i]};
   return true;
+}
+
+void Volume::blockRanges(int size, bool withGradient, std::vector<BlockRange>& out) const {
+  const Lattice& L = lattice();
+  int count[3];
+  for (int a = 0; a < 3; ++a) count[a] = (L.cellCount(a) + size - 1) / size;
+  out.assign(std::size_t(count[0]) * std::size_t(count[1]) * std::size_t(count[2]), BlockRange{});
+  tbb::enumerable_thread_specific<std::unique_ptr<VolumeAccessor>> accessors([&] { return makeAccessor(); });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.size(), 64), [&](const auto& r) {
+    VolumeAccessor* acc = accessors.local().get();
+    for (std::size_t b = r.begin(); b != r.end(); ++b) {
+      const int bx = int(b % std::size_t(count[0]));
+      const int by = int((b / std::size_t(count[0])) % std::size_t(count[1]));
+      const int bz = int(b / (std::size_t(count[0]) * std::size_t(count[1])));
+      const CellIndex first{bx * size, by * size, bz * size};
+      const CellIndex end{std::min(first[0] + size, L.cellCount(0)),
+                          std::min(first[1] + size, L.cellCount(1)),
+                          std::min(first[2] + size, L.cellCount(2))};
+      out[b] = blockRange(first, end, withGradient, acc);
+    }
+  });
 }
 
 BlockRange Volume::blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "base/Affine.h"
 #include "lattice/Lattice.h"
@@ -94,6 +95,11 @@ class Volume {
   /// cell; volumes override it with something faster. Thread-safe with per-thread accessors.
   virtual BlockRange blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,
                                 VolumeAccessor* accessor) const;
+  /// blockRange of every block of `size` cells per axis, blocks x fastest: block (bx, by, bz)
+  /// spans the cells [first, min(first + size, cellCount)), first = size (bx, by, bz). The same
+  /// ranges as blockRange, bit for bit. The default calls blockRange per block in parallel;
+  /// sparse volumes override it with one pass over their data.
+  virtual void blockRanges(int size, bool withGradient, std::vector<BlockRange>& out) const;
   /// True when the field is constant over each cell (cell-centred data read with
   /// `volume.cell_data: constant`, field/CellConstantField.h). The integrator then cuts every
   /// ray at every cell face, so each piece lies in one cell and integrates its value exactly,

@@ -16,8 +16,10 @@ BrickTable::BrickTable(const Volume& volume, const TransferFunction& tf, bool sk
   m_bricks.assign(std::size_t(m_count[0]) * std::size_t(m_count[1]) * std::size_t(m_count[2]), Brick{});
   const bool withGradient = tf.hasIsoContours();
 
-  tbb::enumerable_thread_specific<std::unique_ptr<VolumeAccessor>> accessors(
-      [&] { return volume.makeAccessor(); });
+  // Every brick's value range, in one call: a sparse volume computes them in one pass over its
+  // data (VdbVolume::blockRanges), not brick by brick.
+  std::vector<BlockRange> ranges;
+  volume.blockRanges(kSize, withGradient, ranges);
   // The range of brick coordinates holding a visible brick, per thread, merged below.
   struct BrickRange {
     CellIndex lo{INT_MAX, INT_MAX, INT_MAX}, hi{-1, -1, -1};
@@ -27,17 +29,12 @@ BrickTable::BrickTable(const Volume& volume, const TransferFunction& tf, bool sk
   };
   tbb::enumerable_thread_specific<BrickRange> visibleRange;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m_bricks.size(), 64), [&](const auto& r) {
-    VolumeAccessor* acc = accessors.local().get();
     BrickRange& visibleHere = visibleRange.local();
     for (std::size_t b = r.begin(); b != r.end(); ++b) {
       const int bx = int(b % std::size_t(m_count[0]));
       const int by = int((b / std::size_t(m_count[0])) % std::size_t(m_count[1]));
       const int bz = int(b / (std::size_t(m_count[0]) * std::size_t(m_count[1])));
-      const CellIndex first{bx * kSize, by * kSize, bz * kSize};
-      const CellIndex end{std::min(first[0] + kSize, L.cellCount(0)),
-                          std::min(first[1] + kSize, L.cellCount(1)),
-                          std::min(first[2] + kSize, L.cellCount(2))};
-      const BlockRange range = volume.blockRange(first, end, withGradient, acc);
+      const BlockRange& range = ranges[b];
       Brick& brick = m_bricks[b];
       brick.triangles = false;
       const bool visible = range.anyData && tf.mayBeVisible(range.lo, range.hi, range.maxGradient);

@@ -365,6 +365,84 @@ TEST(VdbVolume, BlockRangeMatchesANodeByNodeScanOverLeavesAndTiles) {
   }
 }
 
+// blockRanges (every brick's range in one pass over the leaves) gives, brick for brick, what
+// the node-by-node scan gives: grids whose active box starts at every residue mod 8 (so the
+// bricks split the leaves anywhere), at negative and far coordinates, one voxel thick on an axis,
+// with non-finite voxels, a background of 0.125 and bricks that are all background. Grids with
+// tiles, a NaN background or inactive voxels as no data take the per-brick route: the same.
+TEST(VdbVolume, BlockRangesOfEveryBrickMatchANodeByNodeScan) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<float> val(-2, 2);
+  int bricks = 0, background = 0, nonFinite = 0, aboveBackground = 0;
+  for (int g = 0; g < 14; ++g) {
+    const float bg = g == 3 ? 0.125f : g == 12 ? NAN : 0.0f;
+    FloatGrid::Ptr grid = FloatGrid::create(bg);
+    auto acc = grid->getAccessor();
+    const Coord shift(g * 3 - 20 + (g == 5 ? 1000000 : 0), 7 * g - 41, (g * 5) % 8 - 8 * g);
+    const int extent = 10 + 9 * (g % 4);
+    std::uniform_int_distribution<int> pos(0, extent);
+    for (int n = 0; n < 40 + 30 * g; ++n) {
+      Coord c(pos(rng), pos(rng), pos(rng));
+      if (g == 6) c[2] = 0;  // one voxel thick along z
+      acc.setValueOn(shift + c, val(rng));
+    }
+    for (int n = 0; n < 20; ++n) acc.setValueOff(shift + Coord(pos(rng), pos(rng), pos(rng)), val(rng));
+    if (g >= 7 && g <= 10) {
+      // Whole leaves of values above the background, some leaf-sized regions left out: the
+      // bricks that meet a region without a leaf take the background from it alone.
+      std::uniform_real_distribution<float> high(1, 2);
+      const Coord leaf0(8 * (shift.x() / 8), 8 * (shift.y() / 8), 8 * (shift.z() / 8));
+      for (int lx = 0; lx < 4; ++lx)
+        for (int ly = 0; ly < 4; ++ly)
+          for (int lz = 0; lz < 4; ++lz) {
+            if ((lx * 7 + ly * 3 + lz * 5 + g) % 4 == 0) continue;
+            for (int i = 0; i < 512; ++i)
+              acc.setValueOn(leaf0 + Coord(8 * lx + (i >> 6), 8 * ly + ((i >> 3) & 7), 8 * lz + (i & 7)),
+                             high(rng));
+          }
+    }
+    if (g % 3 == 1)
+      for (int n = 0; n < 3; ++n)
+        acc.setValueOn(shift + Coord(pos(rng), pos(rng), pos(rng)), n == 1 ? INFINITY : NAN);
+    if (g == 13) grid->sparseFill(CoordBBox(shift, shift.offsetBy(15)), 0.5f, false);  // tiles
+    for (const VdbInactive mode : {VdbInactive::Value, VdbInactive::NoData}) {
+      const VdbVolume v(grid, "", mode);
+      std::vector<BlockRange> ranges;
+      v.blockRanges(8, false, ranges);
+      const Lattice& L = v.lattice();
+      int count[3];
+      for (int a = 0; a < 3; ++a) count[a] = (L.cellCount(a) + 7) / 8;
+      ASSERT_EQ(ranges.size(), std::size_t(count[0] * count[1] * count[2]));
+      for (int bz = 0; bz < count[2]; ++bz)
+        for (int by = 0; by < count[1]; ++by)
+          for (int bx = 0; bx < count[0]; ++bx) {
+            const CellIndex first{8 * bx, 8 * by, 8 * bz};
+            const CellIndex end{std::min(first[0] + 8, L.cellCount(0)),
+                                std::min(first[1] + 8, L.cellCount(1)),
+                                std::min(first[2] + 8, L.cellCount(2))};
+            const BlockRange& r = ranges[std::size_t(bx + count[0] * (by + count[1] * bz))];
+            const NodeScan s = scanBlock(v, first, end, 0);
+            ++bricks;
+            if (s.r.lo == bg && s.r.hi == bg) ++background;
+            if (!s.r.allData) ++nonFinite;
+            if (s.r.anyData && s.r.lo > bg + 0.5f) ++aboveBackground;  // no background in it
+            ASSERT_EQ(r.anyData, s.r.anyData) << g << " brick " << bx << " " << by << " " << bz;
+            ASSERT_EQ(r.allData, s.r.allData) << g << " brick " << bx << " " << by << " " << bz;
+            if (s.r.anyData) {
+              ASSERT_EQ(r.lo, s.r.lo) << g << " brick " << bx << " " << by << " " << bz;
+              ASSERT_EQ(r.hi, s.r.hi) << g << " brick " << bx << " " << by << " " << bz;
+            }
+            EXPECT_EQ(r.maxGradient, 0.0f);
+          }
+    }
+  }
+  // The cases the grids are for: many bricks, some all background, some with non-finite voxels.
+  EXPECT_GT(bricks, 500);
+  EXPECT_GT(background, 20);
+  EXPECT_GT(nonFinite, 5);
+  EXPECT_GT(aboveBackground, 20);
+}
+
 // loadNodes (the brick sampler's nodes, leaf by leaf) gives the values and gradients loadCell
 // (the walker's, voxel by voxel) gives, to the bit: the one-sided differences next to inactive
 // and non-finite voxels, tiles of several values, a rotated, sheared and mirrored transform and
