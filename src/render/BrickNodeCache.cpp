@@ -15,9 +15,10 @@ namespace voxsurf {
 
 namespace {
 // Storage for `bytes` that is never initialised, in 2 MiB-aligned huge pages where the kernel
-// gives them (transparent huge pages on madvise): the slots a render fills are scattered over
-// 12 MB of values and 48 MB of shaded nodes per thread, and with 4 KiB pages their first touch
-// cost a page fault each, 9 % of a shaded shell render on this virtual machine.
+// gives them (transparent huge pages on madvise): up to 12 MB of values and 48 MB of shaded
+// nodes per thread, and with 4 KiB pages their first touch cost a page fault each, 9 % of a
+// shaded shell render on this virtual machine. Slots take their storage in the order they are
+// first filled (Slot::storage), so only the pages a frame fills are touched and zeroed.
 void* allocateSlots(std::size_t bytes) {
   constexpr std::size_t kHuge = std::size_t(1) << 21;
   bytes = (bytes + kHuge - 1) / kHuge * kHuge;  // aligned_alloc wants a multiple of the alignment
@@ -110,7 +111,7 @@ bool BrickNodeCache::getSlow(const Volume& volume, VolumeAccessor* accessor, std
                              const CellIndex& first, const CellIndex& cells, bool withGradient,
                              const TransferFunction::ValueHull* hull, BrickNodes& out) {
   if (volume.uid() != m_owner) {  // another volume: every slot is stale
-    for (Slot& slot : m_slots) slot = Slot{};
+    for (Slot& slot : m_slots) slot = Slot{SIZE_MAX, slot.storage};
     m_owner = volume.uid();
   }
   if (m_slots.empty()) {
@@ -124,9 +125,10 @@ bool BrickNodeCache::getSlow(const Volume& volume, VolumeAccessor* accessor, std
   }
   const std::size_t s = slotOf(brickId);
   Slot& slot = m_slots[s];
-  if (slot.brick != brickId) slot = Slot{brickId};
-  float* values = m_values.get() + s * kNodes;
-  ShadedNode* shaded = withGradient ? m_shaded.get() + s * kNodes : nullptr;
+  if (slot.brick != brickId) slot = Slot{brickId, slot.storage};
+  if (slot.storage == kNoStorage) slot.storage = m_storageUsed++;  // at most kSlots
+  float* values = m_values.get() + std::size_t(slot.storage) * kNodes;
+  ShadedNode* shaded = withGradient ? m_shaded.get() + std::size_t(slot.storage) * kNodes : nullptr;
   const bool filled = withGradient ? !slot.shaded : !slot.values;
   if (filled) {
     // Only the layout asked for is filled: a shaded render touches no page of the values.
@@ -161,7 +163,7 @@ bool BrickNodeCache::getSlow(const Volume& volume, VolumeAccessor* accessor, std
       slot.bitsHi = hull->hi;
     }
   }
-  hand(s, cells, first, withGradient, hull ? &slot : nullptr, out);
+  hand(slot.storage, cells, first, withGradient, hull ? &slot : nullptr, out);
   return true;
 }
 

@@ -74,7 +74,7 @@ class BrickNodeCache {
       if (slot.brick == brickId && (withGradient ? slot.shaded : slot.values)) {
         if (!slot.data) return false;
         if (!hull || slot.bitsFor(*hull)) {
-          hand(s, cells, first, withGradient, hull ? &slot : nullptr, out);
+          hand(slot.storage, cells, first, withGradient, hull ? &slot : nullptr, out);
           return true;
         }
       }
@@ -86,6 +86,12 @@ class BrickNodeCache {
  private:
   struct Slot {
     std::size_t brick = SIZE_MAX;
+    /// Where the slot's nodes are kept: storage index `storage` of m_values / m_shaded, handed
+    /// out in the order slots are first filled, so a frame that fills n slots touches the first
+    /// n of the storage, not pages all over it (the slots are hashed: the first few hundred
+    /// fills touched nearly every 2 MiB page, and zeroing those was 30 % of a small frame's
+    /// process). Kept when the slot takes another brick.
+    std::uint32_t storage = kNoStorage;
     bool data = false;        ///< every node of the brick has data (the same for both layouts)
     bool values = false;      ///< m_values holds the brick
     bool shaded = false;      ///< m_shaded holds it
@@ -106,11 +112,11 @@ class BrickNodeCache {
     static_assert(kSlots == 4096, "the hash takes 12 bits");
     return std::size_t((std::uint64_t(brickId) * 0x9E3779B97F4A7C15ull) >> (64 - 12));
   }
-  /// `out` for the brick in slot s; `bits`: the slot, when its bits are asked for.
-  void hand(std::size_t s, const CellIndex& cells, const CellIndex& first, bool withGradient,
+  /// `out` for the brick kept at `storage`; `bits`: its slot, when its bits are asked for.
+  void hand(std::size_t storage, const CellIndex& cells, const CellIndex& first, bool withGradient,
             const Slot* bits, BrickNodes& out) const {
-    out.values = withGradient ? nullptr : m_values.get() + s * kNodes;
-    out.shaded = withGradient ? m_shaded.get() + s * kNodes : nullptr;
+    out.values = withGradient ? nullptr : m_values.get() + storage * kNodes;
+    out.shaded = withGradient ? m_shaded.get() + storage * kNodes : nullptr;
     out.strideY = cells[0] + 1;
     out.strideZ = out.strideY * (cells[1] + 1);
     out.base = first;
@@ -120,7 +126,9 @@ class BrickNodeCache {
   bool getSlow(const Volume& volume, VolumeAccessor* accessor, std::size_t brickId, const CellIndex& first,
                const CellIndex& cells, bool withGradient, const TransferFunction::ValueHull* hull,
                BrickNodes& out);
-  std::uint64_t m_owner = 0;  ///< Volume::uid() of the volume the slots hold (0: none)
+  static constexpr std::uint32_t kNoStorage = UINT32_MAX;
+  std::uint64_t m_owner = 0;        ///< Volume::uid() of the volume the slots hold (0: none)
+  std::uint32_t m_storageUsed = 0;  ///< storage indices handed out (Slot::storage)
   std::vector<Slot> m_slots;
   // kSlots * kNodes each, from aligned_alloc so nothing is written before a fill (float and
   // ShadedNode are implicit-lifetime types); the shaded nodes are allocated on the first

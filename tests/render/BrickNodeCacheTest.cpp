@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <limits>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "field/ScalarField.h"
@@ -114,6 +115,53 @@ TEST(BrickNodeCache, HandsOutEachBricksBitsAndRecomputesThemForANewHull) {
       EXPECT_EQ(plain.visibleCells, nullptr);
       EXPECT_FALSE(plain.cellsKnown);
     }
+}
+
+// The bricks a cache fills are kept in the first storage slots, in the order filled, not where
+// their hashed slot lies: a frame that fills few bricks touches little memory (the first touch
+// of each page is zeroed by the kernel). Each brick still reads back its own nodes after the
+// others were filled, with and without gradients.
+TEST(BrickNodeCache, KeepsTheBricksItFillsTogetherAtTheStartOfItsStorage) {
+  std::vector<double> c;
+  for (int i = 0; i <= 64; ++i) c.push_back(0.25 * i);
+  const std::vector<double> cz{0, 1, 2, 3, 4, 5, 6, 7, 8};
+  const Lattice L(c, c, cz);  // 8 x 8 x 1 bricks
+  std::vector<float> values(std::size_t(L.nodeCount(0) * L.nodeCount(1) * L.nodeCount(2)));
+  for (std::size_t n = 0; n < values.size(); ++n) values[n] = float(n % 977) * 0.001f;
+  const ScalarField field(L, values);
+  const auto node = [&](int i, int j, int k) {
+    return values[std::size_t(i + L.nodeCount(0) * (j + L.nodeCount(1) * k))];
+  };
+  for (const bool gradient : {false, true}) {
+    // A thread of its own: a fresh cache (the cache is per thread and outlives renders).
+    std::thread([&] {
+      BrickNodeCache& cache = BrickNodeCache::forThisThread();
+      const auto accessor = field.makeAccessor();
+      const CellIndex cells{8, 8, 8};
+      const auto check = [&](int b, std::uintptr_t& at) {
+        const CellIndex first{8 * (b % 8), 8 * (b / 8), 0};
+        BrickNodes nodes;
+        ASSERT_TRUE(cache.get(field, accessor.get(), std::size_t(b), first, cells, gradient, nullptr, nodes));
+        for (int k = 0; k <= 8; ++k)
+          for (int j = 0; j <= 8; ++j)
+            for (int i = 0; i <= 8; ++i) {
+              const std::ptrdiff_t n = i + nodes.strideY * j + nodes.strideZ * k;
+              const float v = gradient ? nodes.shaded[n].value : nodes.values[n];
+              ASSERT_EQ(v, node(first[0] + i, first[1] + j, first[2] + k)) << "brick " << b;
+            }
+        at = gradient ? reinterpret_cast<std::uintptr_t>(nodes.shaded)
+                      : reinterpret_cast<std::uintptr_t>(nodes.values);
+      };
+      std::uintptr_t lo = UINTPTR_MAX, hi = 0, at = 0;
+      for (int b = 0; b < 64; ++b) {
+        check(b, at);
+        lo = std::min(lo, at), hi = std::max(hi, at);
+      }
+      const std::size_t record = gradient ? sizeof(ShadedNode) : sizeof(float);
+      EXPECT_LT((hi - lo) / record, std::size_t(64) * BrickNodeCache::kNodes);
+      for (int b = 0; b < 64; ++b) check(b, at);  // each still its own after the others
+    }).join();
+  }
 }
 
 }  // namespace
