@@ -1,13 +1,16 @@
 // VdbVolume::blockRanges: the value range of every brick of leaf size, in one pass over the
-// grid's leaves (see VdbVolume.h).
+// grid's leaves and, where it has tiles, over its leaf-sized regions (see VdbVolume.h).
 //
 // Node i of an axis is voxel origin + i, and brick b holds the nodes [8 b, min(8 b + 8, cells)]:
 // 9 nodes, the last shared with the next brick. A leaf's 8 voxels along an axis therefore fall
 // into two bricks, split at the local voxel s = (origin - leafOrigin) mod 8: voxels [0, s] are
 // the top of brick B - 1 and [s, 7] the bottom of brick B (voxel s in both), with 8 B the node
-// index of voxel s. So a leaf gives at most 2 x 2 x 2 parts, each the leaf's share of one brick,
-// and every brick meets at most 2 leaf-sized regions per axis: it takes the range of every part
-// that reaches it, and the background where one of its regions holds no leaf.
+// index of voxel s. So a leaf-sized region gives at most 2 x 2 x 2 parts, each its share of one
+// brick, and every brick meets at most 2 regions per axis: it takes the range of every part that
+// reaches it. A region without a leaf is one value (a tile's, or the background): probed once
+// where the grid has tiles; in a grid of leaves and the background, a brick that meets fewer
+// leaves than regions takes the background. A part with a non-finite value sends its brick to
+// blockRange, which decides what has data.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -55,6 +58,11 @@ void atomicMax(std::atomic<std::int32_t>& a, std::int32_t k) {
 }
 int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
+// A leaf-sized region's voxels [v0, v1] (local) along one axis that are nodes of brick `brick`.
+struct Part {
+  int brick, v0, v1;
+};
+
 // One brick's parts gathered from the leaves.
 struct BrickParts {
   std::atomic<std::int32_t> lo, hi;
@@ -67,10 +75,8 @@ struct BrickParts {
 void VdbVolume::blockRanges(int size, bool withGradient, std::vector<BlockRange>& out) const {
   using Leaf = openvdb::FloatTree::LeafNodeType;
   constexpr int L = int(Leaf::DIM);
-  // One pass needs every voxel to hold its value (no inactive "no data", no gradient bound)
-  // and every voxel outside the leaves to be the (finite) background.
-  if (size != L || withGradient || m_inactive != VdbInactive::Value || !m_backgroundOnly ||
-      !std::isfinite(m_background) || empty()) {
+  // One pass needs every voxel to hold its value (no inactive "no data", no gradient bound).
+  if (size != L || withGradient || m_inactive != VdbInactive::Value || empty()) {
     Volume::blockRanges(size, withGradient, out);
     return;
   }
@@ -90,31 +96,45 @@ void VdbVolume::blockRanges(int size, bool withGradient, std::vector<BlockRange>
     }
   });
 
+  // The parts of the leaf-sized region at `lo` (a leaf origin): per axis, its voxels in each
+  // brick they are nodes of (0 <= node <= cells). False when it holds no node.
+  const auto partsOf = [&](const openvdb::Coord& lo, Part parts[3][2], int np[3]) {
+    for (int a = 0; a < 3; ++a) {
+      np[a] = 0;
+      const int first = std::max(0, m_origin[a] - lo[a]),
+                last = std::min(L - 1, m_origin[a] + cells[a] - lo[a]);
+      const int s = ((m_origin[a] - lo[a]) % L + L) % L;
+      const int B = floorDiv(lo[a] + s - m_origin[a], L);
+      const auto add = [&](int brick, int v0, int v1) {
+        v0 = std::max(v0, first), v1 = std::min(v1, last);
+        if (v0 <= v1 && brick >= 0 && brick < count[a]) parts[a][np[a]++] = Part{brick, v0, v1};
+      };
+      add(B - 1, 0, s);
+      add(B, s, L - 1);
+      if (np[a] == 0) return false;
+    }
+    return true;
+  };
+  const auto merge = [&](const Part& px, const Part& py, const Part& pz, float vlo, float vhi, bool finite) {
+    BrickParts& b = bricks[std::size_t(px.brick) +
+                           std::size_t(count[0]) *
+                               (std::size_t(py.brick) + std::size_t(count[1]) * std::size_t(pz.brick))];
+    atomicMin(b.lo, orderKey(vlo));
+    atomicMax(b.hi, orderKey(vhi));
+    b.parts.fetch_add(1, std::memory_order_relaxed);
+    if (!finite) b.nonFinite.store(true, std::memory_order_relaxed);
+  };
+
+  // The leaves: each part's range from the leaf's buffer.
   std::vector<const Leaf*> leaves;
   leaves.reserve(m_grid->tree().leafCount());
   for (auto it = m_grid->tree().cbeginLeaf(); it; ++it) leaves.push_back(&*it);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves.size(), 16), [&](const auto& r) {
     for (std::size_t l = r.begin(); l != r.end(); ++l) {
       const Leaf& leaf = *leaves[l];
-      const openvdb::Coord lo = leaf.origin();
-      struct Part {
-        int brick, v0, v1;  // brick coordinate; local voxels [v0, v1]
-      } parts[3][2];
-      int np[3] = {0, 0, 0};
-      for (int a = 0; a < 3; ++a) {
-        // The leaf's voxels that are nodes of the lattice (0 <= node <= cells).
-        const int first = std::max(0, m_origin[a] - lo[a]),
-                  last = std::min(L - 1, m_origin[a] + cells[a] - lo[a]);
-        const int s = ((m_origin[a] - lo[a]) % L + L) % L;
-        const int B = floorDiv(lo[a] + s - m_origin[a], L);
-        const auto add = [&](int brick, int v0, int v1) {
-          v0 = std::max(v0, first), v1 = std::min(v1, last);
-          if (v0 <= v1 && brick >= 0 && brick < count[a]) parts[a][np[a]++] = Part{brick, v0, v1};
-        };
-        add(B - 1, 0, s);
-        add(B, s, L - 1);
-      }
-      if (np[0] == 0 || np[1] == 0 || np[2] == 0) continue;
+      Part parts[3][2];
+      int np[3];
+      if (!partsOf(leaf.origin(), parts, np)) continue;
       const float* buffer = leaf.buffer().data();
       for (int i = 0; i < np[0]; ++i)
         for (int j = 0; j < np[1]; ++j)
@@ -169,16 +189,41 @@ void VdbVolume::blockRanges(int size, bool withGradient, std::vector<BlockRange>
                 }
               }
 #endif
-            BrickParts& b = bricks[std::size_t(px.brick) +
-                                   std::size_t(count[0]) * (std::size_t(py.brick) +
-                                                            std::size_t(count[1]) * std::size_t(pz.brick))];
-            atomicMin(b.lo, orderKey(vlo));
-            atomicMax(b.hi, orderKey(vhi));
-            b.parts.fetch_add(1, std::memory_order_relaxed);
-            if (!finite) b.nonFinite.store(true, std::memory_order_relaxed);
+            merge(px, py, pz, vlo, vhi, finite);
           }
     }
   });
+
+  // The regions without a leaf, where the grid has tiles: each region's value (its tile's, or
+  // the background) probed once, not once per brick it meets. With nothing but the background
+  // outside the leaves, the bricks that miss a region take the background below instead.
+  int regionLo[3], regionCount[3];
+  for (int a = 0; a < 3; ++a) {
+    regionLo[a] = floorDiv(m_origin[a], L) * L;
+    regionCount[a] = (floorDiv(m_origin[a] + cells[a], L) * L - regionLo[a]) / L + 1;
+  }
+  if (!m_backgroundOnly)
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, std::size_t(regionCount[1]) * std::size_t(regionCount[2]), 4),
+        [&](const auto& r) {
+          openvdb::tree::ValueAccessor<const openvdb::FloatTree, false> acc(m_grid->constTree());
+          for (std::size_t row = r.begin(); row != r.end(); ++row)
+            for (int rx = 0; rx < regionCount[0]; ++rx) {
+              const openvdb::Coord lo(regionLo[0] + L * rx,
+                                      regionLo[1] + L * int(row % std::size_t(regionCount[1])),
+                                      regionLo[2] + L * int(row / std::size_t(regionCount[1])));
+              if (acc.probeConstLeaf(lo)) continue;  // the leaf pass took it
+              Part parts[3][2];
+              int np[3];
+              if (!partsOf(lo, parts, np)) continue;
+              float v = 0;
+              acc.probeValue(lo, v);
+              for (int i = 0; i < np[0]; ++i)
+                for (int j = 0; j < np[1]; ++j)
+                  for (int k = 0; k < np[2]; ++k)
+                    merge(parts[0][i], parts[1][j], parts[2][k], v, v, std::isfinite(v));
+            }
+        });
 
   out.assign(n, BlockRange{});
   tbb::enumerable_thread_specific<std::unique_ptr<VolumeAccessor>> accessors([&] { return makeAccessor(); });
@@ -196,14 +241,17 @@ void VdbVolume::blockRanges(int size, bool withGradient, std::vector<BlockRange>
         regions *= floorDiv(m_origin[a] + end[std::size_t(a)], L) -
                    floorDiv(m_origin[a] + first[std::size_t(a)], L) + 1;
       }
-      if (p.nonFinite.load(std::memory_order_relaxed)) {
+      const bool missing = int(p.parts.load(std::memory_order_relaxed)) < regions;  // no leaf there
+      // (A region missed with tiles in the grid cannot happen: the region pass took it.)
+      if (p.nonFinite.load(std::memory_order_relaxed) ||
+          (missing && (!m_backgroundOnly || !std::isfinite(m_background)))) {
         out[b] = blockRange(first, end, false, accessors.local().get());
         continue;
       }
       BlockRange range;
       range.lo = fromOrderKey(p.lo.load(std::memory_order_relaxed));
       range.hi = fromOrderKey(p.hi.load(std::memory_order_relaxed));
-      if (int(p.parts.load(std::memory_order_relaxed)) < regions) {  // a region without a leaf
+      if (missing) {  // a region without a leaf, in a grid of leaves and the background
         range.lo = std::min(range.lo, m_background);
         range.hi = std::max(range.hi, m_background);
       }

@@ -71,10 +71,11 @@ class VdbVolume : public Volume {
   /// one-sided difference is at most max - min), A the linear part of worldToVolume().
   BlockRange blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,
                         VolumeAccessor* accessor) const override;
-  /// Bricks of one leaf's size without gradients, in a grid of leaves and the background (the
-  /// usual VDB file): one pass over the leaves, each voxel read once or, on the planes the
-  /// bricks share, twice (VdbBlockRanges.cpp). blockRange per brick read each leaf once per
-  /// brick it meets, up to 8 times, and probed the tree 8 times a brick. Otherwise the default.
+  /// Bricks of one leaf's size without gradients, inactive voxels holding values: one pass over
+  /// the leaves, each voxel read once or, on the planes the bricks share, twice, and where the
+  /// grid has tiles one probe per leaf-sized region without a leaf (VdbBlockRanges.cpp).
+  /// blockRange per brick read each leaf once per brick it meets, up to 8 times, and probed the
+  /// tree 8 times a brick. Otherwise (gradient bounds, inactive as no data) the default.
   void blockRanges(int size, bool withGradient, std::vector<BlockRange>& out) const override;
   /// From the leaves (and tiles) around the block, the block grown by one voxel when gradients
   /// are asked for; the same values and gradients as loadCell.

@@ -368,13 +368,14 @@ TEST(VdbVolume, BlockRangeMatchesANodeByNodeScanOverLeavesAndTiles) {
 // blockRanges (every brick's range in one pass over the leaves) gives, brick for brick, what
 // the node-by-node scan gives: grids whose active box starts at every residue mod 8 (so the
 // bricks split the leaves anywhere), at negative and far coordinates, one voxel thick on an axis,
-// with non-finite voxels, a background of 0.125 and bricks that are all background. Grids with
-// tiles, a NaN background or inactive voxels as no data take the per-brick route: the same.
+// with non-finite voxels, a background of 0.125 and bricks that are all background, and grids
+// with tiles of several values (one NaN) that the pass probes region by region. A NaN
+// background or inactive voxels as no data take the per-brick route: the same ranges.
 TEST(VdbVolume, BlockRangesOfEveryBrickMatchANodeByNodeScan) {
   std::mt19937 rng(23);
   std::uniform_real_distribution<float> val(-2, 2);
   int bricks = 0, background = 0, nonFinite = 0, aboveBackground = 0;
-  for (int g = 0; g < 14; ++g) {
+  for (int g = 0; g < 17; ++g) {
     const float bg = g == 3 ? 0.125f : g == 12 ? NAN : 0.0f;
     FloatGrid::Ptr grid = FloatGrid::create(bg);
     auto acc = grid->getAccessor();
@@ -404,7 +405,21 @@ TEST(VdbVolume, BlockRangesOfEveryBrickMatchANodeByNodeScan) {
     if (g % 3 == 1)
       for (int n = 0; n < 3; ++n)
         acc.setValueOn(shift + Coord(pos(rng), pos(rng), pos(rng)), n == 1 ? INFINITY : NAN);
-    if (g == 13) grid->sparseFill(CoordBBox(shift, shift.offsetBy(15)), 0.5f, false);  // tiles
+    if (g >= 13) {
+      // Tiles (sparseFill makes a tile of each leaf-sized block it covers whole), active and
+      // inactive, of several values, one NaN, some next to leaves and some far from them.
+      std::uniform_int_distribution<int> at(-1, extent / 8 + 1);
+      for (int t = 0; t < 2 + 3 * (g - 13); ++t) {
+        const Coord o = shift + Coord(8 * at(rng), 8 * at(rng), 8 * at(rng)) + Coord(g == 15 ? 3 : 0);
+        grid->sparseFill(CoordBBox(o, o.offsetBy(15 + 8 * (t % 2))), val(rng), t % 3 != 2);
+      }
+      // A NaN tile, and an inactive one of another value, among the others (addTile: sparseFill
+      // would not make a tile of NaN, which equals nothing).
+      if (g == 16) {
+        grid->tree().addTile(1, shift + Coord(16, 8, 8), NAN, true);
+        grid->tree().addTile(1, shift + Coord(8, 16, 8), 1.75f, false);
+      }
+    }
     for (const VdbInactive mode : {VdbInactive::Value, VdbInactive::NoData}) {
       const VdbVolume v(grid, "", mode);
       std::vector<BlockRange> ranges;
