@@ -106,6 +106,17 @@ class Volume {
   /// and never samples it from node arrays (the brick sampler): the 8 corners loadCell gives
   /// belong to that cell only.
   virtual bool piecewiseConstant() const { return false; }
+  /// A box of cells holding cell `c` in which the field is one constant `value`: every corner of
+  /// every cell in [first, end) (per axis, end exclusive, within the lattice) lies in one region
+  /// of that value and, with `stencils`, so do the corners' gradient neighbours (the gradients
+  /// are then 0). `hasData`: those corners have data. For sparse volumes whose empty space a ray
+  /// crosses without a brick table (lattices over BrickTable::kMaxBricks, CellPieces sampling):
+  /// OpenVDB's tiles and missing nodes (VdbVolume). False, the default: no such box is known.
+  virtual bool constantBox(const CellIndex& /*c*/, bool /*stencils*/, CellIndex& /*first*/,
+                           CellIndex& /*end*/, float& /*value*/, bool& /*hasData*/,
+                           VolumeAccessor* /*accessor*/) const {
+    return false;
+  }
   /// Trilinear value at a volume-space point (NaN outside the data).
   virtual float valueAt(const Vec3& volumePoint, VolumeAccessor* accessor) const = 0;
   virtual const std::string& name() const = 0;

@@ -113,6 +113,8 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
     m_visibleHull = scene.transferFunction.visibleHull();
   }
   for (const auto& o : scene.surfaces->objects()) m_anySolid = m_anySolid || o.solid;
+  m_constantBoxes = settings.constantBoxes && !m_bricks && scene.volume && m_volumeVisible &&
+                    scene.surfaces->triangles().empty();
   m_solidBounds = scene.surfaces->solidBounds();
   if (!m_solidBounds.empty()) {
     const Vec3 e = m_solidBounds.hi - m_solidBounds.lo;
@@ -129,6 +131,15 @@ void RayIntegrator::integrateVolume(RayState& s, double a, double b, const CellI
   if (s.solidsInside > 0 && !m_settings.showVolumeInside) return;
   const TransferFunction& tf = m_scene.transferFunction;
   const bool needGradient = tf.hasIsoContours() || m_scene.volumeShading.enabled;
+  if (m_settings.skipEmpty && !m_scene.activeCells.cellCount() && !tf.hasIsoContours()) {
+    // Without iso contours the skip below needs the corner values only: tested before the
+    // gradients are loaded (24 more probes of a sparse volume), which most skipped cells of a
+    // walk without a brick table never need. The same test on the same values.
+    float corner[8];
+    if (!m_scene.volume->loadCellValues(vc, corner, s.scratch->accessor.get())) return;  // no data here
+    const auto [lo, hi] = std::minmax_element(corner, corner + 8);
+    if (!tf.mayBeVisible(*lo, *hi, 0.0f)) return;
+  }
   CellData cell;
   if (!m_scene.volume->loadCell(vc, cell, s.scratch->accessor.get())) return;  // no data here
   if (m_settings.skipEmpty && !m_scene.activeCells.cellCount()) {
@@ -344,6 +355,32 @@ double RayIntegrator::crossEmptyBricks(RayState& s, CellIndex brick, std::size_t
   }
 }
 
+bool RayIntegrator::crossConstantBox(RayState& s, const CellIndex& vc, double t1, CellWalker& walker) const {
+  CellIndex first{}, end{};
+  float value = 0;
+  bool data = false;
+  const TransferFunction& tf = m_scene.transferFunction;
+  // With iso contours the cells' corner gradients count too: the box keeps their stencils in
+  // the region, where every gradient is 0 (integrateVolume's test on the same values).
+  if (!m_scene.volume->constantBox(vc, tf.hasIsoContours(), first, end, value, data,
+                                   s.scratch->accessor.get()))
+    return false;
+  if (data && (!m_settings.skipEmpty || tf.mayBeVisible(value, value, 0.0f))) return false;
+  const Lattice& L = m_scene.volume->lattice();
+  double tExit = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    const std::size_t ax = std::size_t(a);
+    if (s.dir[ax] == 0) continue;
+    const double face = L.coord(a, s.dir[ax] > 0 ? end[ax] : first[ax]);
+    tExit = std::min(tExit, (face - s.origin[ax]) / s.dir[ax]);
+  }
+  // Past the cell's own exit, or the walker goes on cell by cell (and ends a box whose exit
+  // rounded to that face).
+  if (!(tExit > t1)) return false;
+  walker.jumpTo(tExit);
+  return true;
+}
+
 bool RayIntegrator::handOff(RayState& s, RayScratch& scratch, const CellIndex& brick, std::size_t brickId,
                             int entryAxis, double tIn, std::size_t& lastBrick, double& walkEnd) const {
   if (!m_settings.brickRuns || !marchableBrick(s, brick)) return false;
@@ -455,6 +492,14 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
     CellIndex vc{};
     const bool inVolume = sampleVolume && grid.toVolumeCell(span.cell, vc);
     if (!lattice) {
+      // In an invisible region of one value (a tile of a sparse volume, or no node at all),
+      // every cell would be skipped below: the region's cells are crossed in one step, which a
+      // huge sparse box without a brick table needs (two blobs 3000 voxels apart took 143 s at
+      // 640x480, cell by cell).
+      if (m_constantBoxes && inVolume && crossConstantBox(s, vc, span.t1, walker)) {
+        ++scratch.constantBoxes;
+        continue;
+      }
       testTriangles(span.cell);
       const bool volumeCell =
           inVolume && (!m_settings.skipEmpty || m_scene.activeCells.active(vc, m_scene.volume->lattice()));

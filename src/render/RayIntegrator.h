@@ -41,6 +41,8 @@
 
 namespace voxsurf {
 
+class CellWalker;
+
 /// Per-thread scratch, reused for every ray of a tile; owned by the Renderer's thread-local
 /// storage. Sized for one SurfaceSet.
 struct RayScratch {
@@ -58,6 +60,7 @@ struct RayScratch {
   std::uint64_t emptyBricksInRuns = 0;  ///< Empty bricks likewise (RayIntegrator::crossEmptyBricks)
   std::uint64_t emptyCubes =
       0;  ///< boxes of them (cubes or blocks, BrickTable::Brick::emptyBox) crossed in one step
+  std::uint64_t constantBoxes = 0;  ///< without a brick table: Volume::constantBox boxes crossed in one step
   /// For sparse volumes' Full bricks: the thread's own cache (BrickNodeCache::forThisThread),
   /// shared by every scratch on the thread and kept between renders.
   BrickNodeCache& brickNodes = BrickNodeCache::forThisThread();
@@ -95,6 +98,9 @@ class RayIntegrator {
   struct MarchCell;
   // CellPieces: one cell's range [a, b].
   void integrateVolume(RayState& s, double a, double b, const CellIndex& volumeCell) const;
+  /// Without a brick table: the walker past the invisible constant box around volume cell vc
+  /// (Volume::constantBox) when it ends beyond t1, the cell's exit; false: no such box.
+  bool crossConstantBox(RayState& s, const CellIndex& vc, double t1, CellWalker& walker) const;
   // Lattice (VolumeMarch.cpp): pieces up to b, the last one closed at b when `close`.
   void march(RayState& s, double a, double b, bool close) const;
   void closeAt(RayState& s, double t) const;
@@ -204,7 +210,10 @@ class RayIntegrator {
   /// Per brick: Full, without triangles or thin cells, so the brick sampler may cross it
   /// (marchableBrick adds the ray's state).
   std::vector<std::uint8_t> m_marchable;
-  bool m_emptyBoxes = false;          ///< settings.brickRuns and emptyCubes: crossEmptyBricks's boxes
+  bool m_emptyBoxes = false;  ///< settings.brickRuns and emptyCubes: crossEmptyBricks's boxes
+  /// Without a brick table, no triangles and settings.constantBoxes: the walk crosses the
+  /// volume's invisible constant boxes (Volume::constantBox) in one step.
+  bool m_constantBoxes = false;
   std::vector<double> m_invWidth[3];  ///< per axis and cell: 1 / width (volume space)
   /// Per axis, the index lattice's coordinate of the faces between bricks: face j is node
   /// min(j kSize, volume cells) of the volume (brickFaceT); count + 1 of them.

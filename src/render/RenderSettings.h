@@ -41,6 +41,11 @@ struct RenderSettings {
   /// coarse block, in one step (BrickTable::Brick::emptyBox); false: brick by brick, and blocks
   /// through the walker (the reference for the bit-identity test).
   bool emptyCubes = true;
+  /// Without a brick table (CellPieces sampling, or a lattice over BrickTable::kMaxBricks), a
+  /// ray in an invisible region of constant value (an OpenVDB tile or missing node:
+  /// Volume::constantBox) crosses the region's cells in one step; false: cell by cell (the
+  /// reference for the bit-identity test). Only in scenes without triangles.
+  bool constantBoxes = true;
   int threads = 0;  ///< 0 = all hardware threads
   Sampling sampling = Sampling::Lattice;
   /// The work bound (render/WorkEstimate.h): a frame whose estimated volume samples exceed it

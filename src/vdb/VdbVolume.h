@@ -84,6 +84,11 @@ class VdbVolume : public Volume {
   /// The same, the gradients written straight into the records (no second pass).
   bool loadShadedNodes(const CellIndex& first, const CellIndex& count, float* values, ShadedNode* nodes,
                        VolumeAccessor* accessor) const override;
+  /// The tile (or missing node) of the tree that holds cell c's first corner voxel: a box of
+  /// 8^3, 128^3 or 4096^3 voxels of one value, shrunk by one voxel per side with `stencils`.
+  /// False where that voxel lies in a leaf, or c is at the region's edge.
+  bool constantBox(const CellIndex& c, bool stencils, CellIndex& first, CellIndex& end, float& value,
+                   bool& hasData, VolumeAccessor* accessor) const override;
   /// Trilinear in the 8 voxels around the index-space point; NaN unless all have data.
   float valueAt(const Vec3& indexPoint, VolumeAccessor* accessor) const override;
   const std::string& name() const override { return m_name; }

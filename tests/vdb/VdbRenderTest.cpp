@@ -12,6 +12,7 @@
 #include "VdbFixtures.h"
 #include "field/ScalarField.h"
 #include "lattice/CellWalker.h"
+#include "render/BrickTable.h"
 
 namespace voxsurf::test {
 namespace {
@@ -488,6 +489,85 @@ TEST(VdbRender, TransparentSolidCubeInsideARotatedGridHidesTheVolumeInsideIt) {
         << i;
   }
   EXPECT_GT(throughCube, 1000);
+}
+
+// Without a brick table (a lattice over BrickTable::kMaxBricks, or CellPieces sampling) a ray
+// crosses an invisible tile or missing node of the tree in one step (Volume::constantBox), not
+// cell by cell: the same pixels, bit for bit, and the same sample counts as the walk, in far
+// fewer steps. Blobs of random values, active tiles of a visible and of an invisible value, an
+// inactive tile holding a visible value, a NaN tile; both inactive-voxel modes; unshaded, shaded
+// and with an iso contour (whose gradient stencils the boxes keep inside the region); rays from
+// outside and inside the box, axis-parallel ones and rays along region faces.
+TEST(VdbRender, ConstantBoxesWithoutABrickTableGiveTheImageOfTheCellWalk) {
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<float> val(0, 1);
+  for (const bool huge : {true, false}) {
+    FloatGrid::Ptr g = FloatGrid::create(0.0f);
+    g->setTransform(axisAlignedTransform(0.5, Vec3d(1e5, -2e4, 3e3)));
+    auto acc = g->getAccessor();
+    const int far = huge ? 2100 : 300;  // 2100: 18.6 M bricks, over kMaxBricks
+    for (const Coord c0 : {Coord(0, 0, 0), Coord(far, far, far), Coord(far / 2, 3, far - 20)})
+      for (int n = 0; n < 600; ++n)
+        acc.setValueOn(c0 + Coord(int(val(rng) * 14), int(val(rng) * 14), int(val(rng) * 14)), val(rng));
+    g->tree().addTile(2, Coord(128, 128, 128), 0.5f, true);  // 128^3, visible
+    g->tree().addTile(2, Coord(256, 0, 128), 0.0f, true);    // invisible, active
+    g->tree().addTile(1, Coord(64, 64, 64), 0.7f, false);    // 8^3, inactive, visible as a value
+    g->tree().addTile(1, Coord(200, 40, 64), NAN, true);     // no data
+    for (const VdbInactive mode : {VdbInactive::Value, VdbInactive::NoData}) {
+      VdbScene s(g, mode);
+      s.finish();
+      if (huge) {
+        ASSERT_GT(BrickTable::bricksFor(s.volume->lattice()), BrickTable::kMaxBricks);
+      } else {
+        s.f.settings.sampling = Sampling::CellPieces;
+      }
+      for (int look = 0; look < 3; ++look) {
+        TransferFunctionDesc d;
+        d.points = {{0.0, {0.2f, 0.3f, 0.9f}, 0.0f},
+                    {0.3, {0.9f, 0.6f, 0.2f}, 0.0f},
+                    {1.0, {1.0f, 0.2f, 0.1f}, 0.7f}};
+        d.unitLength = 2.0;
+        if (look == 2) d.isoContours = {{0.05, {1.0f, 1.0f, 1.0f}, 0.5f, 0.5}};
+        s.f.scene.transferFunction = TransferFunction(d);
+        s.f.scene.volumeShading.enabled = look >= 1;
+        s.f.scene.lighting.lights = {{normalize(Vec3{0.3, 0.5, -1}), {1, 1, 1}}};
+        s.f.settings.step = 0.4;
+        RenderSettings walk = s.f.settings;
+        walk.constantBoxes = false;
+        const RayIntegrator boxes(s.f.scene, s.f.settings), cells(s.f.scene, walk);
+        const Transform& xf = g->transform();
+        std::uniform_real_distribution<double> at(-40, far + 40);
+        std::uint64_t boxSteps = 0, cellSteps = 0, crossed = 0, samples = 0;
+        for (int i = 0; i < 160; ++i) {
+          Vec3d oi(at(rng), at(rng), at(rng)), ti(at(rng), at(rng), at(rng));
+          if (i % 8 == 1) ti = oi + Vec3d(0, 0, i % 16 == 1 ? 1 : -1);  // along z
+          if (i % 8 == 2) oi.y() = ti.y() = 128;                        // in a region face plane
+          if (i % 8 == 3)
+            oi = Vec3d(-400, 135.5, 140.25), ti = Vec3d(far + 9, 135.5, 140.25);  // through the 128^3 tile
+          const Vec3 o = toVec3(xf.indexToWorld(oi)), d = normalize(toVec3(xf.indexToWorld(ti)) - o);
+          RayScratch a, b;
+          const RayResult ra = boxes.trace(o, d, 0, a), rb = cells.trace(o, d, 0, b);
+          ASSERT_EQ(ra.color.r, rb.color.r) << i;
+          ASSERT_EQ(ra.color.g, rb.color.g) << i;
+          ASSERT_EQ(ra.color.b, rb.color.b) << i;
+          ASSERT_EQ(ra.color.a, rb.color.a) << i;
+          ASSERT_EQ(ra.depth, rb.depth) << i;
+          ASSERT_EQ(a.samples, b.samples) << i;
+          boxSteps += a.cellsVisited;
+          cellSteps += b.cellsVisited;
+          crossed += a.constantBoxes;
+          samples += a.samples;
+        }
+        EXPECT_GT(samples, 1000u) << "the rays see the blobs and the tiles";
+        EXPECT_GT(crossed, 100u);
+        // With an iso contour the boxes keep the gradient stencils inside: three cells per
+        // region face are walked, not one.
+        const std::uint64_t fewer = look == 2 ? (huge ? 4 : 2) : (huge ? 20 : 4);
+        EXPECT_LT(boxSteps * fewer, cellSteps)
+            << "boxes crossed cell by cell: huge " << huge << ", mode " << int(mode) << ", look " << look;
+      }
+    }
+  }
 }
 
 TEST(VdbRender, EmptyVolumeRendersNothing) {
