@@ -113,7 +113,7 @@ TEST(FrameWriter, ErrorEstimateAttributesPerViewAndForTheDefaultView) {
   const std::filesystem::path dir = test::testDir();
   FrameJob job;
   CameraDesc c;
-  job.views = {{"left", c, {}}, {"right", c, {}}};
+  job.views = {{"left", c, {}, {}}, {"right", c, {}, {}}};
   job.output = dir / "err.exr";
   std::vector<ErrorEstimate> errors(2);
   errors[0] = {true, 0.01, 3.5e-4, 2e-2, 1.9, 0.8, 1024, 0, 0};
@@ -131,7 +131,7 @@ TEST(FrameWriter, ErrorEstimateAttributesPerViewAndForTheDefaultView) {
   EXPECT_EQ(doubleAttribute(h, "right.voxsurf:errorMax"), 3e-2);
   // Estimate off: the step only.
   FrameJob mono;
-  mono.views = {{"", c, {}}};
+  mono.views = {{"", c, {}, {}}};
   mono.output = dir / "off.exr";
   ErrorEstimate off;
   off.step = 0.02;
@@ -149,7 +149,7 @@ TEST(FrameWriter, FailedExrLeavesNoPreview) {
   test::writeFile(dir / "blocker", "a file where the EXR's directory should be\n");
   FrameJob job;
   job.frame = 3;
-  job.views = {{"", CameraDesc{}, {}}};
+  job.views = {{"", CameraDesc{}, {}, {}}};
   job.output = dir / "blocker/f.0003.exr";
   job.png = dir / "f.0003.png";
   EXPECT_THROW(writeFrameOutputs(job, {solid(0.5f, 0.5f)}, FrameOutputOptions{}), RenderError);

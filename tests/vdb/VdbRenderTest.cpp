@@ -544,9 +544,9 @@ TEST(VdbRender, ConstantBoxesWithoutABrickTableGiveTheImageOfTheCellWalk) {
           if (i % 8 == 2) oi.y() = ti.y() = 128;                        // in a region face plane
           if (i % 8 == 3)
             oi = Vec3d(-400, 135.5, 140.25), ti = Vec3d(far + 9, 135.5, 140.25);  // through the 128^3 tile
-          const Vec3 o = toVec3(xf.indexToWorld(oi)), d = normalize(toVec3(xf.indexToWorld(ti)) - o);
+          const Vec3 o = toVec3(xf.indexToWorld(oi)), dir = normalize(toVec3(xf.indexToWorld(ti)) - o);
           RayScratch a, b;
-          const RayResult ra = boxes.trace(o, d, 0, a), rb = cells.trace(o, d, 0, b);
+          const RayResult ra = boxes.trace(o, dir, 0, a), rb = cells.trace(o, dir, 0, b);
           ASSERT_EQ(ra.color.r, rb.color.r) << i;
           ASSERT_EQ(ra.color.g, rb.color.g) << i;
           ASSERT_EQ(ra.color.b, rb.color.b) << i;
