@@ -60,13 +60,14 @@ bool Volume::loadShadedNodes(const CellIndex& first, const CellIndex& count, flo
   return true;
 }
 
-void Volume::blockRanges(int size, bool withGradient, std::vector<BlockRange>& out) const {
+void Volume::forEachBlockRange(int size, bool withGradient,
+                               const std::function<void(std::size_t, const BlockRange&)>& take) const {
   const Lattice& L = lattice();
   int count[3];
   for (int a = 0; a < 3; ++a) count[a] = (L.cellCount(a) + size - 1) / size;
-  out.assign(std::size_t(count[0]) * std::size_t(count[1]) * std::size_t(count[2]), BlockRange{});
+  const std::size_t n = std::size_t(count[0]) * std::size_t(count[1]) * std::size_t(count[2]);
   tbb::enumerable_thread_specific<std::unique_ptr<VolumeAccessor>> accessors([&] { return makeAccessor(); });
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.size(), 64), [&](const auto& r) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 64), [&](const auto& r) {
     VolumeAccessor* acc = accessors.local().get();
     for (std::size_t b = r.begin(); b != r.end(); ++b) {
       const int bx = int(b % std::size_t(count[0]));
@@ -76,9 +77,17 @@ void Volume::blockRanges(int size, bool withGradient, std::vector<BlockRange>& o
       const CellIndex end{std::min(first[0] + size, L.cellCount(0)),
                           std::min(first[1] + size, L.cellCount(1)),
                           std::min(first[2] + size, L.cellCount(2))};
-      out[b] = blockRange(first, end, withGradient, acc);
+      take(b, blockRange(first, end, withGradient, acc));
     }
   });
+}
+
+void Volume::blockRanges(int size, bool withGradient, std::vector<BlockRange>& out) const {
+  const Lattice& L = lattice();
+  std::size_t n = 1;
+  for (int a = 0; a < 3; ++a) n *= std::size_t((L.cellCount(a) + size - 1) / size);
+  out.assign(n, BlockRange{});
+  forEachBlockRange(size, withGradient, [&](std::size_t b, const BlockRange& r) { out[b] = r; });
 }
 
 BlockRange Volume::blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,

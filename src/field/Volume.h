@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <limits>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -95,11 +96,15 @@ class Volume {
   /// cell; volumes override it with something faster. Thread-safe with per-thread accessors.
   virtual BlockRange blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,
                                 VolumeAccessor* accessor) const;
-  /// blockRange of every block of `size` cells per axis, blocks x fastest: block (bx, by, bz)
-  /// spans the cells [first, min(first + size, cellCount)), first = size (bx, by, bz). The same
-  /// ranges as blockRange, bit for bit. The default calls blockRange per block in parallel;
-  /// sparse volumes override it with one pass over their data.
-  virtual void blockRanges(int size, bool withGradient, std::vector<BlockRange>& out) const;
+  /// blockRange of every block of `size` cells per axis, handed to `take(b, range)` once per
+  /// block, from several threads at once: block b = bx + nx (by + ny bz) (nx, ny blocks per
+  /// axis) spans the cells [first, min(first + size, cellCount)), first = size (bx, by, bz). The
+  /// same ranges as blockRange. The default calls blockRange per block in parallel; sparse
+  /// volumes override it with one pass over their data.
+  virtual void forEachBlockRange(int size, bool withGradient,
+                                 const std::function<void(std::size_t, const BlockRange&)>& take) const;
+  /// forEachBlockRange into a vector (index b).
+  void blockRanges(int size, bool withGradient, std::vector<BlockRange>& out) const;
   /// True when the field is constant over each cell (cell-centred data read with
   /// `volume.cell_data: constant`, field/CellConstantField.h). The integrator then cuts every
   /// ray at every cell face, so each piece lies in one cell and integrates its value exactly,

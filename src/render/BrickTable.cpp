@@ -16,10 +16,6 @@ BrickTable::BrickTable(const Volume& volume, const TransferFunction& tf, bool sk
   m_bricks.assign(std::size_t(m_count[0]) * std::size_t(m_count[1]) * std::size_t(m_count[2]), Brick{});
   const bool withGradient = tf.hasIsoContours();
 
-  // Every brick's value range, in one call: a sparse volume computes them in one pass over its
-  // data (VdbVolume::blockRanges), not brick by brick.
-  std::vector<BlockRange> ranges;
-  volume.blockRanges(kSize, withGradient, ranges);
   // The range of brick coordinates holding a visible brick, per thread, merged below.
   struct BrickRange {
     CellIndex lo{INT_MAX, INT_MAX, INT_MAX}, hi{-1, -1, -1};
@@ -28,23 +24,21 @@ BrickTable::BrickTable(const Volume& volume, const TransferFunction& tf, bool sk
     }
   };
   tbb::enumerable_thread_specific<BrickRange> visibleRange;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m_bricks.size(), 64), [&](const auto& r) {
-    BrickRange& visibleHere = visibleRange.local();
-    for (std::size_t b = r.begin(); b != r.end(); ++b) {
-      const int bx = int(b % std::size_t(m_count[0]));
-      const int by = int((b / std::size_t(m_count[0])) % std::size_t(m_count[1]));
-      const int bz = int(b / (std::size_t(m_count[0]) * std::size_t(m_count[1])));
-      const BlockRange& range = ranges[b];
-      Brick& brick = m_bricks[b];
-      brick.triangles = false;
-      const bool visible = range.anyData && tf.mayBeVisible(range.lo, range.hi, range.maxGradient);
-      brick.seamless = visible && range.allData;
-      if (visible) visibleHere.add(CellIndex{bx, by, bz});
-      if (skipEmpty && !visible)
-        brick.state = State::Empty;
-      else
-        brick.state = range.allData ? State::Full : State::Partial;
-    }
+  // Every brick's value range, in one call: a sparse volume computes them in one pass over its
+  // data (VdbVolume::forEachBlockRange), not brick by brick. Called from several threads.
+  volume.forEachBlockRange(kSize, withGradient, [&](std::size_t b, const BlockRange& range) {
+    const int bx = int(b % std::size_t(m_count[0]));
+    const int by = int((b / std::size_t(m_count[0])) % std::size_t(m_count[1]));
+    const int bz = int(b / (std::size_t(m_count[0]) * std::size_t(m_count[1])));
+    Brick& brick = m_bricks[b];
+    brick.triangles = false;
+    const bool visible = range.anyData && tf.mayBeVisible(range.lo, range.hi, range.maxGradient);
+    brick.seamless = visible && range.allData;
+    if (visible) visibleRange.local().add(CellIndex{bx, by, bz});
+    if (skipEmpty && !visible)
+      brick.state = State::Empty;
+    else
+      brick.state = range.allData ? State::Full : State::Partial;
   });
 
   BrickRange visible;

@@ -72,20 +72,21 @@ struct BrickParts {
 
 }  // namespace
 
-void VdbVolume::blockRanges(int size, bool withGradient, std::vector<BlockRange>& out) const {
+void VdbVolume::forEachBlockRange(int size, bool withGradient,
+                                  const std::function<void(std::size_t, const BlockRange&)>& take) const {
   using Leaf = openvdb::FloatTree::LeafNodeType;
   constexpr int L = int(Leaf::DIM);
   // One pass needs every voxel to hold its value (no inactive "no data", no gradient bound).
-  if (size != L || withGradient || m_inactive != VdbInactive::Value || empty()) {
-    Volume::blockRanges(size, withGradient, out);
-    return;
-  }
   int cells[3], count[3];
   for (int a = 0; a < 3; ++a) {
     cells[a] = m_lattice.cellCount(a);
     count[a] = (cells[a] + size - 1) / size;
   }
   const std::size_t n = std::size_t(count[0]) * std::size_t(count[1]) * std::size_t(count[2]);
+  if (size != L || withGradient || m_inactive != VdbInactive::Value || empty() || n > kOnePassBricks) {
+    Volume::forEachBlockRange(size, withGradient, take);
+    return;
+  }
   std::unique_ptr<BrickParts[]> bricks(new BrickParts[n]);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
     for (std::size_t b = r.begin(); b != r.end(); ++b) {
@@ -225,7 +226,6 @@ void VdbVolume::blockRanges(int size, bool withGradient, std::vector<BlockRange>
             }
         });
 
-  out.assign(n, BlockRange{});
   tbb::enumerable_thread_specific<std::unique_ptr<VolumeAccessor>> accessors([&] { return makeAccessor(); });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const auto& r) {
     for (std::size_t b = r.begin(); b != r.end(); ++b) {
@@ -245,7 +245,7 @@ void VdbVolume::blockRanges(int size, bool withGradient, std::vector<BlockRange>
       // (A region missed with tiles in the grid cannot happen: the region pass took it.)
       if (p.nonFinite.load(std::memory_order_relaxed) ||
           (missing && (!m_backgroundOnly || !std::isfinite(m_background)))) {
-        out[b] = blockRange(first, end, false, accessors.local().get());
+        take(b, blockRange(first, end, false, accessors.local().get()));
         continue;
       }
       BlockRange range;
@@ -257,7 +257,7 @@ void VdbVolume::blockRanges(int size, bool withGradient, std::vector<BlockRange>
       }
       range.anyData = true;
       range.allData = true;
-      out[b] = range;
+      take(b, range);
     }
   });
 }

@@ -76,7 +76,11 @@ class VdbVolume : public Volume {
   /// grid has tiles one probe per leaf-sized region without a leaf (VdbBlockRanges.cpp).
   /// blockRange per brick read each leaf once per brick it meets, up to 8 times, and probed the
   /// tree 8 times a brick. Otherwise (gradient bounds, inactive as no data) the default.
-  void blockRanges(int size, bool withGradient, std::vector<BlockRange>& out) const override;
+  /// The pass keeps 12 bytes per brick while it runs, so lattices over kOnePassBricks bricks
+  /// (a huge sparse box: 4 M bricks is a 1270^3-cell box) go brick by brick instead.
+  void forEachBlockRange(int size, bool withGradient,
+                         const std::function<void(std::size_t, const BlockRange&)>& take) const override;
+  static constexpr std::size_t kOnePassBricks = std::size_t(1) << 22;
   /// From the leaves (and tiles) around the block, the block grown by one voxel when gradients
   /// are asked for; the same values and gradients as loadCell.
   bool loadNodes(const CellIndex& first, const CellIndex& count, float* values, Vec3f* gradients,
