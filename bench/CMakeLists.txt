@@ -5,6 +5,8 @@
 #                                fog files (docs/benchmarks-peer.md); bench/peer/ holds its parts
 #  voxsurf_generate_stretched D  writes the equal-error report's wildly non-uniform grid (cell
 #                                widths spanning 1e4) and its scene into D
+#  voxsurf_generate_tile_fogs D  writes a fog ball of OpenVDB tiles and a huge sparse twin-ball
+#                                box with vdb_render-matched scenes into D
 add_executable(voxsurf_bench BoothBench.cpp ErrorReport.cpp peer/Machine.cpp)
 target_include_directories(voxsurf_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(voxsurf_bench PRIVATE voxsurf::pipeline voxsurf_reference CLI11::CLI11 voxsurf_warnings)
@@ -14,6 +16,12 @@ set_target_properties(voxsurf_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_
 add_executable(voxsurf_generate_stretched GenerateStretched.cpp)
 target_link_libraries(voxsurf_generate_stretched PRIVATE voxsurf::volumeio voxsurf_warnings)
 set_target_properties(voxsurf_generate_stretched PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Two fogs unlike the peer bench's (OpenVDB tiles; a huge sparse box), for side-by-side runs.
+add_executable(voxsurf_generate_tile_fogs GenerateTileFogs.cpp peer/PeerScene.cpp peer/PeerCamera.cpp peer/FogGenerator.cpp)
+target_include_directories(voxsurf_generate_tile_fogs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(voxsurf_generate_tile_fogs PRIVATE voxsurf::vdb voxsurf::render voxsurf_warnings)
+set_target_properties(voxsurf_generate_tile_fogs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 add_executable(voxsurf_microbench MicroBench.cpp)
 target_link_libraries(voxsurf_microbench PRIVATE voxsurf::render voxsurf::scene benchmark::benchmark voxsurf_warnings)
@@ -49,6 +57,10 @@ if(VOXSURF_BUILD_TESTS)
   add_test(NAME bench.errorReport
            COMMAND voxsurf_bench ${CMAKE_BINARY_DIR}/examples/booth/fig6.yaml --size 64x36 --repeat 1 --error
                    --check-size 32x18 --ref-div-max 32)
+  # The tile fogs: generated, then the ball rendered small (the twin's box takes a second).
+  add_test(NAME bench.tileFogs
+           COMMAND sh -c "$<TARGET_FILE:voxsurf_generate_tile_fogs> ${CMAKE_BINARY_DIR}/test-tmp/tile-fogs && $<TARGET_FILE:voxsurf> render ${CMAKE_BINARY_DIR}/test-tmp/tile-fogs/ball.shaded.yaml --size 32x24 --no-write && $<TARGET_FILE:voxsurf> render ${CMAKE_BINARY_DIR}/test-tmp/tile-fogs/twin.shaded.yaml --size 32x24 --no-write")
+  set_tests_properties(bench.tileFogs PROPERTIES LABELS bench TIMEOUT 120)
   set_tests_properties(bench.vdbSequenceScene bench.legacyVtkScene bench.peerSmoke bench.errorReport bench.stretchedGrid
                        PROPERTIES LABELS bench TIMEOUT 120)
 endif()
