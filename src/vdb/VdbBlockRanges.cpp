@@ -63,10 +63,10 @@ struct Part {
   int brick, v0, v1;
 };
 
-// One brick's parts gathered from the leaves.
+// One brick's parts gathered from the leaves and the regions without one (12 bytes).
 struct BrickParts {
   std::atomic<std::int32_t> lo, hi;
-  std::atomic<std::uint8_t> parts;  // leaf parts taken (at most 8)
+  std::atomic<std::uint8_t> parts;  // parts taken (at most 8: 2 regions per axis)
   std::atomic<bool> nonFinite;      // a part held a non-finite value: blockRange decides
 };
 
@@ -76,13 +76,14 @@ void VdbVolume::forEachBlockRange(int size, bool withGradient,
                                   const std::function<void(std::size_t, const BlockRange&)>& take) const {
   using Leaf = openvdb::FloatTree::LeafNodeType;
   constexpr int L = int(Leaf::DIM);
-  // One pass needs every voxel to hold its value (no inactive "no data", no gradient bound).
   int cells[3], count[3];
   for (int a = 0; a < 3; ++a) {
     cells[a] = m_lattice.cellCount(a);
     count[a] = (cells[a] + size - 1) / size;
   }
   const std::size_t n = std::size_t(count[0]) * std::size_t(count[1]) * std::size_t(count[2]);
+  // One pass needs every voxel to hold its value (no inactive "no data", no gradient bound),
+  // and keeps a BrickParts per brick while it runs.
   if (size != L || withGradient || m_inactive != VdbInactive::Value || empty() || n > kOnePassBricks) {
     Volume::forEachBlockRange(size, withGradient, take);
     return;
