@@ -14,38 +14,17 @@
 #endif
 
 #include "base/Error.h"
+#include "vdb/VdbAccessor.h"
 
 namespace voxsurf {
+
+using vdb_detail::NodeEntry;
+using vdb_detail::TemporaryAccessor;
+using vdb_detail::VdbAccessor;
 
 namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-
-// A node's value and world gradient, as loadCell computes them (cached per thread).
-struct NodeEntry {
-  openvdb::Coord ijk{std::numeric_limits<openvdb::Int32>::min()};
-  float value = 0;
-  Vec3f gradient{};
-  bool data = false;
-};
-
-class VdbAccessor : public VolumeAccessor {
- public:
-  explicit VdbAccessor(const openvdb::FloatGrid& grid) : acc(grid.getConstAccessor()), nodes(kNodeCache) {}
-  openvdb::FloatGrid::ConstAccessor acc;
-  // Direct-mapped cache of node gradients: neighbouring cells share corners, along a ray and
-  // between the rays of a tile, so most corners' 6-probe gradients are computed once.
-  static constexpr std::size_t kNodeCache = 4096;
-  std::vector<NodeEntry> nodes;
-  NodeEntry& slot(const openvdb::Coord& c) {
-    const std::uint32_t h = std::uint32_t(c.x()) * 73856093u ^ std::uint32_t(c.y()) * 19349663u ^
-                            std::uint32_t(c.z()) * 83492791u;
-    return nodes[h & (kNodeCache - 1)];
-  }
-};
-
-// Registration-free accessor for calls without a per-thread one (the tree is not modified).
-using TemporaryAccessor = openvdb::tree::ValueAccessor<const openvdb::FloatTree, false>;
 
 std::string describe(const openvdb::FloatGrid& grid, const std::string& source) {
   std::string s = "grid '" + grid.getName() + "'";
@@ -416,40 +395,6 @@ BlockRange VdbVolume::blockRangeWith(const CellIndex& first, const CellIndex& en
     r.maxGradient = float(std::sqrt(norm) * std::sqrt(3.0) * (double(gHi) - double(gLo)) * 1.0001);
   }
   return r;
-}
-
-bool VdbVolume::constantBox(const CellIndex& c, bool stencils, CellIndex& first, CellIndex& end, float& value,
-                            bool& hasData, VolumeAccessor* accessor) const {
-  if (empty()) return false;
-  using Tree = openvdb::FloatTree;
-  using Upper = Tree::RootNodeType::ChildNodeType;  // 4096^3
-  using Lower = Upper::ChildNodeType;               // 128^3
-  const openvdb::Coord p = m_origin + openvdb::Coord(c[0], c[1], c[2]);
-  const auto query = [&](auto& acc) {
-    // The depth of the node that holds p's value: -1 the background (no root child there), 0 a
-    // root tile, 1 and 2 tiles of the two internal levels, 3 a leaf's voxel.
-    const int depth = acc.getValueDepth(p);
-    if (depth >= int(Tree::DEPTH) - 1) return false;
-    const int size = depth <= 0   ? int(Upper::DIM)
-                     : depth == 1 ? int(Lower::DIM)
-                                  : int(Tree::LeafNodeType::DIM);
-    const bool on = acc.probeValue(p, value);
-    hasData = (on || m_inactive == VdbInactive::Value) && std::isfinite(value);
-    const int m = stencils ? 1 : 0;
-    for (int a = 0; a < 3; ++a) {
-      const int lo = p[a] & ~(size - 1), hi = lo + size - 1;  // the region's voxels (aligned)
-      // Cells whose corners (o + i, o + i + 1) lie in [lo + m, hi - m].
-      const int f = std::max(0, lo + m - m_origin[a]),
-                e = std::min(m_lattice.cellCount(a), hi - m - m_origin[a]);
-      if (!(c[std::size_t(a)] >= f && c[std::size_t(a)] < e)) return false;
-      first[std::size_t(a)] = f;
-      end[std::size_t(a)] = e;
-    }
-    return true;
-  };
-  if (accessor) return query(static_cast<VdbAccessor*>(accessor)->acc);
-  TemporaryAccessor acc(m_grid->constTree());
-  return query(acc);
 }
 
 BlockRange VdbVolume::blockRange(const CellIndex& first, const CellIndex& end, bool withGradient,
