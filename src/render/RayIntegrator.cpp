@@ -131,10 +131,12 @@ void RayIntegrator::integrateVolume(RayState& s, double a, double b, const CellI
   if (s.solidsInside > 0 && !m_settings.showVolumeInside) return;
   const TransferFunction& tf = m_scene.transferFunction;
   const bool needGradient = tf.hasIsoContours() || m_scene.volumeShading.enabled;
-  if (m_settings.skipEmpty && !m_scene.activeCells.cellCount() && !tf.hasIsoContours()) {
-    // Without iso contours the skip below needs the corner values only: tested before the
-    // gradients are loaded (24 more probes of a sparse volume), which most skipped cells of a
-    // walk without a brick table never need. The same test on the same values.
+  // Exact skip from the corners (the cell-level test ActiveCells precomputes for dense grids).
+  // Without iso contours it needs the corner values only: tested before the gradients are
+  // loaded (24 more probes of a sparse volume), which most skipped cells of a walk without a
+  // brick table never need. With them, on the values and the largest corner gradient.
+  const bool cornerTest = m_settings.skipEmpty && !m_scene.activeCells.cellCount();
+  if (cornerTest && !tf.hasIsoContours()) {
     float corner[8];
     if (!m_scene.volume->loadCellValues(vc, corner, s.scratch->accessor.get())) return;  // no data here
     const auto [lo, hi] = std::minmax_element(corner, corner + 8);
@@ -142,8 +144,7 @@ void RayIntegrator::integrateVolume(RayState& s, double a, double b, const CellI
   }
   CellData cell;
   if (!m_scene.volume->loadCell(vc, cell, s.scratch->accessor.get())) return;  // no data here
-  if (m_settings.skipEmpty && !m_scene.activeCells.cellCount()) {
-    // Exact skip from the corners (the cell-level test ActiveCells precomputes for dense grids).
+  if (cornerTest && tf.hasIsoContours()) {
     float lo = cell.value[0], hi = cell.value[0], gmax = 0;
     for (int n = 0; n < 8; ++n) {
       lo = std::min(lo, cell.value[n]);
