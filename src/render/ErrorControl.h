@@ -25,6 +25,9 @@ struct ErrorControl {
   /// The finest step target_error may choose is the base step (render.step, or the default
   /// step) divided by this: about this many times the base step's volume samples per ray.
   double sampleBudget = 256;
+  /// Stage 2's blocks rendered per call (render/ErrorEstimate.h, kRefineBatch when 0). It changes
+  /// the cost, never the estimate; no scene key: the tests compare 1 with the default.
+  int refineBatch = 0;
 };
 
 }  // namespace voxsurf

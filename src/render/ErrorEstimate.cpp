@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <unordered_map>
 
@@ -46,15 +47,39 @@ double baseStep(const RenderScene& scene, const RenderSettings& settings) {
   return (settings.step > 0 ? settings.step : defaultStep(*scene.volume)) * settings.stepScale;
 }
 
-std::vector<Rgba> renderAt(const RenderScene& scene, const CameraDesc& camera, RenderSettings settings,
-                           double step, const std::vector<PixelXY>& pixels, std::uint64_t& samples) {
-  settings.step = step;
-  settings.stepScale = 1;  // `step` is the step itself
-  RenderStats st;
-  std::vector<Rgba> out = renderPixels(scene, camera, settings, pixels, &st);
-  samples += st.samples;
-  return out;
-}
+// The estimate's levels: one PixelRenderer per step, built on its first use and kept for every
+// later call at that step (the estimate renders a few dozen small sets of pixels).
+class Levels {
+ public:
+  Levels(const RenderScene& scene, const CameraDesc& camera, const RenderSettings& settings)
+      : m_scene(scene), m_camera(camera), m_settings(settings) {}
+
+  /// `pixels` at `step` (world units); their volume samples are added to `samples`, and each
+  /// pixel's own are put in `pixelSamples` when given.
+  std::vector<Rgba> render(double step, const std::vector<PixelXY>& pixels, std::uint64_t& samples,
+                           std::vector<std::uint64_t>* pixelSamples = nullptr) {
+    RenderStats st;
+    std::vector<Rgba> out = at(step).render(pixels, &st, pixelSamples);
+    samples += st.samples;
+    return out;
+  }
+
+ private:
+  const PixelRenderer& at(double step) {
+    for (const auto& [s, r] : m_renderers)
+      if (s == step) return *r;
+    RenderSettings settings = m_settings;
+    settings.step = step;
+    settings.stepScale = 1;  // `step` is the step itself
+    m_renderers.emplace_back(step, std::make_unique<PixelRenderer>(m_scene, m_camera, settings));
+    return *m_renderers.back().second;
+  }
+
+  const RenderScene& m_scene;
+  const CameraDesc& m_camera;
+  RenderSettings m_settings;
+  std::vector<std::pair<double, std::unique_ptr<PixelRenderer>>> m_renderers;
+};
 
 double metricOf(const ErrorEstimate& e, ErrorMetric m) { return m == ErrorMetric::Rmse ? e.rmse : e.maxAbs; }
 const char* metricName(ErrorMetric m) { return m == ErrorMetric::Rmse ? "rmse" : "max"; }
@@ -153,15 +178,16 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
   // The three levels cut the faces of the same cells, those thinner than the frame's step:
   // they then differ in the step alone, as the model assumes, and the 2h level of a grid with
   // cells of about h keeps the brick sampler instead of cutting every face (3x the cost).
-  RenderSettings levels = settings;
-  if (!(levels.thinStep > 0)) levels.thinStep = h;
+  RenderSettings levelSettings = settings;
+  if (!(levelSettings.thinStep > 0)) levelSettings.thinStep = h;
+  Levels levels(scene, camera, levelSettings);
   const int width = settings.width, height = settings.height;
   const double imagePixels = double(width) * double(height);
   const PixelRect footprint = volumeFootprint(scene, Camera(camera, width, height), width, height);
   const int stride = errorEstimateStride(width, height, footprint);
   std::uint64_t samples = 0;
   auto valuesAtH = [&](const std::vector<PixelXY>& px) {
-    if (!image) return renderAt(scene, camera, levels, h, px, samples);
+    if (!image) return levels.render(h, px, samples);
     std::vector<Rgba> out;
     out.reserve(px.size());
     for (const PixelXY& p : px) out.push_back(image->at(p.x, p.y));
@@ -221,7 +247,7 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
       }
       if (more.empty()) continue;
       const std::vector<Rgba> mH = valuesAtH(more);
-      const std::vector<Rgba> mHalf = renderAt(scene, camera, levels, 0.5 * h, more, samples);
+      const std::vector<Rgba> mHalf = levels.render(0.5 * h, more, samples);
       for (std::size_t i = 0; i < more.size(); ++i) {
         const double v = maxChannel(mH[i], mHalf[i]);
         all.push_back({v, more[i]});
@@ -265,7 +291,7 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
       std::vector<PixelXY> px;
       for (const std::size_t i : batch) px.push_back(estimate[i].second);
       const std::vector<Rgba> mH = valuesAtH(px);
-      const std::vector<Rgba> mQuarter = renderAt(scene, camera, levels, 0.25 * h, px, samples);
+      const std::vector<Rgba> mQuarter = levels.render(0.25 * h, px, samples);
       for (std::size_t j = 0; j < batch.size(); ++j) {
         estimate[batch[j]].first = factor4 * maxChannel(mH[j], mQuarter[j]);
         confirmed[batch[j]] = 1;
@@ -304,8 +330,8 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
     samples += stage1->samples;
     stage1Seconds = stage1->threadSeconds / std::max(1, stage1->threads);
   } else {
-    atHalf = renderAt(scene, camera, levels, 0.5 * h, pixels, samples);
-    at2h = renderAt(scene, camera, levels, 2.0 * h, pixels, samples);
+    atHalf = levels.render(0.5 * h, pixels, samples);
+    at2h = levels.render(2.0 * h, pixels, samples);
   }
   const std::uint64_t stage1Samples = samples - beforeStage1;  // at h/2 and 2h
   const std::size_t n1 = pixels.size();
@@ -358,38 +384,56 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
     std::partial_sort(
         order.begin(), order.begin() + std::ptrdiff_t(refine), order.end(),
         [&](std::size_t x, std::size_t y) { return score[x] > score[y] || (score[x] == score[y] && x < y); });
-    // In ranked order, a few blocks at a time, until stage 2 has cost kRefineShare of stage 1's
-    // samples (or the pixel cap `refine` is reached): the refined blocks are often the costly
-    // rays (long paths through dense volume, iso shells), so a pixel count would not bound it.
+    // In ranked order, until stage 2 has cost kRefineShare of stage 1's samples (or the pixel cap
+    // `refine` is reached): the refined blocks are often the costly rays (long paths through
+    // dense volume, iso shells), so a pixel count would not bound it. A block is taken while the
+    // samples spent before it are under the budget. The blocks are rendered a batch at a time,
+    // one call per level, and the batch's blocks taken by that rule in order, so the estimate is
+    // the one a block at a time gives; the blocks past the budget are rendered in vain. The
+    // first batch is one block: the blocks ranked first are the costly ones (their rays are the
+    // hardest), and one often spends the budget (fig6, fig7). Then the batch is what the rest of
+    // the budget buys at the mean cost of a block so far, at most kRefineBatch.
     const std::uint64_t budget = std::uint64_t(kRefineShare * double(stage1Samples));
     std::uint64_t spent = 0;
     std::size_t j = 0;
-    while (j < refine && spent < budget) {
+    bool rest = true;  // false once a block's score is 0: the rest agree to the bit at every step
+    while (rest && j < refine && spent < budget) {
+      const double most = settings.error.refineBatch > 0 ? settings.error.refineBatch : kRefineBatch;
+      const double buys =
+          refinedBlocks == 0 ? 1.0 : double(budget - spent) / (double(spent) / refinedBlocks + 1e-300);
+      const std::size_t want = std::size_t(std::clamp(std::floor(buys), 1.0, most));
+      std::vector<std::size_t> batch, firstOf;  // the blocks, and where each one's pixels start
       std::vector<PixelXY> more;
-      for (int b = 0; b < kRefineBatch && j < refine; ++b, ++j) {
+      for (; batch.size() < want && j < refine; ++j) {
         const std::size_t i = order[j];
-        if (!(score[i] > 0)) {  // the rest of the blocks agree to the bit at every step
-          j = refine;
+        if (!(score[i] > 0)) {
+          rest = false;
           break;
         }
-        ++refinedBlocks;
-        weights[i] = 1;
+        batch.push_back(i);
+        firstOf.push_back(more.size());
         const int x0 = pixels[i].x / stride * stride, y0 = pixels[i].y / stride * stride;
         for (int y = y0; y < std::min(height, y0 + stride); ++y)
           for (int x = x0; x < std::min(width, x0 + stride); ++x)
             if (x != pixels[i].x || y != pixels[i].y) more.push_back({x, y});
       }
-      if (more.empty()) break;
-      const std::uint64_t before = samples;
-      const std::vector<Rgba> mH = valuesAtH(more);
-      const std::uint64_t atHCost = samples - before;  // 0 when the frame's image is given
-      const std::vector<Rgba> mHalf = renderAt(scene, camera, levels, 0.5 * h, more, samples);
-      const std::vector<Rgba> m2h = renderAt(scene, camera, levels, 2.0 * h, more, samples);
-      spent += samples - before - atHCost;
-      pixels.insert(pixels.end(), more.begin(), more.end());
+      firstOf.push_back(more.size());
+      if (batch.empty()) break;
+      std::vector<std::uint64_t> costHalf, cost2h;
+      const std::vector<Rgba> mHalf = levels.render(0.5 * h, more, samples, &costHalf);
+      const std::vector<Rgba> m2h = levels.render(2.0 * h, more, samples, &cost2h);
+      std::size_t taken = 0;
+      for (; taken < batch.size() && spent < budget; ++taken) {
+        for (std::size_t k = firstOf[taken]; k < firstOf[taken + 1]; ++k) spent += costHalf[k] + cost2h[k];
+        weights[batch[taken]] = 1;
+        ++refinedBlocks;
+      }
+      const std::vector<PixelXY> kept(more.begin(), more.begin() + std::ptrdiff_t(firstOf[taken]));
+      const std::vector<Rgba> mH = valuesAtH(kept);
+      pixels.insert(pixels.end(), kept.begin(), kept.end());
       atH.insert(atH.end(), mH.begin(), mH.end());
-      atHalf.insert(atHalf.end(), mHalf.begin(), mHalf.end());
-      at2h.insert(at2h.end(), m2h.begin(), m2h.end());
+      atHalf.insert(atHalf.end(), mHalf.begin(), mHalf.begin() + std::ptrdiff_t(kept.size()));
+      at2h.insert(at2h.end(), m2h.begin(), m2h.begin() + std::ptrdiff_t(kept.size()));
       weights.resize(pixels.size(), 1.0);
     }
   }

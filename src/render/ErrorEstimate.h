@@ -43,12 +43,13 @@ struct ErrorEstimate {
 /// The measured order is clamped to [kMinOrder, kMaxOrder] before extrapolating: below it the
 /// pair of differences is pre-asymptotic or noise, and 2^p/(2^p-1) would blow up.
 constexpr double kMinOrder = 0.75, kMaxOrder = 3.0;
-/// Stage 2 renders whole blocks, ranked by their neighbours' stage-1 differences, kRefineBatch
-/// at a time, until it has cost kRefineShare of stage 1's volume samples (at most one batch
-/// more) or rendered kRefinePixels of stage 1's pixel count: samples bound the cost where the
-/// refined rays sample a lot (fig6), pixels where per-ray costs dominate (fig8).
+/// Stage 2 renders whole blocks, ranked by their neighbours' stage-1 differences, until it has
+/// cost kRefineShare of stage 1's volume samples (at most one block more) or rendered
+/// kRefinePixels of stage 1's pixel count: samples bound the cost where the refined rays sample
+/// a lot (fig6), pixels where per-ray costs dominate (fig8). They are rendered up to
+/// kRefineBatch at a time, and taken as one at a time would take them.
 constexpr double kRefineShare = 1.0 / 3.0, kRefinePixels = 0.2;
-constexpr int kRefineBatch = 1;
+constexpr int kRefineBatch = 16;
 /// Stage 3 climbs from this many of the largest differences (at most 8 pixels per seed and level,
 /// log2(stride) levels: 192 pixels at stride 10) to find the image's largest error.
 constexpr int kSearchSeeds = 8;

@@ -212,19 +212,38 @@ Image renderImage(const RenderScene& scene, const CameraDesc& cameraDesc, const 
   return image;
 }
 
-std::vector<Rgba> renderPixels(const RenderScene& scene, const CameraDesc& cameraDesc,
-                               const RenderSettings& settings, const std::vector<PixelXY>& pixels,
-                               RenderStats* stats) {
+struct PixelRenderer::Impl {
+  Impl(const RenderScene& scene, const CameraDesc& cameraDesc, const RenderSettings& s)
+      : settings(s), camera(cameraDesc, s.width, s.height), integrator(scene, s) {}
+  RenderSettings settings;
+  Camera camera;
+  RayIntegrator integrator;
+  // Kept between calls: a thread's scratch (its triangle mailbox, the volume's accessor) is
+  // built on its first ray. Its counters are zeroed at each call's start.
+  mutable tbb::enumerable_thread_specific<RayScratch> scratches;
+};
+
+PixelRenderer::PixelRenderer(const RenderScene& scene, const CameraDesc& camera,
+                             const RenderSettings& settings) {
   checkScene(scene, settings);
+  m_impl = std::make_unique<Impl>(scene, camera, settings);
+}
+
+PixelRenderer::~PixelRenderer() = default;
+
+std::vector<Rgba> PixelRenderer::render(const std::vector<PixelXY>& pixels, RenderStats* stats,
+                                        std::vector<std::uint64_t>* pixelSamples) const {
   const auto start = std::chrono::steady_clock::now();
-  const Camera camera(cameraDesc, settings.width, settings.height);
-  const RayIntegrator integrator(scene, settings);
+  const RenderSettings& settings = m_impl->settings;
+  const Camera& camera = m_impl->camera;
+  const RayIntegrator& integrator = m_impl->integrator;
   for (const PixelXY& p : pixels)
     if (p.x < 0 || p.y < 0 || p.x >= settings.width || p.y >= settings.height)
       throw RenderError("renderPixels: pixel (" + std::to_string(p.x) + "," + std::to_string(p.y) +
                         ") is outside the " + std::to_string(settings.width) + "x" +
                         std::to_string(settings.height) + " image");
   std::vector<Rgba> out(pixels.size());
+  if (pixelSamples) pixelSamples->assign(pixels.size(), 0);
   // Traced in the Hilbert order of their 64 x 64-pixel tiles, so that the pixels one thread
   // takes in a row lie close together and share bricks (see tileOrder); written back in place.
   const int tile = 64, tilesX = (settings.width + tile - 1) / tile,
@@ -243,9 +262,13 @@ std::vector<Rgba> renderPixels(const RenderScene& scene, const CameraDesc& camer
     visit.emplace_back(key, std::uint32_t(i));
   }
   std::sort(visit.begin(), visit.end());
-  tbb::enumerable_thread_specific<RayScratch> scratches;
-  const int n = int(pixels.size()), chunk = 64;
+  tbb::enumerable_thread_specific<RayScratch>& scratches = m_impl->scratches;
+  for (RayScratch& s : scratches) s.samples = 0, s.triangleTests = 0;
+  const int n = int(pixels.size());
   auto run = [&] {
+    // Runs of up to 64 pixels (neighbours share bricks), shorter for a call of a few hundred
+    // pixels so that every thread gets some: the error estimate's later stages render 4 to 200.
+    const int chunk = std::clamp(n / (4 * tbb::this_task_arena::max_concurrency()), 4, 64);
     tbb::parallel_for(
         tbb::blocked_range<int>(0, (n + chunk - 1) / chunk, 1),
         [&](const tbb::blocked_range<int>& r) {
@@ -256,7 +279,9 @@ std::vector<Rgba> renderPixels(const RenderScene& scene, const CameraDesc& camer
               const PixelXY& p = pixels[at];
               Vec3 o, d;
               camera.ray(p.x + 0.5, p.y + 0.5, o, d);
+              const std::uint64_t before = scratch.samples;
               out[at] = integrator.trace(o, d, camera.nearClip(), scratch).color;
+              if (pixelSamples) (*pixelSamples)[at] = scratch.samples - before;
             }
         },
         tbb::simple_partitioner());
@@ -269,6 +294,12 @@ std::vector<Rgba> renderPixels(const RenderScene& scene, const CameraDesc& camer
     stats->step = integrator.step();
   }
   return out;
+}
+
+std::vector<Rgba> renderPixels(const RenderScene& scene, const CameraDesc& cameraDesc,
+                               const RenderSettings& settings, const std::vector<PixelXY>& pixels,
+                               RenderStats* stats) {
+  return PixelRenderer(scene, cameraDesc, settings).render(pixels, stats);
 }
 
 }  // namespace voxsurf

@@ -3,6 +3,7 @@
 // is bit-identical for any thread count and tile size.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "base/Image.h"
@@ -55,5 +56,27 @@ Image renderImage(const RenderScene& scene, const CameraDesc& camera, const Rend
 std::vector<Rgba> renderPixels(const RenderScene& scene, const CameraDesc& camera,
                                const RenderSettings& settings, const std::vector<PixelXY>& pixels,
                                RenderStats* stats = nullptr);
+
+/// renderPixels for many calls at one step: the camera, the integrator and the threads'
+/// scratch are built once. The error estimate renders a few dozen small sets of pixels per
+/// level; building the integrator for each (its per-cell and per-brick tables) cost 0.25 ms a
+/// call on a 405^3-cell VDB, 40 % of the estimate's work after a 1920x1080 frame.
+/// Not safe for concurrent calls on one object.
+class PixelRenderer {
+ public:
+  PixelRenderer(const RenderScene& scene, const CameraDesc& camera, const RenderSettings& settings);
+  ~PixelRenderer();
+  PixelRenderer(const PixelRenderer&) = delete;
+  PixelRenderer& operator=(const PixelRenderer&) = delete;
+
+  /// As renderPixels(scene, camera, settings, pixels, stats). With `pixelSamples`, also the
+  /// volume samples each pixel cost (in the order of `pixels`).
+  std::vector<Rgba> render(const std::vector<PixelXY>& pixels, RenderStats* stats = nullptr,
+                           std::vector<std::uint64_t>* pixelSamples = nullptr) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
 
 }  // namespace voxsurf

@@ -356,6 +356,48 @@ TEST(ErrorEstimate, StageOneTracedWithTheFrameChangesNothing) {
     }
 }
 
+// Stage 2 renders its blocks a batch at a time and takes them by the budget as one at a time
+// would: the estimate is the same to the bit; only the samples spent in vain past the budget
+// differ. The sizes and steps make the sample budget, not the pixel cap, end stage 2 after
+// several blocks (checked), so a batch taken whole would refine more blocks.
+TEST(ErrorEstimate, StageTwoInBatchesTakesTheBlocksOneAtATimeWould) {
+  RandomField r;
+  int budgetBound = 0;
+  for (const auto& [w, hgt] : {std::pair{160, 120}, std::pair{320, 240}})
+    for (const double step : {0.1, 0.04, 0.015}) {
+      RenderSettings s = r.f.settings;
+      s.width = w;
+      s.height = hgt;
+      s.step = step;
+      const Image img = renderImage(r.f.scene, r.camera, s);
+      s.error.refineBatch = 1;
+      const ErrorEstimate one = estimateError(r.f.scene, r.camera, s, img);
+      ASSERT_GT(one.rmse, 0.0);
+      for (const int batch : {0, 3, 64}) {
+        s.error.refineBatch = batch;
+        const ErrorEstimate e = estimateError(r.f.scene, r.camera, s, img);
+        const std::string at = std::to_string(w) + "x" + std::to_string(hgt) + " step " +
+                               std::to_string(step) + " batch " + std::to_string(batch);
+        EXPECT_EQ(e.refinedBlocks, one.refinedBlocks) << at;
+        EXPECT_EQ(e.pixels, one.pixels) << at;
+        EXPECT_EQ(e.rmse, one.rmse) << at;
+        EXPECT_EQ(e.maxAbs, one.maxAbs) << at;
+        EXPECT_EQ(e.order, one.order) << at;
+        EXPECT_EQ(e.correlation, one.correlation) << at;
+        EXPECT_EQ(e.searchPixels, one.searchPixels) << at;
+        EXPECT_EQ(e.confirmPixels, one.confirmPixels) << at;
+        EXPECT_GE(e.samples, one.samples) << at << ": the blocks past the budget cost samples too";
+      }
+      // The pixel cap (kRefinePixels of the image's blocks) was not what ended stage 2.
+      const int stride = errorEstimateStride(w, hgt);
+      const double blocks = std::ceil(double(w) / stride) * std::ceil(double(hgt) / stride);
+      if (one.refinedBlocks >= 2 &&
+          one.refinedBlocks < int(std::ceil(kRefinePixels * blocks / double(stride * stride - 1))))
+        ++budgetBound;
+    }
+  EXPECT_GE(budgetBound, 3) << "too few cases where the sample budget ends stage 2";
+}
+
 // A 16x16 camera looking along +x from `position` (towards x = `toX` on the same y, z), and the
 // volume samples of every one of its pixels at `step` (thinStep 0: the step's own thin cells).
 CameraDesc alongX(const Vec3& position, double toX, double fovYDegrees) {
