@@ -149,13 +149,15 @@ void writeErrorReport(const ErrorReportInput& in) {
               << fmt("%.1f %%", 100 * median(t) / r.seconds) << " |\n";
   }
   const int W = in.settings.width, H = in.settings.height;
-  const PixelRect footprint = volumeFootprint(scene, Camera(in.camera, W, H), W, H);
+  const Footprint footprint = volumeFootprint(scene, Camera(in.camera, W, H), W, H);
+  const PixelRect fb = footprint.bounds();
   std::cout
       << "\nThe estimate re-renders at h/2 and 2h " << errorEstimatePixels(W, H, footprint).size()
       << " pixels (one per " << errorEstimateStride(W, H, footprint) << "x"
       << errorEstimateStride(W, H, footprint) << " block of the volume's footprint, "
-      << footprint.x1 - footprint.x0 << "x" << footprint.y1 - footprint.y0 << " of the " << W << "x" << H
-      << " pixels), then the whole of the blocks next to the largest differences, then searches for the "
+      << fmt("%.0f", footprint.area()) << " pixels within " << fb.x1 - fb.x0 << "x" << fb.y1 - fb.y0
+      << " of the " << W << "x" << H
+      << "), then the whole of the blocks next to the largest differences, then searches for the "
          "largest error at h/2 and confirms it at h/4 (refined: stage-2 blocks, pixels at h/2 and 2h in all, "
          "stage-3 pixels at h/2, stage-4 pixels at h/4); estimate ms is the median of "
       << in.repeat

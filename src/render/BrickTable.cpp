@@ -16,14 +16,24 @@ BrickTable::BrickTable(const Volume& volume, const TransferFunction& tf, bool sk
   m_bricks.assign(std::size_t(m_count[0]) * std::size_t(m_count[1]) * std::size_t(m_count[2]), Brick{});
   const bool withGradient = tf.hasIsoContours();
 
-  // The range of brick coordinates holding a visible brick, per thread, merged below.
+  // Per coarse block (kSize^3 bricks), the range of brick coordinates holding a visible brick:
+  // per thread, merged below.
   struct BrickRange {
     CellIndex lo{INT_MAX, INT_MAX, INT_MAX}, hi{-1, -1, -1};
+    bool any() const { return hi[0] >= 0; }
     void add(const CellIndex& b) {
       for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], b[a]), hi[a] = std::max(hi[a], b[a]);
     }
   };
-  tbb::enumerable_thread_specific<BrickRange> visibleRange;
+  for (int a = 0; a < 3; ++a) m_blockCount[a] = (m_count[a] + kSize - 1) / kSize;
+  const std::size_t blocks =
+      std::size_t(m_blockCount[0]) * std::size_t(m_blockCount[1]) * std::size_t(m_blockCount[2]);
+  auto blockId = [&](int bx, int by, int bz) {
+    return std::size_t(bx / kSize) +
+           std::size_t(m_blockCount[0]) *
+               (std::size_t(by / kSize) + std::size_t(m_blockCount[1]) * std::size_t(bz / kSize));
+  };
+  tbb::enumerable_thread_specific<std::vector<BrickRange>> visibleRanges;
   // Every brick's value range, in one call: a sparse volume computes them in one pass over its
   // data (VdbVolume::forEachBlockRange), not brick by brick. Called from several threads.
   volume.forEachBlockRange(kSize, withGradient, [&](std::size_t b, const BlockRange& range) {
@@ -34,22 +44,32 @@ BrickTable::BrickTable(const Volume& volume, const TransferFunction& tf, bool sk
     brick.triangles = false;
     const bool visible = range.anyData && tf.mayBeVisible(range.lo, range.hi, range.maxGradient);
     brick.seamless = visible && range.allData;
-    if (visible) visibleRange.local().add(CellIndex{bx, by, bz});
+    if (visible) {
+      std::vector<BrickRange>& mine = visibleRanges.local();
+      if (mine.empty()) mine.resize(blocks);
+      mine[blockId(bx, by, bz)].add(CellIndex{bx, by, bz});
+    }
     if (skipEmpty && !visible)
       brick.state = State::Empty;
     else
       brick.state = range.allData ? State::Full : State::Partial;
   });
 
-  BrickRange visible;
-  for (const BrickRange& r : visibleRange)
-    if (r.hi[0] >= 0) visible.add(r.lo), visible.add(r.hi);
-  if (visible.hi[0] >= 0) {
+  std::vector<BrickRange> visible(blocks);
+  for (const std::vector<BrickRange>& mine : visibleRanges)
+    for (std::size_t k = 0; k < mine.size(); ++k)
+      if (mine[k].any()) visible[k].add(mine[k].lo), visible[k].add(mine[k].hi);
+  for (const BrickRange& r : visible) {
+    if (!r.any()) continue;
     Vec3 lo, hi;
     for (int a = 0; a < 3; ++a) {
-      lo[std::size_t(a)] = L.coord(a, visible.lo[std::size_t(a)] * kSize);
-      hi[std::size_t(a)] = L.coord(a, std::min((visible.hi[std::size_t(a)] + 1) * kSize, L.cellCount(a)));
+      lo[std::size_t(a)] = L.coord(a, r.lo[std::size_t(a)] * kSize);
+      hi[std::size_t(a)] = L.coord(a, std::min((r.hi[std::size_t(a)] + 1) * kSize, L.cellCount(a)));
     }
+    Box3 box;
+    box.extend(lo);
+    box.extend(hi);
+    m_visibleBoxes.push_back(box);
     m_visibleBounds.extend(lo);
     m_visibleBounds.extend(hi);
   }
@@ -71,7 +91,6 @@ BrickTable::BrickTable(const Volume& volume, const TransferFunction& tf, bool sk
   computeReach();
 
   // The coarse level, from the bricks.
-  for (int a = 0; a < 3; ++a) m_blockCount[a] = (m_count[a] + kSize - 1) / kSize;
   m_blockEmpty.assign(
       std::size_t(m_blockCount[0]) * std::size_t(m_blockCount[1]) * std::size_t(m_blockCount[2]), 1);
   for (int bz = 0; bz < m_count[2]; ++bz)

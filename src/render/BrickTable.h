@@ -80,6 +80,10 @@ class BrickTable {
   /// The box, in volume space, of the bricks some sample of which may be visible (skipped or
   /// not): a ray that misses it samples nothing visible, whatever the step. Empty when none is.
   const Box3& visibleBounds() const { return m_visibleBounds; }
+  /// The same per coarse block (below) that holds such a brick: the box of its bricks that may
+  /// be visible, in the blocks' order. Their union holds every visible sample; the error
+  /// estimate projects them to find where the volume can show (render/VolumeFootprint.h).
+  const std::vector<Box3>& visibleBoxes() const { return m_visibleBoxes; }
 
   /// The coarse level: blocks of kSize^3 bricks (kSize^2 = 64 cells a side). A block whose
   /// bricks are all Empty without triangles is crossed in one walk step, as OpenVDB's HDDA
@@ -101,6 +105,7 @@ class BrickTable {
   int m_blockCount[3] = {0, 0, 0};
   std::vector<std::uint8_t> m_blockEmpty;  ///< per coarse block: all bricks Empty, no triangles
   Box3 m_visibleBounds;
+  std::vector<Box3> m_visibleBoxes;
 };
 
 }  // namespace voxsurf

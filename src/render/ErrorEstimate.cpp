@@ -96,22 +96,24 @@ int errorEstimateStride(int width, int height) {
   return std::clamp(int(std::sqrt(pixels / 1024.0)), 1, kMaxStride);
 }
 
-int errorEstimateStride(int width, int height, const PixelRect& footprint) {
+int errorEstimateStride(int width, int height, const Footprint& footprint) {
   const int s = errorEstimateStride(width, height);
   return std::min(s, std::clamp(int(std::sqrt(footprint.area() / double(kFootprintPixels))), 1, kMaxStride));
 }
 
 std::vector<PixelXY> errorEstimatePixels(int width, int height) {
-  return errorEstimatePixels(width, height, PixelRect{0, 0, width, height});
+  return errorEstimatePixels(width, height, Footprint::whole(width, height));
 }
 
-std::vector<PixelXY> errorEstimatePixels(int width, int height, const PixelRect& footprint) {
+std::vector<PixelXY> errorEstimatePixels(int width, int height, const Footprint& footprint) {
   std::vector<PixelXY> out;
   if (footprint.empty()) return out;
   const int s = errorEstimateStride(width, height, footprint);
+  const PixelRect b = footprint.bounds();
   // The blocks that meet the footprint, in row-major order of the whole image's blocks.
-  for (int by = footprint.y0 / s; by * s < std::min(height, footprint.y1); ++by)
-    for (int bx = footprint.x0 / s; bx * s < std::min(width, footprint.x1); ++bx) {
+  for (int by = b.y0 / s; by * s < std::min(height, b.y1); ++by)
+    for (int bx = b.x0 / s; bx * s < std::min(width, b.x1); ++bx) {
+      if (!footprint.meets({bx * s, by * s, bx * s + s, by * s + s})) continue;
       const std::uint32_t h = mix(std::uint32_t(bx) * 0x9e3779b9U ^ mix(std::uint32_t(by) + 0x632be5abU));
       const int w = std::min(s, width - bx * s), hgt = std::min(s, height - by * s);
       out.push_back({bx * s + int(h % std::uint32_t(w)), by * s + int((h >> 16) % std::uint32_t(hgt))});
@@ -183,7 +185,7 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
   Levels levels(scene, camera, levelSettings);
   const int width = settings.width, height = settings.height;
   const double imagePixels = double(width) * double(height);
-  const PixelRect footprint = volumeFootprint(scene, Camera(camera, width, height), width, height);
+  const Footprint footprint = volumeFootprint(scene, Camera(camera, width, height), width, height);
   const int stride = errorEstimateStride(width, height, footprint);
   std::uint64_t samples = 0;
   auto valuesAtH = [&](const std::vector<PixelXY>& px) {
@@ -364,12 +366,20 @@ ErrorEstimate estimateAt(const RenderScene& scene, const CameraDesc& camera, con
     // stays an unbiased sample of it when it is not chosen (ranking by the pixel itself would
     // keep only the low ones, and bias the estimate low). Blocks outside the footprint have no
     // pixel (and no difference).
-    const int fx0 = pixels[0].x / stride, fy0 = pixels[0].y / stride;
-    const int fx1 = pixels[n1 - 1].x / stride + 1, fy1 = pixels[n1 - 1].y / stride + 1;
-    const int fw = fx1 - fx0;  // the sampled blocks: [fx0, fx1) x [fy0, fy1), row-major
+    // The sampled blocks lie in [fx0, fx1) x [fy0, fy1); `sampled` maps each block there to its
+    // stage-1 pixel, or -1 where the block misses the footprint.
+    const PixelRect fb = footprint.bounds();
+    const int fx0 = fb.x0 / stride, fy0 = fb.y0 / stride;
+    const int fx1 = (fb.x1 - 1) / stride + 1, fy1 = (fb.y1 - 1) / stride + 1;
+    const std::size_t fw = std::size_t(fx1 - fx0);
+    std::vector<std::int32_t> sampled(fw * std::size_t(fy1 - fy0), -1);
+    for (std::size_t i = 0; i < n1; ++i)
+      sampled[std::size_t(pixels[i].y / stride - fy0) * fw + std::size_t(pixels[i].x / stride - fx0)] =
+          std::int32_t(i);
     auto ownAt = [&](int bx, int by) {
       if (bx < fx0 || by < fy0 || bx >= fx1 || by >= fy1) return 0.0;
-      return own[std::size_t(by - fy0) * std::size_t(fw) + std::size_t(bx - fx0)];
+      const std::int32_t i = sampled[std::size_t(by - fy0) * fw + std::size_t(bx - fx0)];
+      return i < 0 ? 0.0 : own[std::size_t(i)];
     };
     for (std::size_t i = 0; i < n1; ++i) {
       const int bx = pixels[i].x / stride, by = pixels[i].y / stride;

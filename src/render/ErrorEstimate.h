@@ -62,7 +62,7 @@ constexpr int kConfirmBatch = 4, kConfirmPixels = 16;
 /// the blocks that meet `footprint` (the volume's, render/VolumeFootprint.h; default: the whole
 /// image). The other pixels' values do not depend on the step: they hold no error.
 std::vector<PixelXY> errorEstimatePixels(int width, int height);
-std::vector<PixelXY> errorEstimatePixels(int width, int height, const PixelRect& footprint);
+std::vector<PixelXY> errorEstimatePixels(int width, int height, const Footprint& footprint);
 /// kMaxStride (1/100 of the pixels) for images of 320 x 320 pixels or more; smaller images get
 /// a finer stride so that the subset keeps about 1024 pixels (every pixel under 32 x 32). With
 /// stage 2 the estimate costs at most about (2 + 1/2) / 100 x (1 + kRefineShare) = 3.3 % of the
@@ -75,7 +75,7 @@ constexpr int kMaxStride = 10;
 /// rays through the volume, against the frame's footprint-area many.
 constexpr int kFootprintPixels = 256;
 int errorEstimateStride(int width, int height);
-int errorEstimateStride(int width, int height, const PixelRect& footprint);
+int errorEstimateStride(int width, int height, const Footprint& footprint);
 
 /// The estimate from the subset rendered at 2h, h and h/2 (same order, same size).
 /// `weights` (empty: all 1) is the number of image pixels each sampled pixel stands for;

@@ -3,6 +3,9 @@
 // sample. Outside it, a pixel's value does not depend on the step (rays are sampled only inside
 // visible bricks, and nothing else a ray meets depends on the step), so the error estimate
 // spends its pixels inside it (render/ErrorEstimate.h).
+#include <cstdint>
+#include <vector>
+
 #include "render/Camera.h"
 #include "render/RenderScene.h"
 
@@ -16,11 +19,46 @@ struct PixelRect {
   bool contains(int x, int y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
 };
 
-/// The bounding rectangle, one pixel wider on each side, of the projected corners of the visible
-/// bricks' box (BrickTable::visibleBounds; the lattice's box without a table), clipped to the
-/// image. The whole image when some corners are not in front of the eye (the camera inside or
-/// beside the box); empty when none is (the box behind the eye) or nothing in the volume is
-/// visible.
-PixelRect volumeFootprint(const RenderScene& scene, const Camera& camera, int width, int height);
+/// A union of pixel rectangles in a width x height image, exact to the pixel: a mask of
+/// kCell x kCell-pixel cells, each a 16-bit mask of its pixels, so that filling a rectangle
+/// costs its area / 16.
+class Footprint {
+ public:
+  static constexpr int kCell = 4;
+
+  Footprint() = default;             ///< empty
+  Footprint(int width, int height);  ///< empty, for rectangles to be added
+  static Footprint whole(int width, int height);
+
+  /// Adds r (clipped to the image).
+  void add(const PixelRect& r);
+
+  bool empty() const { return m_area == 0; }
+  /// The bounding rectangle of the rectangles added (clipped to the image).
+  PixelRect bounds() const { return empty() ? PixelRect{} : m_bounds; }
+  /// The number of pixels in the union.
+  double area() const { return double(m_area); }
+  bool contains(int x, int y) const;
+  /// Whether r holds a pixel of the union.
+  bool meets(const PixelRect& r) const;
+
+ private:
+  /// The bits of cell (cx, cy) that the clipped rectangle [x0, x1) x [y0, y1) covers.
+  static std::uint16_t cellBits(int cx, int cy, int x0, int y0, int x1, int y1);
+  int m_width = 0, m_height = 0, m_cellsX = 0, m_cellsY = 0;
+  std::vector<std::uint16_t> m_cells;
+  std::uint64_t m_area = 0;
+  PixelRect m_bounds;
+};
+
+/// Where the visible volume can show: per box of BrickTable::visibleBoxes (the visible bricks of
+/// one coarse block; without a table, the lattice's box), the bounding rectangle of its projected
+/// corners, one pixel wider on each side; their union, clipped to the image. The whole image
+/// when some box has corners not in front of the eye (the camera inside or beside it); a box
+/// wholly behind the eye adds nothing; empty when nothing in the volume is visible. Where the
+/// rectangles' total area exceeds kMaxFill images, their bounding rectangle instead (a bound on
+/// the cost; the footprint is then larger, never smaller).
+Footprint volumeFootprint(const RenderScene& scene, const Camera& camera, int width, int height);
+constexpr double kMaxFill = 16;
 
 }  // namespace voxsurf

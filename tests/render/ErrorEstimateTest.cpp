@@ -277,7 +277,7 @@ void smallVolumeLadder(double distance, int expectedStride) {
   r.f.settings.height = 240;
   r.camera.position = r.camera.lookAt + (r.camera.position - r.camera.lookAt) * distance;
   r.f.scene.bricks = makeBrickTable(r.f.scene, r.f.settings);
-  const PixelRect fp = volumeFootprint(r.f.scene, Camera(r.camera, 320, 240), 320, 240);
+  const Footprint fp = volumeFootprint(r.f.scene, Camera(r.camera, 320, 240), 320, 240);
   ASSERT_LT(fp.area(), 0.1 * 320 * 240);
   ASSERT_EQ(errorEstimateStride(320, 240), 8);
   const int s = errorEstimateStride(320, 240, fp);
@@ -285,8 +285,7 @@ void smallVolumeLadder(double distance, int expectedStride) {
   const std::vector<PixelXY> px = errorEstimatePixels(320, 240, fp);
   EXPECT_GE(px.size(), std::size_t(std::min(fp.area(), double(kFootprintPixels))));
   for (const PixelXY& p : px) {
-    EXPECT_TRUE(  // each pixel's block meets the footprint
-        p.x / s * s < fp.x1 && p.x / s * s + s > fp.x0 && p.y / s * s < fp.y1 && p.y / s * s + s > fp.y0)
+    EXPECT_TRUE(fp.meets({p.x / s * s, p.y / s * s, p.x / s * s + s, p.y / s * s + s}))  // its block
         << p.x << "," << p.y;
   }
   reference::ReferenceOptions coarser;
@@ -297,6 +296,55 @@ void smallVolumeLadder(double distance, int expectedStride) {
 
 TEST(ErrorEstimate, WithinTwiceTheTrueErrorOfAVolumeAFewDozenPixelsWide) { smallVolumeLadder(7.0, 1); }
 TEST(ErrorEstimate, WithinTwiceTheTrueErrorOfAVolumeAHundredPixelsWide) { smallVolumeLadder(2.5, 4); }
+
+// Two small shaded blobs with an iso contour in opposite corners of a 20^3 box, a dozen pixels
+// each at 320x240. The rectangle around the visible bricks' box is 112x112 pixels, whose stride
+// (7) put two or three subset pixels on each blob: the estimate was 0.20-0.34 of the truth from
+// step 0.2 down. The footprint as the union of the coarse blocks' visible boxes is the blobs'
+// patches, its stride 2, and the estimate is within 2x of the reference's truth.
+TEST(ErrorEstimate, WithinTwiceTheTrueErrorOfTwoSmallBlobsFarApart) {
+  SceneFixture f;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  double ph[3];
+  for (double& p : ph) p = 3 * u(rng);
+  const Vec3 c1{2.5, 2.5, 2.5}, c2{17.0, 16.5, 17.5};
+  f.setField(Lattice(stretched(0, 20, 80, 1.0), stretched(0, 20, 80, 1.0), stretched(0, 20, 80, 1.0)),
+             [&](const Vec3& p) {
+               const double ripple = 0.75 + 0.25 * std::sin(3 * p.x + ph[0]) * std::cos(2.5 * p.y + ph[1]) *
+                                                std::sin(2 * p.z + ph[2]);
+               const Vec3 d1 = p - c1, d2 = p - c2;
+               return 1.4 * (std::exp(-dot(d1, d1) / 0.6) + std::exp(-dot(d2, d2) / 0.6)) * ripple;
+             });
+  TransferFunctionDesc d;
+  d.points = {{0.0, {0.1f, 0.2f, 0.9f}, 0.0f},
+              {0.05, {0.1f, 0.2f, 0.9f}, 0.0f},
+              {0.4, {0.2f, 0.9f, 0.3f}, 0.3f},
+              {0.7, {1.0f, 0.5f, 0.1f}, 0.1f},
+              {1.0, {1.0f, 0.1f, 0.1f}, 0.8f}};
+  d.unitLength = 0.5;
+  d.isoContours = {{0.55, {1.0f, 1.0f, 0.8f}, 0.6f, 0.05}};
+  f.scene.transferFunction = TransferFunction(d);
+  f.scene.volumeShading.enabled = true;
+  f.scene.lighting.lights = {{normalize(Vec3{0.3, 0.5, -1}), {1, 1, 1}}};
+  f.settings.terminationOpacity = 0.999f;
+  f.finish();
+  f.scene.bricks = makeBrickTable(f.scene, f.settings);
+  CameraDesc camera;
+  camera.position = {10, -60, 10};
+  camera.lookAt = {10, 10, 10};
+  camera.up = {0, 0, 1};
+  camera.fovYDegrees = 40;
+  f.settings.width = 320;
+  f.settings.height = 240;
+  const Footprint fp = volumeFootprint(f.scene, Camera(camera, 320, 240), 320, 240);
+  ASSERT_LT(fp.area(), 0.2 * fp.bounds().area()) << "two patches";
+  EXPECT_LE(errorEstimateStride(320, 240, fp), 2);
+  reference::ReferenceOptions coarser;
+  coarser.tolerance = 1e-7;
+  const Image truth = reference::renderReference(f.scene, camera, f.settings, coarser);
+  expectWithinTwice(ladder(f, camera, truth, {0.4, 0.2, 0.1, 0.05, 0.025, 0.0125}));
+}
 
 TEST(ErrorEstimate, ExactAndFreeWhenTheVolumeIsOutOfView) {
   RandomField r;

@@ -118,7 +118,7 @@ TEST(TransformedVolume, FootprintHoldsEveryPixelWhoseValueDependsOnTheStep) {
   cam.lookAt = centre;
   cam.fovYDegrees = 35;
   const int W = 96, H = 72;
-  const PixelRect fp = volumeFootprint(f.scene, Camera(cam, W, H), W, H);
+  const Footprint fp = volumeFootprint(f.scene, Camera(cam, W, H), W, H);
   ASSERT_FALSE(fp.empty());
   EXPECT_LT(fp.area(), 0.5 * W * H);
   RenderSettings a = f.settings, b = f.settings;

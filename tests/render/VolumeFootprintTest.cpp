@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "TestScene.h"
@@ -102,20 +103,21 @@ TEST(VolumeFootprint, HoldsEveryPixelWhoseValueDependsOnTheStep) {
   cams[2].orthoHeight = 6;
   for (std::size_t c = 0; c < cams.size(); ++c) {
     const Camera cam(cams[c], W, H);
-    const PixelRect fp = volumeFootprint(s.f.scene, cam, W, H);
+    const Footprint fp = volumeFootprint(s.f.scene, cam, W, H);
     ASSERT_FALSE(fp.empty()) << c;
+    const PixelRect fb = fp.bounds();
     EXPECT_LT(fp.area(), 0.3 * W * H) << "camera " << c << ": a small part of the image";
     // As tight as the visible box allows: within 2 pixels of the brute-force rectangle.
     const PixelRect hit = hitRect(cam, W, H, vis);
     ASSERT_FALSE(hit.empty()) << c;
-    EXPECT_LE(fp.x0, hit.x0) << c;
-    EXPECT_LE(fp.y0, hit.y0) << c;
-    EXPECT_GE(fp.x1, hit.x1) << c;
-    EXPECT_GE(fp.y1, hit.y1) << c;
-    EXPECT_GE(fp.x0, hit.x0 - 2) << c;
-    EXPECT_GE(fp.y0, hit.y0 - 2) << c;
-    EXPECT_LE(fp.x1, hit.x1 + 2) << c;
-    EXPECT_LE(fp.y1, hit.y1 + 2) << c;
+    EXPECT_LE(fb.x0, hit.x0) << c;
+    EXPECT_LE(fb.y0, hit.y0) << c;
+    EXPECT_GE(fb.x1, hit.x1) << c;
+    EXPECT_GE(fb.y1, hit.y1) << c;
+    EXPECT_GE(fb.x0, hit.x0 - 2) << c;
+    EXPECT_GE(fb.y0, hit.y0 - 2) << c;
+    EXPECT_LE(fb.x1, hit.x1 + 2) << c;
+    EXPECT_LE(fb.y1, hit.y1 + 2) << c;
     // Every pixel whose value changes with the step is inside.
     RenderSettings a = s.f.settings, b = s.f.settings;
     a.width = b.width = W, a.height = b.height = H;
@@ -132,16 +134,105 @@ TEST(VolumeFootprint, HoldsEveryPixelWhoseValueDependsOnTheStep) {
   }
 }
 
+// The footprint's union of rectangles against a brute-force pixel mask: random rectangles, some
+// off the image or empty, on an image whose sides are not multiples of the cell.
+TEST(Footprint, IsTheUnionOfItsRectanglesToThePixel) {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> u(-6, 45);
+  const int W = 37, H = 29;
+  for (int trial = 0; trial < 50; ++trial) {
+    Footprint f(W, H);
+    std::vector<std::uint8_t> truth(std::size_t(W * H), 0);
+    PixelRect bounds{W, H, 0, 0};
+    const int n = 1 + trial % 6;
+    for (int k = 0; k < n; ++k) {
+      const PixelRect r{u(rng), u(rng), u(rng), u(rng)};
+      f.add(r);
+      for (int y = std::max(0, r.y0); y < std::min(H, r.y1); ++y)
+        for (int x = std::max(0, r.x0); x < std::min(W, r.x1); ++x) {
+          truth[std::size_t(y * W + x)] = 1;
+          bounds = {std::min(bounds.x0, x), std::min(bounds.y0, y), std::max(bounds.x1, x + 1),
+                    std::max(bounds.y1, y + 1)};
+        }
+    }
+    int count = 0;
+    for (int y = -1; y <= H; ++y)
+      for (int x = -1; x <= W; ++x) {
+        const bool in = x >= 0 && y >= 0 && x < W && y < H && truth[std::size_t(y * W + x)];
+        count += in;
+        ASSERT_EQ(f.contains(x, y), in) << "trial " << trial << " pixel " << x << "," << y;
+      }
+    EXPECT_EQ(f.area(), double(count)) << trial;
+    EXPECT_EQ(f.empty(), count == 0) << trial;
+    if (count > 0) {
+      EXPECT_EQ(f.bounds().x0, bounds.x0) << trial;
+      EXPECT_EQ(f.bounds().y0, bounds.y0) << trial;
+      EXPECT_EQ(f.bounds().x1, bounds.x1) << trial;
+      EXPECT_EQ(f.bounds().y1, bounds.y1) << trial;
+    }
+    for (int q = 0; q < 40; ++q) {
+      const PixelRect r{u(rng), u(rng), u(rng), u(rng)};
+      bool meets = false;
+      for (int y = std::max(0, r.y0); y < std::min(H, r.y1); ++y)
+        for (int x = std::max(0, r.x0); x < std::min(W, r.x1); ++x)
+          meets = meets || truth[std::size_t(y * W + x)];
+      ASSERT_EQ(f.meets(r), meets) << "trial " << trial << " query " << q;
+    }
+  }
+  EXPECT_EQ(Footprint::whole(W, H).area(), double(W * H));
+  EXPECT_TRUE(Footprint().empty());
+}
+
+// Two blobs in opposite corners of a lattice of 2^3 coarse blocks: the footprint is the two
+// blobs' patches, not the rectangle around both, and still holds every pixel whose value
+// changes with the step.
+TEST(VolumeFootprint, TwoBlobsFarApartGiveTwoPatches) {
+  SceneFixture f;
+  const Vec3 c1{1.2, 1.4, 1.1}, c2{8.6, 8.9, 8.5};
+  f.setField(Lattice(stretched(0, 10, 80, 1.0), stretched(0, 10, 80, 2.0), stretched(0, 10, 80, 0.5)),
+             [&](const Vec3& p) {
+               return std::max({0.0, 1.0 - length(p - c1) / 0.6, 1.0 - length(p - c2) / 0.6});
+             });
+  f.setTransfer(0.0, 1.0, {0.9f, 0.6f, 0.2f}, {0.2f, 0.6f, 0.9f}, 0.0f, 0.95f, 0.2);
+  f.finish();
+  f.scene.bricks = makeBrickTable(f.scene, f.settings);
+  ASSERT_GE(f.scene.bricks->visibleBoxes().size(), 2u);
+  const int W = 160, H = 120;
+  CameraDesc cam;
+  cam.position = {5, -14, 6};
+  cam.lookAt = {5, 5, 5};
+  cam.fovYDegrees = 40;
+  const Footprint fp = volumeFootprint(f.scene, Camera(cam, W, H), W, H);
+  ASSERT_FALSE(fp.empty());
+  const PixelRect b = fp.bounds();
+  EXPECT_GT(b.area(), 0.3 * W * H) << "the blobs lie far apart in the image";
+  EXPECT_LT(fp.area(), 0.25 * b.area()) << "two patches, not their bounding rectangle";
+  std::printf("footprint %g pixels within %gx%g\n", fp.area(), double(b.x1 - b.x0), double(b.y1 - b.y0));
+  RenderSettings s1 = f.settings, s2 = f.settings;
+  s1.width = s2.width = W, s1.height = s2.height = H;
+  s1.step = 0.05, s2.step = 0.05 * 0.37;
+  const Image i1 = renderImage(f.scene, cam, s1), i2 = renderImage(f.scene, cam, s2);
+  int changed = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      if (!(i1.at(x, y) == i2.at(x, y))) {
+        ++changed;
+        EXPECT_TRUE(fp.contains(x, y)) << x << "," << y;
+      }
+  EXPECT_GT(changed, 40);
+}
+
 TEST(VolumeFootprint, WholeImageFromInsideTheBoxEmptyBehindTheEyeOrWithNothingVisible) {
   CornerBlob s;
   CameraDesc inside;
   inside.position = {3.0, 0.9, 2.8};  // inside the visible bricks' box
   inside.lookAt = {0, 4, 0};
-  const PixelRect w = volumeFootprint(s.f.scene, Camera(inside, 64, 48), 64, 48);
-  EXPECT_EQ(w.x0, 0);
-  EXPECT_EQ(w.y0, 0);
-  EXPECT_EQ(w.x1, 64);
-  EXPECT_EQ(w.y1, 48);
+  const Footprint w = volumeFootprint(s.f.scene, Camera(inside, 64, 48), 64, 48);
+  EXPECT_EQ(w.bounds().x0, 0);
+  EXPECT_EQ(w.bounds().y0, 0);
+  EXPECT_EQ(w.bounds().x1, 64);
+  EXPECT_EQ(w.bounds().y1, 48);
+  EXPECT_EQ(w.area(), 64.0 * 48.0);
   CameraDesc away;
   away.position = {-10, -10, -10};
   away.lookAt = {-20, -20, -20};  // the volume behind the eye
