@@ -171,9 +171,12 @@ AnimationPlan makePlan(const Scene& scene, const PlanOptions& options) {
   if (plan.animated && !options.outputPattern && exrPattern.lexically_normal() == defaultExr &&
       !hasFramePlaceholder(exrPattern.string()))
     exrPattern.replace_extension(".####.exr");
-  validateOutputPattern(exrPattern.string(), plan.allFrames,
-                        plan.stereo && a.stereo->layout == StereoDesc::Layout::Separate,
-                        options.outputPattern ? "--out" : "output.exr");
+  validateOutputPattern(
+      exrPattern.string(), plan.allFrames, plan.stereo && a.stereo->layout == StereoDesc::Layout::Separate,
+      options.outputPattern ? "--out" : "output.exr",
+      plan.stereo ? "stereo.layout is multiview: both views go into one EXR (layout: separate "
+                    "writes a file per view)"
+                  : "the render is not stereo");
   const double firstTime = a.timeOfFrame(frames.front()), lastTime = a.timeOfFrame(frames.back());
   const CameraTrack cameras(scene, firstTime, lastTime);
   const MeshTrack meshes(scene);

@@ -78,7 +78,7 @@ std::string expandPattern(std::string_view pattern, int frame, std::string_view 
 }
 
 void validateOutputPattern(std::string_view pattern, std::size_t frameCount, bool stereo,
-                           std::string_view what) {
+                           std::string_view what, std::string_view whyOneFile) {
   const FilePatternInfo info = scanOrThrow(pattern);
   const std::string head = std::string(what) + ": '" + std::string(pattern) + "'";
   if (frameCount > 1 && !info.frame)
@@ -88,7 +88,7 @@ void validateOutputPattern(std::string_view pattern, std::size_t frameCount, boo
   if (stereo && !view)
     throw InputError(head +
                      " has no view placeholder, so both stereo views would write one file; add %V or %v");
-  if (!stereo && view) throw InputError(head + " has %V / %v but the render is not stereo");
+  if (!stereo && view) throw InputError(head + " has %V / %v but " + std::string(whyOneFile));
 }
 
 std::vector<std::pair<int, std::filesystem::path>> findSequence(const std::filesystem::path& pattern,

@@ -28,9 +28,11 @@ std::string expandPattern(std::string_view pattern, int frame, std::string_view 
 
 /// Checks an output pattern before rendering: well formed; a frame placeholder when more than one
 /// frame is rendered (otherwise every frame would overwrite one file); a view placeholder exactly
-/// when rendering stereo. Throws InputError naming `what` (the option or scene key).
+/// when rendering stereo views to separate files. Throws InputError naming `what` (the option or
+/// scene key); a %V without separate views says why there are none (`whyOneFile`).
 void validateOutputPattern(std::string_view pattern, std::size_t frameCount, bool stereo,
-                           std::string_view what = "output");
+                           std::string_view what = "output",
+                           std::string_view whyOneFile = "the render is not stereo");
 
 /// The existing files of an input sequence, sorted by frame number: every regular file in the
 /// pattern's directory whose name is exactly expandPattern(fileNamePattern, n, view) for some n

@@ -88,6 +88,12 @@ TEST(FramePattern, OutputPatternValidation) {
   }
   EXPECT_THROW(validateOutputPattern("out_####.exr", 2, true), InputError);
   EXPECT_THROW(validateOutputPattern("out_####_%V.exr", 2, false), InputError);
+  try {
+    validateOutputPattern("out_####_%V.exr", 2, false, "--out", "stereo.layout is multiview");
+    ADD_FAILURE() << "a view placeholder without separate views";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("but stereo.layout is multiview"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(validateOutputPattern("out_%q.exr", 1, false), InputError);
 }
 
