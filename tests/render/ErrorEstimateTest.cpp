@@ -79,6 +79,23 @@ struct LinearField {
   }
 };
 
+// The random field's look: a table with four points (transparent at 0, and up to
+// `transparentUpTo` when > 0) and an iso contour, gradient shading, one light.
+void shadedIsoLook(SceneFixture& f, double transparentUpTo = 0) {
+  TransferFunctionDesc d;
+  d.points = {{0.0, {0.1f, 0.2f, 0.9f}, 0.0f},
+              {0.4, {0.2f, 0.9f, 0.3f}, 0.3f},
+              {0.7, {1.0f, 0.5f, 0.1f}, 0.1f},
+              {1.0, {1.0f, 0.1f, 0.1f}, 0.8f}};
+  if (transparentUpTo > 0) d.points.insert(d.points.begin() + 1, {transparentUpTo, {0.1f, 0.2f, 0.9f}, 0.0f});
+  d.unitLength = 0.5;
+  d.isoContours = {{0.55, {1.0f, 1.0f, 0.8f}, 0.6f, 0.05}};
+  f.scene.transferFunction = TransferFunction(d);
+  f.scene.volumeShading.enabled = true;
+  f.scene.lighting.lights = {{normalize(Vec3{0.3, 0.5, -1}), {1, 1, 1}}};
+  f.settings.terminationOpacity = 0.999f;
+}
+
 // A random trilinear field on a stretched grid, shading on, a table with four points and an iso
 // contour: the truth is the reference integrator.
 struct RandomField {
@@ -89,17 +106,7 @@ struct RandomField {
     std::uniform_real_distribution<double> u(0, 1);
     f.setField(Lattice(stretched(0, 2, 9, 4.0), stretched(0, 2, 7, 0.3), stretched(0, 1.5, 6, 2.0)),
                [&](const Vec3&) { return u(rng); });
-    TransferFunctionDesc d;
-    d.points = {{0.0, {0.1f, 0.2f, 0.9f}, 0.0f},
-                {0.4, {0.2f, 0.9f, 0.3f}, 0.3f},
-                {0.7, {1.0f, 0.5f, 0.1f}, 0.1f},
-                {1.0, {1.0f, 0.1f, 0.1f}, 0.8f}};
-    d.unitLength = 0.5;
-    d.isoContours = {{0.55, {1.0f, 1.0f, 0.8f}, 0.6f, 0.05}};
-    f.scene.transferFunction = TransferFunction(d);
-    f.scene.volumeShading.enabled = true;
-    f.scene.lighting.lights = {{normalize(Vec3{0.3, 0.5, -1}), {1, 1, 1}}};
-    f.settings.terminationOpacity = 0.999f;
+    shadedIsoLook(f);
     f.finish();
     camera.position = {-1.5, -2.0, 2.5};
     camera.lookAt = {1, 1, 0.75};
@@ -316,18 +323,7 @@ TEST(ErrorEstimate, WithinTwiceTheTrueErrorOfTwoSmallBlobsFarApart) {
                const Vec3 d1 = p - c1, d2 = p - c2;
                return 1.4 * (std::exp(-dot(d1, d1) / 0.6) + std::exp(-dot(d2, d2) / 0.6)) * ripple;
              });
-  TransferFunctionDesc d;
-  d.points = {{0.0, {0.1f, 0.2f, 0.9f}, 0.0f},
-              {0.05, {0.1f, 0.2f, 0.9f}, 0.0f},
-              {0.4, {0.2f, 0.9f, 0.3f}, 0.3f},
-              {0.7, {1.0f, 0.5f, 0.1f}, 0.1f},
-              {1.0, {1.0f, 0.1f, 0.1f}, 0.8f}};
-  d.unitLength = 0.5;
-  d.isoContours = {{0.55, {1.0f, 1.0f, 0.8f}, 0.6f, 0.05}};
-  f.scene.transferFunction = TransferFunction(d);
-  f.scene.volumeShading.enabled = true;
-  f.scene.lighting.lights = {{normalize(Vec3{0.3, 0.5, -1}), {1, 1, 1}}};
-  f.settings.terminationOpacity = 0.999f;
+  shadedIsoLook(f, 0.05);  // transparent below 0.05: the blobs' tails are empty space
   f.finish();
   f.scene.bricks = makeBrickTable(f.scene, f.settings);
   CameraDesc camera;
