@@ -64,11 +64,9 @@ bool Footprint::meets(const PixelRect& r) const {
 
 Footprint volumeFootprint(const RenderScene& scene, const Camera& camera, int width, int height) {
   if (!scene.volume) return {};
-  std::vector<Box3> boxes;
-  if (scene.bricks && !scene.bricks->empty())
-    boxes = scene.bricks->visibleBoxes();
-  else
-    boxes.push_back(scene.volume->lattice().bounds());
+  const std::vector<Box3> latticeBox{scene.volume->lattice().bounds()};
+  const std::vector<Box3>& boxes =
+      scene.bricks && !scene.bricks->empty() ? scene.bricks->visibleBoxes() : latticeBox;
   const Affine3& toVolume = scene.volume->worldToVolume();
   const bool identity = toVolume.isIdentity();
   const Affine3 toWorld = identity ? toVolume : toVolume.inverse();

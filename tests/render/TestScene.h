@@ -161,4 +161,23 @@ inline double chord(const Vec3& lo, const Vec3& hi, const Vec3& o, const Vec3& d
   return t1 > t0 ? t1 - t0 : 0;
 }
 
+/// The pixels of a width x height image of `scene` from `camera` whose value differs between
+/// steps `a` and `b` (settings otherwise as given): those that depend on the step, which a
+/// volume footprint must hold (render/VolumeFootprint.h).
+inline std::vector<PixelXY> stepDependentPixels(const RenderScene& scene, const CameraDesc& camera,
+                                                RenderSettings settings, int width, int height, double a,
+                                                double b) {
+  settings.width = width;
+  settings.height = height;
+  settings.step = a;
+  const Image ia = renderImage(scene, camera, settings);
+  settings.step = b;
+  const Image ib = renderImage(scene, camera, settings);
+  std::vector<PixelXY> out;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      if (!(ia.at(x, y) == ib.at(x, y))) out.push_back({x, y});
+  return out;
+}
+
 }  // namespace voxsurf::test

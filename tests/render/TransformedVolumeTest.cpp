@@ -121,18 +121,9 @@ TEST(TransformedVolume, FootprintHoldsEveryPixelWhoseValueDependsOnTheStep) {
   const Footprint fp = volumeFootprint(f.scene, Camera(cam, W, H), W, H);
   ASSERT_FALSE(fp.empty());
   EXPECT_LT(fp.area(), 0.5 * W * H);
-  RenderSettings a = f.settings, b = f.settings;
-  a.width = b.width = W, a.height = b.height = H;
-  a.step = 0.04, b.step = 0.04 * 0.41;
-  const Image ia = renderImage(f.scene, cam, a), ib = renderImage(f.scene, cam, b);
-  int changed = 0;
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x)
-      if (!(ia.at(x, y) == ib.at(x, y))) {
-        ++changed;
-        EXPECT_TRUE(fp.contains(x, y)) << x << "," << y;
-      }
-  EXPECT_GT(changed, 10);
+  const std::vector<PixelXY> changed = stepDependentPixels(f.scene, cam, f.settings, W, H, 0.04, 0.04 * 0.41);
+  for (const PixelXY& p : changed) EXPECT_TRUE(fp.contains(p.x, p.y)) << p.x << "," << p.y;
+  EXPECT_GT(changed.size(), 10u);
 }
 
 }  // namespace

@@ -119,18 +119,11 @@ TEST(VolumeFootprint, HoldsEveryPixelWhoseValueDependsOnTheStep) {
     EXPECT_LE(fb.x1, hit.x1 + 2) << c;
     EXPECT_LE(fb.y1, hit.y1 + 2) << c;
     // Every pixel whose value changes with the step is inside.
-    RenderSettings a = s.f.settings, b = s.f.settings;
-    a.width = b.width = W, a.height = b.height = H;
-    a.step = 0.05, b.step = 0.05 * 0.37;
-    const Image ia = renderImage(s.f.scene, cams[c], a), ib = renderImage(s.f.scene, cams[c], b);
-    int changed = 0;
-    for (int y = 0; y < H; ++y)
-      for (int x = 0; x < W; ++x)
-        if (!(ia.at(x, y) == ib.at(x, y))) {
-          ++changed;
-          EXPECT_TRUE(fp.contains(x, y)) << "camera " << c << " pixel " << x << "," << y;
-        }
-    EXPECT_GT(changed, 20) << c;
+    const std::vector<PixelXY> changed =
+        stepDependentPixels(s.f.scene, cams[c], s.f.settings, W, H, 0.05, 0.05 * 0.37);
+    for (const PixelXY& p : changed)
+      EXPECT_TRUE(fp.contains(p.x, p.y)) << "camera " << c << " pixel " << p.x << "," << p.y;
+    EXPECT_GT(changed.size(), 20u) << c;
   }
 }
 
@@ -208,18 +201,9 @@ TEST(VolumeFootprint, TwoBlobsFarApartGiveTwoPatches) {
   EXPECT_GT(b.area(), 0.3 * W * H) << "the blobs lie far apart in the image";
   EXPECT_LT(fp.area(), 0.25 * b.area()) << "two patches, not their bounding rectangle";
   std::printf("footprint %g pixels within %gx%g\n", fp.area(), double(b.x1 - b.x0), double(b.y1 - b.y0));
-  RenderSettings s1 = f.settings, s2 = f.settings;
-  s1.width = s2.width = W, s1.height = s2.height = H;
-  s1.step = 0.05, s2.step = 0.05 * 0.37;
-  const Image i1 = renderImage(f.scene, cam, s1), i2 = renderImage(f.scene, cam, s2);
-  int changed = 0;
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x)
-      if (!(i1.at(x, y) == i2.at(x, y))) {
-        ++changed;
-        EXPECT_TRUE(fp.contains(x, y)) << x << "," << y;
-      }
-  EXPECT_GT(changed, 40);
+  const std::vector<PixelXY> changed = stepDependentPixels(f.scene, cam, f.settings, W, H, 0.05, 0.05 * 0.37);
+  for (const PixelXY& p : changed) EXPECT_TRUE(fp.contains(p.x, p.y)) << p.x << "," << p.y;
+  EXPECT_GT(changed.size(), 40u);
 }
 
 TEST(VolumeFootprint, WholeImageFromInsideTheBoxEmptyBehindTheEyeOrWithNothingVisible) {
