@@ -35,8 +35,9 @@ RenderScene frameRenderScene(const FrameSource& source, const Volume* volume, co
   scene.volume = volume;
   scene.surfaces = &p.surfaces;
   scene.accel = &p.accel;
-  scene.activeCells = ActiveCells();                        // per-visit exact skipping (RayIntegrator)
-  scene.bricks = makeBrickTable(scene, source.settings());  // once per frame, for every view
+  scene.activeCells = ActiveCells();                          // per-visit exact skipping (RayIntegrator)
+  scene.bricks = makeBrickTable(scene, source.settings());    // once per frame, for every view
+  scene.regions = makeRegionTable(scene, source.settings());  // without bricks, likewise
   return scene;
 }
 

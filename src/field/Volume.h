@@ -122,6 +122,16 @@ class Volume {
                            VolumeAccessor* /*accessor*/) const {
     return false;
   }
+  /// The values of the nodes [first, end) (per axis, end exclusive; they may reach past the
+  /// lattice by a node or two, for gradient stencils) when every one of them lies in a region
+  /// known whole without reading voxels, as constantBox's regions are: `lo`, `hi` the range of
+  /// those with data (`anyData` false: none has data). False where a node lies in a leaf of the
+  /// tree, or the box meets more than a few thousand regions; the default: no such region is
+  /// known. For the region table (render/RegionTable.h) of lattices without a brick table.
+  virtual bool constantNodesRange(const CellIndex& /*first*/, const CellIndex& /*end*/, float& /*lo*/,
+                                  float& /*hi*/, bool& /*anyData*/, VolumeAccessor* /*accessor*/) const {
+    return false;
+  }
   /// Trilinear value at a volume-space point (NaN outside the data).
   virtual float valueAt(const Vec3& volumePoint, VolumeAccessor* accessor) const = 0;
   virtual const std::string& name() const = 0;

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <climits>
 
-#include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
+
+#include "render/ChessboardReach.h"
 
 namespace voxsurf {
 
@@ -115,54 +115,13 @@ BrickTable::BrickTable(const Volume& volume, const TransferFunction& tf, bool sk
 }
 
 // The chessboard distance transform of the bricks that end an empty crossing (not Empty, or
-// with triangles), capped at kMaxReach + 1, separably: the distance along x in each row, then
-// per column g'(i) = min_j max(|i - j|, g(j)) along y and then along z, which is the exact
-// L-infinity distance (the max of the three offsets, minimised over the blocking bricks). The
-// search around i stops once |i - j| reaches the best found, so a pass costs O(distance) per
-// brick. Bricks outside the lattice do not block: a cube is clipped to the lattice when crossed.
+// with triangles): render/ChessboardReach.h.
 void BrickTable::computeReach() {
-  constexpr int kFar = kMaxReach + 1;
-  const std::size_t nx = std::size_t(m_count[0]), ny = std::size_t(m_count[1]), nz = std::size_t(m_count[2]);
-  std::vector<std::uint8_t> dist(m_bricks.size());
-  // Along x: two sweeps per row.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ny * nz), [&](const auto& rows) {
-    for (std::size_t row = rows.begin(); row != rows.end(); ++row) {
-      std::uint8_t* d = dist.data() + row * nx;
-      const Brick* b = m_bricks.data() + row * nx;
-      int run = kFar;
-      for (std::size_t x = 0; x < nx; ++x) {
-        run = b[x].state == State::Empty && !b[x].triangles ? std::min(run + 1, kFar) : 0;
-        d[x] = std::uint8_t(run);
-      }
-      run = kFar;
-      for (std::size_t x = nx; x-- > 0;) {
-        run = d[x] == 0 ? 0 : std::min(run + 1, kFar);
-        d[x] = std::uint8_t(std::min<int>(d[x], run));
-      }
-    }
-  });
-  // Along y, then z: g'(i) = min_j max(|i - j|, g(j)), per line of `n` bricks `stride` apart.
-  const auto pass = [&](std::size_t n, std::size_t stride, std::size_t lines, const auto& lineStart) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, lines), [&](const auto& r) {
-      std::vector<std::uint8_t> g(n);
-      for (std::size_t line = r.begin(); line != r.end(); ++line) {
-        std::uint8_t* d = dist.data() + lineStart(line);
-        for (std::size_t i = 0; i < n; ++i) g[i] = d[i * stride];
-        for (std::size_t i = 0; i < n; ++i) {
-          int best = g[i];
-          for (int k = 1; k < best; ++k) {
-            if (i >= std::size_t(k)) best = std::min(best, std::max(k, int(g[i - std::size_t(k)])));
-            if (i + std::size_t(k) < n) best = std::min(best, std::max(k, int(g[i + std::size_t(k)])));
-          }
-          d[i * stride] = std::uint8_t(best);
-        }
-      }
-    });
-  };
-  pass(ny, nx, nx * nz, [&](std::size_t line) { return (line / nx) * nx * ny + line % nx; });
-  pass(nz, nx * ny, nx * ny, [&](std::size_t line) { return line; });
+  std::vector<std::uint8_t> blocking(m_bricks.size());
   for (std::size_t b = 0; b < m_bricks.size(); ++b)
-    m_bricks[b].reach = std::uint8_t(dist[b] > 0 ? std::min(dist[b] - 1, kMaxReach) : 0);
+    blocking[b] = m_bricks[b].state == State::Empty && !m_bricks[b].triangles ? 0 : 1;
+  const std::vector<std::uint8_t> reach = chessboardReach(m_count, blocking, kMaxReach);
+  for (std::size_t b = 0; b < m_bricks.size(); ++b) m_bricks[b].reach = reach[b];
 }
 
 std::size_t BrickTable::bricksFor(const Lattice& L) {

@@ -35,11 +35,14 @@ double boxEntry(const Box3& b, const Vec3& o, const Vec3& d) {
 
 double defaultStep(const Volume& volume) { return chooseDefaultStep(volume).step; }
 
+bool makesBrickTable(const RenderScene& scene, const RenderSettings& settings) {
+  return scene.volume && scene.transferFunction.anyOpacity() && settings.sampling == Sampling::Lattice &&
+         !scene.volume->piecewiseConstant() &&
+         BrickTable::bricksFor(scene.volume->lattice()) <= BrickTable::kMaxBricks;
+}
+
 std::shared_ptr<const BrickTable> makeBrickTable(const RenderScene& scene, const RenderSettings& settings) {
-  if (!scene.volume || !scene.transferFunction.anyOpacity() || settings.sampling != Sampling::Lattice ||
-      scene.volume->piecewiseConstant() ||
-      BrickTable::bricksFor(scene.volume->lattice()) > BrickTable::kMaxBricks)
-    return nullptr;
+  if (!makesBrickTable(scene, settings)) return nullptr;
   return std::make_shared<BrickTable>(*scene.volume, scene.transferFunction, settings.skipEmpty,
                                       scene.accel->grid, scene.accel->index);
 }
@@ -115,6 +118,8 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
   for (const auto& o : scene.surfaces->objects()) m_anySolid = m_anySolid || o.solid;
   m_constantBoxes = settings.constantBoxes && !m_bricks && scene.volume && m_volumeVisible &&
                     scene.surfaces->triangles().empty();
+  if (m_constantBoxes && settings.emptyRegions)
+    m_regions = scene.regions ? scene.regions : makeRegionTable(scene, settings);
   m_solidBounds = scene.surfaces->solidBounds();
   if (!m_solidBounds.empty()) {
     const Vec3 e = m_solidBounds.hi - m_solidBounds.lo;
@@ -382,6 +387,31 @@ bool RayIntegrator::crossConstantBox(RayState& s, const CellIndex& vc, double t1
   return true;
 }
 
+bool RayIntegrator::crossRegions(const RayState& s, const CellIndex& vc, double t1,
+                                 CellWalker& walker) const {
+  const RegionTable& regions = *m_regions;
+  const CellIndex r = RegionTable::regionOf(vc);
+  const std::size_t id = regions.id(r);
+  if (!regions.closed(id)) return false;
+  // The cube of closed regions within the reach, clipped to the lattice: its exit, as
+  // crossConstantBox leaves a box.
+  const int reach = regions.reach(id);
+  const Lattice& L = m_scene.volume->lattice();
+  double tExit = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    const std::size_t ax = std::size_t(a);
+    if (s.dir[ax] == 0) continue;
+    const int node = s.dir[ax] > 0
+                         ? std::min((std::min(r[ax] + reach, regions.count(a) - 1) + 1) * RegionTable::kSize,
+                                    L.cellCount(a))
+                         : std::max(r[ax] - reach, 0) * RegionTable::kSize;
+    tExit = std::min(tExit, (L.coord(a, node) - s.origin[ax]) / s.dir[ax]);
+  }
+  if (!(tExit > t1)) return false;  // no further than the cell's own exit: the walker steps on
+  walker.jumpTo(tExit);
+  return true;
+}
+
 bool RayIntegrator::handOff(RayState& s, RayScratch& scratch, const CellIndex& brick, std::size_t brickId,
                             int entryAxis, double tIn, std::size_t& lastBrick, double& walkEnd) const {
   if (!m_settings.brickRuns || !marchableBrick(s, brick)) return false;
@@ -497,6 +527,11 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
       // every cell would be skipped below: the region's cells are crossed in one step, which a
       // huge sparse box without a brick table needs (two blobs 3000 voxels apart took 143 s at
       // 640x480, cell by cell).
+      // First the cube of closed regions around it (RegionTable), which reaches further.
+      if (m_regions && inVolume && crossRegions(s, vc, span.t1, walker)) {
+        ++scratch.emptyRegions;
+        continue;
+      }
       if (m_constantBoxes && inVolume && crossConstantBox(s, vc, span.t1, walker)) {
         ++scratch.constantBoxes;
         continue;

@@ -60,6 +60,7 @@ struct RayScratch {
   std::uint64_t emptyBricksInRuns = 0;  ///< Empty bricks likewise (RayIntegrator::crossEmptyBricks)
   std::uint64_t emptyCubes =
       0;  ///< boxes of them (cubes or blocks, BrickTable::Brick::emptyBox) crossed in one step
+  std::uint64_t emptyRegions = 0;   ///< without a brick table: cubes of closed regions crossed in one step
   std::uint64_t constantBoxes = 0;  ///< without a brick table: Volume::constantBox boxes crossed in one step
   /// For sparse volumes' Full bricks: the thread's own cache (BrickNodeCache::forThisThread),
   /// shared by every scratch on the thread and kept between renders.
@@ -101,6 +102,8 @@ class RayIntegrator {
   /// Without a brick table: the walker past the invisible constant box around volume cell vc
   /// (Volume::constantBox) when it ends beyond t1, the cell's exit; false: no such box.
   bool crossConstantBox(RayState& s, const CellIndex& vc, double t1, CellWalker& walker) const;
+  /// The same for the cube of closed regions (RegionTable) around volume cell vc's region.
+  bool crossRegions(const RayState& s, const CellIndex& vc, double t1, CellWalker& walker) const;
   // Lattice (VolumeMarch.cpp): pieces up to b, the last one closed at b when `close`.
   void march(RayState& s, double a, double b, bool close) const;
   void closeAt(RayState& s, double t) const;
@@ -214,6 +217,8 @@ class RayIntegrator {
   /// Without a brick table, no triangles and settings.constantBoxes: the walk crosses the
   /// volume's invisible constant boxes (Volume::constantBox) in one step.
   bool m_constantBoxes = false;
+  /// With m_constantBoxes: the closed regions, crossed a cube at a time (crossRegions); may be null.
+  std::shared_ptr<const RegionTable> m_regions;
   std::vector<double> m_invWidth[3];  ///< per axis and cell: 1 / width (volume space)
   /// Per axis, the index lattice's coordinate of the faces between bricks: face j is node
   /// min(j kSize, volume cells) of the volume (brickFaceT); count + 1 of them.
@@ -244,6 +249,9 @@ inline double nearestPlane(const double ta[3], int& axis) {
 /// none: no visible volume, CellPieces sampling, or a lattice over BrickTable::kMaxBricks).
 /// Build it once per frame into RenderScene::bricks so every view shares it.
 std::shared_ptr<const BrickTable> makeBrickTable(const RenderScene& scene, const RenderSettings& settings);
+/// Whether makeBrickTable gives a table (a visible volume, Lattice sampling, not piecewise
+/// constant, a lattice of at most BrickTable::kMaxBricks bricks).
+bool makesBrickTable(const RenderScene& scene, const RenderSettings& settings);
 
 /// The default step for `step == 0`, in world units: chooseDefaultStep() (render/WorkEstimate.h).
 double defaultStep(const Volume& volume);

@@ -7,6 +7,7 @@
 #include "field/ScalarField.h"
 #include "render/ActiveCells.h"
 #include "render/BrickTable.h"
+#include "render/RegionTable.h"
 #include "shading/Lighting.h"
 #include "shading/Material.h"
 #include "shading/TransferFunction.h"
@@ -44,6 +45,9 @@ struct RenderScene {
   /// Bricks for `volume` under `transferFunction` and `accel` (render/BrickTable.h); null: the
   /// renderer builds them per image. Share one per frame between views.
   std::shared_ptr<const BrickTable> bricks;
+  /// Without bricks: the closed regions of `volume` under `transferFunction`
+  /// (render/RegionTable.h); null: the renderer builds them per image where they apply.
+  std::shared_ptr<const RegionTable> regions;
 };
 
 }  // namespace voxsurf

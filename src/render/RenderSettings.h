@@ -46,6 +46,10 @@ struct RenderSettings {
   /// Volume::constantBox) crosses the region's cells in one step; false: cell by cell (the
   /// reference for the bit-identity test). Only in scenes without triangles.
   bool constantBoxes = true;
+  /// With constantBoxes, a ray in a closed region of the region table (render/RegionTable.h:
+  /// 64^3 cells where no sample can be visible) leaves the cube of closed regions around it in one
+  /// step; false: through the constant boxes alone (the reference for the bit-identity test).
+  bool emptyRegions = true;
   int threads = 0;  ///< 0 = all hardware threads
   Sampling sampling = Sampling::Lattice;
   /// The work bound (render/WorkEstimate.h): a frame whose estimated volume samples exceed it

@@ -93,6 +93,10 @@ class VdbVolume : public Volume {
   /// False where that voxel lies in a leaf, or c is at the region's edge.
   bool constantBox(const CellIndex& c, bool stencils, CellIndex& first, CellIndex& end, float& value,
                    bool& hasData, VolumeAccessor* accessor) const override;
+  /// The tiles and missing nodes of the tree that hold the nodes [first, end), one probe each,
+  /// their values' range; false where a node lies in a leaf.
+  bool constantNodesRange(const CellIndex& first, const CellIndex& end, float& lo, float& hi, bool& anyData,
+                          VolumeAccessor* accessor) const override;
   /// Trilinear in the 8 voxels around the index-space point; NaN unless all have data.
   float valueAt(const Vec3& indexPoint, VolumeAccessor* accessor) const override;
   const std::string& name() const override { return m_name; }

@@ -513,6 +513,10 @@ TEST(VdbRender, ConstantBoxesWithoutABrickTableGiveTheImageOfTheCellWalk) {
     g->tree().addTile(2, Coord(256, 0, 128), 0.0f, true);    // invisible, active
     g->tree().addTile(1, Coord(64, 64, 64), 0.7f, false);    // 8^3, inactive, visible as a value
     g->tree().addTile(1, Coord(200, 40, 64), NAN, true);     // no data
+    // Two 8^3 tiles of invisible values side by side (z = 8) whose blend crosses look 3's
+    // visible bump: a region holding both cannot be closed.
+    g->tree().addTile(1, Coord(0, 128, 0), 0.1f, true);
+    g->tree().addTile(1, Coord(0, 128, 8), 0.9f, true);
     for (const VdbInactive mode : {VdbInactive::Value, VdbInactive::NoData}) {
       VdbScene s(g, mode);
       s.finish();
@@ -521,41 +525,56 @@ TEST(VdbRender, ConstantBoxesWithoutABrickTableGiveTheImageOfTheCellWalk) {
       } else {
         s.f.settings.sampling = Sampling::CellPieces;
       }
-      for (int look = 0; look < 3; ++look) {
+      for (int look = 0; look < 4; ++look) {
         TransferFunctionDesc d;
         d.points = {{0.0, {0.2f, 0.3f, 0.9f}, 0.0f},
                     {0.3, {0.9f, 0.6f, 0.2f}, 0.0f},
                     {1.0, {1.0f, 0.2f, 0.1f}, 0.7f}};
+        if (look == 3)  // a bump: 0.1 and 0.9 invisible, the values between them not
+          d.points = {{0.0, {0.2f, 0.3f, 0.9f}, 0.0f},
+                      {0.3, {0.9f, 0.6f, 0.2f}, 0.0f},
+                      {0.5, {1.0f, 0.2f, 0.1f}, 0.7f},
+                      {0.7, {0.9f, 0.6f, 0.2f}, 0.0f},
+                      {1.0, {0.9f, 0.6f, 0.2f}, 0.0f}};
         d.unitLength = 2.0;
         if (look == 2) d.isoContours = {{0.05, {1.0f, 1.0f, 1.0f}, 0.5f, 0.5}};
         s.f.scene.transferFunction = TransferFunction(d);
         s.f.scene.volumeShading.enabled = look >= 1;
         s.f.scene.lighting.lights = {{normalize(Vec3{0.3, 0.5, -1}), {1, 1, 1}}};
         s.f.settings.step = 0.4;
-        RenderSettings walk = s.f.settings;
+        RenderSettings walk = s.f.settings, tilesOnly = s.f.settings;
         walk.constantBoxes = false;
-        const RayIntegrator boxes(s.f.scene, s.f.settings), cells(s.f.scene, walk);
+        tilesOnly.emptyRegions = false;  // the constant boxes without the region table
+        const RayIntegrator boxes(s.f.scene, s.f.settings), cells(s.f.scene, walk),
+            tiles(s.f.scene, tilesOnly);
         const Transform& xf = g->transform();
         std::uniform_real_distribution<double> at(-40, far + 40);
-        std::uint64_t boxSteps = 0, cellSteps = 0, crossed = 0, samples = 0;
+        std::uint64_t boxSteps = 0, cellSteps = 0, tileSteps = 0, crossed = 0, regions = 0, samples = 0;
         for (int i = 0; i < 160; ++i) {
           Vec3d oi(at(rng), at(rng), at(rng)), ti(at(rng), at(rng), at(rng));
           if (i % 8 == 1) ti = oi + Vec3d(0, 0, i % 16 == 1 ? 1 : -1);  // along z
           if (i % 8 == 2) oi.y() = ti.y() = 128;                        // in a region face plane
           if (i % 8 == 3)
             oi = Vec3d(-400, 135.5, 140.25), ti = Vec3d(far + 9, 135.5, 140.25);  // through the 128^3 tile
+          if (i % 8 == 4)  // along z through the two 8^3 tiles, across the face between them
+            oi = Vec3d(4.5, 132.25, -400), ti = Vec3d(4.5 + 0.01 * (i % 5), 132.25, far + 9);
           const Vec3 o = toVec3(xf.indexToWorld(oi)), dir = normalize(toVec3(xf.indexToWorld(ti)) - o);
-          RayScratch a, b;
-          const RayResult ra = boxes.trace(o, dir, 0, a), rb = cells.trace(o, dir, 0, b);
-          ASSERT_EQ(ra.color.r, rb.color.r) << i;
-          ASSERT_EQ(ra.color.g, rb.color.g) << i;
-          ASSERT_EQ(ra.color.b, rb.color.b) << i;
-          ASSERT_EQ(ra.color.a, rb.color.a) << i;
-          ASSERT_EQ(ra.depth, rb.depth) << i;
-          ASSERT_EQ(a.samples, b.samples) << i;
+          RayScratch a, b, c;
+          const RayResult ra = boxes.trace(o, dir, 0, a), rb = cells.trace(o, dir, 0, b),
+                          rc = tiles.trace(o, dir, 0, c);
+          for (const auto& [r, scratch] : {std::pair{ra, &a}, std::pair{rc, &c}}) {
+            ASSERT_EQ(r.color.r, rb.color.r) << i;
+            ASSERT_EQ(r.color.g, rb.color.g) << i;
+            ASSERT_EQ(r.color.b, rb.color.b) << i;
+            ASSERT_EQ(r.color.a, rb.color.a) << i;
+            ASSERT_EQ(r.depth, rb.depth) << i;
+            ASSERT_EQ(scratch->samples, b.samples) << i;
+          }
           boxSteps += a.cellsVisited;
           cellSteps += b.cellsVisited;
-          crossed += a.constantBoxes;
+          tileSteps += c.cellsVisited;
+          crossed += c.constantBoxes;
+          regions += a.emptyRegions;
           samples += a.samples;
         }
         EXPECT_GT(samples, 1000u) << "the rays see the blobs and the tiles";
@@ -563,8 +582,18 @@ TEST(VdbRender, ConstantBoxesWithoutABrickTableGiveTheImageOfTheCellWalk) {
         // With an iso contour the boxes keep the gradient stencils inside: three cells per
         // region face are walked, not one.
         const std::uint64_t fewer = look == 2 ? (huge ? 4 : 2) : (huge ? 20 : 4);
-        EXPECT_LT(boxSteps * fewer, cellSteps)
+        EXPECT_LT(tileSteps * fewer, cellSteps)
             << "boxes crossed cell by cell: huge " << huge << ", mode " << int(mode) << ", look " << look;
+        // The region table's cubes cut the steps further where the box is huge and empty.
+        EXPECT_LE(boxSteps, tileSteps);
+        if (huge) {
+          EXPECT_GT(regions, 50u);
+          EXPECT_LT(boxSteps * 2, tileSteps) << "mode " << int(mode) << ", look " << look;
+        }
+        std::printf(
+            "[ steps    ] huge %d mode %d look %d: cells %llu, tiles %llu, regions %llu (%llu cubes)\n",
+            int(huge), int(mode), look, (unsigned long long)cellSteps, (unsigned long long)tileSteps,
+            (unsigned long long)boxSteps, (unsigned long long)regions);
       }
     }
   }

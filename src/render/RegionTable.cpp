@@ -1,0 +1,66 @@
+#include "render/RegionTable.h"
+
+#include <algorithm>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "render/ChessboardReach.h"
+#include "render/RayIntegrator.h"
+#include "render/RenderScene.h"
+
+namespace voxsurf {
+
+std::size_t RegionTable::regionsFor(const Lattice& L) {
+  std::size_t n = 1;
+  for (int a = 0; a < 3; ++a) n *= std::size_t((L.cellCount(a) + kSize - 1) / kSize);
+  return n;
+}
+
+RegionTable::RegionTable(const Volume& volume, const TransferFunction& tf, bool skipEmpty) {
+  const Lattice& L = volume.lattice();
+  for (int a = 0; a < 3; ++a) m_count[a] = (L.cellCount(a) + kSize - 1) / kSize;
+  const std::size_t n = std::size_t(m_count[0]) * std::size_t(m_count[1]) * std::size_t(m_count[2]);
+  std::vector<std::uint8_t> open(n, 1);
+  // With iso contours a sample's opacity depends on its gradient too: the region's nodes and
+  // their stencils (one node further) must hold one value, so every gradient is 0.
+  const bool iso = tf.hasIsoContours();
+  const int margin = iso ? 1 : 0;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 64), [&](const tbb::blocked_range<std::size_t>& r) {
+    const std::unique_ptr<VolumeAccessor> accessor = volume.makeAccessor();
+    for (std::size_t id = r.begin(); id != r.end(); ++id) {
+      const CellIndex region{int(id % std::size_t(m_count[0])),
+                             int((id / std::size_t(m_count[0])) % std::size_t(m_count[1])),
+                             int(id / (std::size_t(m_count[0]) * std::size_t(m_count[1])))};
+      // The region's cells [first, last) have the nodes [first, last]: their corners.
+      CellIndex first{}, end{};
+      for (int a = 0; a < 3; ++a) {
+        const std::size_t ax = std::size_t(a);
+        first[ax] = region[ax] * kSize - margin;
+        end[ax] = std::min((region[ax] + 1) * kSize, L.cellCount(a)) + 1 + margin;
+      }
+      float lo = 0, hi = 0;
+      bool anyData = false;
+      if (!volume.constantNodesRange(first, end, lo, hi, anyData, accessor.get())) continue;
+      const bool invisible = !anyData || (skipEmpty && (!iso || lo == hi) && !tf.mayBeVisible(lo, hi, 0.0f));
+      if (invisible) open[id] = 0;
+    }
+  });
+  m_closed = std::size_t(std::count(open.begin(), open.end(), std::uint8_t(0)));
+  m_reach = chessboardReach(m_count, open, kMaxReach);
+  for (std::size_t id = 0; id < n; ++id)
+    if (open[id]) m_reach[id] = kOpen;
+}
+
+std::shared_ptr<const RegionTable> makeRegionTable(const RenderScene& scene, const RenderSettings& settings) {
+  if (!scene.volume || !scene.transferFunction.anyOpacity() || !settings.constantBoxes ||
+      !settings.emptyRegions || !scene.surfaces || !scene.surfaces->triangles().empty() ||
+      makesBrickTable(scene, settings) ||
+      RegionTable::regionsFor(scene.volume->lattice()) > RegionTable::kMaxRegions)
+    return nullptr;
+  auto table = std::make_shared<RegionTable>(*scene.volume, scene.transferFunction, settings.skipEmpty);
+  if (table->closedCount() == 0) return nullptr;
+  return table;
+}
+
+}  // namespace voxsurf

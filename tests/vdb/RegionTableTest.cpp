@@ -1,0 +1,137 @@
+// RegionTable (render/RegionTable.h) against brute force: a closed region's nodes, read voxel by
+// voxel, hold no visible value range; regions that must close do, and those next to data or
+// between two invisible values with a visible one between them stay open; the reach is the
+// chessboard distance to the nearest open region less one.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <cstdlib>
+
+#include "VdbFixtures.h"
+#include "render/RegionTable.h"
+
+namespace voxsurf::test {
+namespace {
+
+// Opacity only in a bump over [0.3, 0.7]: 0.1 and 0.9 are invisible, values between them are not.
+TransferFunction bumpTransfer(bool iso) {
+  TransferFunctionDesc d;
+  d.points = {{0.0, {1, 1, 1}, 0.0f},
+              {0.3, {1, 1, 1}, 0.0f},
+              {0.5, {1, 1, 1}, 0.6f},
+              {0.7, {1, 1, 1}, 0.0f},
+              {1.0, {1, 1, 1}, 0.0f}};
+  if (iso) d.isoContours = {{0.95, {1.0f, 1.0f, 1.0f}, 0.5f, 0.5}};
+  return TransferFunction(d);
+}
+
+// Lattice nodes 0..259 (an active voxel at each corner of the box), 5^3 regions.
+FloatGrid::Ptr regionGrid() {
+  FloatGrid::Ptr g = FloatGrid::create(0.0f);
+  g->setTransform(axisAlignedTransform(0.25, Vec3d(-3e3, 50, 7)));
+  auto acc = g->getAccessor();
+  acc.setValueOn(Coord(0, 0, 0), 0.5f);
+  acc.setValueOn(Coord(259, 259, 259), 0.5f);
+  g->tree().addTile(2, Coord(128, 0, 0), 0.1f, true);       // 128^3, invisible
+  g->tree().addTile(2, Coord(128, 128, 0), 0.9f, true);     // 128^3 beside it in y, invisible too
+  g->tree().addTile(1, Coord(16, 200, 16), NAN, true);      // 8^3, no data
+  g->tree().addTile(1, Coord(40, 200, 40), 0.5f, false);    // 8^3, inactive, visible as a value
+  g->tree().addTile(1, Coord(200, 200, 200), 0.95f, true);  // 8^3, invisible, on the iso contour
+  return g;
+}
+
+// The range of the data values of nodes [first, end) (VdbVolume's rule for data), voxel by voxel.
+void bruteRange(const VdbVolume& v, const CellIndex& first, const CellIndex& end, float& lo, float& hi,
+                bool& any) {
+  auto acc = v.grid().getConstAccessor();
+  lo = INFINITY, hi = -INFINITY, any = false;
+  for (int z = first[2]; z < end[2]; ++z)
+    for (int y = first[1]; y < end[1]; ++y)
+      for (int x = first[0]; x < end[0]; ++x) {
+        float f = 0;
+        const bool on = acc.probeValue(v.origin() + Coord(x, y, z), f);
+        if (!((on || v.inactive() == VdbInactive::Value) && std::isfinite(f))) continue;
+        any = true;
+        lo = std::min(lo, f);
+        hi = std::max(hi, f);
+      }
+}
+
+TEST(RegionTable, ClosedRegionsHoldNoVisibleValueAndTheReachIsTheChessboardDistance) {
+  const FloatGrid::Ptr g = regionGrid();
+  for (const VdbInactive mode : {VdbInactive::Value, VdbInactive::NoData})
+    for (const bool iso : {false, true}) {
+      const VdbVolume v(g, "", mode);
+      ASSERT_EQ(v.lattice().cellCount(0), 259);
+      const TransferFunction tf = bumpTransfer(iso);
+      const RegionTable t(v, tf, true);
+      ASSERT_EQ(t.count(0), 5);
+      const int K = RegionTable::kSize, m = iso ? 1 : 0;
+      int closed = 0;
+      for (int z = 0; z < 5; ++z)
+        for (int y = 0; y < 5; ++y)
+          for (int x = 0; x < 5; ++x) {
+            const std::size_t id = t.id({x, y, z});
+            if (!t.closed(id)) continue;
+            ++closed;
+            const CellIndex first{x * K - m, y * K - m, z * K - m};
+            const CellIndex end{std::min((x + 1) * K, 259) + 1 + m, std::min((y + 1) * K, 259) + 1 + m,
+                                std::min((z + 1) * K, 259) + 1 + m};
+            float lo, hi;
+            bool any;
+            bruteRange(v, first, end, lo, hi, any);
+            if (any) {
+              EXPECT_FALSE(tf.mayBeVisible(lo, hi, 0.0f)) << x << " " << y << " " << z;
+              if (iso) {
+                EXPECT_EQ(lo, hi) << "one value, so every gradient is 0";
+              }
+            }
+          }
+      // Must close: in the background far from every tile and voxel, and in the 0.1 tile and
+      // the background beyond it (nodes x 128..192, y 0..64, z 64..128: values 0.1 and 0, both
+      // below the bump; with the iso contour two values, so open).
+      EXPECT_TRUE(t.closed(t.id({1, 1, 3})));
+      EXPECT_EQ(t.closed(t.id({2, 0, 1})), !iso || mode == VdbInactive::NoData);
+      // Must stay open: the data voxels' corners, the face between the 0.1 and 0.9 tiles (y = 128,
+      // whose cells blend them through the visible bump), the visible inactive tile when inactive
+      // voxels hold values, and with the iso contour the tile on it.
+      EXPECT_FALSE(t.closed(t.id({0, 0, 0})));
+      EXPECT_FALSE(t.closed(t.id({4, 4, 4})));
+      EXPECT_FALSE(t.closed(t.id({2, 1, 0})));  // cells 128..191 x 64..127: nodes up to 128
+      EXPECT_EQ(t.closed(t.id({0, 3, 0})), mode == VdbInactive::NoData);
+      if (iso) {
+        EXPECT_FALSE(t.closed(t.id({3, 3, 3})));
+      }
+      EXPECT_EQ(std::size_t(closed), t.closedCount());
+      EXPECT_GT(closed, 40);
+      // The reach, by brute force from the closed flags.
+      for (int z = 0; z < 5; ++z)
+        for (int y = 0; y < 5; ++y)
+          for (int x = 0; x < 5; ++x) {
+            const std::size_t id = t.id({x, y, z});
+            if (!t.closed(id)) continue;
+            int nearest = INT_MAX;
+            for (int qz = 0; qz < 5; ++qz)
+              for (int qy = 0; qy < 5; ++qy)
+                for (int qx = 0; qx < 5; ++qx)
+                  if (!t.closed(t.id({qx, qy, qz})))
+                    nearest =
+                        std::min(nearest, std::max({std::abs(qx - x), std::abs(qy - y), std::abs(qz - z)}));
+            EXPECT_EQ(t.reach(id), std::min(nearest - 1, RegionTable::kMaxReach))
+                << x << " " << y << " " << z;
+          }
+      // Without empty-space skipping only regions without data close: none where the background
+      // holds a value, the background's where it is no data.
+      const std::size_t noData = RegionTable(v, tf, false).closedCount();
+      if (mode == VdbInactive::Value) {
+        EXPECT_EQ(noData, 0u);
+      } else {
+        EXPECT_GT(noData, 40u);
+      }
+    }
+}
+
+}  // namespace
+}  // namespace voxsurf::test
