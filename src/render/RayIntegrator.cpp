@@ -118,7 +118,8 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
   for (const auto& o : scene.surfaces->objects()) m_anySolid = m_anySolid || o.solid;
   m_constantBoxes = settings.constantBoxes && !m_bricks && scene.volume && m_volumeVisible &&
                     scene.surfaces->triangles().empty();
-  if (m_constantBoxes && settings.emptyRegions)
+  // The region table also where triangles are (its regions hold none of them).
+  if (settings.constantBoxes && settings.emptyRegions && !m_bricks && scene.volume && m_volumeVisible)
     m_regions = scene.regions ? scene.regions : makeRegionTable(scene, settings);
   m_solidBounds = scene.surfaces->solidBounds();
   if (!m_solidBounds.empty()) {
@@ -527,8 +528,10 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
       // every cell would be skipped below: the region's cells are crossed in one step, which a
       // huge sparse box without a brick table needs (two blobs 3000 voxels apart took 143 s at
       // 640x480, cell by cell).
-      // First the cube of closed regions around it (RegionTable), which reaches further.
-      if (m_regions && inVolume && crossRegions(s, vc, span.t1, walker)) {
+      // First the cube of closed regions around it (RegionTable), which reaches further: no
+      // triangle lies in it, and with no hit pending none is taken on the way (as an empty
+      // brick run is crossed).
+      if (m_regions && inVolume && scratch.history.pending() == 0 && crossRegions(s, vc, span.t1, walker)) {
         ++scratch.emptyRegions;
         continue;
       }

@@ -217,7 +217,7 @@ class RayIntegrator {
   /// Without a brick table, no triangles and settings.constantBoxes: the walk crosses the
   /// volume's invisible constant boxes (Volume::constantBox) in one step.
   bool m_constantBoxes = false;
-  /// With m_constantBoxes: the closed regions, crossed a cube at a time (crossRegions); may be null.
+  /// Without a brick table: the closed regions, crossed a cube at a time (crossRegions); may be null.
   std::shared_ptr<const RegionTable> m_regions;
   std::vector<double> m_invWidth[3];  ///< per axis and cell: 1 / width (volume space)
   /// Per axis, the index lattice's coordinate of the faces between bricks: face j is node

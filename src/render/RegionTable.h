@@ -5,10 +5,11 @@
 // huge sparse box crosses its empty space a cube at a time, as OpenVDB's HDDA crosses empty
 // internal nodes, not cell by cell or one tile at a time.
 //
-// A region is closed when the volume knows every node of its cells (and, with iso contours,
-// every node of their gradient stencils) without reading voxels (Volume::constantNodesRange:
-// OpenVDB tiles and missing nodes) and the range of those values cannot be visible under the
-// transfer function (no data at all counts as invisible). Trilinear samples lie within their
+// A region is closed when no triangle of the voxel-polygon index overlaps it, and the volume
+// knows every node of its cells (and, with iso contours, every node of their gradient stencils)
+// without reading voxels (Volume::constantNodesRange: OpenVDB tiles and missing nodes) and the
+// range of those values cannot be visible under the transfer function (no data at all counts
+// as invisible). Trilinear samples lie within their
 // cell's corner values, so every sample in a closed region adds nothing, and the cell walk would
 // skip each of its cells: crossing them in one step gives the same image and sample counts
 // (RayIntegrator::crossRegions). With iso contours a region must hold one value, so that its
@@ -20,6 +21,8 @@
 
 #include "field/Volume.h"
 #include "shading/TransferFunction.h"
+#include "surface/IndexGrid.h"
+#include "surface/SurfaceIndex.h"
 
 namespace voxsurf {
 
@@ -33,8 +36,10 @@ class RegionTable {
   static std::size_t regionsFor(const Lattice& lattice);
 
   /// `skipEmpty` false: only regions without data are closed (the walk samples every cell with
-  /// data, visible or not).
-  RegionTable(const Volume& volume, const TransferFunction& tf, bool skipEmpty);
+  /// data, visible or not). `grid` and `index`: the scene's voxel-polygon index; a region that
+  /// holds one of its occupied cells stays open.
+  RegionTable(const Volume& volume, const TransferFunction& tf, bool skipEmpty, const IndexGrid& grid,
+              const SurfaceIndex& index);
 
   static CellIndex regionOf(const CellIndex& volumeCell) {
     return {volumeCell[0] / kSize, volumeCell[1] / kSize, volumeCell[2] / kSize};

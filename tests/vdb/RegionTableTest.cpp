@@ -1,7 +1,7 @@
 // RegionTable (render/RegionTable.h) against brute force: a closed region's nodes, read voxel by
 // voxel, hold no visible value range; regions that must close do, and those next to data or
 // between two invisible values with a visible one between them stay open; the reach is the
-// chessboard distance to the nearest open region less one.
+// chessboard distance to the nearest open region less one; a region a triangle overlaps stays open.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -63,10 +63,14 @@ TEST(RegionTable, ClosedRegionsHoldNoVisibleValueAndTheReachIsTheChessboardDista
   const FloatGrid::Ptr g = regionGrid();
   for (const VdbInactive mode : {VdbInactive::Value, VdbInactive::NoData})
     for (const bool iso : {false, true}) {
-      const VdbVolume v(g, "", mode);
+      VdbScene scene(g, mode);
+      scene.finish();
+      const VdbVolume& v = *scene.volume;
+      const IndexGrid& grid = scene.f.accel.grid;
+      const SurfaceIndex& index = scene.f.accel.index;
       ASSERT_EQ(v.lattice().cellCount(0), 259);
       const TransferFunction tf = bumpTransfer(iso);
-      const RegionTable t(v, tf, true);
+      const RegionTable t(v, tf, true, grid, index);
       ASSERT_EQ(t.count(0), 5);
       const int K = RegionTable::kSize, m = iso ? 1 : 0;
       int closed = 0;
@@ -124,12 +128,24 @@ TEST(RegionTable, ClosedRegionsHoldNoVisibleValueAndTheReachIsTheChessboardDista
           }
       // Without empty-space skipping only regions without data close: none where the background
       // holds a value, the background's where it is no data.
-      const std::size_t noData = RegionTable(v, tf, false).closedCount();
+      const std::size_t noData = RegionTable(v, tf, false, grid, index).closedCount();
       if (mode == VdbInactive::Value) {
         EXPECT_EQ(noData, 0u);
       } else {
         EXPECT_GT(noData, 40u);
       }
+
+      // A small box mesh in region (1, 1, 3), index 80..90 x 80..90 x 200..210: that region
+      // opens, and only that one.
+      VdbScene withMesh(g, mode);
+      const Transform& xf = g->transform();
+      withMesh.addMesh(
+          boxMesh(toVec3(xf.indexToWorld(Vec3d(80, 80, 200))), toVec3(xf.indexToWorld(Vec3d(90, 90, 210)))),
+          flatMaterial({1, 0, 0}), true, "box");
+      withMesh.finish();
+      const RegionTable meshed(*withMesh.volume, tf, true, withMesh.f.accel.grid, withMesh.f.accel.index);
+      EXPECT_FALSE(meshed.closed(meshed.id({1, 1, 3})));
+      EXPECT_EQ(meshed.closedCount() + 1, t.closedCount());
     }
 }
 

@@ -599,6 +599,79 @@ TEST(VdbRender, ConstantBoxesWithoutABrickTableGiveTheImageOfTheCellWalk) {
   }
 }
 
+// The region table where triangles are: a huge sparse box (no brick table, so no constant
+// boxes either: the walk tests the triangles of every cell it enters) with a translucent solid
+// box around one blob and a translucent sheet in the empty middle. Crossing the closed regions,
+// which hold no triangle, a cube at a time gives the walk's pixels, sample counts and triangle
+// tests, from outside the box, from inside it and from inside the solid.
+TEST(VdbRender, RegionsBesideTrianglesGiveTheImageOfTheCellWalk) {
+  std::mt19937 rng(43);
+  std::uniform_real_distribution<float> val(0, 1);
+  FloatGrid::Ptr g = FloatGrid::create(0.0f);
+  g->setTransform(axisAlignedTransform(0.5, Vec3d(-2e4, 1e3, 5e4)));
+  auto acc = g->getAccessor();
+  const int far = 2100;
+  for (const Coord c0 : {Coord(0, 0, 0), Coord(far, far, far), Coord(far, 40, 900)})
+    for (int n = 0; n < 600; ++n)
+      acc.setValueOn(c0 + Coord(int(val(rng) * 14), int(val(rng) * 14), int(val(rng) * 14)), val(rng));
+  g->tree().addTile(2, Coord(1024, 1024, 1024), 0.6f, true);  // 128^3, visible
+  VdbScene s(g);
+  const Transform& xf = g->transform();
+  const auto world = [&](double x, double y, double z) { return toVec3(xf.indexToWorld(Vec3d(x, y, z))); };
+  s.addMesh(boxMesh(world(-5, -5, -5), world(20, 20, 20)), flatMaterial({1, 0, 0}, true, 0.6f), true, "box");
+  TriangleMesh sheet;
+  sheet.positions = {world(900, 800, 1000), world(1150, 800, 1000), world(1150, 1000, 1040),
+                     world(900, 1000, 1040)};
+  sheet.triangles = {{0, 1, 2}, {0, 2, 3}};
+  setFlatNormals(sheet);
+  s.addMesh(sheet, flatMaterial({0, 1, 0}, true, 0.5f), false, "sheet");
+  s.finish();
+  ASSERT_GT(BrickTable::bricksFor(s.volume->lattice()), BrickTable::kMaxBricks);
+  for (const bool shaded : {false, true}) {
+    TransferFunctionDesc d;
+    d.points = {
+        {0.0, {0.2f, 0.3f, 0.9f}, 0.0f}, {0.3, {0.9f, 0.6f, 0.2f}, 0.0f}, {1.0, {1.0f, 0.2f, 0.1f}, 0.7f}};
+    d.unitLength = 2.0;
+    s.f.scene.transferFunction = TransferFunction(d);
+    s.f.scene.volumeShading.enabled = shaded;
+    s.f.scene.lighting.lights = {{normalize(Vec3{0.3, 0.5, -1}), {1, 1, 1}}};
+    s.f.settings.step = 0.4;
+    RenderSettings walk = s.f.settings;
+    walk.emptyRegions = false;
+    const RayIntegrator regions(s.f.scene, s.f.settings), cells(s.f.scene, walk);
+    std::uniform_real_distribution<double> at(-40, far + 40);
+    std::uint64_t regionSteps = 0, cellSteps = 0, cubes = 0, samples = 0, tests = 0;
+    for (int i = 0; i < 160; ++i) {
+      Vec3d oi(at(rng), at(rng), at(rng)), ti(at(rng), at(rng), at(rng));
+      if (i % 8 == 1) oi = Vec3d(7.5, 7.5, 7.5);                  // inside the solid box, by the blob
+      if (i % 8 == 2) ti = Vec3d(5 + i % 7, 6, 4 + i % 5);        // at the blob in the box
+      if (i % 8 == 3) ti = Vec3d(950 + 20 * (i % 9), 900, 1040);  // through the sheet
+      if (i % 8 == 4) oi = Vec3d(1100, 1100, -300), ti = Vec3d(1100, 1100, far + 50);  // along z
+      const Vec3 o = toVec3(xf.indexToWorld(oi)), dir = normalize(toVec3(xf.indexToWorld(ti)) - o);
+      RayScratch a, b;
+      const RayResult ra = regions.trace(o, dir, 0, a), rb = cells.trace(o, dir, 0, b);
+      ASSERT_EQ(ra.color.r, rb.color.r) << i;
+      ASSERT_EQ(ra.color.g, rb.color.g) << i;
+      ASSERT_EQ(ra.color.b, rb.color.b) << i;
+      ASSERT_EQ(ra.color.a, rb.color.a) << i;
+      ASSERT_EQ(ra.depth, rb.depth) << i;
+      ASSERT_EQ(a.samples, b.samples) << i;
+      ASSERT_EQ(a.triangleTests, b.triangleTests) << i;
+      regionSteps += a.cellsVisited;
+      cellSteps += b.cellsVisited;
+      cubes += a.emptyRegions;
+      samples += a.samples;
+      tests += a.triangleTests;
+    }
+    EXPECT_GT(samples, 1000u) << "the rays see the blobs and the tile";
+    EXPECT_GT(tests, 100u) << "and the box and the sheet";
+    EXPECT_GT(cubes, 100u);
+    EXPECT_LT(regionSteps * 10, cellSteps);
+    std::printf("[ steps    ] shaded %d: cells %llu, regions %llu (%llu cubes)\n", int(shaded),
+                (unsigned long long)cellSteps, (unsigned long long)regionSteps, (unsigned long long)cubes);
+  }
+}
+
 TEST(VdbRender, EmptyVolumeRendersNothing) {
   VdbScene s(FloatGrid::create(0.0f));
   blueRamp(s.f);
