@@ -85,7 +85,41 @@ struct CellMargins {
   }
 };
 
+/// The x range of the part of triangle `t` inside the slab y in [ylo, yhi], z in [zlo, zhi]
+/// (Sutherland-Hodgman against the four planes); false when that part is empty.
+bool slabXRange(const SurfaceTriangle& t, double ylo, double yhi, double zlo, double zhi, double& xa,
+                double& xb) {
+  Vec3 poly[8] = {t.v0, t.v1, t.v2}, next[8];
+  int n = 3;
+  const auto clip = [&](std::size_t axis, double bound, bool keepAbove) {
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+      const Vec3& a = poly[i];
+      const Vec3& b = poly[(i + 1) % n];
+      const double da = keepAbove ? a[axis] - bound : bound - a[axis];
+      const double db = keepAbove ? b[axis] - bound : bound - b[axis];
+      if (da >= 0) next[m++] = a;
+      if ((da >= 0) != (db >= 0)) next[m++] = a + (b - a) * (da / (da - db));
+    }
+    n = m;
+    for (int i = 0; i < n; ++i) poly[i] = next[i];
+  };
+  clip(1, ylo, true);
+  if (n > 0) clip(1, yhi, false);
+  if (n > 0) clip(2, zlo, true);
+  if (n > 0) clip(2, zhi, false);
+  if (n == 0) return false;
+  xa = xb = poly[0].x;
+  for (int i = 1; i < n; ++i) xa = std::min(xa, poly[i].x), xb = std::max(xb, poly[i].x);
+  return true;
+}
+
 /// Calls emit(cellId) for every cell the builder lists triangle `t` in, by ascending cell id.
+/// Exact: each candidate cell is tested with triangleOverlapsBox. A triangle wider than a few
+/// cells along x takes, per row of cells (j, k), only the x range of its part in the row's slab
+/// grown by the largest margin of the row's cells and a rounding allowance: a superset of the
+/// cells the test passes, so the same cells as the whole bounding box, in O(rows + cells met)
+/// rather than O(bounding box) (a tilted sheet across a 3078^3 lattice: 43 s before).
 template <typename Emit>
 void forEachCandidateCell(const Lattice& L, const CellMargins& cm, const SurfaceTriangle& t,
                           IndexBuilder builder, Emit&& emit) {
@@ -102,6 +136,22 @@ void forEachCandidateCell(const Lattice& L, const CellMargins& cm, const Surface
   const double* cy = L.coords(1).data();
   const double* cz = L.coords(2).data();
   const std::size_t nx = std::size_t(L.cellCount(0)), ny = std::size_t(L.cellCount(1));
+  // Rows clipped to the triangle's part in them: for triangles wider than kWide cells along x.
+  constexpr int kWide = 8;
+  const bool clipRows = builder == IndexBuilder::Exact && r[0][1] - r[0][0] >= kWide;
+  double extX = 0, absX = 0, allowance = 0;
+  if (clipRows) {
+    for (int i = r[0][0]; i <= r[0][1]; ++i) {
+      extX = std::max(extX, cm.extent[0][std::size_t(i)]);
+      absX = std::max(absX, cm.absMax[0][std::size_t(i)]);
+    }
+    // Rounding in the clip: a few ulps of the coordinates and of the triangle's extent, far
+    // above them (the margins of relativeMargin are 1e-9 relative).
+    const Vec3 e = hi - lo;
+    allowance = 1e-12 * std::max({e.x, e.y, e.z}) +
+                1e-14 * std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x),
+                                  std::abs(hi.y), std::abs(hi.z)});
+  }
   for (int k = r[2][0]; k <= r[2][1]; ++k)
     for (int j = r[1][0]; j <= r[1][1]; ++j) {
       const std::size_t row = nx * (std::size_t(j) + ny * std::size_t(k));
@@ -111,7 +161,17 @@ void forEachCandidateCell(const Lattice& L, const CellMargins& cm, const Surface
       }
       const double extJK = std::max(cm.extent[1][std::size_t(j)], cm.extent[2][std::size_t(k)]);
       const double absJK = std::max(cm.absMax[1][std::size_t(j)], cm.absMax[2][std::size_t(k)]);
-      for (int i = r[0][0]; i <= r[0][1]; ++i) {
+      int i0 = r[0][0], i1 = r[0][1];
+      if (clipRows) {
+        // The largest box margin of the row's cells (each cell's bm below is at most this).
+        const double g = 1e-9 * std::max(extX, extJK) + 4e-16 * std::max(absX, absJK) + allowance;
+        double xa = 0, xb = 0;
+        if (!slabXRange(t, cy[j] - g, cy[j + 1] + g, cz[k] - g, cz[k + 1] + g, xa, xb)) continue;
+        const auto [l, h] = cm.axis[0].cellRange(xa - g, xb + g);
+        i0 = std::max(i0, l);
+        i1 = std::min(i1, h);
+      }
+      for (int i = i0; i <= i1; ++i) {
         // relativeMargin(cell lo, cell hi), from the tables.
         const double bm = 1e-9 * std::max(cm.extent[0][std::size_t(i)], extJK) +
                           4e-16 * std::max(cm.absMax[0][std::size_t(i)], absJK);

@@ -622,5 +622,70 @@ TEST(SurfaceIndex, BuildEqualsThePlainReferenceBuilderOnAManyKeyNonUniformCase) 
   }
 }
 
+// Triangles many cells wide take per row of cells only the x range of their part in it
+// (forEachCandidateCell): the same lists as the plain builder's scan of the whole bounding box.
+// Large tilted triangles across the lattice, slivers, triangles in node planes and along cell
+// edges, some reaching outside the lattice, on a non-uniform lattice far from the origin and on
+// a uniform one.
+TEST(SurfaceIndex, WideTrianglesListTheCellsOfTheirWholeBoundingBoxScan) {
+  const auto sinhAxis = [](int cells, double len, double strength, double offset) {
+    std::vector<double> c;
+    for (int i = 0; i <= cells; ++i) {
+      const double s = 2.0 * i / cells - 1.0;
+      c.push_back(offset + 0.5 * len * (1.0 + std::sinh(strength * s) / std::sinh(strength)));
+    }
+    return c;
+  };
+  const Lattice lattices[] = {
+      Lattice(sinhAxis(60, 3.0, 2.5, 1e5), sinhAxis(48, 2.0, 1.5, -2e3), sinhAxis(56, 4.0, 3.0, 0.0)),
+      Lattice(uniformAxis(64, 0, 64), uniformAxis(64, 0, 64), uniformAxis(64, 0, 64))};
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(-0.1, 1.1);  // a little outside the lattice too
+  for (const Lattice& L : lattices) {
+    const Box3 b = L.bounds();
+    const auto at = [&](double x, double y, double z) {
+      return Vec3{b.lo.x + (b.hi.x - b.lo.x) * x, b.lo.y + (b.hi.y - b.lo.y) * y,
+                  b.lo.z + (b.hi.z - b.lo.z) * z};
+    };
+    std::vector<Tri> tris;
+    std::uniform_int_distribution<int> node(0, 40);
+    while (tris.size() < 400) {
+      Tri t{at(u(rng), u(rng), u(rng)), at(u(rng), u(rng), u(rng)), at(u(rng), u(rng), u(rng))};
+      const int kind = int(tris.size() % 6);
+      if (kind == 1) t[2] = t[0] + (t[1] - t[0]) * 0.5 + Vec3{1e-7, -2e-7, 3e-7};  // a sliver
+      if (kind == 2) {  // every corner on one node plane
+        const std::size_t a = tris.size() % 3;
+        const double plane = L.coord(int(a), node(rng));
+        for (auto& v : t) v[a] = plane;
+      }
+      if (kind == 4) {  // a node plane of y or z missed by 1e-11, inside the cells' margins
+        const std::size_t a = 1 + tris.size() % 2;
+        const double plane = L.coord(int(a), node(rng)) + (tris.size() % 4 < 2 ? 1e-11 : -1e-11);
+        for (auto& v : t) v[a] = plane;
+      }
+      if (kind == 3) {  // along a cell edge line: two coordinates on node planes, one spread
+        const double y = L.coord(1, node(rng)), z = L.coord(2, node(rng));
+        t = {Vec3{at(0.05, 0, 0).x, y, z}, Vec3{at(0.95, 0, 0).x, y, z},
+             Vec3{at(0.5, 0, 0).x, y + 0.3, z + 0.2}};
+      }
+      if (length(cross(t[1] - t[0], t[2] - t[0])) < 1e-12) continue;
+      tris.push_back(t);
+    }
+    const SurfaceSet set = makeSet(tris);
+    const IndexGrid g = gridOf(L);
+    const auto expected = referenceLists(set, L, true);
+    const SurfaceIndex index = SurfaceIndex::build(set, g, IndexBuilder::Exact);
+    std::size_t entries = 0;
+    for (std::size_t cell = 0; cell < expected.size(); ++cell) {
+      const auto got = index.trianglesIn(cell);
+      ASSERT_TRUE(std::equal(got.begin(), got.end(), expected[cell].begin(), expected[cell].end()))
+          << "cell " << cell;
+      entries += got.size();
+    }
+    EXPECT_EQ(entries, index.stats().entries);
+    EXPECT_GT(entries, 200000u) << "wide triangles meet many cells";
+  }
+}
+
 }  // namespace
 }  // namespace voxsurf
