@@ -524,17 +524,17 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
     CellIndex vc{};
     const bool inVolume = sampleVolume && grid.toVolumeCell(span.cell, vc);
     if (!lattice) {
-      // In an invisible region of one value (a tile of a sparse volume, or no node at all),
-      // every cell would be skipped below: the region's cells are crossed in one step, which a
-      // huge sparse box without a brick table needs (two blobs 3000 voxels apart took 143 s at
-      // 640x480, cell by cell).
-      // First the cube of closed regions around it (RegionTable), which reaches further: no
-      // triangle lies in it, and with no hit pending none is taken on the way (as an empty
-      // brick run is crossed).
+      // In a closed region (RegionTable), the cube of closed regions around it is crossed in
+      // one step: no triangle lies in it, and with no hit pending none is taken on the way (as
+      // an empty brick run is crossed).
       if (m_regions && inVolume && scratch.history.pending() == 0 && crossRegions(s, vc, span.t1, walker)) {
         ++scratch.emptyRegions;
         continue;
       }
+      // In an invisible region of one value (a tile of a sparse volume, or no node at all),
+      // every cell would be skipped below: the region's cells are crossed in one step, which a
+      // huge sparse box without a brick table needs (two blobs 3000 voxels apart took 143 s at
+      // 640x480, cell by cell).
       if (m_constantBoxes && inVolume && crossConstantBox(s, vc, span.t1, walker)) {
         ++scratch.constantBoxes;
         continue;

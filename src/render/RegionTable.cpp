@@ -49,7 +49,8 @@ RegionTable::RegionTable(const Volume& volume, const TransferFunction& tf, bool 
       const CellIndex region{int(id % std::size_t(m_count[0])),
                              int((id / std::size_t(m_count[0])) % std::size_t(m_count[1])),
                              int(id / (std::size_t(m_count[0]) * std::size_t(m_count[1])))};
-      // The region's cells [first, last) have the nodes [first, last]: their corners.
+      // The region's cells [c0, c1) have the corners [c0, c1]: the nodes [first, end), with the
+      // stencils' margin.
       CellIndex first{}, end{};
       for (int a = 0; a < 3; ++a) {
         const std::size_t ax = std::size_t(a);
