@@ -64,7 +64,8 @@ void write(const fs::path& dir, const std::string& name, openvdb::FloatGrid::Ptr
       "-lookat %s -up 0,1,0 -absorb 0.1,0.1,0.1 -scatter 1.5,1.5,1.5\n",
       dir.string().c_str(), name.c_str(), width, height, VdbRenderCamera::arg(cam.translate).c_str(),
       VdbRenderCamera::arg(cam.lookAt).c_str());
-  std::printf("  voxsurf render %s/%s.shaded.yaml --no-write --threads 2\n", dir.string().c_str(), name.c_str());
+  std::printf("  voxsurf render %s/%s.shaded.yaml --no-write --threads 2\n", dir.string().c_str(),
+              name.c_str());
 }
 
 }  // namespace
@@ -73,9 +74,10 @@ int main(int argc, char** argv) {
   int width = 640, height = 480;
   char tail = 0;
   if (argc < 2 || argc > 3 ||
-      (argc == 3 && (std::sscanf(argv[2], "%dx%d%c", &width, &height, &tail) != 2 || width < 1 || height < 1 ||
-                     width > 16384 || height > 16384))) {
-    std::fprintf(stderr, "usage: voxsurf_generate_tile_fogs DIR [WxH]   (WxH: the image size, default 640x480)\n");
+      (argc == 3 && (std::sscanf(argv[2], "%dx%d%c", &width, &height, &tail) != 2 || width < 1 ||
+                     height < 1 || width > 16384 || height > 16384))) {
+    std::fprintf(stderr,
+                 "usage: voxsurf_generate_tile_fogs DIR [WxH]   (WxH: the image size, default 640x480)\n");
     return 2;
   }
   try {
@@ -83,7 +85,8 @@ int main(int argc, char** argv) {
     const fs::path dir = argv[1];
     fs::create_directories(dir);
     const openvdb::Vec3f c(10.3f, -4.1f, 7.7f);
-    write(dir, "ball", fogBall(75.0f, c, 0.5f, 0.5f), 0.5, openvdb::Vec3d(10.3, -4.1, 7.7), 450.0, width, height);
+    write(dir, "ball", fogBall(75.0f, c, 0.5f, 0.5f), 0.5, openvdb::Vec3d(10.3, -4.1, 7.7), 450.0, width,
+          height);
     auto twin = fogBall(40.0f, openvdb::Vec3f(0, 0, 0), 1.0f, 0.3f);
     openvdb::tools::compMax(*twin, *fogBall(40.0f, openvdb::Vec3f(3000, 3000, 3000), 1.0f, 0.3f));
     write(dir, "twin", twin, 1.0, openvdb::Vec3d(1500, 1500, 1500), 6000.0, width, height);

@@ -573,16 +573,18 @@ std::vector<std::vector<std::uint32_t>> referenceLists(const SurfaceSet& set, co
 // Sinh-stretched axes (non-uniform, so the guessed searches walk and fall back), 40 x 36 x 44
 // cells (two radix passes), 150 000 triangles snapped in part to the nodes (triangles on cell
 // faces), far from the origin: well over one radix run of keys.
+// `cells` cells over [offset, offset + len], crowded towards the middle by sinh (`strength`).
+std::vector<double> sinhAxis(int cells, double len, double strength, double offset) {
+  std::vector<double> c;
+  for (int i = 0; i <= cells; ++i) {
+    const double s = 2.0 * i / cells - 1.0;
+    c.push_back(offset + 0.5 * len * (1.0 + std::sinh(strength * s) / std::sinh(strength)));
+  }
+  return c;
+}
+
 TEST(SurfaceIndex, BuildEqualsThePlainReferenceBuilderOnAManyKeyNonUniformCase) {
-  const auto axis = [](int cells, double len, double strength, double offset) {
-    std::vector<double> c;
-    for (int i = 0; i <= cells; ++i) {
-      const double s = 2.0 * i / cells - 1.0;
-      c.push_back(offset + 0.5 * len * (1.0 + std::sinh(strength * s) / std::sinh(strength)));
-    }
-    return c;
-  };
-  const Lattice L(axis(40, 3.0, 2.5, 1e5), axis(36, 2.0, 1.5, -2e3), axis(44, 4.0, 3.0, 0.0));
+  const Lattice L(sinhAxis(40, 3.0, 2.5, 1e5), sinhAxis(36, 2.0, 1.5, -2e3), sinhAxis(44, 4.0, 3.0, 0.0));
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(0, 1);
   std::uniform_int_distribution<int> node(0, 36);
@@ -628,14 +630,6 @@ TEST(SurfaceIndex, BuildEqualsThePlainReferenceBuilderOnAManyKeyNonUniformCase) 
 // edges, some reaching outside the lattice, on a non-uniform lattice far from the origin and on
 // a uniform one.
 TEST(SurfaceIndex, WideTrianglesListTheCellsOfTheirWholeBoundingBoxScan) {
-  const auto sinhAxis = [](int cells, double len, double strength, double offset) {
-    std::vector<double> c;
-    for (int i = 0; i <= cells; ++i) {
-      const double s = 2.0 * i / cells - 1.0;
-      c.push_back(offset + 0.5 * len * (1.0 + std::sinh(strength * s) / std::sinh(strength)));
-    }
-    return c;
-  };
   const Lattice lattices[] = {
       Lattice(sinhAxis(60, 3.0, 2.5, 1e5), sinhAxis(48, 2.0, 1.5, -2e3), sinhAxis(56, 4.0, 3.0, 0.0)),
       Lattice(uniformAxis(64, 0, 64), uniformAxis(64, 0, 64), uniformAxis(64, 0, 64))};

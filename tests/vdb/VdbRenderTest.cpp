@@ -491,6 +491,17 @@ TEST(VdbRender, TransparentSolidCubeInsideARotatedGridHidesTheVolumeInsideIt) {
   EXPECT_GT(throughCube, 1000);
 }
 
+// Two routes' results for ray i: the same pixel, depth and sample count, bit for bit.
+void expectSameRay(const RayResult& a, const RayScratch& sa, const RayResult& b, const RayScratch& sb,
+                   int i) {
+  ASSERT_EQ(a.color.r, b.color.r) << i;
+  ASSERT_EQ(a.color.g, b.color.g) << i;
+  ASSERT_EQ(a.color.b, b.color.b) << i;
+  ASSERT_EQ(a.color.a, b.color.a) << i;
+  ASSERT_EQ(a.depth, b.depth) << i;
+  ASSERT_EQ(sa.samples, sb.samples) << i;
+}
+
 // Without a brick table (a lattice over BrickTable::kMaxBricks, or CellPieces sampling) a ray
 // crosses an invisible tile or missing node of the tree in one step (Volume::constantBox), not
 // cell by cell: the same pixels, bit for bit, and the same sample counts as the walk, in far
@@ -562,14 +573,10 @@ TEST(VdbRender, ConstantBoxesWithoutABrickTableGiveTheImageOfTheCellWalk) {
           RayScratch a, b, c;
           const RayResult ra = boxes.trace(o, dir, 0, a), rb = cells.trace(o, dir, 0, b),
                           rc = tiles.trace(o, dir, 0, c);
-          for (const auto& [r, scratch] : {std::pair{ra, &a}, std::pair{rc, &c}}) {
-            ASSERT_EQ(r.color.r, rb.color.r) << i;
-            ASSERT_EQ(r.color.g, rb.color.g) << i;
-            ASSERT_EQ(r.color.b, rb.color.b) << i;
-            ASSERT_EQ(r.color.a, rb.color.a) << i;
-            ASSERT_EQ(r.depth, rb.depth) << i;
-            ASSERT_EQ(scratch->samples, b.samples) << i;
-          }
+          expectSameRay(ra, a, rb, b, i);
+          if (HasFatalFailure()) return;
+          expectSameRay(rc, c, rb, b, i);
+          if (HasFatalFailure()) return;
           boxSteps += a.cellsVisited;
           cellSteps += b.cellsVisited;
           tileSteps += c.cellsVisited;
@@ -650,12 +657,8 @@ TEST(VdbRender, RegionsBesideTrianglesGiveTheImageOfTheCellWalk) {
       const Vec3 o = toVec3(xf.indexToWorld(oi)), dir = normalize(toVec3(xf.indexToWorld(ti)) - o);
       RayScratch a, b;
       const RayResult ra = regions.trace(o, dir, 0, a), rb = cells.trace(o, dir, 0, b);
-      ASSERT_EQ(ra.color.r, rb.color.r) << i;
-      ASSERT_EQ(ra.color.g, rb.color.g) << i;
-      ASSERT_EQ(ra.color.b, rb.color.b) << i;
-      ASSERT_EQ(ra.color.a, rb.color.a) << i;
-      ASSERT_EQ(ra.depth, rb.depth) << i;
-      ASSERT_EQ(a.samples, b.samples) << i;
+      expectSameRay(ra, a, rb, b, i);
+      if (HasFatalFailure()) return;
       ASSERT_EQ(a.triangleTests, b.triangleTests) << i;
       regionSteps += a.cellsVisited;
       cellSteps += b.cellsVisited;
