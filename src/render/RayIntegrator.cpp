@@ -119,8 +119,10 @@ RayIntegrator::RayIntegrator(const RenderScene& scene, const RenderSettings& set
   m_constantBoxes = settings.constantBoxes && !m_bricks && scene.volume && m_volumeVisible &&
                     scene.surfaces->triangles().empty();
   // The region table also where triangles are (its regions hold none of them).
-  if (settings.constantBoxes && settings.emptyRegions && !m_bricks && scene.volume && m_volumeVisible)
+  if (settings.constantBoxes && settings.emptyRegions && !m_bricks && scene.volume && m_volumeVisible) {
     m_regions = scene.regions ? scene.regions : makeRegionTable(scene, settings);
+    if (m_regions && m_regions->closedCount() == 0) m_regions = nullptr;  // nothing to cross
+  }
   m_solidBounds = scene.surfaces->solidBounds();
   if (!m_solidBounds.empty()) {
     const Vec3 e = m_solidBounds.hi - m_solidBounds.lo;

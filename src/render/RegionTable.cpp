@@ -79,10 +79,8 @@ std::shared_ptr<const RegionTable> makeRegionTable(const RenderScene& scene, con
       !settings.emptyRegions || !scene.accel || makesBrickTable(scene, settings) ||
       RegionTable::regionsFor(scene.volume->lattice()) > RegionTable::kMaxRegions)
     return nullptr;
-  auto table = std::make_shared<RegionTable>(*scene.volume, scene.transferFunction, settings.skipEmpty,
-                                             scene.accel->grid, scene.accel->index);
-  if (table->closedCount() == 0) return nullptr;
-  return table;
+  return std::make_shared<RegionTable>(*scene.volume, scene.transferFunction, settings.skipEmpty,
+                                       scene.accel->grid, scene.accel->index);
 }
 
 }  // namespace voxsurf

@@ -64,7 +64,9 @@ class RegionTable {
   std::size_t m_closed = 0;
 };
 
-/// The table for a scene without a brick table, when some region is closed; else null.
+/// The table for a scene without a brick table (null where it has one, or none applies). Kept
+/// in RenderScene::regions even with no region closed, so that the views and the error
+/// estimate's integrators do not each build it again to find that out.
 struct RenderScene;
 struct RenderSettings;
 std::shared_ptr<const RegionTable> makeRegionTable(const RenderScene& scene, const RenderSettings& settings);
