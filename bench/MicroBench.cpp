@@ -389,8 +389,9 @@ void BM_IndexBuild1M(benchmark::State& state) {
   state.counters["cpu_ms_all_threads"] = 1e3 * (processCpuSeconds() - cpu0) / double(state.iterations());
   state.counters["triangles"] = double(set.size());
   state.counters["entries"] = double(entries);
-  state.counters["index_bytes_per_triangle"] =
-      double(SurfaceIndex::build(set, grid, builder).stats().bytes) / double(set.size());
+  const SurfaceIndexStats st = SurfaceIndex::build(set, grid, builder).stats();
+  state.counters["index_bytes_per_triangle"] = double(st.bytes + st.occupancyBytes) / double(set.size());
+  state.counters["occupancy_bytes_per_triangle"] = double(st.occupancyBytes) / double(set.size());
 }
 BENCHMARK(BM_IndexBuild1M)
     ->ArgNames({"exact", "threads"})

@@ -90,8 +90,8 @@ void RenderLog::stillSummary(const FrameJob& job, const FrameReport& r, double s
                "\n  load %.3f s, index %s over %dx%dx%d cells: %zu occupied, %zu entries, %.1f KiB, built in "
                "%.2f ms\n",
                sceneLoadSeconds + r.loadSeconds, toString(r.indexBuilder), r.indexCells[0], r.indexCells[1],
-               r.indexCells[2], r.index.occupiedCells, r.index.entries, double(r.index.bytes) / 1024.0,
-               r.index.buildSeconds * 1e3);
+               r.indexCells[2], r.index.occupiedCells, r.index.entries,
+               double(r.index.bytes + r.index.occupancyBytes) / 1024.0, r.index.buildSeconds * 1e3);
   std::fprintf(stderr, "  prepare %.3f s, %zu triangles (%zu degenerate skipped), step %.5g\n",
                r.prepareSeconds, r.triangles, r.degenerateTriangles, r.render.step);
   std::fprintf(stderr, "  %llu rays, %llu volume samples (%.2f M samples/s), %llu triangle tests\n",

@@ -114,24 +114,34 @@ bool slabXRange(const SurfaceTriangle& t, double ylo, double yhi, double zlo, do
   return true;
 }
 
-/// Calls emit(cellId) for every cell the builder lists triangle `t` in, by ascending cell id.
+/// The cells of triangle `t`'s bounding box (grown by relativeMargin), per axis [r[a][0], r[a][1]].
+struct CandidateBox {
+  Vec3 lo, hi;
+  int r[3][2];
+  CandidateBox(const CellMargins& cm, const SurfaceTriangle& t)
+      : lo(cwiseMin(t.v0, cwiseMin(t.v1, t.v2))), hi(cwiseMax(t.v0, cwiseMax(t.v1, t.v2))) {
+    const double m = relativeMargin(lo, hi);
+    for (int a = 0; a < 3; ++a) {
+      const auto [l, h] = cm.axis[a].cellRange(lo[std::size_t(a)] - m, hi[std::size_t(a)] + m);
+      r[a][0] = l;
+      r[a][1] = h;
+    }
+  }
+};
+
+/// Calls emit(cellId) for every cell of the z layers [k0, k1] of `box` (within box.r[2]) the
+/// builder lists triangle `t` in, by ascending cell id.
 /// Exact: each candidate cell is tested with triangleOverlapsBox. A triangle wider than a few
 /// cells along x takes, per row of cells (j, k), only the x range of its part in the row's slab
 /// grown by the largest margin of the row's cells and a rounding allowance: a superset of the
 /// cells the test passes, so the same cells as the whole bounding box, in O(rows + cells met)
 /// rather than O(bounding box) (a tilted sheet across a 3078^3 lattice: 43 s before).
 template <typename Emit>
-void forEachCandidateCell(const Lattice& L, const CellMargins& cm, const SurfaceTriangle& t,
-                          IndexBuilder builder, Emit&& emit) {
-  const Vec3 lo = cwiseMin(t.v0, cwiseMin(t.v1, t.v2));
-  const Vec3 hi = cwiseMax(t.v0, cwiseMax(t.v1, t.v2));
-  const double m = relativeMargin(lo, hi);
-  int r[3][2];
-  for (int a = 0; a < 3; ++a) {
-    const auto [l, h] = cm.axis[a].cellRange(lo[std::size_t(a)] - m, hi[std::size_t(a)] + m);
-    r[a][0] = l;
-    r[a][1] = h;
-  }
+void forEachCandidateCellIn(const Lattice& L, const CellMargins& cm, const SurfaceTriangle& t,
+                            IndexBuilder builder, const CandidateBox& box, int k0, int k1, Emit&& emit) {
+  const Vec3& lo = box.lo;
+  const Vec3& hi = box.hi;
+  const auto& r = box.r;
   const double* cx = L.coords(0).data();
   const double* cy = L.coords(1).data();
   const double* cz = L.coords(2).data();
@@ -152,7 +162,7 @@ void forEachCandidateCell(const Lattice& L, const CellMargins& cm, const Surface
                 1e-14 * std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x),
                                   std::abs(hi.y), std::abs(hi.z)});
   }
-  for (int k = r[2][0]; k <= r[2][1]; ++k)
+  for (int k = k0; k <= k1; ++k)
     for (int j = r[1][0]; j <= r[1][1]; ++j) {
       const std::size_t row = nx * (std::size_t(j) + ny * std::size_t(k));
       if (builder != IndexBuilder::Exact) {
@@ -180,6 +190,39 @@ void forEachCandidateCell(const Lattice& L, const CellMargins& cm, const Surface
         if (triangleOverlapsBox(t.v0, t.v1, t.v2, blo, bhi)) emit(std::uint64_t(row + std::size_t(i)));
       }
     }
+}
+
+/// Rows of cells (j, k) of one triangle above which its z layers are listed by parallel tasks:
+/// a block of triangles is one task, so a scene of a few triangles across a huge lattice (a
+/// sheet over 2600^2 cells: 1.7 s) was built on one thread.
+constexpr std::int64_t kParallelRows = 4096;
+
+/// Calls emit(cellId) for every cell the builder lists triangle `t` in, by ascending cell id
+/// (forEachCandidateCellIn over the whole box). A triangle of more than kParallelRows rows has
+/// its z layers split among tasks, each listing its layers' cells, emitted after in layer
+/// order: the same cells in the same order.
+template <typename Emit>
+void forEachCandidateCell(const Lattice& L, const CellMargins& cm, const SurfaceTriangle& t,
+                          IndexBuilder builder, Emit&& emit) {
+  const CandidateBox box(cm, t);
+  const int k0 = box.r[2][0], k1 = box.r[2][1];
+  const std::int64_t rowsPerLayer = std::int64_t(box.r[1][1] - box.r[1][0] + 1);
+  const std::int64_t layers = std::int64_t(k1 - k0 + 1);
+  if (rowsPerLayer * layers <= kParallelRows || layers < 2) {
+    forEachCandidateCellIn(L, cm, t, builder, box, k0, k1, emit);
+    return;
+  }
+  // Slices of about kParallelRows / 4 rows (at least one layer each).
+  const std::int64_t perSlice = std::max<std::int64_t>(1, kParallelRows / 4 / rowsPerLayer);
+  const std::size_t slices = std::size_t((layers + perSlice - 1) / perSlice);
+  std::vector<std::vector<std::uint64_t>> cells(slices);
+  tbb::parallel_for(std::size_t(0), slices, [&](std::size_t sl) {
+    const int a = k0 + int(std::int64_t(sl) * perSlice);
+    const int b = int(std::min<std::int64_t>(k1, a + perSlice - 1));
+    forEachCandidateCellIn(L, cm, t, builder, box, a, b, [&](std::uint64_t c) { cells[sl].push_back(c); });
+  });
+  for (const auto& slice : cells)
+    for (const std::uint64_t c : slice) emit(c);
 }
 
 /// The blocks' vectors one after the other (each freed once copied).
@@ -237,15 +280,15 @@ void radixPass(const std::vector<std::span<const std::uint64_t>>& parts, std::ui
   });
 }
 
-/// The blocks' packed keys (cell << 32 | triangle, blocks in triangle order) stably sorted by
-/// the cell's low `bits` bits: LSD radix in passes of up to 12 bits, the first straight from the
+/// The blocks' packed keys (cell << low | triangle, blocks in triangle order) stably sorted by
+/// the cell's `bits` bits: LSD radix in passes of up to 12 bits, the first straight from the
 /// blocks (freed after it).
 struct SortedKeys {
   std::unique_ptr<std::uint64_t[]> keys;  ///< default-initialised: every entry is written once
   std::size_t size = 0;
 };
 
-SortedKeys sortByCell(std::vector<std::vector<std::uint64_t>>& blocks, int bits) {
+SortedKeys sortByCell(std::vector<std::vector<std::uint64_t>>& blocks, int low, int bits) {
   std::size_t n = 0;
   for (const auto& b : blocks) n += b.size();
   bits = std::max(bits, 1);
@@ -255,7 +298,7 @@ SortedKeys sortByCell(std::vector<std::vector<std::uint64_t>>& blocks, int bits)
   std::unique_ptr<std::uint64_t[]> b;
   std::vector<std::span<const std::uint64_t>> parts;
   for (const auto& block : blocks) parts.emplace_back(block);
-  radixPass(parts, a.keys.get(), 32, passBits);
+  radixPass(parts, a.keys.get(), low, std::min(passBits, bits));
   std::vector<std::vector<std::uint64_t>>().swap(blocks);
   for (int pass = 1; pass < passes; ++pass) {
     if (!b) {
@@ -264,7 +307,7 @@ SortedKeys sortByCell(std::vector<std::vector<std::uint64_t>>& blocks, int bits)
     }
     parts.clear();
     for (std::size_t p = 0; p < n; p += kChunk) parts.emplace_back(a.keys.get() + p, std::min(kChunk, n - p));
-    radixPass(parts, b.get(), 32 + pass * passBits, std::min(passBits, bits - pass * passBits));
+    radixPass(parts, b.get(), low + pass * passBits, std::min(passBits, bits - pass * passBits));
     a.keys.swap(b);
   }
   return a;
@@ -310,24 +353,34 @@ SurfaceIndex SurfaceIndex::build(const SurfaceSet& surfaces, const IndexGrid& gr
     // of the pairs: the index does not depend on the thread count.
     const std::size_t blocks = (tris.size() + kBlock - 1) / kBlock;
     const CellMargins margins(L);
-    if (L.totalCells() <= (std::uint64_t(1) << 32)) {
-      // Packed keys (cell << 32 | triangle), radix-sorted on the cell bits only.
+    // The bits of a cell id and of a triangle number.
+    const auto bitsFor = [](std::uint64_t n) {
+      int b = 0;
+      while (b < 64 && (std::uint64_t(1) << b) < n) ++b;
+      return b;
+    };
+    const int cellBits = bitsFor(L.totalCells()), triBits = bitsFor(tris.size());
+    if (cellBits + triBits <= 64) {
+      // Packed keys (cell << triBits | triangle), radix-sorted on the cell bits only: 8 bytes
+      // a pair, where the pairs below take 16 and a comparison sort (a sheet of 2 triangles
+      // over the 3078^3 cells of a huge box has 35-bit cell ids: its sort was 20 % of the
+      // build).
+      const std::uint64_t triMask = (std::uint64_t(1) << triBits) - 1;
       std::vector<std::vector<std::uint64_t>> blockKeys(blocks);
       tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
         std::vector<std::uint64_t>& out = blockKeys[b];
         out.reserve(kBlock * 4);
         const std::size_t end = std::min(tris.size(), (b + 1) * kBlock);
         for (std::size_t ti = b * kBlock; ti < end; ++ti)
-          forEachCandidateCell(L, margins, tris[ti], builder,
-                               [&](std::uint64_t cell) { out.push_back(cell << 32 | std::uint64_t(ti)); });
+          forEachCandidateCell(L, margins, tris[ti], builder, [&](std::uint64_t cell) {
+            out.push_back(cell << triBits | std::uint64_t(ti));
+          });
       });
-      int bits = 0;
-      while (bits < 32 && (std::uint64_t(1) << bits) < L.totalCells()) ++bits;
-      const SortedKeys sorted = sortByCell(blockKeys, bits);
+      const SortedKeys sorted = sortByCell(blockKeys, triBits, cellBits);
       const std::uint64_t* keys = sorted.keys.get();
       fillCsr(
-          sorted.size, [&](std::size_t p) { return keys[p] >> 32; },
-          [&](std::size_t p) { return std::uint32_t(keys[p]); }, index.m_cells, index.m_offsets,
+          sorted.size, [&](std::size_t p) { return keys[p] >> triBits; },
+          [&](std::size_t p) { return std::uint32_t(keys[p] & triMask); }, index.m_cells, index.m_offsets,
           index.m_triangles);
     } else {
       using Pair = std::pair<std::uint64_t, std::uint32_t>;
@@ -346,12 +399,18 @@ SurfaceIndex SurfaceIndex::build(const SurfaceSet& surfaces, const IndexGrid& gr
           pairs.size(), [&](std::size_t p) { return pairs[p].first; },
           [&](std::size_t p) { return pairs[p].second; }, index.m_cells, index.m_offsets, index.m_triangles);
     }
+    if (!index.m_cells.empty() && L.totalCells() <= kOccupancyBitsCells) {
+      index.m_occupiedBits.assign(std::size_t((L.totalCells() + 63) / 64), 0);
+      for (const std::uint64_t c : index.m_cells)
+        index.m_occupiedBits[std::size_t(c >> 6)] |= std::uint64_t(1) << (c & 63);
+    }
     index.m_stats.occupiedCells = index.m_cells.size();
     index.m_stats.entries = index.m_triangles.size();
     for (std::size_t c = 0; c + 1 < index.m_offsets.size(); ++c)
       index.m_stats.maxListSize =
           std::max(index.m_stats.maxListSize, std::size_t(index.m_offsets[c + 1] - index.m_offsets[c]));
   }
+  index.m_stats.occupancyBytes = index.m_occupiedBits.size() * sizeof(std::uint64_t);
   index.m_stats.bytes = index.m_cells.size() * sizeof(std::uint64_t) +
                         index.m_offsets.size() * sizeof(std::uint32_t) +
                         index.m_triangles.size() * sizeof(std::uint32_t);
@@ -362,6 +421,9 @@ SurfaceIndex SurfaceIndex::build(const SurfaceSet& surfaces, const IndexGrid& gr
 
 std::span<const std::uint32_t> SurfaceIndex::trianglesIn(std::size_t cellId) const {
   if (m_builder == IndexBuilder::None) return m_triangles;
+  if (!m_occupiedBits.empty() &&
+      (cellId >= m_occupiedBits.size() * 64 || !((m_occupiedBits[cellId >> 6] >> (cellId & 63)) & 1)))
+    return {};
   const auto it = std::lower_bound(m_cells.begin(), m_cells.end(), std::uint64_t(cellId));
   if (it == m_cells.end() || *it != cellId) return {};
   const std::size_t c = std::size_t(it - m_cells.begin());

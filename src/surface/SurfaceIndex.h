@@ -24,7 +24,9 @@ struct SurfaceIndexStats {
   std::size_t occupiedCells = 0;
   std::size_t entries = 0;  ///< sum of list sizes
   std::size_t maxListSize = 0;
-  std::size_t bytes = 0;  ///< memory of the index arrays
+  std::size_t bytes = 0;  ///< memory of the index arrays (the CSR over occupied cells)
+  /// Memory of the occupancy bits (one per cell, lattices up to 2^25 cells; 0 above)
+  std::size_t occupancyBytes = 0;
   double buildSeconds = 0;
 };
 
@@ -47,6 +49,11 @@ class SurfaceIndex {
   std::vector<std::uint64_t> m_cells;      ///< occupied cell ids, sorted
   std::vector<std::uint32_t> m_offsets;    ///< m_cells.size() + 1
   std::vector<std::uint32_t> m_triangles;  ///< concatenated lists
+  /// One bit per cell of lattices up to kOccupancyBitsCells cells: set where the cell is
+  /// occupied. trianglesIn answers an empty cell from it without the binary search (a ray inside
+  /// a large mesh, walking the index's cells around the volume, spent most of its time there).
+  std::vector<std::uint64_t> m_occupiedBits;
+  static constexpr std::uint64_t kOccupancyBitsCells = std::uint64_t(1) << 25;  ///< 4 MiB of bits
   SurfaceIndexStats m_stats;
 };
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <random>
 #include <set>
 #include <vector>
@@ -38,6 +39,11 @@ IndexGrid gridOf(Lattice L) {
   IndexGrid g;
   g.lattice = std::move(L);
   return g;
+}
+
+// The point at fractions (x, y, z) of box b (0: its low corner, 1: its high one).
+Vec3 pointOfBox(const Box3& b, double x, double y, double z) {
+  return Vec3{b.lo.x + (b.hi.x - b.lo.x) * x, b.lo.y + (b.hi.y - b.lo.y) * y, b.lo.z + (b.hi.z - b.lo.z) * z};
 }
 
 std::vector<double> uniformAxis(int cells, double lo, double hi) {
@@ -539,8 +545,9 @@ bool referenceOverlap(const Vec3& v0, const Vec3& v1, const Vec3& v2, const Vec3
   return true;
 }
 
-std::vector<std::vector<std::uint32_t>> referenceLists(const SurfaceSet& set, const Lattice& L, bool exact) {
-  std::vector<std::vector<std::uint32_t>> lists(L.totalCells());
+// Calls list(cellId, triangle) for every pair of the reference lists, by ascending triangle.
+template <typename List>
+void forEachReferencePair(const SurfaceSet& set, const Lattice& L, bool exact, List&& list) {
   for (std::size_t ti = 0; ti < set.size(); ++ti) {
     const SurfaceTriangle& t = set.triangles()[ti];
     const Vec3 lo = cwiseMin(t.v0, cwiseMin(t.v1, t.v2)), hi = cwiseMax(t.v0, cwiseMax(t.v1, t.v2));
@@ -564,9 +571,14 @@ std::vector<std::vector<std::uint32_t>> referenceLists(const SurfaceSet& set, co
             bhi += Vec3{bm, bm, bm};
             if (!referenceOverlap(t.v0, t.v1, t.v2, blo, bhi)) continue;
           }
-          lists[L.cellId({i, j, k})].push_back(std::uint32_t(ti));
+          list(L.cellId({i, j, k}), std::uint32_t(ti));
         }
   }
+}
+
+std::vector<std::vector<std::uint32_t>> referenceLists(const SurfaceSet& set, const Lattice& L, bool exact) {
+  std::vector<std::vector<std::uint32_t>> lists(L.totalCells());
+  forEachReferencePair(set, L, exact, [&](std::size_t cell, std::uint32_t t) { lists[cell].push_back(t); });
   return lists;
 }
 
@@ -636,11 +648,7 @@ TEST(SurfaceIndex, WideTrianglesListTheCellsOfTheirWholeBoundingBoxScan) {
   std::mt19937_64 rng(23);
   std::uniform_real_distribution<double> u(-0.1, 1.1);  // a little outside the lattice too
   for (const Lattice& L : lattices) {
-    const Box3 b = L.bounds();
-    const auto at = [&](double x, double y, double z) {
-      return Vec3{b.lo.x + (b.hi.x - b.lo.x) * x, b.lo.y + (b.hi.y - b.lo.y) * y,
-                  b.lo.z + (b.hi.z - b.lo.z) * z};
-    };
+    const auto at = [&](double x, double y, double z) { return pointOfBox(L.bounds(), x, y, z); };
     std::vector<Tri> tris;
     std::uniform_int_distribution<int> node(0, 40);
     while (tris.size() < 400) {
@@ -678,6 +686,88 @@ TEST(SurfaceIndex, WideTrianglesListTheCellsOfTheirWholeBoundingBoxScan) {
     }
     EXPECT_EQ(entries, index.stats().entries);
     EXPECT_GT(entries, 200000u) << "wide triangles meet many cells";
+  }
+}
+
+// Triangles of more than 4096 rows of cells (SurfaceIndex.cpp, kParallelRows) have their z
+// layers listed by parallel tasks: the lists must be the bounding-box scan's, with one thread
+// and with two, whatever the layers per task (one layer a task on the lattice of 1100 rows a
+// layer, 6 on the one of 160, 42 on the one of 24).
+TEST(SurfaceIndex, TrianglesOfManyRowsListTheSameCellsFromParallelLayers) {
+  const Lattice lattices[] = {
+      Lattice(uniformAxis(12, 0, 12), sinhAxis(1100, 3.0, 2.5, 1e4), sinhAxis(10, 2.0, 1.5, 0.0)),
+      Lattice(uniformAxis(12, 0, 12), sinhAxis(160, 3.0, 2.5, 1e4), sinhAxis(150, 2.0, 1.5, 0.0)),
+      Lattice(sinhAxis(20, 3.0, 2.5, 0.0), uniformAxis(24, 0, 24), uniformAxis(400, -200, 200))};
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(-0.05, 1.05);
+  for (const Lattice& L : lattices) {
+    const auto at = [&](double x, double y, double z) { return pointOfBox(L.bounds(), x, y, z); };
+    std::vector<Tri> tris;
+    while (tris.size() < 12) {
+      // Corners near opposite y and z ends of the lattice, so every triangle spans most rows;
+      // every other one is a sheet on a node plane of x.
+      Tri t{at(u(rng), 0.1 * u(rng), 0.1 * u(rng)), at(u(rng), 1 - 0.1 * u(rng), 0.5 * u(rng)),
+            at(u(rng), 0.5 * u(rng), 1 - 0.1 * u(rng))};
+      if (tris.size() % 2 == 1) {
+        const double plane = L.coord(0, int(tris.size() % 10));
+        for (auto& v : t) v.x = plane;
+      }
+      tris.push_back(t);
+    }
+    const SurfaceSet set = makeSet(tris);
+    const IndexGrid g = gridOf(L);
+    const auto expected = referenceLists(set, L, true);
+    for (const int threads : {1, 2}) {
+      const tbb::global_control c(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+      const SurfaceIndex index = SurfaceIndex::build(set, g, IndexBuilder::Exact);
+      std::size_t entries = 0;
+      for (std::size_t cell = 0; cell < expected.size(); ++cell) {
+        const auto got = index.trianglesIn(cell);
+        ASSERT_TRUE(std::equal(got.begin(), got.end(), expected[cell].begin(), expected[cell].end()))
+            << "cell " << cell << ", " << threads << " thread(s)";
+        entries += got.size();
+      }
+      EXPECT_EQ(entries, index.stats().entries);
+      EXPECT_GT(entries, 20000u) << "the triangles meet many cells";
+    }
+  }
+}
+
+// Lattices of 2^36 and 2^63 cells: the pairs are packed with the triangle in the low bits
+// (36 + 3 bits) or, past 64 bits (63 + 3), kept as (cell, triangle) pairs and sorted so. Both
+// must give the reference lists (kept sparse here), for triangles near the lattice's far
+// corner, where cell ids use every bit.
+TEST(SurfaceIndex, HugeLatticesListTheReferenceCells) {
+  for (const int perAxis : {4096, 2097152}) {
+    const double n = perAxis;
+    const Lattice L(uniformAxis(perAxis, 0, n), uniformAxis(perAxis, -n, 0),
+                    uniformAxis(perAxis, 1e3, 1e3 + n));
+    const Vec3 corner{n - 40, -30, 1e3 + n - 50};
+    std::vector<Tri> tris;
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(0, 25);
+    for (int i = 0; i < 6; ++i)
+      tris.push_back({corner + Vec3{u(rng), u(rng), u(rng)}, corner + Vec3{u(rng), u(rng), u(rng)},
+                      corner + Vec3{u(rng), u(rng), u(rng)}});
+    tris.push_back(
+        {corner + Vec3{0, 0, 0}, corner + Vec3{40, 0, 0}, corner + Vec3{0, 30, 50}});  // to the corner
+    const SurfaceSet set = makeSet(tris);
+    const IndexGrid g = gridOf(L);
+    std::map<std::size_t, std::vector<std::uint32_t>> expected;
+    forEachReferencePair(set, L, true,
+                         [&](std::size_t cell, std::uint32_t t) { expected[cell].push_back(t); });
+    const SurfaceIndex index = SurfaceIndex::build(set, g, IndexBuilder::Exact);
+    std::size_t entries = 0;
+    for (const auto& [cell, list] : expected) {
+      const auto got = index.trianglesIn(cell);
+      ASSERT_TRUE(std::equal(got.begin(), got.end(), list.begin(), list.end())) << "cell " << cell;
+      entries += list.size();
+    }
+    EXPECT_EQ(entries, index.stats().entries) << perAxis << " cells per axis";
+    EXPECT_EQ(expected.size(), index.stats().occupiedCells);
+    EXPECT_GT(entries, 1000u);
+    EXPECT_GT(expected.rbegin()->first, std::size_t(1) << (perAxis > 4096 ? 62 : 35))
+        << "ids use the top bits";
   }
 }
 
