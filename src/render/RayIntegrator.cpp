@@ -305,6 +305,10 @@ void RayIntegrator::leaveEmptyBox(const RayState& s, const EmptyBox& box, int& a
   ta[0] = nextTa[0], ta[1] = nextTa[1], ta[2] = nextTa[2];
 }
 
+bool RayIntegrator::volumeHidden(const RayState& s) const {
+  return m_settings.hiddenBricks && s.solidsInside > 0 && !m_settings.showVolumeInside;
+}
+
 double RayIntegrator::crossEmptyBricks(RayState& s, CellIndex brick, std::size_t& lastBrick,
                                        std::size_t* enteredId, CellIndex* entered, int* enteredAxis) const {
   // brickExit's plane times, kept per axis: a step changes one axis's brick, so one division
@@ -341,7 +345,7 @@ double RayIntegrator::crossEmptyBricks(RayState& s, CellIndex brick, std::size_t
     if (nextCoord < 0 || nextCoord >= m_bricks->count(axis)) return tExit;
     const std::size_t nextId = forward ? brickId + m_brickStride[ax] : brickId - m_brickStride[ax];
     const BrickTable::Brick& b = m_bricks->at(nextId);
-    if (b.state != BrickTable::State::Empty || b.triangles) {
+    if ((b.state != BrickTable::State::Empty && !volumeHidden(s)) || b.triangles) {
       if (enteredId) {
         *enteredId = nextId;
         *entered = brick;
@@ -589,7 +593,11 @@ RayResult RayIntegrator::trace(const Vec3& origin, const Vec3& dir, double tStar
     }
     if (!s.done) march(s, cursor, span.t1, cutFaces);
     // An Empty brick without triangles: nothing in it to sample or hit, cross it in one step.
-    if (!s.done && brick && brick->state == BrickTable::State::Empty && !brick->triangles) {
+    // So is any brick without triangles where the volume is hidden (inside a solid): a camera
+    // inside a closed mesh around the volume walked every cell of it (0.82 s against 0.037 s
+    // from outside).
+    if (!s.done && brick && (brick->state == BrickTable::State::Empty || volumeHidden(s)) &&
+        !brick->triangles) {
       // ...or its whole coarse block, when every brick of that is empty too.
       // Else the bricks after it while they are Empty too (a ray past a thin shell crosses many
       // in a block the shell keeps from being empty: a walker step, a jump and the loop's

@@ -152,7 +152,8 @@ class RayIntegrator {
   /// last, as the walker finds it brick by brick. `lastBrick` becomes the last brick id stepped to.
   /// Where the run ends at a brick that is not Empty (or holds triangles), entered through a
   /// face, that brick, its id and the axis of the face go to `entered`, `enteredId` and
-  /// `enteredAxis` (when given).
+  /// `enteredAxis` (when given). For a ray whose volume is hidden (inside a solid, without
+  /// render.show_volume_inside: volumeHidden) every brick without triangles counts as Empty.
   double crossEmptyBricks(RayState& s, CellIndex brick, std::size_t& lastBrick,
                           std::size_t* enteredId = nullptr, CellIndex* entered = nullptr,
                           int* enteredAxis = nullptr) const;
@@ -194,6 +195,9 @@ class RayIntegrator {
                   BrickNodes& out) const;
   void loadMarchCell(RayState& s, MarchCell& c) const;
   bool thinCell(const CellIndex& volumeCell) const;
+  /// The ray is inside a solid and the volume there is not shown, so no sample is taken (and
+  /// settings.hiddenBricks lets the bricks without triangles be crossed whole).
+  bool volumeHidden(const RayState& s) const;
   void shadeHit(RayState& s, const SurfaceHit& h) const;
 
   const RenderScene& m_scene;

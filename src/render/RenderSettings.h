@@ -15,6 +15,10 @@ enum class Sampling {
   CellPieces,
 };
 
+/// The largest render.threads / --threads accepted: oneTBB crashed destroying an arena of
+/// more than 65 535 threads, and no machine this runs on has 4 096.
+constexpr int kMaxThreads = 4096;
+
 struct RenderSettings {
   int width = 640;
   int height = 360;
@@ -50,7 +54,13 @@ struct RenderSettings {
   /// 64^3 cells where no sample can be visible) leaves the cube of closed regions around it in one
   /// step; false: through the constant boxes alone (the reference for the bit-identity test).
   bool emptyRegions = true;
-  int threads = 0;  ///< 0 = all hardware threads
+  /// Where a ray's volume is hidden (inside a solid, without showVolumeInside), every brick
+  /// without triangles is crossed in one step, as an Empty brick is; false: only Empty bricks
+  /// (the reference for the bit-identity test).
+  bool hiddenBricks = true;
+  /// 0 = all hardware threads; at most kMaxThreads. More than the machine has run as many as it
+  /// has (runParallel): oneTBB gives an arena no more workers than that anyway.
+  int threads = 0;
   Sampling sampling = Sampling::Lattice;
   /// The work bound (render/WorkEstimate.h): a frame whose estimated volume samples exceed it
   /// is refused before rendering; 0 = no bound.

@@ -12,6 +12,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/info.h>
 #include <tbb/task_arena.h>
 
 #include "base/Error.h"
@@ -25,12 +26,15 @@ void checkScene(const RenderScene& scene, const RenderSettings& settings) {
   if (settings.tileSize < 1) throw InputError("render tile_size must be >= 1");
 }
 
-// In an arena of settings.threads, or in the caller's: inside the frame graph, threads waiting
-// on the graph help render (a nested arena would get no free worker on a 2-core machine).
+// In an arena of settings.threads (at most the hardware threads: oneTBB would give no more
+// workers, and warned on stderr that it would not), or in the caller's: inside the frame graph,
+// threads waiting on the graph help render (a nested arena would get no free worker on a
+// 2-core machine).
 template <typename F>
 void runParallel(const RenderSettings& settings, F&& run) {
-  if (settings.threads > 0 && settings.threads != tbb::this_task_arena::max_concurrency()) {
-    tbb::task_arena arena(settings.threads);
+  const int threads = std::min(settings.threads, tbb::info::default_concurrency());
+  if (threads > 0 && threads != tbb::this_task_arena::max_concurrency()) {
+    tbb::task_arena arena(threads);
     arena.execute(run);
   } else {
     run();

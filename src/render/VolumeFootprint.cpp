@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/RegionTable.h"
+
 namespace voxsurf {
 
 Footprint::Footprint(int width, int height)
@@ -64,9 +66,37 @@ bool Footprint::meets(const PixelRect& r) const {
 
 Footprint volumeFootprint(const RenderScene& scene, const Camera& camera, int width, int height) {
   if (!scene.volume) return {};
-  const std::vector<Box3> latticeBox{scene.volume->lattice().bounds()};
+  const Lattice& L = scene.volume->lattice();
+  std::vector<Box3> latticeBoxes;
+  if (!(scene.bricks && !scene.bricks->empty())) {
+    if (scene.regions && scene.regions->closedCount() > 0) {
+      // Without a brick table: the regions that are not closed (RegionTable.h). No sample in a
+      // closed region adds anything, so the open ones hold every visible sample: a few blobs
+      // in a huge box are a few patches, not the whole box (whose stride put no subset pixel
+      // on them: an estimated RMSE 4 400 times below the truth).
+      const RegionTable& t = *scene.regions;
+      const int K = RegionTable::kSize;
+      for (int z = 0; z < t.count(2); ++z)
+        for (int y = 0; y < t.count(1); ++y)
+          for (int x = 0; x < t.count(0); ++x) {
+            if (t.closed(t.id({x, y, z}))) continue;
+            const int r[3] = {x, y, z};
+            Vec3 lo, hi;
+            for (int a = 0; a < 3; ++a) {
+              lo[std::size_t(a)] = L.coord(a, r[a] * K);
+              hi[std::size_t(a)] = L.coord(a, std::min((r[a] + 1) * K, L.cellCount(a)));
+            }
+            Box3 box;
+            box.extend(lo);
+            box.extend(hi);
+            latticeBoxes.push_back(box);
+          }
+    } else {
+      latticeBoxes.push_back(L.bounds());
+    }
+  }
   const std::vector<Box3>& boxes =
-      scene.bricks && !scene.bricks->empty() ? scene.bricks->visibleBoxes() : latticeBox;
+      scene.bricks && !scene.bricks->empty() ? scene.bricks->visibleBoxes() : latticeBoxes;
   const Affine3& toVolume = scene.volume->worldToVolume();
   const bool identity = toVolume.isIdentity();
   const Affine3 toWorld = identity ? toVolume : toVolume.inverse();

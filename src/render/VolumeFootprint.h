@@ -52,7 +52,8 @@ class Footprint {
 };
 
 /// Where the visible volume can show: per box of BrickTable::visibleBoxes (the visible bricks of
-/// one coarse block; without a table, the lattice's box), the bounding rectangle of its projected
+/// one coarse block; without a table, each region of RenderScene::regions that is not closed,
+/// or without those the lattice's box), the bounding rectangle of its projected
 /// corners, one pixel wider on each side; their union, clipped to the image. The whole image
 /// when some box has corners not in front of the eye (the camera inside or beside it); a box
 /// wholly behind the eye adds nothing; empty when nothing in the volume is visible. Where the

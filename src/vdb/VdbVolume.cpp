@@ -109,6 +109,12 @@ VdbVolume::VdbVolume(openvdb::FloatGrid::ConstPtr grid, const std::string& sourc
   if (m_stats.activeVoxels == 0) m_inactive = VdbInactive::NoData;  // the one-cell lattice is arbitrary
   openvdb::CoordBBox box(openvdb::Coord(0, 0, 0), openvdb::Coord(0, 0, 0));
   if (m_stats.activeVoxels > 0) box = m_grid->evalActiveVoxelBoundingBox();
+  // Where inactive voxels hold values, the field goes on past the last active voxels: it falls
+  // to the background (or an inactive tile's value) over one voxel, as BoxSampler and
+  // vdb_render read it. The lattice takes one more node on each side of every axis, so the
+  // fade at the faces of the active bounding box is sampled too (a fog's silhouette there had
+  // half its opacity, a one-voxel-thick slab half its depth, a single voxel an octant).
+  if (m_inactive == VdbInactive::Value) box.expand(1);
   m_origin = box.min();
   m_lattice = Lattice(axisNodes(box.min().x(), box.max().x()), axisNodes(box.min().y(), box.max().y()),
                       axisNodes(box.min().z(), box.max().z()));

@@ -196,6 +196,41 @@ TEST(ClosedFormRender, CameraInsideSolidHidesVolumeUntilExit) {
   expectVolumeOnly(f.trace({2.0 - 1e-7, 1, 1}, {1, 0, 0}), 2.0 + 1e-7, 1e-5);
 }
 
+// The camera inside a solid that holds most of a 96 x 72 x 80-cell volume: where the volume is
+// hidden, every brick without triangles is crossed in one step (crossEmptyBricks), not walked
+// cell by cell, and the volume from the solid's exit on is Beer-Lambert as before. The walk
+// steps counted are a small part of the cells the rays cross inside the solid.
+TEST(ClosedFormRender, ACameraInsideASolidCrossesTheHiddenBricksWhole) {
+  SceneFixture f;
+  f.setField(Lattice(stretched(0, 4, 96, 5.0), stretched(0, 3, 72, 0.2), stretched(0, 4, 80, 1.0)),
+             [](const Vec3&) { return 0.5; });
+  f.setTransfer(0.0, 1.0, {0.2f, 0.6f, 1.0f}, {0.2f, 0.6f, 1.0f}, float(kSigmaOpacity), float(kSigmaOpacity));
+  const Vec3 lo{0.3, 0.25, 0.35}, hi{3.6, 2.7, 3.5};
+  f.surfaces.addObject(boxMesh(lo, hi), flatMaterial({1, 0, 0}, true, 1.0f), true, "room");
+  f.finish();
+  RenderSettings walk = f.settings;
+  walk.hiddenBricks = false;
+  const RayIntegrator integ(f.scene, f.settings), cells(f.scene, walk);
+  std::mt19937 rng(19);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Vec3 eye{1.3, 1.1, 2.2};
+  std::uint64_t steps = 0, walkSteps = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Vec3 d = normalize(Vec3{u(rng), u(rng), u(rng)});
+    RayScratch s, sw;
+    const RayResult r = integ.trace(eye, d, 0, s), rw = cells.trace(eye, d, 0, sw);
+    expectVolumeOnly(r, chord({0, 0, 0}, {4, 3, 4}, eye, d) - chord(lo, hi, eye, d));
+    EXPECT_EQ(r.color, rw.color) << i;
+    EXPECT_EQ(r.depth, rw.depth) << i;
+    EXPECT_EQ(s.samples, sw.samples) << i;
+    steps += s.cellsVisited;
+    walkSteps += sw.cellsVisited;
+  }
+  std::printf("[ inside   ] %llu walk steps, %llu without crossing the hidden bricks whole\n",
+              static_cast<unsigned long long>(steps), static_cast<unsigned long long>(walkSteps));
+  EXPECT_LT(2 * steps, walkSteps) << "the hidden bricks are crossed whole";
+}
+
 TEST(ClosedFormRender, NestedAndInterpenetratingSolidsHideTheUnion) {
   SceneFixture f = constantVolume();
   const Material clear = flatMaterial({1, 0, 0}, true, 1.0f);

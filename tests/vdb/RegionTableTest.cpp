@@ -7,10 +7,16 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <random>
 
 #include "VdbFixtures.h"
+#include "render/BrickTable.h"
+#include "render/Camera.h"
 #include "render/RegionTable.h"
+#include "render/Renderer.h"
+#include "render/VolumeFootprint.h"
 
 namespace voxsurf::test {
 namespace {
@@ -27,7 +33,8 @@ TransferFunction bumpTransfer(bool iso) {
   return TransferFunction(d);
 }
 
-// Lattice nodes 0..259 (an active voxel at each corner of the box), 5^3 regions.
+// Active voxels at the corners of the box 0..259, 5^3 regions: lattice nodes 0..259 under
+// no_data, -1..260 under value (one voxel past the active box on each side).
 FloatGrid::Ptr regionGrid() {
   FloatGrid::Ptr g = FloatGrid::create(0.0f);
   g->setTransform(axisAlignedTransform(0.25, Vec3d(-3e3, 50, 7)));
@@ -68,7 +75,8 @@ TEST(RegionTable, ClosedRegionsHoldNoVisibleValueAndTheReachIsTheChessboardDista
       const VdbVolume& v = *scene.volume;
       const IndexGrid& grid = scene.f.accel.grid;
       const SurfaceIndex& index = scene.f.accel.index;
-      ASSERT_EQ(v.lattice().cellCount(0), 259);
+      const int cells = mode == VdbInactive::Value ? 261 : 259;
+      ASSERT_EQ(v.lattice().cellCount(0), cells);
       const TransferFunction tf = bumpTransfer(iso);
       const RegionTable t(v, tf, true, grid, index);
       ASSERT_EQ(t.count(0), 5);
@@ -81,8 +89,8 @@ TEST(RegionTable, ClosedRegionsHoldNoVisibleValueAndTheReachIsTheChessboardDista
             if (!t.closed(id)) continue;
             ++closed;
             const CellIndex first{x * K - m, y * K - m, z * K - m};
-            const CellIndex end{std::min((x + 1) * K, 259) + 1 + m, std::min((y + 1) * K, 259) + 1 + m,
-                                std::min((z + 1) * K, 259) + 1 + m};
+            const CellIndex end{std::min((x + 1) * K, cells) + 1 + m, std::min((y + 1) * K, cells) + 1 + m,
+                                std::min((z + 1) * K, cells) + 1 + m};
             float lo, hi;
             bool any;
             bruteRange(v, first, end, lo, hi, any);
@@ -94,7 +102,8 @@ TEST(RegionTable, ClosedRegionsHoldNoVisibleValueAndTheReachIsTheChessboardDista
             }
           }
       // Must close: in the background far from every tile and voxel, and in the 0.1 tile and
-      // the background beyond it (nodes x 128..192, y 0..64, z 64..128: values 0.1 and 0, both
+      // the background beyond it (nodes x 128..192, y 0..64, z 64..128 under no_data, one voxel
+      // lower under value: values 0.1 and 0, both
       // below the bump; with the iso contour two values, so open).
       EXPECT_TRUE(t.closed(t.id({1, 1, 3})));
       EXPECT_EQ(t.closed(t.id({2, 0, 1})), !iso || mode == VdbInactive::NoData);
@@ -103,7 +112,11 @@ TEST(RegionTable, ClosedRegionsHoldNoVisibleValueAndTheReachIsTheChessboardDista
       // voxels hold values, and with the iso contour the tile on it.
       EXPECT_FALSE(t.closed(t.id({0, 0, 0})));
       EXPECT_FALSE(t.closed(t.id({4, 4, 4})));
-      EXPECT_FALSE(t.closed(t.id({2, 1, 0})));  // cells 128..191 x 64..127: nodes up to 128
+      // The face's cells (voxel y 127 to 128) lie in region y 1 under no_data (nodes y 64..128)
+      // and in region y 2 under value (nodes y 127..191).
+      const int faceRegion = (127 - v.origin().y()) / K;
+      EXPECT_EQ(faceRegion, mode == VdbInactive::Value ? 2 : 1);
+      EXPECT_FALSE(t.closed(t.id({2, faceRegion, 0})));
       EXPECT_EQ(t.closed(t.id({0, 3, 0})), mode == VdbInactive::NoData);
       if (iso) {
         EXPECT_FALSE(t.closed(t.id({3, 3, 3})));
@@ -147,6 +160,53 @@ TEST(RegionTable, ClosedRegionsHoldNoVisibleValueAndTheReachIsTheChessboardDista
       EXPECT_FALSE(meshed.closed(meshed.id({1, 1, 3})));
       EXPECT_EQ(meshed.closedCount() + 1, t.closedCount());
     }
+}
+
+// Without a brick table the volume's footprint (where the error estimate spends its pixels) is
+// the union of the regions that are not closed, not the whole box: two small blobs far apart
+// in a huge box are two patches, and every pixel the blobs show in lies in them.
+TEST(RegionTable, TheFootprintWithoutABrickTableIsTheOpenRegions) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> val(0.3f, 1.0f);
+  FloatGrid::Ptr g = FloatGrid::create(0.0f);
+  g->setTransform(axisAlignedTransform(0.5, Vec3d(300, -40, 1e3)));
+  auto acc = g->getAccessor();
+  const int far = 2100;
+  for (const Coord c0 : {Coord(0, 0, 0), Coord(far, far, far)})
+    for (int i = 0; i < 48; ++i)
+      for (int j = 0; j < 48; ++j)
+        for (int k = 0; k < 48; ++k) acc.setValueOn(c0 + Coord(i, j, k), val(rng));
+  VdbScene s(g);
+  TransferFunctionDesc d;
+  d.points = {{0.0, {1, 1, 1}, 0.0f}, {0.2, {1, 1, 1}, 0.0f}, {1.0, {1, 1, 1}, 0.8f}};
+  s.f.scene.transferFunction = TransferFunction(d);
+  s.finish();
+  ASSERT_GT(BrickTable::bricksFor(s.volume->lattice()), BrickTable::kMaxBricks);
+  s.f.settings.width = 128;
+  s.f.settings.height = 96;
+  const Transform& xf = g->transform();
+  CameraDesc cam;
+  cam.lookAt = toVec3(xf.indexToWorld(Vec3d(far / 2, far / 2, far / 2)));
+  cam.position = cam.lookAt + Vec3{600, 700, 900};
+  cam.fovYDegrees = 60;
+  const Camera camera(cam, 128, 96);
+  const Footprint whole = volumeFootprint(s.f.scene, camera, 128, 96);
+  s.f.scene.regions = makeRegionTable(s.f.scene, s.f.settings);
+  ASSERT_TRUE(s.f.scene.regions);
+  const Footprint patches = volumeFootprint(s.f.scene, camera, 128, 96);
+  EXPECT_GT(whole.area(), 0.5 * 128 * 96) << "the box fills most of the view";
+  EXPECT_LT(patches.area(), 0.05 * whole.area()) << "two blobs' regions";
+  const Image image = renderImage(s.f.scene, cam, s.f.settings);
+  int shown = 0;
+  for (int y = 0; y < 96; ++y)
+    for (int x = 0; x < 128; ++x)
+      if (image.at(x, y).a > 0) {
+        ++shown;
+        EXPECT_TRUE(patches.contains(x, y)) << x << "," << y;
+      }
+  std::printf("[ footprint] %d pixels show the blobs; footprint %.0f pixels with the regions, %.0f without\n",
+              shown, patches.area(), whole.area());
+  EXPECT_GT(shown, 4) << "both blobs show";
 }
 
 }  // namespace

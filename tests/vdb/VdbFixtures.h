@@ -55,6 +55,14 @@ inline FloatGrid::Ptr boxGrid(const Coord& lo, const Coord& hi, float value, Tra
       CoordBBox(lo, hi), [value](const Coord&) { return value; }, std::move(xf));
 }
 
+/// The lattice cell of `v` whose lowest corner is the voxel `voxel` (the lattice starts at
+/// VdbVolume::origin(): one voxel before the active bounding box under VdbInactive::Value, at
+/// it under NoData).
+inline CellIndex cellOf(const VdbVolume& v, const Coord& voxel) {
+  const Coord c = voxel - v.origin();
+  return {c.x(), c.y(), c.z()};
+}
+
 inline Vec3 toVec3(const Vec3d& v) { return {v.x(), v.y(), v.z()}; }
 inline Vec3d toVdb(const Vec3& v) { return {v.x, v.y, v.z}; }
 

@@ -37,10 +37,10 @@ TEST(VdbIo, DefaultGridIsTheFirstFloatGridByNameWithValuesAndTransformPreserved)
   ASSERT_TRUE(v);
   EXPECT_EQ(v->name(), "density");
   EXPECT_EQ(v->stats().activeVoxels, 4u * 5u * 6u);
-  EXPECT_EQ(v->origin(), Coord(0, 0, 0));
+  EXPECT_EQ(v->origin(), Coord(-1, -1, -1)) << "one voxel before the active box (0, 0, 0)";
   const auto acc = v->makeAccessor();
   CellData d;
-  ASSERT_TRUE(v->loadCell({1, 1, 1}, d, acc.get()));
+  ASSERT_TRUE(v->loadCell(cellOf(*v, Coord(1, 1, 1)), d, acc.get()));
   EXPECT_EQ(d.value[0], 0.25f);
   EXPECT_EQ(d.value[7], 7.0f);  // voxel (2,2,2)
   const Affine3 expect =
@@ -54,8 +54,8 @@ TEST(VdbIo, DefaultGridIsTheFirstFloatGridByNameWithValuesAndTransformPreserved)
 TEST(VdbIo, NamedGrid) {
   const auto v = loadVdbVolume(mixedFile(), "temperature");
   EXPECT_EQ(v->name(), "temperature");
-  EXPECT_EQ(v->origin(), Coord(-2, -2, -2));
-  EXPECT_EQ(v->lattice().cellCount(0), 4);
+  EXPECT_EQ(v->origin(), Coord(-3, -3, -3));
+  EXPECT_EQ(v->lattice().cellCount(0), 6);  // the voxels -2..2 and one more on each side
   EXPECT_FLOAT_EQ(v->valueAt({0.5, 0.5, 0.5}, nullptr), 300.0f);
 }
 
@@ -117,7 +117,7 @@ TEST(VdbIo, LoadedGridNoLongerNeedsTheFile) {
   const auto acc = v->makeAccessor();
   CellData d;
   for (int i = 0; i < 9; ++i) {
-    ASSERT_TRUE(v->loadCell({i, i, i}, d, acc.get()));
+    ASSERT_TRUE(v->loadCell(cellOf(*v, Coord(i, i, i)), d, acc.get()));
     EXPECT_EQ(d.value[0], 2.0f);
   }
 }
@@ -138,7 +138,7 @@ TEST(VdbIo, EveryLeafIsInMemoryWhenTheLoadReturns) {
   const auto acc = v->makeAccessor();
   CellData d;
   for (int i = 0; i < 47; i += 5) {
-    ASSERT_TRUE(v->loadCell({i, 46 - i, i / 2}, d, acc.get()));
+    ASSERT_TRUE(v->loadCell(cellOf(*v, Coord(i, 46 - i, i / 2)), d, acc.get()));
     EXPECT_EQ(d.value[0], value(Coord(i, 46 - i, i / 2)));
   }
 }

@@ -4,8 +4,10 @@
 // inside a transformed grid.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <random>
 
@@ -74,11 +76,13 @@ struct RayGen {
   }
 };
 
+// Under no_data the field is the box of active voxel centres, constant inside: Beer-Lambert
+// along the chord. (Under value it also fades over the voxel past the box: the next test.)
 TEST(VdbRender, AxisAlignedBoxOfActiveVoxelsIsBeerLambertThroughTheBoxOfVoxelCentres) {
   const Coord a(10, 5, 12), b(30, 25, 40);
   const double h = 0.1;
   const Vec3 t{0.3, -1.2, 2.0};
-  VdbScene s(boxGrid(a, b, 0.5f, axisAlignedTransform(h, toVdb(t))));
+  VdbScene s(boxGrid(a, b, 0.5f, axisAlignedTransform(h, toVdb(t))), VdbInactive::NoData);
   blueRamp(s.f);
   s.finish();
   const Vec3 lo = t + Vec3{a.x() * h, a.y() * h, a.z() * h}, hi = t + Vec3{b.x() * h, b.y() * h, b.z() * h};
@@ -97,10 +101,77 @@ TEST(VdbRender, AxisAlignedBoxOfActiveVoxelsIsBeerLambertThroughTheBoxOfVoxelCen
   EXPECT_GT(through, 1000);
 }
 
+// The exact optical depth of a box of value `rho` over the voxels [a, b] of each axis (index
+// space) under value: the field is rho W(x) W(y) W(z), W = 1 on [a, b] falling linearly to 0
+// over the voxel past each face, so along the ray o + d t it is a product of three linear
+// functions between the times the ray crosses the planes a - 1, a, b, b + 1: a cubic, which
+// Simpson's rule integrates exactly. sigma = v sigma(0.6) (blueRamp) is linear in the value.
+double fadedBoxDepth(const Coord& a, const Coord& b, double rho, const Vec3& o, const Vec3& d) {
+  std::vector<double> ts;
+  for (std::size_t ax = 0; ax < 3; ++ax)
+    if (d[ax] != 0)
+      for (const double plane : {a[int(ax)] - 1.0, double(a[int(ax)]), double(b[int(ax)]), b[int(ax)] + 1.0})
+        ts.push_back((plane - o[ax]) / d[ax]);
+  std::sort(ts.begin(), ts.end());
+  const auto f = [&](double t) {
+    double w = rho;
+    for (std::size_t ax = 0; ax < 3; ++ax) {
+      const double u = o[ax] + d[ax] * t, lo = a[int(ax)], hi = b[int(ax)];
+      w *= std::clamp(1 - std::max({lo - u, u - hi, 0.0}), 0.0, 1.0);
+    }
+    return w;
+  };
+  double depth = 0;
+  for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+    const double t0 = std::max(ts[i], 0.0), t1 = ts[i + 1];
+    if (t1 > t0) depth += (t1 - t0) / 6 * (f(t0) + 4 * f(0.5 * (t0 + t1)) + f(t1));
+  }
+  return rampSigma(1.0) * depth;
+}
+
+// Under value (the default) a box of active voxels fades to the background over the voxel past
+// each face of its bounding box, as BoxSampler and vdb_render read it: the lattice takes one
+// node more on each side. Rays through faces, edges and corners of a rotated box against the
+// exact integral. The midpoint rule is exact where the field along the ray is linear; at the
+// <= 12 kinks (the planes above) it errs by at most |slope jump| s^2 / 8 each, and on the
+// pieces in the fade by s^3 max|f''| / 24 each. With s = 0.01 of the smallest voxel (5e-4
+// world), |d index / dt| <= 20 and rho sigma(1) = 0.69: 12 * 13.8 * 3.1e-8 + 1200 * 2.9e-9,
+// below 1e-5 in optical depth, so in alpha: the tolerance.
+TEST(VdbRender, BoxOfActiveVoxelsFadesOverTheVoxelPastItsFacesUnderValue) {
+  const Coord a(-4, 3, 10), b(20, 25, 23);
+  const Transform::Ptr xf = rotatedScaledTransform();
+  VdbScene s(boxGrid(a, b, 0.75f, xf));
+  blueRamp(s.f);
+  const Vec3d vs = xf->voxelSize();
+  s.f.settings.step = 0.01 * std::min({vs[0], vs[1], vs[2]});
+  s.finish();
+  const Vec3 lo{double(a.x()), double(a.y()), double(a.z())}, hi{double(b.x()), double(b.y()), double(b.z())};
+  const Vec3 centre = toVec3(xf->indexToWorld(toVdb((lo + hi) * 0.5)));
+  const RayIntegrator integ(s.f.scene, s.f.settings);
+  RayScratch scratch;
+  RayGen gen;
+  int faded = 0;
+  double worst = 0;
+  for (int i = 0; i < 300; ++i) {
+    Vec3 o, d, oi, di;
+    gen.next(centre, 6.0, 1.6, o, d);  // many rays graze the faces, edges and corners
+    rayToIndex(*xf, o, d, oi, di);
+    const double exact = 1 - std::exp(-fadedBoxDepth(a, b, 0.75, oi, di));
+    const double inner = 1 - std::exp(-rampSigma(0.75) * chord(lo, hi, oi, di));
+    faded += exact > inner + 1e-3;
+    const double got = integ.trace(o, d, 0, scratch).color.a;
+    worst = std::max(worst, std::abs(got - exact));
+    ASSERT_NEAR(got, exact, 1e-5) << i;
+  }
+  std::printf("[ fade     ] %d of 300 rays see more than the box of centres; worst |error| %.2e\n", faded,
+              worst);
+  EXPECT_GT(faded, 200);
+}
+
 TEST(VdbRender, RotatedShearedMirroredBoxIsBeerLambertThroughTheOrientedBox) {
   const Coord a(-4, 3, 10), b(30, 45, 33);
   const Transform::Ptr xf = rotatedScaledTransform();
-  VdbScene s(boxGrid(a, b, 0.75f, xf));
+  VdbScene s(boxGrid(a, b, 0.75f, xf), VdbInactive::NoData);
   blueRamp(s.f);
   s.finish();
   const Vec3 lo{double(a.x()), double(a.y()), double(a.z())}, hi{double(b.x()), double(b.y()), double(b.z())};
@@ -346,7 +417,7 @@ TEST(VdbRender, InactiveVoxelsAsValuesRenderLikeTheGridDensified) {
     if (tile) g->tree().addTile(1, Coord(40, 16, 16), 0.4f, false);
     return g;
   };
-  constexpr int kNodes = 57;
+  constexpr int kNodes = 59;  // the markers' box 0..56 and one node past it on each side
   TransferFunctionDesc tf;
   tf.points = {{0.0, {1, 0.5, 0}, 0.0f}, {0.25, {1, 0.5, 0}, 0.05f}, {0.9, {0.2, 0.4, 1}, 0.5f}};
   tf.tableSize = 128;
@@ -468,7 +539,7 @@ TEST(VdbRender, SmallActiveRegionInAHugeIndexBoxStaysSmall) {
 TEST(VdbRender, TransparentSolidCubeInsideARotatedGridHidesTheVolumeInsideIt) {
   const Coord a(10, 10, 10), b(50, 50, 50);
   const Transform::Ptr xf = rotatedScaledTransform();
-  VdbScene s(boxGrid(a, b, 0.5f, xf));
+  VdbScene s(boxGrid(a, b, 0.5f, xf), VdbInactive::NoData);  // the box of centres, as above
   blueRamp(s.f);
   const Vec3 centre = toVec3(xf->indexToWorld(Vec3d(30, 30, 30)));
   const Vec3 hw{0.3, 0.3, 0.3};

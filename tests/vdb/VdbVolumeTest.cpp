@@ -13,26 +13,49 @@
 namespace voxsurf::test {
 namespace {
 
+// Under NoData the lattice is the active bounding box (a one-voxel-thick axis extended by one
+// node, as a cell needs two). Under Value (the default) inactive voxels hold values, so the
+// field goes on to the background past the box: one more node on each side of every axis.
 TEST(VdbVolume, LatticeHasOneNodePerVoxelCentreOverTheActiveBoundingBox) {
   FloatGrid::Ptr g = FloatGrid::create(0.0f);
   g->tree().setValueOn(Coord(2, -3, 5), 1.0f);
   g->tree().setValueOn(Coord(6, 1, 5), 2.0f);
   g->tree().setValueOff(Coord(40, 40, 40), 9.0f);  // inactive: not part of the box
+  {
+    const VdbVolume v(g, "", VdbInactive::NoData);
+    const Lattice& L = v.lattice();
+    ASSERT_EQ(L.nodeCount(0), 5);
+    ASSERT_EQ(L.nodeCount(1), 5);
+    ASSERT_EQ(L.nodeCount(2), 2) << "a one-voxel-thick axis is extended by one node";
+    EXPECT_EQ(L.coord(0, 0), 2.0);
+    EXPECT_EQ(L.coord(0, 4), 6.0);
+    EXPECT_EQ(L.coord(1, 0), -3.0);
+    EXPECT_EQ(L.coord(2, 0), 5.0);
+    EXPECT_EQ(L.coord(2, 1), 6.0);
+    EXPECT_EQ(v.origin(), Coord(2, -3, 5));
+    EXPECT_EQ(v.stats().latticeBytes, (5 + 5 + 2) * sizeof(double));
+  }
   const VdbVolume v(g);
+  ASSERT_EQ(v.inactive(), VdbInactive::Value);
   const Lattice& L = v.lattice();
-  ASSERT_EQ(L.nodeCount(0), 5);
-  ASSERT_EQ(L.nodeCount(1), 5);
-  ASSERT_EQ(L.nodeCount(2), 2) << "a one-voxel-thick axis is extended by one node";
-  EXPECT_EQ(L.coord(0, 0), 2.0);
-  EXPECT_EQ(L.coord(0, 4), 6.0);
-  EXPECT_EQ(L.coord(1, 0), -3.0);
-  EXPECT_EQ(L.coord(2, 0), 5.0);
-  EXPECT_EQ(L.coord(2, 1), 6.0);
-  EXPECT_EQ(v.origin(), Coord(2, -3, 5));
+  ASSERT_EQ(L.nodeCount(0), 7);
+  ASSERT_EQ(L.nodeCount(1), 7);
+  ASSERT_EQ(L.nodeCount(2), 3) << "a one-voxel-thick axis: the voxel and one node on each side";
+  EXPECT_EQ(L.coord(0, 0), 1.0);
+  EXPECT_EQ(L.coord(0, 6), 7.0);
+  EXPECT_EQ(L.coord(1, 0), -4.0);
+  EXPECT_EQ(L.coord(2, 0), 4.0);
+  EXPECT_EQ(L.coord(2, 2), 6.0);
+  EXPECT_EQ(v.origin(), Coord(1, -4, 4));
   EXPECT_EQ(v.stats().activeVoxels, 2u);
   EXPECT_EQ(v.stats().gridBytes, std::size_t(g->memUsage()));
-  EXPECT_EQ(v.stats().latticeBytes, (5 + 5 + 2) * sizeof(double));
+  EXPECT_EQ(v.stats().latticeBytes, (7 + 7 + 3) * sizeof(double));
   EXPECT_EQ(v.name(), "");  // unnamed grids keep their (empty) name
+  // The field fades to the background over the voxel past the box: halfway, half the value.
+  EXPECT_FLOAT_EQ(v.valueAt({1.5, -3, 5}, nullptr), 0.5f);
+  EXPECT_FLOAT_EQ(v.valueAt({6, 1, 5.5}, nullptr), 1.0f);
+  EXPECT_FLOAT_EQ(v.valueAt({7, 1, 5}, nullptr), 0.0f);
+  EXPECT_TRUE(std::isnan(v.valueAt({7.01, 1, 5}, nullptr))) << "beyond the lattice";
 }
 
 TEST(VdbVolume, WorldToVolumeInvertsTheGridTransformIncludingRotationShearAndMirror) {
@@ -106,11 +129,12 @@ TEST(VdbVolume, NonFiniteActiveValuesAreNoData) {
   const VdbVolume v(g);
   const auto acc = v.makeAccessor();
   CellData d;
-  EXPECT_FALSE(v.loadCell({0, 0, 0}, d, acc.get()));
-  EXPECT_FALSE(v.loadCell({2, 2, 2}, d, acc.get()));
-  ASSERT_TRUE(v.loadCell({1, 1, 1}, d, acc.get()));
+  EXPECT_FALSE(v.loadCell(cellOf(v, Coord(0, 0, 0)), d, acc.get()));
+  EXPECT_FALSE(v.loadCell(cellOf(v, Coord(2, 2, 2)), d, acc.get()));
+  EXPECT_FALSE(v.loadCell(cellOf(v, Coord(-1, -1, -1)), d, acc.get())) << "touches the Inf voxel";
+  ASSERT_TRUE(v.loadCell(cellOf(v, Coord(1, 1, 1)), d, acc.get()));
   // Node (1,0,0)'s -x neighbour is the Inf voxel: one-sided forward difference, finite.
-  ASSERT_TRUE(v.loadCell({1, 0, 0}, d, acc.get()));
+  ASSERT_TRUE(v.loadCell(cellOf(v, Coord(1, 0, 0)), d, acc.get()));
   for (const Vec3f& gr : d.gradient) EXPECT_TRUE(isFinite(gr));
   EXPECT_TRUE(std::isnan(v.valueAt({0.5, 0.5, 0.5}, acc.get())));
   EXPECT_FLOAT_EQ(v.valueAt({1.5, 1.5, 1.5}, acc.get()), 2.0f);
@@ -174,23 +198,29 @@ TEST(VdbVolume, InactiveVoxelsHoldTheBackgroundUnderValueSoGradientsStayCentral)
   ASSERT_EQ(v.inactive(), VdbInactive::Value);
   const auto acc = v.makeAccessor();
   CellData d;
-  ASSERT_TRUE(v.loadCell({2, 0, 0}, d, acc.get()));
+  ASSERT_TRUE(v.loadCell(cellOf(v, Coord(2, 0, 0)), d, acc.get()));
   EXPECT_EQ(d.gradient[0].x, 4.0f);  // node 2: (9 - 1) / 2, as before
   EXPECT_EQ(d.gradient[0].y, 2.0f);  // node (2,0,0): (f(2,1) - f(2,-1)) / 2 = (4 - 0) / 2
-  ASSERT_TRUE(v.loadCell({3, 0, 0}, d, acc.get()));
+  ASSERT_TRUE(v.loadCell(cellOf(v, Coord(3, 0, 0)), d, acc.get()));
   EXPECT_EQ(d.gradient[1].x, -4.5f);  // node 4: (0 - 9) / 2, no longer one-sided
-  ASSERT_TRUE(v.loadCell({0, 0, 0}, d, acc.get()));
+  ASSERT_TRUE(v.loadCell(cellOf(v, Coord(0, 0, 0)), d, acc.get()));
   EXPECT_EQ(d.gradient[0].x, 0.5f);  // node 0: (1 - 0) / 2
-  // Outside the active voxels but inside the lattice is impossible here (the lattice is the
-  // active bbox); a point between an active voxel and the background blends them.
+  // The cell past the last active voxel: its far corners are the background, 0, so the field
+  // fades from f(4) = 16 to 0 over the voxel, and node 5's gradient is (0 - 16) / 2.
+  ASSERT_TRUE(v.loadCell(cellOf(v, Coord(4, 0, 0)), d, acc.get()));
+  EXPECT_EQ(d.value[0], 16.0f);
+  EXPECT_EQ(d.value[1], 0.0f);
+  EXPECT_EQ(d.gradient[1].x, -8.0f);
+  EXPECT_FLOAT_EQ(v.valueAt({4.25, 0, 0}, acc.get()), 12.0f);
+  // A point between active voxels and an inactive one with a stored value blends them.
   FloatGrid::Ptr g = boxGrid(Coord(0, 0, 0), Coord(2, 2, 2), 2.0f, axisAlignedTransform(1.0, {}));
   g->tree().setValueOff(Coord(2, 2, 2), 7.0f);  // inactive, but its stored value is 7
   const VdbVolume w(g);
   EXPECT_FLOAT_EQ(w.valueAt({1.5, 1.5, 1.5}, nullptr), (7 * 2.0f + 7.0f) / 8);
-  ASSERT_TRUE(w.loadCell({1, 1, 1}, d, w.makeAccessor().get()));
+  ASSERT_TRUE(w.loadCell(cellOf(w, Coord(1, 1, 1)), d, w.makeAccessor().get()));
   EXPECT_EQ(d.value[7], 7.0f);
   const VdbVolume none(g, "", VdbInactive::NoData);
-  EXPECT_FALSE(none.loadCell({1, 1, 1}, d, none.makeAccessor().get()));
+  EXPECT_FALSE(none.loadCell(cellOf(none, Coord(1, 1, 1)), d, none.makeAccessor().get()));
 }
 
 TEST(VdbVolume, InactiveTilesHoldTheirValueUnderValue) {
@@ -200,15 +230,20 @@ TEST(VdbVolume, InactiveTilesHoldTheirValueUnderValue) {
   g->sparseFill(CoordBBox(Coord(8, 0, 0), Coord(15, 7, 7)), 5.0f, true);   // active tile
   ASSERT_EQ(g->tree().leafCount(), 0u);
   const VdbVolume v(g);
-  // The lattice spans the active tile only; its first cell's lower corners sit at x = 8, so
-  // reach the inactive tile through a gradient: at x = 8 the -x neighbour is the -3 tile.
+  // The lattice spans the active tile and one voxel on each side: its first cell's lower
+  // corners sit at x = 7, in the inactive tile. At x = 8 the -x neighbour is the -3 tile.
   const auto acc = v.makeAccessor();
   CellData d;
-  ASSERT_TRUE(v.loadCell({0, 2, 2}, d, acc.get()));
+  ASSERT_TRUE(v.loadCell(cellOf(v, Coord(8, 2, 2)), d, acc.get()));
   EXPECT_EQ(d.value[0], 5.0f);
   EXPECT_EQ(d.gradient[0].x, 4.0f);  // (5 - (-3)) / 2
+  ASSERT_TRUE(v.loadCell(cellOf(v, Coord(7, 2, 2)), d, acc.get()));
+  EXPECT_EQ(cellOf(v, Coord(7, 2, 2))[0], 0);
+  EXPECT_EQ(d.value[0], -3.0f);
+  EXPECT_EQ(d.value[1], 5.0f);
   const VdbVolume none(g, "", VdbInactive::NoData);
-  ASSERT_TRUE(none.loadCell({0, 2, 2}, d, none.makeAccessor().get()));
+  EXPECT_EQ(none.origin(), Coord(8, 0, 0));
+  ASSERT_TRUE(none.loadCell(cellOf(none, Coord(8, 2, 2)), d, none.makeAccessor().get()));
   EXPECT_EQ(d.gradient[0].x, 0.0f);  // one-sided forward difference 5 - 5
 }
 
@@ -242,10 +277,10 @@ TEST(VdbVolume, ActiveTilesAreDataLikeVoxels) {
   ASSERT_EQ(g->tree().leafCount(), 0u);
   const VdbVolume v(g);
   EXPECT_EQ(v.stats().activeVoxels, 16u * 16u * 16u);
-  EXPECT_EQ(v.lattice().cellCount(0), 15);
+  EXPECT_EQ(v.lattice().cellCount(0), 17);  // the 16 voxels and one more on each side
   const auto acc = v.makeAccessor();
   CellData d;
-  ASSERT_TRUE(v.loadCell({7, 7, 7}, d, acc.get()));  // straddles 8 tiles
+  ASSERT_TRUE(v.loadCell(cellOf(v, Coord(7, 7, 7)), d, acc.get()));  // straddles 8 tiles
   for (int n = 0; n < 8; ++n) {
     EXPECT_EQ(d.value[n], 3.0f);
     EXPECT_EQ(d.gradient[n], Vec3f{});
@@ -569,7 +604,7 @@ TEST(VdbVolume, LoadNodesRefusesABlockWithANonFiniteNodeAtAnyRowPosition) {
       for (const int len : {2, 5, 9}) {
         const CellIndex first{9, 10, z0}, nodes{6, 6, len};
         std::vector<float> values(std::size_t(nodes[0] * nodes[1] * nodes[2]));
-        const Coord o = Coord(first[0], first[1], first[2]);  // the lattice starts at the bbox min, 0
+        const Coord o = v.origin() + Coord(first[0], first[1], first[2]);  // the block's first voxel
         const bool holdsBad = badAt.x() >= o.x() && badAt.x() < o.x() + nodes[0] && badAt.y() >= o.y() &&
                               badAt.y() < o.y() + nodes[1] && badAt.z() >= o.z() &&
                               badAt.z() < o.z() + nodes[2];
