@@ -52,6 +52,10 @@ class SceneFrameSource : public FrameSource {
   RenderScene m_template;
   FrameOutputOptions m_output;
   std::atomic<int> m_loads{0};
+  /// A VDB series without volume.grid: the grid of its first file every step reads (empty:
+  /// each file's first float grid, as volume.grid's default).
+  std::string m_seriesGrid;
+  std::atomic<bool> m_levelSetWarned{false};  ///< the level-set warning was printed
   std::mutex m_keptMutex;
   std::map<int, std::vector<Image>> m_kept;
 };

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "render/RenderSettings.h"
 #include "surface/IndexBuilder.h"
 
 namespace voxsurf::cli {
@@ -191,7 +192,8 @@ RenderArgs convert(const RawArgs& raw, const std::string& command) {
   r.noPng = raw.noPng;
   if (!raw.threads.empty()) {
     r.threads = number<int>("--threads", raw.threads);
-    if (*r.threads < 0) throw UsageError("--threads must be >= 0");
+    if (*r.threads < 0 || *r.threads > kMaxThreads)
+      throw UsageError("--threads must be 0 (all cores) to " + std::to_string(kMaxThreads));
   }
   if (!raw.step.empty()) {
     r.step = number<double>("--step", raw.step);

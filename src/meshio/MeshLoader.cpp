@@ -199,7 +199,9 @@ void addWarnings(const fs::path& file, const detail::PolygonSoup& soup, MeshLoad
        "mesh treated as open");
   warn(info.nonFinitePolygons, "polygon(s) with NaN or infinite coordinates dropped; mesh treated as open");
   warn(info.readerSkippedFaces, "face record(s) with fewer than 3 distinct vertices skipped by the reader");
-  warn(info.zeroAreaPolygons, "zero-area polygon(s) (collinear or coincident corners) dropped");
+  warn(info.zeroAreaPolygons,
+       "zero-area polygon(s) dropped (collinear or coincident corners, or a self-intersecting polygon "
+       "whose lobes cancel, such as a bowtie quad)");
   warn(info.degenerateTriangles, "zero-area triangle(s) from triangulating polygons dropped");
   warn(soup.uncoloredPolygons, "face(s) without a colour in a file that colours other faces; shown white");
   for (const std::string& said : soup.readerMessages) info.warnings.push_back(quoted(file) + ": " + said);

@@ -31,7 +31,7 @@ struct MeshLoadInfo {
   std::size_t rejectedFaces = 0;        ///< repeated vertex index or < 3 corners, refused by OpenMesh
   std::size_t nonManifoldFaces = 0;     ///< "complex edge/vertex": kept, but detached
   std::size_t nonFinitePolygons = 0;    ///< dropped: a NaN or infinite coordinate
-  std::size_t zeroAreaPolygons = 0;     ///< dropped: collinear or coincident corners
+  std::size_t zeroAreaPolygons = 0;     ///< dropped: collinear or coincident corners, or lobes that cancel
   std::size_t degenerateTriangles = 0;  ///< zero-area triangles from clipping, dropped
   std::size_t boundaryEdges = 0;        ///< in OpenMesh's polygon mesh
   std::size_t fileNormalCorners = 0;    ///< triangle corners whose normal came from the file

@@ -201,7 +201,7 @@ struct Parser {
     s.tileSize = r.get<int>("tile_size", s.tileSize, Range::closed(1, 1024));
     if (const auto index = r.find("index"))
       s.indexBuilder = kIndexBuilders[readEnumIndex(ctx, *index, indexBuilderNames())];
-    s.threads = r.get<int>("threads", s.threads, Range::atLeast(0));
+    s.threads = r.get<int>("threads", s.threads, Range::closed(0, kMaxThreads));
     s.sampling = r.getEnum("sampling", s.sampling,
                            {{"lattice", Sampling::Lattice}, {"cell_pieces", Sampling::CellPieces}});
     s.maxSamples = r.get<double>("max_samples", s.maxSamples, Range::atLeast(0));

@@ -55,8 +55,12 @@ std::shared_ptr<const Volume> loadVolumeFile(const std::filesystem::path& file,
                              ": is an OpenVDB file, whose grids have values on their voxels' nodes, and "
                              "volume.cell_data applies only to the cell data of VTK files (.vtk, .vtr); "
                              "remove volume.cell_data");
+    // One file: an empty grid is an error (nothing to render). A step of a time series may be
+    // empty (the frames before the smoke appears): an empty volume, which renders nothing.
     return loadVdbVolume(
-        file, desc.grid, EmptyGridPolicy::Error,
+        file, desc.grid,
+        desc.source == AnimatedVolumeDesc::Source::File ? EmptyGridPolicy::Error
+                                                        : EmptyGridPolicy::EmptyVolume,
         desc.inactive == AnimatedVolumeDesc::Inactive::NoData ? VdbInactive::NoData : VdbInactive::Value);
   }
   if (ext == ".pvd")

@@ -97,8 +97,10 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
     }
   }
   if (best && bestDistance <= std::max<std::size_t>(2, name.size() / 3))
-    os << "; did you mean '" << best->name << "'?";
-  os << " Float grids in the file: " << listGrids(grids, true, false);
+    os << "; did you mean '" << best->name << "'? Float grids in the file: ";
+  else
+    os << "; float grids in the file: ";
+  os << listGrids(grids, true, false);
   throw InputError(os.str());
 }
 

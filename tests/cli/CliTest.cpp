@@ -374,7 +374,8 @@ TEST_F(Cli, SceneOutputMustEndInExr) {
 }
 
 TEST_F(Cli, BadFlagValues) {
-  expectUsageError({"--threads", "-1"}, "--threads must be >= 0");
+  expectUsageError({"--threads", "-1"}, "--threads must be 0 (all cores) to 4096");
+  expectUsageError({"--threads", "65537"}, "--threads must be 0 (all cores) to 4096");  // oneTBB crashed
   expectUsageError({"--threads", "1.5"}, "--threads expects a number, got '1.5'");
   expectUsageError({"--threads"}, "--threads needs a value");
   expectUsageError({"--step", "abc"}, "--step expects a number, got 'abc'");

@@ -186,6 +186,16 @@ TEST(MeshLoader, DegenerateFacesAreDroppedAndCountedWithoutNaN) {
   expectWellFormed(r.mesh);
 }
 
+// A self-intersecting quad whose two lobes cancel (a bowtie) has zero area: dropped, and the
+// warning names that reason as well as collinear corners.
+TEST(MeshLoader, ABowtieQuadIsDroppedAsZeroAreaAndTheWarningSaysWhy) {
+  const std::vector<Vec3> v = {{0, 0, 0}, {1, 1, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const MeshLoadResult r = loadMeshWithInfo(writeText("bowtie.obj", objText(v, {{0, 1, 2, 3}, {0, 2, 4}})));
+  EXPECT_EQ(r.info.zeroAreaPolygons, 1u);
+  EXPECT_EQ(r.mesh.triangleCount(), 1u);
+  EXPECT_TRUE(anyWarningContains(r.info, "a self-intersecting polygon whose lobes cancel"));
+}
+
 TEST(MeshLoader, NonFiniteVertexDropsItsFacesAndOpensTheMesh) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const std::string bytes =

@@ -97,7 +97,10 @@ TEST_F(SceneErrors, OutOfRangeValues) {
             "scene.yaml:3:16: render.step must be a number >= 0, got '-1'");
   EXPECT_CONTAINS(errorOf(base + "render: {termination_opacity: 0}\n"),
                   "render.termination_opacity must be a number in (0, 1], got '0'");
-  EXPECT_CONTAINS(errorOf(base + "render: {threads: 99999999999}\n"), "render.threads is too large");
+  EXPECT_CONTAINS(errorOf(base + "render: {threads: 99999999999}\n"),
+                  "render.threads must be an integer in 0..4096, got '99999999999'");
+  EXPECT_CONTAINS(errorOf(base + "render: {threads: 70000}\n"),  // oneTBB crashed past 65 535
+                  "render.threads must be an integer in 0..4096, got '70000'");
   EXPECT_CONTAINS(
       errorOf(
           "meshes: [{file: tetra.obj}]\ncamera: {position: [0, -5, 0], look_at: [0, 0, 0], fov_y: 180}\n"),
