@@ -6,8 +6,9 @@
 
 #include <openvdb/io/File.h>
 
-#include "vdb/VdbIo.h"
 #include "base/Error.h"
+#include "vdb/VdbFileCheck.h"
+#include "vdb/VdbIo.h"
 #include "volumeio/RectilinearVolume.h"
 
 namespace voxsurf {
@@ -21,6 +22,7 @@ std::string lowerExtension(const std::filesystem::path& file) {
 
 std::size_t vdbGridBytes(const std::filesystem::path& file, const std::string& gridName) {
   try {
+    checkVdbFileFraming(file);  // before OpenVDB reads a length it may not have (VdbFileCheck.h)
     initializeOpenVdb();
     openvdb::io::File f(file.string());
     f.open(/*delayLoad=*/false);

@@ -11,6 +11,7 @@
 #include <tbb/parallel_for.h>
 
 #include "base/Error.h"
+#include "vdb/VdbFileCheck.h"
 
 namespace voxsurf {
 
@@ -36,6 +37,8 @@ void openForReading(openvdb::io::File& f, const std::filesystem::path& file, boo
                      "against the current directory or the scene file)");
   if (!std::filesystem::is_regular_file(file, ec))
     throw InputError("VDB file " + quoted(file) + " is not a regular file");
+  // Before OpenVDB reads a length: past the end of a truncated file it allocates by garbage.
+  checkVdbFileFraming(file);
   try {
     if (delayLoad) f.setCopyMaxBytes(0);
     f.open(delayLoad);

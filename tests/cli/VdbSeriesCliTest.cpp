@@ -3,6 +3,7 @@
 // around it are the frames of their own steps; without volume.grid every step reads the grid
 // named by the first file's first float grid, so a later file that lists another grid first
 // is refused by name instead of rendered from the wrong grid. A level set gets a warning, once.
+// A step cut short is refused at once.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -126,6 +127,27 @@ TEST(VdbSeries, ALevelSetIsRenderedAsItsDistancesWithAWarningOnce) {
   const CliRun fog = test::runVoxsurf(dir, {"render", "fog.yaml", "--no-write", "--quiet"});
   ASSERT_EQ(fog.exitCode, 0) << summary(fog);
   EXPECT_EQ(fog.err.find("level set"), std::string::npos) << fog.err;
+}
+
+// A step cut short inside its header is refused at once, by the plan's memory estimate (which
+// reads the first step's metadata) as by the load, with the file named; nothing is written.
+// OpenVDB itself took 5-24 GB and up to a minute on such a file before it failed.
+TEST(VdbSeries, AStepCutShortIsRefusedAtOnceWithTheFileNamed) {
+  const fs::path dir = test::testDir();
+  initializeOpenVdb();
+  writeVdb(dir / "c.0002.vdb", {ball("density", 0.5f)});
+  const std::string whole = test::readFile(dir / "c.0002.vdb");
+  ASSERT_GT(whole.size(), 300u);
+  test::writeFile(dir / "c.0001.vdb", whole.substr(0, 300));
+  test::writeFile(dir / "cut.yaml", std::string("volume: {sequence: c.####.vdb, step_interval: 1}\n") +
+                                        kLook + "output: {exr: out/f.####.exr}\n");
+  const CliRun r = test::runVoxsurf(dir, {"render", "cut.yaml", "--frames", "1-2", "--quiet"}, 20);
+  EXPECT_EQ(r.exitCode, 2) << summary(r);
+  EXPECT_NE(r.err.find("c.0001.vdb' is truncated or damaged: grid 1 of 1 ('density') ends at byte"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("the file has 300 bytes"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out")) << "a refused series wrote frames";
 }
 
 }  // namespace

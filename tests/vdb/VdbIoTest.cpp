@@ -2,10 +2,17 @@
 // messages for every way the input can be wrong.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
+#include <cstdint>
+#include <cstring>
 #include <fstream>
+#include <iostream>
+#include <iterator>
 
 #include "VdbFixtures.h"
 #include "base/Error.h"
+#include "vdb/VdbFileCheck.h"
 
 namespace voxsurf::test {
 namespace {
@@ -141,6 +148,106 @@ TEST(VdbIo, EveryLeafIsInMemoryWhenTheLoadReturns) {
     ASSERT_TRUE(v->loadCell(cellOf(*v, Coord(i, 46 - i, i / 2)), d, acc.get()));
     EXPECT_EQ(d.value[0], value(Coord(i, 46 - i, i / 2)));
   }
+}
+
+// A .vdb cut short anywhere is refused before OpenVDB reads it: past the end of the file
+// OpenVDB's reader takes lengths it never read (a cut inside the header made it allocate
+// 5-24 GB; a cut inside the magic number read as a file with no grids). Every cut of a
+// two-grid file with metadata must give an InputError
+// at once, naming the file and saying it is truncated, and the process's peak memory must not
+// grow by more than a few MB over all of them.
+std::string fileBytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+void writeBytes(const std::filesystem::path& p, const std::string& bytes) {
+  std::ofstream(p, std::ios::binary | std::ios::trunc).write(bytes.data(), std::streamsize(bytes.size()));
+}
+long peakRssKb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;
+}
+
+std::filesystem::path twoGridsWithMetadata() {
+  const auto path = tmpPath("framed.vdb");
+  FloatGrid::Ptr density = boxGrid(Coord(0), Coord(12), 0.5f, axisAlignedTransform(0.5, {}));
+  density->insertMeta("time", openvdb::FloatMetadata(0.25f));
+  density->insertMeta("source", openvdb::StringMetadata("a plume run"));
+  FloatGrid::Ptr temperature = boxGrid(Coord(-3), Coord(3), 300.0f, rotatedScaledTransform());
+  temperature->setName("temperature");
+  writeVdb(path, {density, temperature});
+  return path;
+}
+
+TEST(VdbIo, EveryCutOfTheFileIsRefusedBeforeOpenVdbReadsIt) {
+  const std::string whole = fileBytes(twoGridsWithMetadata());
+  ASSERT_GT(whole.size(), 1000u);
+  const auto cut = tmpPath("cut.vdb");
+  const long rssBefore = peakRssKb();
+  // Every byte through the headers, the descriptors and the grids' metadata (the first 4 KiB),
+  // then every 61st through the trees and leaf data (each cut there is one the end offset of
+  // the grid it falls in finds).
+  for (std::size_t n = 0; n < whole.size(); n += n < 4096 ? 1 : 61) {
+    writeBytes(cut, whole.substr(0, n));
+    const std::string e = inputErrorOf([&] { loadVdbVolume(cut); });
+    EXPECT_CONTAINS(e, "'" + cut.string() + "' is truncated or damaged: ") << n << " bytes";
+    EXPECT_CONTAINS(e, "the file has " + std::to_string(n) + " bytes") << n << " bytes";
+    if (HasFailure()) break;
+  }
+  EXPECT_LT(peakRssKb() - rssBefore, 64 * 1024) << "KiB of peak memory taken by reading cut files";
+  // The whole file passes and loads.
+  writeBytes(cut, whole);
+  EXPECT_NO_THROW(checkVdbFileFraming(cut));
+  EXPECT_EQ(loadVdbVolume(cut, "temperature")->grid().activeVoxelCount(), 7u * 7u * 7u);
+}
+
+// Damaged framing that is not a cut: offsets out of order, a count or a length larger than the
+// file can hold. Each is refused with what is wrong.
+TEST(VdbIo, DamagedFramingIsRefusedWithWhatIsWrong) {
+  const std::string whole = fileBytes(twoGridsWithMetadata());
+  const auto damaged = tmpPath("damaged.vdb");
+  // Header: magic 8, version 4, library 8, offsets flag 1, UUID 36; file metadata count at 57.
+  ASSERT_EQ(whole.compare(0, 4, std::string("\x20\x42\x44\x56", 4)), 0);
+  const auto put32 = [](std::string s, std::size_t at, std::uint32_t v) {
+    std::memcpy(s.data() + at, &v, 4);
+    return s;
+  };
+  writeBytes(damaged, put32(whole, 57, 0x7fffffffu));
+  EXPECT_CONTAINS(inputErrorOf([&] { checkVdbFileFraming(damaged); }),
+                  "the metadata of the file claims 2147483647 entries at byte 61");
+  std::uint32_t fileMeta = 0;
+  std::memcpy(&fileMeta, whole.data() + 57, 4);
+  ASSERT_EQ(fileMeta, 0u) << "writeVdb writes no file metadata";
+  // The grid count follows at 61, then the first descriptor: its name's length at 65.
+  writeBytes(damaged, put32(whole, 61, 1u << 30));
+  EXPECT_CONTAINS(inputErrorOf([&] { checkVdbFileFraming(damaged); }), "the header claims 1073741824 grids");
+  writeBytes(damaged, put32(whole, 65, 0xfffffff0u));
+  EXPECT_CONTAINS(inputErrorOf([&] { checkVdbFileFraming(damaged); }),
+                  "it ends before the name of grid 1 of 2 (4294967280 bytes)");
+  // The first descriptor's offsets: after its three strings, the start, data and end offsets.
+  std::uint32_t nameLength = 0, typeLength = 0, parentLength = 0;
+  std::memcpy(&nameLength, whole.data() + 65, 4);
+  std::size_t at = 69 + nameLength;
+  std::memcpy(&typeLength, whole.data() + at, 4);
+  at += 4 + typeLength;
+  std::memcpy(&parentLength, whole.data() + at, 4);
+  at += 4 + parentLength;
+  std::int64_t start = 0, data = 0, end = 0;
+  std::memcpy(&start, whole.data() + at, 8);
+  std::memcpy(&data, whole.data() + at + 8, 8);
+  std::memcpy(&end, whole.data() + at + 16, 8);
+  ASSERT_EQ(start, std::int64_t(at + 24));
+  ASSERT_TRUE(start < data && data < end && end < std::int64_t(whole.size()));
+  std::string swapped = whole;
+  std::memcpy(swapped.data() + at + 8, &end, 8);
+  std::memcpy(swapped.data() + at + 16, &data, 8);
+  writeBytes(damaged, swapped);
+  EXPECT_CONTAINS(inputErrorOf([&] { loadVdbVolume(damaged); }), "are not in order after its descriptor");
+  // The first grid's metadata count, just after its compression flags, claiming more entries
+  // than fit before its data.
+  writeBytes(damaged, put32(whole, std::size_t(start) + 4, 5000));
+  EXPECT_CONTAINS(inputErrorOf([&] { loadVdbVolume(damaged); }), "the metadata of grid 1 of 2 ('");
 }
 
 }  // namespace
