@@ -43,6 +43,37 @@ TEST(ClosedFormRender, ConstantFieldMatchesBeerLambertPerPixel) {
   }
 }
 
+// Hard case 4 at the image level: a box missing its top face has no inside, whatever the
+// facing of the faces a ray crosses. Its faces are fully transparent (alpha 0), so only the
+// inside state can change the image: the volume must be seen everywhere, through the hole, past
+// a lone back face, from a camera within the box, with the random rays of the test above too.
+// (The scene layer makes a mesh solid only when it is closed: SceneLoader; here the rule is
+// applied the same way.)
+TEST(ClosedFormRender, AnOpenBoxHasNoInsideAndTheVolumeIsSeenThroughItsHole) {
+  SceneFixture f = constantVolume();
+  TriangleMesh open = boxMesh({1.0, 0.5, 0.5}, {3.0, 2.5, 1.5});
+  open.triangles.erase(open.triangles.begin() + 2, open.triangles.begin() + 4);  // the face z = 1.5
+  open.cornerNormals.erase(open.cornerNormals.begin() + 2, open.cornerNormals.begin() + 4);
+  open.closed = isClosedTriangleMesh(open);
+  ASSERT_FALSE(open.closed);
+  f.surfaces.addObject(open, flatMaterial({1.0f, 0.0f, 0.0f}, true, 1.0f), open.closed, "open box");
+  f.finish();
+  const Box3 b = f.field->lattice().bounds();
+  const auto volumeOnly = [&](const Vec3& o, const Vec3& d) {
+    expectVolumeOnly(f.trace(o, d), chord(b.lo, b.hi, o, normalize(d)));
+  };
+  volumeOnly({2, 1.5, 3}, {0, 0, -1});       // down through the hole, out through the bottom face
+  volumeOnly({2, 1.5, -1}, {0, 0, 1});       // in through the bottom face, out through the hole
+  volumeOnly({-1, 1.5, 0.7}, {1, 0, 0.3});   // in through a side face, out through the hole
+  volumeOnly({-1, 1.5, 1.0}, {1, 0, 0});     // in and out through two side faces
+  volumeOnly({2, 1.5, 1.0}, {0, 0, -1});     // from within the box, out through the bottom face
+  volumeOnly({2, 1.5, 1.0}, {1, 0.2, 0.1});  // from within the box, out through a side face
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 500; ++i)
+    volumeOnly({2 + 4 * u(rng), 1.5 + 4 * u(rng), 1 + 4 * u(rng)}, {u(rng), u(rng), u(rng)});
+}
+
 TEST(ClosedFormRender, CameraInsideVolumeIntegratesFromTheEyeAndNearPlane) {
   SceneFixture f = constantVolume();
   f.finish();
