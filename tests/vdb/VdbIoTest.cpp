@@ -155,7 +155,8 @@ TEST(VdbIo, EveryLeafIsInMemoryWhenTheLoadReturns) {
 // 5-24 GB; a cut inside the magic number read as a file with no grids). Every cut of a
 // two-grid file with metadata must give an InputError
 // at once, naming the file and saying it is truncated, and the process's peak memory must not
-// grow by more than a few MB over all of them.
+// grow by more than 64 MB over all of them (512 MB under AddressSanitizer, whose quarantine of
+// freed blocks counts).
 std::string fileBytes(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
@@ -163,6 +164,21 @@ std::string fileBytes(const std::filesystem::path& p) {
 void writeBytes(const std::filesystem::path& p, const std::string& bytes) {
   std::ofstream(p, std::ios::binary | std::ios::trunc).write(bytes.data(), std::streamsize(bytes.size()));
 }
+// The bound on the peak memory the cuts may take: a cut read without the check took 6.5 GB.
+// AddressSanitizer keeps up to 256 MB of freed blocks in quarantine, all counted in the RSS.
+#if defined(__SANITIZE_ADDRESS__)
+#define VOXSURF_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define VOXSURF_TEST_ASAN 1
+#endif
+#endif
+#ifdef VOXSURF_TEST_ASAN
+constexpr long kCutsPeakKb = 512 * 1024;
+#else
+constexpr long kCutsPeakKb = 64 * 1024;
+#endif
+
 long peakRssKb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -195,7 +211,7 @@ TEST(VdbIo, EveryCutOfTheFileIsRefusedBeforeOpenVdbReadsIt) {
     EXPECT_CONTAINS(e, "the file has " + std::to_string(n) + " bytes") << n << " bytes";
     if (HasFailure()) break;
   }
-  EXPECT_LT(peakRssKb() - rssBefore, 64 * 1024) << "KiB of peak memory taken by reading cut files";
+  EXPECT_LT(peakRssKb() - rssBefore, kCutsPeakKb) << "KiB of peak memory taken by reading cut files";
   // The whole file passes and loads.
   writeBytes(cut, whole);
   EXPECT_NO_THROW(checkVdbFileFraming(cut));
