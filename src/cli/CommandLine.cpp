@@ -82,9 +82,10 @@ separate (MOVIE-left.mp4 and MOVIE-right.mp4). It takes the render options; --re
 previews already there.
 
 info prints the plan: which files, grids, time steps and index builds the frames need, and a
-memory estimate, and the work estimate of the first step the frames need (the only volume
-data it reads; a warning if render would refuse it). It takes the render options that change
-the plan.
+memory estimate, the work estimate of the first step the frames need (the only volume data it
+reads; a warning if render would refuse it) and the estimated size of the first frame's
+voxel-polygon index (a warning if its build needs over half of the memory). It takes the
+render options that change the plan.
 
 The scene file format is documented in docs/scene-reference.md.
 Exit codes (docs/farms.md): permanent 1 internal error, 2 bad scene, arguments or input data;

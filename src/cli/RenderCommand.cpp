@@ -26,9 +26,7 @@
 #include "pipeline/FrameRange.h"
 #include "pipeline/SceneFrameSource.h"
 #include "pipeline/StepFileCheck.h"
-#include "render/WorkEstimate.h"
 #include "scene/SceneLoader.h"
-#include "scene/VolumeFile.h"
 #include "surface/IndexBuilder.h"
 
 namespace voxsurf::cli {
@@ -103,26 +101,6 @@ class GiveUpScope {
   StopSignals::GiveUp m_previous;
 };
 
-/// The work bound for `info`: reads the first step the plan needs (the only volume data info
-/// reads), prints its estimate and warns on stderr where `render` would refuse the frames.
-void describeWorkOfFirstStep(const Scene& scene, const AnimationPlan& plan) {
-  if (plan.neededSteps.empty() || !scene.animation.volume) return;
-  const StepFile& f = plan.steps.at(std::size_t(plan.neededSteps.front()));
-  std::shared_ptr<const Volume> volume;
-  try {
-    const AnimatedVolumeDesc& v = *scene.animation.volume;
-    volume = loadVolumeFile(f.file, v);
-  } catch (const InputError& e) {
-    std::printf("work: unknown, the first step does not load (%s)\n", e.what());
-    return;
-  }
-  const WorkEstimate w = estimateWork(*volume, scene.settings, plan.stereo ? 2 : 1);
-  std::printf("work (step [%d]): %s\n", plan.neededSteps.front(), describeWork(w, scene.settings).c_str());
-  const std::string tooMuch = workBoundViolation(w, scene.settings);
-  if (!tooMuch.empty())
-    std::fprintf(stderr, "voxsurf: warning: %s: render would refuse these frames: %s\n",
-                 scene.sourceFile.string().c_str(), tooMuch.c_str());
-}
 }  // namespace
 
 AnimationPlan planScene(const RenderArgs& args, Scene& scene) {
@@ -193,16 +171,6 @@ void renderPlan(const RenderArgs& args, const Scene& scene, AnimationPlan& plan,
                           " frames written; rerun with --resume to finish",
                       code);
   }
-}
-
-void runInfo(const RenderArgs& args) {
-  Scene scene;
-  const AnimationPlan plan = planScene(args, scene);
-  const std::size_t checked = checkStepFiles(scene, plan);
-  std::fputs(describePlan(scene, plan).c_str(), stdout);
-  std::printf("files checked: %zu step and mesh file%s exist with readable headers\n", checked,
-              checked == 1 ? "" : "s");
-  describeWorkOfFirstStep(scene, plan);
 }
 
 }  // namespace voxsurf::cli

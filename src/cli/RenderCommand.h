@@ -1,7 +1,8 @@
 #pragma once
-// `voxsurf render` and `voxsurf info`. One route for every scene: load the scene, apply the
-// command line, plan the frames (a still image is the one-frame plan), run the frame graph,
-// report. Throws UsageError, InputError, RenderError or Interrupted (main maps them to exit codes).
+// `voxsurf render` (and the planning `voxsurf info` shares, cli/InfoCommand.h). One route for every scene:
+// load the scene, apply the command line, plan the frames (a still image is the one-frame plan), run the
+// frame graph, report. Throws UsageError, InputError, RenderError or Interrupted (main maps them to exit
+// codes).
 #include "cli/CommandLine.h"
 #include "pipeline/AnimationPlan.h"
 #include "scene/Scene.h"
@@ -13,7 +14,6 @@ namespace voxsurf::cli {
 AnimationPlan planScene(const RenderArgs& args, Scene& scene);
 
 void runRender(const RenderArgs& args);
-void runInfo(const RenderArgs& args);
 
 class StopSignals;
 /// Renders `plan` of `scene` through the frame graph with the render options of `args`

@@ -13,6 +13,7 @@
 #include "cli/FarmCommands.h"
 #include "cli/MovieCommand.h"
 #include "cli/PreviewCommand.h"
+#include "cli/InfoCommand.h"
 #include "cli/RenderCommand.h"
 #include "cli/Version.h"
 
