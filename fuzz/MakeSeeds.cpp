@@ -62,6 +62,9 @@ int main(int argc, char** argv) {
     std::ifstream in(dir / "mesh/cube.obj.tmp", std::ios::binary);
     const std::string obj((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     text(dir / "mesh/obj", std::string(1, char(0)) + obj + "vn 0 0 1\nf 1//1 2//1 3//1\n");
+    // Face lines with a '#', whose corners OpenMesh reads past it (ObjCheck.cpp).
+    text(dir / "mesh/obj-comment",
+         std::string(1, char(0)) + obj + "vt 0 0\nf 1/1 2/1 3/1 # a comment\nf 4 5 6 # 7/1\n");
   }
   fs::remove(dir / "mesh/cube.obj.tmp");
   text(dir / "mesh/off",

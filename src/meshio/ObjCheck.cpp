@@ -3,6 +3,10 @@
 // ("nan", "inf", "1,5", too few values), so every later index points one vertex further on; the
 // second builds faces, reading each corner index with `>> int`, so a non-numeric index becomes 0
 // (vertex -1) and an out-of-range one is handed on as is. Both cases are refused here, with the line.
+// A '#' ends the values of `v`, `vn` and `vt` lines, but not of a face line: OpenMesh reads every
+// token of an `f` line, skipping only those without a '/' that are not numbers, so a corner after
+// a '#' is checked like any other ("f # /2/0 ..." made OpenMesh set a texture coordinate on the
+// last vertex of an empty list: an assertion, or without assertions a write out of bounds).
 #include <fstream>
 #include <string>
 #include <string_view>
@@ -22,9 +26,12 @@ namespace fs = std::filesystem;
 }
 
 /// The keyword and the values of a line as OpenMesh's OBJ reader splits it: the line trimmed
-/// of " \t\r\n", empty and '#' lines skipped (false for those), values up to a '#'.
-bool splitLine(const std::string& line, std::string_view& keyword, std::vector<std::string_view>& values) {
+/// of " \t\r\n", empty and '#' lines skipped (false for those). `comment`: the number of values
+/// before the first one that starts with '#' (values.size() when none does).
+bool splitLine(const std::string& line, std::string_view& keyword, std::vector<std::string_view>& values,
+               std::size_t& comment) {
   values.clear();
+  comment = std::string_view::npos;
   std::string_view rest(line);
   std::size_t i = 0;
   while (i < rest.size() && isBlank(rest[i])) ++i;
@@ -33,13 +40,26 @@ bool splitLine(const std::string& line, std::string_view& keyword, std::vector<s
   while (i < rest.size()) {
     std::size_t j = i;
     while (j < rest.size() && !isBlank(rest[j])) ++j;
-    if (!first && rest[i] == '#') break;  // a trailing comment: OpenMesh skips such tokens too
+    if (!first && rest[i] == '#' && comment == std::string_view::npos) comment = values.size();
     (first ? keyword : values.emplace_back()) = rest.substr(i, j - i);
     first = false;
     i = j;
     while (i < rest.size() && isBlank(rest[i])) ++i;
   }
+  if (comment == std::string_view::npos) comment = values.size();
   return true;
+}
+
+/// `>> int` reads something from `token`: an optional sign, then a digit.
+bool startsLikeInteger(std::string_view token) {
+  const std::size_t i = !token.empty() && (token[0] == '+' || token[0] == '-') ? 1 : 0;
+  return i < token.size() && token[i] >= '0' && token[i] <= '9';
+}
+
+/// The values of a `v`, `vn` or `vt` line: OpenMesh reads them up to a '#'.
+std::vector<std::string_view> beforeComment(std::vector<std::string_view> values, std::size_t comment) {
+  values.resize(comment);
+  return values;
 }
 
 struct Counts {
@@ -77,9 +97,11 @@ Counts checkAttributeLines(const fs::path& file) {
   Counts total;
   std::string line;
   std::string_view keyword;
-  std::vector<std::string_view> values;
+  std::vector<std::string_view> all;
+  std::size_t comment = 0;
   for (std::size_t lineNo = 1; std::getline(in, line); ++lineNo) {
-    if (!splitLine(line, keyword, values)) continue;
+    if (!splitLine(line, keyword, all, comment)) continue;
+    const std::vector<std::string_view> values = beforeComment(all, comment);
     std::string problem;
     if (keyword == "v") {
       ++total.v;
@@ -123,22 +145,30 @@ std::optional<std::size_t> checkObjFile(const fs::path& file) {
   std::string line;
   std::string_view keyword;
   std::vector<std::string_view> values;
+  std::size_t comment = 0;
   const std::string fix = "; every corner must be v, v/vt, v//vn or v/vt/vn with indices of lines that exist";
   for (std::size_t lineNo = 1; std::getline(in, line); ++lineNo) {
-    if (!splitLine(line, keyword, values)) continue;
+    if (!splitLine(line, keyword, values, comment)) continue;
     if (keyword == "v") ++seen.v;
     if (keyword == "vt") ++seen.vt;
     if (keyword == "vn") ++seen.vn;
     if (keyword != "f") continue;
     ++faces;
-    for (const std::string_view corner : values) {
+    for (std::size_t c = 0; c < values.size(); ++c) {
+      const std::string_view corner = values[c];
+      // Past a '#' OpenMesh still reads the corners; it skips a word without a '/' that `>> int`
+      // cannot start reading (a comment's words), as it skips one anywhere on the line.
+      const bool afterHash = c >= comment;
+      if (afterHash && corner.find('/') == std::string_view::npos && !startsLikeInteger(corner)) continue;
+      const std::string where =
+          afterHash ? " (after the '#': OpenMesh reads the corners of a face line past it)" : "";
       std::string_view parts[3];
       std::size_t count = 0;
       std::size_t start = 0;
       for (;;) {
         const std::size_t slash = corner.find('/', start);
         if (count == 3)
-          fail(file, lineNo, "face corner '" + excerpt(corner, 30) + "' has more than 3 parts" + fix);
+          fail(file, lineNo, "face corner '" + excerpt(corner, 30) + "' has more than 3 parts" + where + fix);
         parts[count++] = corner.substr(start, slash == std::string_view::npos ? slash : slash - start);
         if (slash == std::string_view::npos) break;
         start = slash + 1;
@@ -149,7 +179,8 @@ std::optional<std::size_t> checkObjFile(const fs::path& file) {
         problem = badIndex(parts[1], seen.vt, total.vt, "texture coordinate", "vt");
       if (problem.empty() && count > 2 && !parts[2].empty())
         problem = badIndex(parts[2], seen.vn, total.vn, "normal", "vn");
-      if (!problem.empty()) fail(file, lineNo, "face corner '" + excerpt(corner, 30) + "': " + problem + fix);
+      if (!problem.empty())
+        fail(file, lineNo, "face corner '" + excerpt(corner, 30) + "': " + problem + where + fix);
     }
   }
   return faces;

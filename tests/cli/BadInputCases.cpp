@@ -229,6 +229,9 @@ std::vector<BadInput> badInputCases() {
   add("OBJ face index past the last vertex", "refuses, names the line",
       {{"m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"}, {"scene.yaml", meshScene("m.obj")}}, kRender, 2,
       "line 4");
+  add("OBJ face corner without a vertex after a `#` (was an abort in OpenMesh)", "refuses, names the line",
+      {{"m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf # /2/0 /6 1/3\n"}, {"scene.yaml", meshScene("m.obj")}},
+      kRender, 2, "line 4");
   add("empty OBJ", "refuses, says it has no faces",
       {{"empty.obj", ""}, {"scene.yaml", meshScene("empty.obj")}}, kRender, 2, "empty.obj");
   add("PLY header cut before end_header (was a hang)", "refuses at once",

@@ -65,6 +65,27 @@ TEST(MalformedMesh, ObjZeroAndTooNegativeIndicesAreInputErrors) {
                    {"line 5: face corner '/1': no vertex index"});
 }
 
+TEST(MalformedMesh, ObjFaceCornersPastACommentAreCheckedAsOpenMeshReadsThem) {
+  // Found by the mesh fuzzer (seed 4242): OpenMesh does not stop at a '#' on a face line. Its
+  // corner '/2/0' has no vertex, so the texture coordinate 2 went to the last vertex of an
+  // empty list: an assertion in Debian's build, a write out of bounds without one.
+  expectInputError(writeText("hash.obj", std::string(kTriangleWithNormal) + "f # /2/0 /6 1/3\n"),
+                   {"line 5: face corner '/2/0': no vertex index (after the '#'"});
+  expectInputError(
+      writeText("hash_past.obj", std::string(kTriangleWithNormal) + "f # 1 2 9\n"),
+      {"line 5: face corner '9': vertex index 9 is past the file's 3 'v' line(s) (after the '#'"});
+  expectInputError(writeText("hash_slash.obj", std::string(kTriangleWithNormal) + "f 1 2 3 # v1/v2\n"),
+                   {"line 5: face corner 'v1/v2': 'v1' is not a vertex index"});
+  // A comment's words, which OpenMesh skips, are no corners: the face loads.
+  for (const char* tail : {"# a comment", "#", "# - x", "#x y"}) {
+    SCOPED_TRACE(tail);
+    const auto file = writeText("comment.obj", std::string(kTriangleWithNormal) + "f 1 2 3 " + tail + "\n");
+    const ChildRead r = load(file);
+    ASSERT_EQ(r.outcome, Outcome::Loaded) << describe(r);
+    EXPECT_EQ(loadMeshWithInfo(file).mesh.triangles.size(), 1u);
+  }
+}
+
 TEST(MalformedMesh, ObjVertexLineOpenMeshWouldSkipIsAnInputErrorNotAnIndexShift) {
   // OpenMesh skips the unreadable line 2, so "f 1 3 4" silently became the triangle of file
   // vertices 1, 4 and 5 with exit code 0.
