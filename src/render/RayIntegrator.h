@@ -124,6 +124,13 @@ class RayIntegrator {
   void marchBrick(RayState& s, const BrickNodes& nodes, const CellIndex& brick, const CellIndex& lo,
                   const CellIndex& hi, CellIndex& cell, double tIn, double b, BrickExit exit,
                   double nextExit) const;
+  /// marchBrick for one combination of the flags that hold for a whole render (gradients
+  /// needed, iso contours, volume shading), so its per-sample loop carries none of the others'
+  /// code: the same arithmetic, so the same image.
+  template <bool NeedGradient, bool Iso, bool Shading>
+  void marchBrickWith(RayState& s, const BrickNodes& nodes, const CellIndex& brick, const CellIndex& lo,
+                      const CellIndex& hi, CellIndex& cell, double tIn, double b, BrickExit exit,
+                      double nextExit) const;
   /// A Full brick without triangles or thin cells, with no hit pending and the volume visible:
   /// the brick sampler crosses it.
   bool marchableBrick(const RayState& s, const CellIndex& brick) const;

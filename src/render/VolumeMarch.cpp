@@ -335,10 +335,24 @@ double RayIntegrator::marchBricks(RayState& s, BrickNodes nodes, CellIndex brick
 void RayIntegrator::marchBrick(RayState& s, const BrickNodes& nodes, const CellIndex& brick,
                                const CellIndex& lo, const CellIndex& hi, CellIndex& cell, double tIn,
                                double b, BrickExit exit, double nextExit) const {
+  // Gradients are needed exactly for shading or iso contours (m_needGradient): four combinations.
+  const bool iso = m_scene.transferFunction.hasIsoContours(), shading = m_scene.volumeShading.enabled;
+  if (!m_needGradient)
+    marchBrickWith<false, false, false>(s, nodes, brick, lo, hi, cell, tIn, b, exit, nextExit);
+  else if (!iso)
+    marchBrickWith<true, false, true>(s, nodes, brick, lo, hi, cell, tIn, b, exit, nextExit);
+  else if (shading)
+    marchBrickWith<true, true, true>(s, nodes, brick, lo, hi, cell, tIn, b, exit, nextExit);
+  else
+    marchBrickWith<true, true, false>(s, nodes, brick, lo, hi, cell, tIn, b, exit, nextExit);
+}
+
+template <bool NeedGradient, bool Iso, bool Shading>
+void RayIntegrator::marchBrickWith(RayState& s, const BrickNodes& nodes, const CellIndex& brick,
+                                   const CellIndex& lo, const CellIndex& hi, CellIndex& cell, double tIn,
+                                   double b, BrickExit exit, double nextExit) const {
   const Lattice& L = m_scene.volume->lattice();
-  // Locals: the stores of the loops below may alias the members, which were reloaded per sample.
-  const bool needGradient = m_needGradient, iso = m_scene.transferFunction.hasIsoContours(),
-             shading = m_scene.volumeShading.enabled;
+  constexpr bool needGradient = NeedGradient, iso = Iso, shading = Shading;
   const double* coord[3] = {L.coords(0).data(), L.coords(1).data(), L.coords(2).data()};
   const double* inv[3] = {m_invWidth[0].data(), m_invWidth[1].data(), m_invWidth[2].data()};
   const float* v = nodes.values;

@@ -46,7 +46,9 @@ class TransferFunction {
     if (std::isnan(value)) return {};
     // m_scale == 0 (no or one control point): constant table; avoids +-inf * 0 = NaN.
     const double x = m_scale > 0 ? std::clamp((double(value) - m_v0) * m_scale, 0.0, m_lastEntry) : 0.0;
-    const std::size_t i = std::min(std::size_t(x), m_lastSegment);
+    // x is in [0, m_lastEntry] (table_size <= 65536): the int conversion is one instruction,
+    // where a size_t one takes a branch and two more.
+    const std::size_t i = std::size_t(std::min(int(x), int(m_lastSegment)));
     const double u = x - double(i);
     TfSample s;
     s.color = colorAt(i, u);
