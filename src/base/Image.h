@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "base/Color.h"
+#include "base/HugePages.h"
 
 namespace voxsurf {
 
@@ -17,11 +18,15 @@ struct Image {
   std::vector<float> depth;
 
   Image() = default;
-  Image(int w, int h)
-      : width(w),
-        height(h),
-        pixels(std::size_t(w) * std::size_t(h)),
-        depth(std::size_t(w) * std::size_t(h), std::numeric_limits<float>::infinity()) {}
+  /// Transparent black, depth +infinity. The arrays are in 2 MiB pages where the kernel gives
+  /// them (HugePages.h): a 1920x1080 image is 41 MB of fresh memory, whose 4 KiB page faults
+  /// took 0.1 s on a virtual machine, 6 % of a frame of the peer bench's shell.
+  Image(int w, int h) : width(w), height(h) {
+    const std::size_t n = std::size_t(w) * std::size_t(h);
+    resizeHuge(pixels, n);
+    reserveHuge(depth, n);
+    depth.assign(n, std::numeric_limits<float>::infinity());
+  }
 
   Rgba& at(int x, int y) { return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }
   const Rgba& at(int x, int y) const { return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }

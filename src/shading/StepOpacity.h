@@ -63,9 +63,12 @@ class StepOpacity {
         out.alpha = opticalDepthOpacity(depth + depth * r);
       } else {
         const double y = u * e.ddepth;
-        // exp(-y), Horner form of the Taylor polynomial (|y| <= 1/32).
-        const double p =
-            1.0 - y * (1.0 - y * (0.5 - y * (1.0 / 6 - y * (1.0 / 24 - y * (1.0 / 120 - y * (1.0 / 720))))));
+        // exp(-y), the Taylor polynomial (|y| <= 1/32) in Estrin's form: its terms in pairs on
+        // independent chains, about 5 dependent operations instead of Horner's 12 (the longest
+        // chain of a sample), the same polynomial to within a few ulps.
+        const double y2 = y * y, y4 = y2 * y2;
+        const double p = ((1.0 - y) + y2 * (0.5 - y * (1.0 / 6))) +
+                         y4 * ((1.0 / 24 - y * (1.0 / 120)) + y2 * (1.0 / 720));
         out.alpha = 1.0 - e.transmit * p * (1.0 - depth * r);
       }
     } else {
