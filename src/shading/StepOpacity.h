@@ -67,8 +67,8 @@ class StepOpacity {
         // independent chains, about 5 dependent operations instead of Horner's 12 (the longest
         // chain of a sample), the same polynomial to within a few ulps.
         const double y2 = y * y, y4 = y2 * y2;
-        const double p = ((1.0 - y) + y2 * (0.5 - y * (1.0 / 6))) +
-                         y4 * ((1.0 / 24 - y * (1.0 / 120)) + y2 * (1.0 / 720));
+        const double p =
+            ((1.0 - y) + y2 * (0.5 - y * (1.0 / 6))) + y4 * ((1.0 / 24 - y * (1.0 / 120)) + y2 * (1.0 / 720));
         out.alpha = 1.0 - e.transmit * p * (1.0 - depth * r);
       }
     } else {
