@@ -8,6 +8,7 @@
 // a '#' is checked like any other ("f # /2/0 ..." made OpenMesh set a texture coordinate on the
 // last vertex of an empty list: an assertion, or without assertions a write out of bounds).
 #include <fstream>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -56,18 +57,12 @@ bool startsLikeInteger(std::string_view token) {
   return i < token.size() && token[i] >= '0' && token[i] <= '9';
 }
 
-/// The values of a `v`, `vn` or `vt` line: OpenMesh reads them up to a '#'.
-std::vector<std::string_view> beforeComment(std::vector<std::string_view> values, std::size_t comment) {
-  values.resize(comment);
-  return values;
-}
-
 struct Counts {
   long long v = 0, vt = 0, vn = 0;
 };
 
 /// Checks the first `needed` values of a `v`/`vn`/`vt` line; "" when they are finite numbers.
-std::string badValues(const std::vector<std::string_view>& values, std::size_t needed) {
+std::string badValues(std::span<const std::string_view> values, std::size_t needed) {
   for (std::size_t k = 0; k < needed; ++k) {
     if (k >= values.size()) return "has " + std::to_string(values.size()) + " value(s)";
     if (!parseFloatToken(values[k])) return "has '" + excerpt(values[k], 20) + "'";
@@ -101,7 +96,8 @@ Counts checkAttributeLines(const fs::path& file) {
   std::size_t comment = 0;
   for (std::size_t lineNo = 1; std::getline(in, line); ++lineNo) {
     if (!splitLine(line, keyword, all, comment)) continue;
-    const std::vector<std::string_view> values = beforeComment(all, comment);
+    // The values of a `v`, `vn` or `vt` line: OpenMesh reads them up to a '#'.
+    const std::span<const std::string_view> values(all.data(), comment);
     std::string problem;
     if (keyword == "v") {
       ++total.v;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "surface/SurfaceIndex.h"
+
 namespace voxsurf {
 
 namespace {
@@ -16,21 +18,6 @@ void touchedCells(const std::vector<double>& c, double a, double b, int& lo, int
   hi = int(std::upper_bound(c.begin(), c.end(), b) - c.begin()) - 1;
   lo = std::clamp(lo, 0, cells - 1);
   hi = std::clamp(hi, lo, cells - 1);
-}
-
-/// The margin the builders grow a triangle's box by (SurfaceIndex.cpp, relativeMargin): a
-/// triangle in a node plane is listed on both sides of it.
-double builderMargin(const Vec3& lo, const Vec3& hi) {
-  const double scale = std::max(
-      {std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x), std::abs(hi.y), std::abs(hi.z)});
-  const Vec3 e = hi - lo;
-  return 1e-9 * std::max({e.x, e.y, e.z}) + 4e-16 * scale;
-}
-
-int bitsFor(std::uint64_t n) {
-  int b = 0;
-  while (b < 64 && (std::uint64_t(1) << b) < n) ++b;
-  return b;
 }
 
 }  // namespace
@@ -49,7 +36,7 @@ SurfaceIndexEstimate estimateSurfaceIndex(const SurfaceSet& surfaces, const Inde
   double entries = 0, crossed = 0, widest = 0;
   for (const SurfaceTriangle& t : tris) {
     const Vec3 lo = cwiseMin(t.v0, cwiseMin(t.v1, t.v2)), hi = cwiseMax(t.v0, cwiseMax(t.v1, t.v2));
-    const double m = builderMargin(lo, hi);
+    const double m = indexBoxMargin(lo, hi);
     double n[3], h[3];
     double box = 1;
     for (int a = 0; a < 3; ++a) {
@@ -89,8 +76,7 @@ SurfaceIndexEstimate estimateSurfaceIndex(const SurfaceSet& surfaces, const Inde
   // The build (SurfaceIndex::build): per-block key vectors (8 bytes a pair packed, 16 as pairs,
   // grown by doubling: ~1.5x on average) beside the sorted copy, then the sorted keys beside the
   // index being filled.
-  const bool packed = bitsFor(L.totalCells()) + bitsFor(tris.size()) <= 64;
-  const double pair = packed ? 8 : 16;
+  const double pair = indexPairsPack(L.totalCells(), tris.size()) ? 8 : 16;
   e.peakBytes = std::max(pair * 1.5 * e.entries + pair * e.entries, pair * e.entries + e.bytes);
   return e;
 }

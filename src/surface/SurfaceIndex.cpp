@@ -60,17 +60,17 @@ struct AxisSearch {
   }
 };
 
-double relativeMargin(const Vec3& lo, const Vec3& hi) {
-  const double scale = std::max(
-      {std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x), std::abs(hi.y), std::abs(hi.z)});
-  const Vec3 e = hi - lo;
-  return 1e-9 * std::max({e.x, e.y, e.z}) + 4e-16 * scale;
+/// The bits of a number below n: of a cell id, of a triangle number.
+int bitsFor(std::uint64_t n) {
+  int b = 0;
+  while (b < 64 && (std::uint64_t(1) << b) < n) ++b;
+  return b;
 }
 
 constexpr std::size_t kBlock = 4096;  ///< triangles per parallel task
 
-/// Per axis, what relativeMargin needs of each cell: its extent and its largest absolute
-/// coordinate (max is exact, so the margins are the same doubles as relativeMargin's).
+/// Per axis, what indexBoxMargin needs of each cell: its extent and its largest absolute
+/// coordinate (max is exact, so the margins are the same doubles as indexBoxMargin's).
 struct CellMargins {
   std::vector<double> extent[3], absMax[3];
   AxisSearch axis[3];
@@ -114,13 +114,13 @@ bool slabXRange(const SurfaceTriangle& t, double ylo, double yhi, double zlo, do
   return true;
 }
 
-/// The cells of triangle `t`'s bounding box (grown by relativeMargin), per axis [r[a][0], r[a][1]].
+/// The cells of triangle `t`'s bounding box (grown by indexBoxMargin), per axis [r[a][0], r[a][1]].
 struct CandidateBox {
   Vec3 lo, hi;
   int r[3][2];
   CandidateBox(const CellMargins& cm, const SurfaceTriangle& t)
       : lo(cwiseMin(t.v0, cwiseMin(t.v1, t.v2))), hi(cwiseMax(t.v0, cwiseMax(t.v1, t.v2))) {
-    const double m = relativeMargin(lo, hi);
+    const double m = indexBoxMargin(lo, hi);
     for (int a = 0; a < 3; ++a) {
       const auto [l, h] = cm.axis[a].cellRange(lo[std::size_t(a)] - m, hi[std::size_t(a)] + m);
       r[a][0] = l;
@@ -156,7 +156,7 @@ void forEachCandidateCellIn(const Lattice& L, const CellMargins& cm, const Surfa
       absX = std::max(absX, cm.absMax[0][std::size_t(i)]);
     }
     // Rounding in the clip: a few ulps of the coordinates and of the triangle's extent, far
-    // above them (the margins of relativeMargin are 1e-9 relative).
+    // above them (the margins of indexBoxMargin are 1e-9 relative).
     const Vec3 e = hi - lo;
     allowance = 1e-12 * std::max({e.x, e.y, e.z}) +
                 1e-14 * std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x),
@@ -182,7 +182,7 @@ void forEachCandidateCellIn(const Lattice& L, const CellMargins& cm, const Surfa
         i1 = std::min(i1, h);
       }
       for (int i = i0; i <= i1; ++i) {
-        // relativeMargin(cell lo, cell hi), from the tables.
+        // indexBoxMargin(cell lo, cell hi), from the tables.
         const double bm = 1e-9 * std::max(cm.extent[0][std::size_t(i)], extJK) +
                           4e-16 * std::max(cm.absMax[0][std::size_t(i)], absJK);
         const Vec3 blo{cx[i] - bm, cy[j] - bm, cz[k] - bm};
@@ -334,6 +334,17 @@ void fillCsr(std::size_t n, CellOf&& cellOf, TriangleOf&& triangleOf, std::vecto
 }
 }  // namespace
 
+double indexBoxMargin(const Vec3& lo, const Vec3& hi) {
+  const double scale = std::max(
+      {std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x), std::abs(hi.y), std::abs(hi.z)});
+  const Vec3 e = hi - lo;
+  return 1e-9 * std::max({e.x, e.y, e.z}) + 4e-16 * scale;
+}
+
+bool indexPairsPack(std::uint64_t cells, std::uint64_t triangles) {
+  return bitsFor(cells) + bitsFor(triangles) <= 64;
+}
+
 SurfaceIndex SurfaceIndex::build(const SurfaceSet& surfaces, const IndexGrid& grid, IndexBuilder builder) {
   const auto start = std::chrono::steady_clock::now();
   SurfaceIndex index;
@@ -353,14 +364,8 @@ SurfaceIndex SurfaceIndex::build(const SurfaceSet& surfaces, const IndexGrid& gr
     // of the pairs: the index does not depend on the thread count.
     const std::size_t blocks = (tris.size() + kBlock - 1) / kBlock;
     const CellMargins margins(L);
-    // The bits of a cell id and of a triangle number.
-    const auto bitsFor = [](std::uint64_t n) {
-      int b = 0;
-      while (b < 64 && (std::uint64_t(1) << b) < n) ++b;
-      return b;
-    };
     const int cellBits = bitsFor(L.totalCells()), triBits = bitsFor(tris.size());
-    if (cellBits + triBits <= 64) {
+    if (indexPairsPack(L.totalCells(), tris.size())) {
       // Packed keys (cell << triBits | triangle), radix-sorted on the cell bits only: 8 bytes
       // a pair, where the pairs below take 16 and a comparison sort (a sheet of 2 triangles
       // over the 3078^3 cells of a huge box has 35-bit cell ids: its sort was 20 % of the

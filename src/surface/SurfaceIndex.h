@@ -30,6 +30,15 @@ struct SurfaceIndexStats {
   double buildSeconds = 0;
 };
 
+/// The margin the builders grow a triangle's bounding box [lo, hi] by (1e-9 of its largest
+/// extent plus 4e-16 of its largest coordinate), so a triangle in a node plane is listed in the
+/// cells on both sides of it.
+double indexBoxMargin(const Vec3& lo, const Vec3& hi);
+
+/// True when a (cell, triangle) pair of a lattice of `cells` cells and `triangles` triangles
+/// packs into 64 bits, so the build sorts 8-byte keys instead of 16-byte pairs.
+bool indexPairsPack(std::uint64_t cells, std::uint64_t triangles);
+
 class SurfaceIndex {
  public:
   static SurfaceIndex build(const SurfaceSet& surfaces, const IndexGrid& grid, IndexBuilder builder);
