@@ -4,8 +4,10 @@
 // A (|nx| / (hy hz) + |ny| / (hx hz) + |nz| / (hx hy)) cells of widths (hx, hy, hz), plus the
 // cells along half its edges (the other half belongs to its neighbours) and the one it starts in.
 // A mesh whose triangles span many cells (a large cube in a fine lattice) lists millions of
-// cells; a fine mesh lists about one cell per triangle. Within a factor of 2 of the built index
-// on the shapes tested (IndexEstimateTest.cpp); O(triangles), no allocation per cell.
+// cells; a fine mesh lists about one cell per triangle. On the shapes tested
+// (IndexEstimateTest.cpp) `exact`'s entries are 0.80-1.02 of the built index's, its occupied
+// cells 0.99-1.02; `minmax`'s entries are exact and its occupied cells (the union of the
+// triangles' overlapping boxes) estimated from below. O(triangles), no allocation per cell.
 #include <cstddef>
 
 #include "surface/IndexBuilder.h"
